@@ -1,0 +1,20 @@
+# One GoogleTest executable per library folder, named test_<folder>; each test is
+# registered with ctest through gtest_discover_tests.
+function(fracture_test_folder folder)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(srcs)
+    add_executable(test_${folder} ${srcs})
+    target_link_libraries(test_${folder} PRIVATE ${ARGN} GTest::gtest_main)
+    target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(test_${folder} PRIVATE
+      FRACTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      FRACTURE_BINARY="$<TARGET_FILE:fracture>")
+    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 120
+      WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES TIMEOUT 600)
+  endif()
+endfunction()
+
+fracture_test_folder(sim fracture_sim)
+fracture_test_folder(collide fracture_collide)
+fracture_test_folder(render fracture_render)
+fracture_test_folder(app fracture_app)
