@@ -1,0 +1,350 @@
+// Embree 3 path tracer-lite: primary rays, soft sun shadows, sky occlusion, stratified
+// antialiasing. Rays travel in packets of 8 horizontally adjacent pixels (rtcIntersect8
+// / rtcOccluded8, about 3x faster than single rays here, see STACK.md); each packet
+// lane keeps its own per-pixel random numbers, so the image does not depend on tiling
+// or thread count.
+//
+// Cost per frame: the BVH is rebuilt from scratch every call (the topology changes as
+// bodies crack), ~0.1 s per 100k triangles on one core; tracing is
+// spp x (1 camera + 1 shadow + aoSamples occlusion) rays per pixel.
+
+#include "render/camera.hpp"
+#include "render/lighting.hpp"
+#include "render/render_geometry.hpp"
+#include "render/renderer.hpp"
+#include "render/sampling.hpp"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace fracture::render {
+namespace {
+
+constexpr int kPacket = 8;
+constexpr int kTileWidth = 16;  // a multiple of kPacket
+constexpr int kTileHeight = 8;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// Salts that keep the random dimensions of one sample independent.
+enum Salt : uint32_t { kLensSalt = 0x1u, kSunSalt = 0x2u, kAoSalt = 0x100u };
+
+void embreeErrorHandler(void* userPtr, RTCError code, const char* message) {
+  auto* last = static_cast<std::string*>(userPtr);
+  *last = "embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+// What a camera ray found, in one lane of a packet.
+struct SurfaceHit {
+  enum Kind : uint8_t { None, Mesh, Ground } kind = None;
+  Eigen::Vector3f position;       // world, m
+  Eigen::Vector3f geometricNormal; // unit, facing the ray origin
+  Eigen::Vector3f shadingNormal;   // unit, same hemisphere as geometricNormal
+  Eigen::Vector3f albedo;
+  uint16_t material = 0;
+};
+
+class SceneHandle {
+ public:
+  SceneHandle(RTCDevice device, const RenderGeometry& geometry) : scene_(rtcNewScene(device)) {
+    if (!scene_) throw std::runtime_error("render: embree could not create a scene");
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);  // no leaks through shared crack edges
+    if (!geometry.triangles.empty()) {
+      RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+          mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), geometry.vertices.size()));
+      auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+          mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), geometry.triangles.size()));
+      if (!vertices || !indices) {
+        rtcReleaseGeometry(mesh);
+        throw std::runtime_error("render: embree could not allocate geometry buffers");
+      }
+      for (size_t v = 0; v < geometry.vertices.size(); ++v) {
+        // Unreferenced NaN vertices stay in the buffer; zero them so Embree never sees NaN.
+        const Eigen::Vector3f p = geometry.vertices[v].allFinite() ? geometry.vertices[v] : Eigen::Vector3f::Zero();
+        vertices[3 * v + 0] = p.x();
+        vertices[3 * v + 1] = p.y();
+        vertices[3 * v + 2] = p.z();
+      }
+      for (size_t t = 0; t < geometry.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) indices[3 * t + k] = geometry.triangles[t][k];
+      rtcCommitGeometry(mesh);
+      rtcAttachGeometry(scene_, mesh);
+      rtcReleaseGeometry(mesh);
+    }
+    rtcCommitScene(scene_);
+  }
+  ~SceneHandle() { rtcReleaseScene(scene_); }
+  SceneHandle(const SceneHandle&) = delete;
+  SceneHandle& operator=(const SceneHandle&) = delete;
+  RTCScene get() const { return scene_; }
+
+ private:
+  RTCScene scene_;
+};
+
+// Everything one frame's tracing needs, read-only and shared by all tiles.
+struct FrameContext {
+  const RenderGeometry& geometry;
+  const RenderSettings& settings;
+  const Camera& camera;
+  const ResolvedLighting& lighting;
+  RTCScene scene;
+};
+
+float groundDistance(const FrameContext& f, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir) {
+  if (!f.lighting.groundEnabled || dir.z() == 0.0f) return kInfinity;
+  const float t = (f.lighting.groundHeight - origin.z()) / dir.z();
+  return t > 0.0f ? t : kInfinity;
+}
+
+SurfaceHit resolveHit(const FrameContext& f, const RTCRayHit8& rh, int lane) {
+  SurfaceHit hit;
+  const Eigen::Vector3f origin(rh.ray.org_x[lane], rh.ray.org_y[lane], rh.ray.org_z[lane]);
+  const Eigen::Vector3f dir(rh.ray.dir_x[lane], rh.ray.dir_y[lane], rh.ray.dir_z[lane]);
+  const bool meshHit = rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+  const float tMesh = meshHit ? rh.ray.tfar[lane] : kInfinity;
+  const float tGround = groundDistance(f, origin, dir);
+  if (tMesh == kInfinity && tGround == kInfinity) return hit;
+
+  if (tMesh <= tGround) {
+    const uint32_t prim = rh.hit.primID[lane];
+    const auto& tri = f.geometry.triangles[prim];
+    const Eigen::Vector3f& a = f.geometry.vertices[tri[0]];
+    Eigen::Vector3f ng = (f.geometry.vertices[tri[1]] - a).cross(f.geometry.vertices[tri[2]] - a).normalized();
+    const float u = rh.hit.u[lane], v = rh.hit.v[lane];
+    const Eigen::Vector3f* n = &f.geometry.cornerNormals[3 * size_t(prim)];
+    Eigen::Vector3f ns = ((1.0f - u - v) * n[0] + u * n[1] + v * n[2]).normalized();
+    if (ng.dot(dir) > 0.0f) {  // seen from behind (inside a broken shell): shade the side we see
+      ng = -ng;
+      ns = -ns;
+    }
+    // An interpolated normal pointing away from the eye shades black; fall back to the face.
+    if (!(ns.dot(dir) < 0.0f)) ns = ng;
+    hit.kind = SurfaceHit::Mesh;
+    hit.position = origin + tMesh * dir;
+    hit.geometricNormal = ng;
+    hit.shadingNormal = ns;
+    hit.material = f.geometry.materialSlot[prim];
+    hit.albedo = f.geometry.materials[hit.material].baseColor;
+  } else {
+    hit.kind = SurfaceHit::Ground;
+    hit.position = origin + tGround * dir;
+    hit.position.z() = f.lighting.groundHeight;
+    const float side = origin.z() >= f.lighting.groundHeight ? 1.0f : -1.0f;
+    hit.geometricNormal = hit.shadingNormal = Eigen::Vector3f(0, 0, side);
+    hit.material = uint16_t(SurfaceTag::Ground);
+    hit.albedo = groundAlbedo(f.lighting, f.geometry.materials[hit.material], hit.position);
+  }
+  return hit;
+}
+
+// Fills an occlusion packet and returns, per lane, 1 if the ray reaches tfar unblocked.
+// Rays with direction below the surface or invalid lanes report 0.
+void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
+                     const Eigen::Vector3f (&dirs)[kPacket], float maxDistance, float (&visible)[kPacket]) {
+  alignas(64) int valid[kPacket];
+  alignas(64) RTCRay8 ray;
+  for (int lane = 0; lane < kPacket; ++lane) {
+    visible[lane] = 0.0f;
+    valid[lane] = 0;
+    ray.tfar[lane] = 0.0f;
+    if (hits[lane].kind == SurfaceHit::None || hits[lane].geometricNormal.dot(dirs[lane]) <= 0.0f) continue;
+    // Offset along the geometric normal (not along the ray) so grazing rays do not
+    // re-hit their own triangle: no shadow acne.
+    const Eigen::Vector3f o = hits[lane].position + f.lighting.rayEpsilon * hits[lane].geometricNormal;
+    if (groundDistance(f, o, dirs[lane]) < maxDistance && hits[lane].kind != SurfaceHit::Ground) continue;
+    valid[lane] = -1;
+    ray.org_x[lane] = o.x();
+    ray.org_y[lane] = o.y();
+    ray.org_z[lane] = o.z();
+    ray.dir_x[lane] = dirs[lane].x();
+    ray.dir_y[lane] = dirs[lane].y();
+    ray.dir_z[lane] = dirs[lane].z();
+    ray.tnear[lane] = 0.0f;
+    ray.tfar[lane] = maxDistance;
+    ray.time[lane] = 0.0f;
+    ray.mask[lane] = 0xFFFFFFFFu;
+    ray.id[lane] = 0;
+    ray.flags[lane] = 0;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded8(valid, f.scene, &context, &ray);
+  for (int lane = 0; lane < kPacket; ++lane)
+    if (valid[lane] && ray.tfar[lane] >= 0.0f) visible[lane] = 1.0f;  // Embree sets -inf when blocked
+}
+
+// One packet: kPacket pixels of row y starting at x0, all samples; adds linear radiance.
+void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonFiniteSamples) {
+  const RenderSettings& s = f.settings;
+  const auto spp = uint32_t(std::max(1, s.samplesPerPixel));
+  const int aoSamples = f.lighting.ambientOcclusion ? std::max(1, s.sky.aoSamples) : 0;
+  Eigen::Vector3f sum[kPacket];
+  uint32_t pixelId[kPacket];
+  for (int lane = 0; lane < kPacket; ++lane) {
+    sum[lane].setZero();
+    pixelId[lane] = uint32_t(y) * uint32_t(s.width) + uint32_t(x0 + lane);
+  }
+
+  for (uint32_t sample = 0; sample < spp; ++sample) {
+    alignas(64) int valid[kPacket];
+    alignas(64) RTCRayHit8 rh;
+    for (int lane = 0; lane < kPacket; ++lane) {
+      valid[lane] = x0 + lane < s.width ? -1 : 0;
+      const Eigen::Vector2f jitter = stratified2D(pixelId[lane], sample, spp, kLensSalt);
+      const Ray r = f.camera.generateRay(float(x0 + lane) + jitter.x(), float(y) + jitter.y());
+      rh.ray.org_x[lane] = r.origin.x();
+      rh.ray.org_y[lane] = r.origin.y();
+      rh.ray.org_z[lane] = r.origin.z();
+      rh.ray.dir_x[lane] = r.direction.x();
+      rh.ray.dir_y[lane] = r.direction.y();
+      rh.ray.dir_z[lane] = r.direction.z();
+      rh.ray.tnear[lane] = 0.0f;
+      rh.ray.tfar[lane] = kInfinity;
+      rh.ray.time[lane] = 0.0f;
+      rh.ray.mask[lane] = 0xFFFFFFFFu;
+      rh.ray.id[lane] = uint32_t(lane);
+      rh.ray.flags[lane] = 0;
+      rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.primID[lane] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect8(valid, f.scene, &context, &rh);
+
+    SurfaceHit hits[kPacket];
+    Eigen::Vector3f dirs[kPacket];
+    for (int lane = 0; lane < kPacket; ++lane) {
+      if (valid[lane]) hits[lane] = resolveHit(f, rh, lane);
+      dirs[lane] = uniformCone(f.lighting.sunDirection, f.lighting.sunCosRadius,
+                               stratified2D(pixelId[lane], sample, spp, kSunSalt));
+    }
+    float sunVisible[kPacket];
+    traceVisibility(f, hits, dirs, kInfinity, sunVisible);
+
+    float skyVisible[kPacket];
+    for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] = 1.0f;
+    if (aoSamples > 0) {
+      for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] = 0.0f;
+      for (int a = 0; a < aoSamples; ++a) {
+        for (int lane = 0; lane < kPacket; ++lane)
+          dirs[lane] = cosineHemisphere(hits[lane].kind == SurfaceHit::None ? Eigen::Vector3f::UnitZ()
+                                                                             : hits[lane].geometricNormal,
+                                        stratified2D(pixelId[lane], sample, spp, kAoSalt + uint32_t(a)));
+        float open[kPacket];
+        traceVisibility(f, hits, dirs, f.lighting.aoDistance, open);
+        for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] += open[lane] / float(aoSamples);
+      }
+    }
+
+    for (int lane = 0; lane < kPacket; ++lane) {
+      if (!valid[lane]) continue;
+      const Eigen::Vector3f dir(rh.ray.dir_x[lane], rh.ray.dir_y[lane], rh.ray.dir_z[lane]);
+      Eigen::Vector3f radiance;
+      if (hits[lane].kind == SurfaceHit::None) {
+        radiance = backgroundRadiance(f.lighting, dir);
+      } else {
+        const SurfaceHit& h = hits[lane];
+        radiance = shadeSurface(f.lighting, f.geometry.materials[h.material], h.albedo, h.shadingNormal, -dir,
+                                sunVisible[lane], skyVisible[lane]);
+        if (h.kind == SurfaceHit::Ground) {
+          const float fade = floorFade(f.lighting, h.position);
+          radiance = (1.0f - fade) * radiance + fade * backgroundRadiance(f.lighting, Eigen::Vector3f::UnitX());
+        }
+      }
+      if (!radiance.allFinite()) {
+        ++nonFiniteSamples;
+        continue;
+      }
+      sum[lane] += radiance;
+    }
+  }
+
+  for (int lane = 0; lane < kPacket && x0 + lane < s.width; ++lane) {
+    const Eigen::Vector3f pixel = sum[lane] * (s.exposure / float(spp));
+    for (int c = 0; c < 3; ++c) out[3 * lane + c] = pixel[c];
+  }
+}
+
+class EmbreeRenderer final : public Renderer {
+ public:
+  EmbreeRenderer() {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_)
+      throw std::runtime_error("render: embree device failed to start (error " +
+                               std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    rtcSetDeviceErrorFunction(device_, embreeErrorHandler, &lastError_);
+  }
+  ~EmbreeRenderer() override { rtcReleaseDevice(device_); }
+
+  Backend backend() const override { return Backend::Embree; }
+
+  Image render(std::span<const SurfaceMesh> meshes, const RenderSettings& settings) override {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    stats_ = {};
+    const RenderGeometry geometry = buildRenderGeometry(meshes, settings);
+    const Camera camera = resolveCamera(settings, geometry.bounds);
+    const ResolvedLighting lighting = resolveLighting(settings, geometry.bounds);
+    lastError_.clear();
+    SceneHandle scene(device_, geometry);
+    if (!lastError_.empty()) throw std::runtime_error("render: " + lastError_);
+    const auto built = Clock::now();
+
+    Image image(settings.width, settings.height);
+    const FrameContext frame{geometry, settings, camera, lighting, scene.get()};
+    const int tilesX = (settings.width + kTileWidth - 1) / kTileWidth;
+    const int tilesY = (settings.height + kTileHeight - 1) / kTileHeight;
+    tbb::combinable<size_t> nonFinite([] { return size_t(0); });
+    tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
+      size_t& bad = nonFinite.local();
+      for (int tile = range.begin(); tile != range.end(); ++tile) {
+        const int tx = (tile % tilesX) * kTileWidth, ty = (tile / tilesX) * kTileHeight;
+        for (int y = ty; y < std::min(ty + kTileHeight, settings.height); ++y)
+          for (int x = tx; x < std::min(tx + kTileWidth, settings.width); x += kPacket) {
+            // Lanes past the right edge are traced into a scratch buffer and dropped.
+            float scratch[3 * kPacket];
+            renderPacket(frame, x, y, scratch, bad);
+            const int n = std::min(kPacket, settings.width - x);
+            std::copy(scratch, scratch + 3 * n, image.pixel(x, y));
+          }
+      }
+    });
+    if (!lastError_.empty()) throw std::runtime_error("render: " + lastError_);
+
+    const auto done = Clock::now();
+    const size_t spp = size_t(std::max(1, settings.samplesPerPixel));
+    const size_t pixels = size_t(settings.width) * size_t(settings.height);
+    stats_.trianglesDrawn = geometry.triangles.size();
+    stats_.nonFiniteTriangles = geometry.nonFiniteTriangles;
+    stats_.degenerateTriangles = geometry.degenerateTriangles;
+    stats_.nonFiniteSamples = nonFinite.combine(std::plus<>());
+    stats_.primaryRays = pixels * spp;
+    stats_.secondaryRays =
+        pixels * spp * (1 + (settings.sky.ambientOcclusion ? size_t(std::max(1, settings.sky.aoSamples)) : 0));
+    stats_.sceneBuildSeconds = std::chrono::duration<double>(built - start).count();
+    stats_.drawSeconds = std::chrono::duration<double>(done - built).count();
+    return image;
+  }
+
+ private:
+  RTCDevice device_ = nullptr;
+  std::string lastError_;  // written by Embree's error callback
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> makeEmbreeRenderer() { return std::make_unique<EmbreeRenderer>(); }
+
+}  // namespace fracture::render

@@ -1,0 +1,186 @@
+#include "render/image_diff.hpp"
+
+#include "render/png_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <set>
+
+namespace fracture::render {
+namespace fs = std::filesystem;
+namespace {
+
+ImageDiffResult badInput(const std::string& a, const std::string& b, const std::string& why) {
+  ImageDiffResult r;
+  r.status = ImageDiffResult::Status::BadInput;
+  r.nameA = a;
+  r.nameB = b;
+  r.error = why;
+  return r;
+}
+
+void compareFiles(const std::string& a, const std::string& b, const std::string& diffName, const DiffOptions& options,
+                  DiffReport& report) {
+  Rgb8Image imageA, imageB;
+  try {
+    imageA = readPng(a).image;
+    imageB = readPng(b).image;
+  } catch (const std::exception& e) {
+    report.images.push_back(badInput(a, b, e.what()));
+    return;
+  }
+  ImageDiffResult r = diffImages(imageA, imageB, options.thresholds);
+  r.nameA = a;
+  r.nameB = b;
+  const bool differs = r.status != ImageDiffResult::Status::Equal && r.status != ImageDiffResult::Status::BadInput;
+  if (differs && !options.diffFolder.empty()) {
+    try {
+      fs::create_directories(options.diffFolder);
+      r.diffImagePath = (fs::path(options.diffFolder) / (diffName + "_diff.png")).string();
+      writePng(r.diffImagePath, diffPicture(imageA, imageB, options.diffScale),
+               {{"Comment", "amplified |A - B|"}, {"A", a}, {"B", b}});
+    } catch (const std::exception& e) {
+      r.diffImagePath.clear();
+      r.error = std::string("diff picture not written: ") + e.what();
+    }
+  }
+  report.images.push_back(std::move(r));
+}
+
+std::set<std::string> pngNames(const fs::path& folder) {
+  std::set<std::string> names;  // sorted, so reports list frames in order
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.is_regular_file() && entry.path().extension() == ".png") names.insert(entry.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+const char* statusName(ImageDiffResult::Status status) {
+  switch (status) {
+    case ImageDiffResult::Status::Equal: return "EQUAL";
+    case ImageDiffResult::Status::Pass: return "PASS";
+    case ImageDiffResult::Status::Warn: return "WARNING";
+    case ImageDiffResult::Status::Fail: return "FAILURE";
+    case ImageDiffResult::Status::BadInput: return "ERROR";
+  }
+  return "?";
+}
+
+ImageDiffResult diffImages(const Rgb8Image& a, const Rgb8Image& b, const DiffThresholds& t) {
+  if (a.width != b.width || a.height != b.height)
+    return badInput("A", "B", "size mismatch: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
+                                  std::to_string(b.width) + "x" + std::to_string(b.height));
+  ImageDiffResult r;
+  r.nameA = "A";
+  r.nameB = "B";
+  r.width = a.width;
+  r.height = a.height;
+  double sumSquares = 0.0;
+  const size_t pixels = size_t(a.width) * size_t(a.height);
+  for (size_t p = 0; p < pixels; ++p) {
+    double pixelMax = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double e = std::abs(double(a.rgb[3 * p + c]) - double(b.rgb[3 * p + c])) / 255.0;
+      sumSquares += e * e;
+      pixelMax = std::max(pixelMax, e);
+      if (e > r.maxError) {
+        r.maxError = e;
+        r.maxX = int(p % size_t(a.width));
+        r.maxY = int(p / size_t(a.width));
+        r.maxChannel = c;
+      }
+    }
+    if (pixelMax > t.fail) ++r.pixelsOverFail;
+    if (pixelMax > t.warn) ++r.pixelsOverWarn;
+  }
+  r.rmse = pixels ? std::sqrt(sumSquares / double(3 * pixels)) : 0.0;
+  r.psnr = r.rmse > 0.0 ? 20.0 * std::log10(1.0 / r.rmse) : std::numeric_limits<double>::infinity();
+  r.percentOverFail = pixels ? 100.0 * double(r.pixelsOverFail) / double(pixels) : 0.0;
+  r.percentOverWarn = pixels ? 100.0 * double(r.pixelsOverWarn) / double(pixels) : 0.0;
+  using S = ImageDiffResult::Status;
+  if (r.maxError == 0.0) r.status = S::Equal;
+  else if (r.percentOverFail > t.failPercent || r.maxError > t.hardFail) r.status = S::Fail;
+  else if (r.percentOverWarn > t.warnPercent) r.status = S::Warn;
+  else r.status = S::Pass;
+  return r;
+}
+
+Rgb8Image diffPicture(const Rgb8Image& a, const Rgb8Image& b, double scale) {
+  Rgb8Image out(a.width, a.height);
+  if (a.width != b.width || a.height != b.height) return out;
+  int largest = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) largest = std::max(largest, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+  const double k = scale > 0.0 ? scale : (largest > 0 ? 255.0 / largest : 1.0);
+  for (size_t i = 0; i < a.rgb.size(); ++i)
+    out.rgb[i] = uint8_t(std::min(255.0, std::round(k * std::abs(int(a.rgb[i]) - int(b.rgb[i])))));
+  return out;
+}
+
+DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const DiffOptions& options) {
+  DiffReport report;
+  std::error_code ec;
+  const bool dirA = fs::is_directory(pathA, ec), dirB = fs::is_directory(pathB, ec);
+  if (!fs::exists(pathA, ec) || !fs::exists(pathB, ec)) {
+    report.images.push_back(badInput(pathA, pathB, std::string("no such file or folder: ") +
+                                                       (fs::exists(pathA, ec) ? pathB : pathA)));
+    return report;
+  }
+  if (dirA != dirB) {
+    report.images.push_back(badInput(pathA, pathB, "one path is a folder and the other a file"));
+    return report;
+  }
+  if (!dirA) {
+    compareFiles(pathA, pathB, fs::path(pathB).stem().string(), options, report);
+    return report;
+  }
+  const std::set<std::string> namesA = pngNames(pathA), namesB = pngNames(pathB);
+  std::set<std::string> all = namesA;
+  all.insert(namesB.begin(), namesB.end());
+  if (all.empty()) report.images.push_back(badInput(pathA, pathB, "no .png files in either folder"));
+  for (const std::string& name : all) {
+    const std::string a = (fs::path(pathA) / name).string(), b = (fs::path(pathB) / name).string();
+    if (!namesA.count(name) || !namesB.count(name))
+      report.images.push_back(badInput(a, b, "frame " + name + " missing in " + (namesA.count(name) ? pathB : pathA)));
+    else
+      compareFiles(a, b, fs::path(name).stem().string(), options, report);
+  }
+  return report;
+}
+
+int diffExitCode(const DiffReport& report) {
+  int code = 0;
+  for (const auto& r : report.images) {
+    if (r.status == ImageDiffResult::Status::BadInput) return 2;
+    if (r.status == ImageDiffResult::Status::Fail) code = 1;
+  }
+  return code;
+}
+
+int printDiffReport(const DiffReport& report, std::ostream& out) {
+  size_t counts[5] = {0, 0, 0, 0, 0};
+  for (const auto& r : report.images) {
+    ++counts[int(r.status)];
+    out << statusName(r.status) << "  " << r.nameA << " vs " << r.nameB;
+    if (r.status == ImageDiffResult::Status::BadInput) {
+      out << ": " << r.error << "\n";
+      continue;
+    }
+    out << "\n  " << r.width << "x" << r.height << std::setprecision(6) << "  RMSE " << r.rmse << "  PSNR ";
+    if (std::isinf(r.psnr)) out << "inf"; else out << std::fixed << std::setprecision(2) << r.psnr << std::defaultfloat;
+    out << " dB  max error " << std::setprecision(6) << r.maxError;
+    if (r.maxX >= 0) out << " @ (" << r.maxX << ", " << r.maxY << ", " << "RGB"[r.maxChannel] << ")";
+    out << "\n  " << r.pixelsOverFail << " pixels (" << std::setprecision(4) << r.percentOverFail
+        << "%) over the fail threshold, " << r.pixelsOverWarn << " (" << r.percentOverWarn << "%) over warn\n";
+    if (!r.diffImagePath.empty()) out << "  difference picture: " << r.diffImagePath << "\n";
+    if (!r.error.empty()) out << "  note: " << r.error << "\n";
+  }
+  out << report.images.size() << " image(s): " << counts[0] << " equal, " << counts[1] << " pass, " << counts[2]
+      << " warn, " << counts[3] << " fail, " << counts[4] << " bad input\n";
+  return diffExitCode(report);
+}
+
+}  // namespace fracture::render

@@ -1,0 +1,110 @@
+#include "render/lighting.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fracture::render {
+namespace {
+
+// Checker squares in 1-2-5 steps (0.01, 0.02, 0.05, 0.1 m ...) so sizes read as round
+// numbers to the viewer.
+float niceLength(float target) {
+  const float decade = std::pow(10.0f, std::floor(std::log10(target)));
+  const float mantissa = target / decade;
+  return decade * (mantissa < 1.5f ? 1.0f : mantissa < 3.5f ? 2.0f : mantissa < 7.5f ? 5.0f : 10.0f);
+}
+
+float smoothstep(float a, float b, float x) {
+  const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+}  // namespace
+
+float specularExponent(float roughness) {
+  const float r = std::clamp(roughness, 0.05f, 1.0f);
+  return std::max(2.0f / (r * r * r * r) - 2.0f, 1.0f);
+}
+
+ResolvedLighting resolveLighting(const RenderSettings& settings, const Bounds& bounds) {
+  ResolvedLighting l;
+  l.sunDirection = settings.sun.direction.norm() > 0.0f ? settings.sun.direction.normalized()
+                                                         : Eigen::Vector3f::UnitZ();
+  l.sunRadiance = settings.sun.color * settings.sun.intensity;
+  l.sunCosRadius = std::cos(std::clamp(settings.sun.angularRadiusDegrees, 0.0f, 30.0f) *
+                            std::numbers::pi_v<float> / 180.0f);
+  l.skyRadiance = settings.sky.color * settings.sky.intensity;
+  l.ambientOcclusion = settings.sky.ambientOcclusion;
+  l.sceneRadius = bounds.empty() || !(bounds.radius() > 0.0f) ? 1.0f : bounds.radius();
+  l.sceneCenter = bounds.empty() ? Eigen::Vector3f::Zero() : bounds.center();
+  l.aoDistance = settings.sky.aoDistance > 0.0f ? settings.sky.aoDistance : 0.6f * l.sceneRadius;
+  // Relative to the scene and to how far it is from the origin, because float spacing
+  // grows with magnitude (no acne on a scene far from the origin).
+  l.rayEpsilon = 2e-5f * l.sceneRadius + 4e-6f * l.sceneCenter.norm();
+  l.groundEnabled = settings.ground.enabled;
+  l.groundHeight = settings.ground.height;
+  l.checkerSize = settings.ground.checkerSize > 0.0f ? settings.ground.checkerSize
+                                                     : niceLength(0.5f * l.sceneRadius);
+  l.checkerContrast = std::clamp(settings.ground.checkerContrast, 0.0f, 1.0f);
+  l.floorFadeStart = 4.0f * l.sceneRadius;
+  l.floorFadeEnd = 14.0f * l.sceneRadius;
+  l.background = settings.background;
+  return l;
+}
+
+Eigen::Vector3f backgroundRadiance(const ResolvedLighting& lighting, const Eigen::Vector3f& direction) {
+  const float up = std::clamp(direction.z(), 0.0f, 1.0f);
+  const float t = std::sqrt(up);  // a wide bright band near the horizon, like a hazy sky
+  return (1.0f - t) * lighting.background.horizon + t * lighting.background.zenith;
+}
+
+Eigen::Vector3f groundAlbedo(const ResolvedLighting& lighting, const Material& ground, const Eigen::Vector3f& x_world) {
+  const auto ix = int64_t(std::floor(x_world.x() / lighting.checkerSize));
+  const auto iy = int64_t(std::floor(x_world.y() / lighting.checkerSize));
+  const float sign = ((ix + iy) & 1) ? -1.0f : 1.0f;
+  return ground.baseColor * (1.0f + 0.5f * sign * lighting.checkerContrast);
+}
+
+float floorFade(const ResolvedLighting& lighting, const Eigen::Vector3f& x_world) {
+  const float r = (x_world.head<2>() - lighting.sceneCenter.head<2>()).norm();
+  return smoothstep(lighting.floorFadeStart, lighting.floorFadeEnd, r);
+}
+
+Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& material,
+                             const Eigen::Vector3f& albedo, const Eigen::Vector3f& normal,
+                             const Eigen::Vector3f& toViewer, float sunVisible, float skyVisible) {
+  const Eigen::Vector3f& l = lighting.sunDirection;
+  const float nDotL = std::max(normal.dot(l), 0.0f);
+  // Sky light from above is brighter than the bounce from below.
+  const float skyShape = 0.7f + 0.3f * normal.z();
+  const Eigen::Vector3f irradiance =
+      lighting.sunRadiance * (nDotL * sunVisible) + lighting.skyRadiance * (skyVisible * skyShape);
+
+  const Eigen::Vector3f h = (l + toViewer).normalized();
+  const float nDotH = std::max(normal.dot(h), 0.0f);
+  const float vDotH = std::clamp(toViewer.dot(h), 0.0f, 1.0f);
+  const float e = specularExponent(material.roughness);
+  const float f0 = std::clamp(material.specular, 0.0f, 1.0f);
+  const float fresnel = f0 + (1.0f - f0) * std::pow(1.0f - vDotH, 5.0f);
+  // Normalized Blinn-Phong so rough materials do not glow and smooth ones get a
+  // small bright highlight.
+  const float highlight = f0 > 0.0f ? fresnel * (e + 8.0f) / (8.0f * std::numbers::pi_v<float>) *
+                                          std::pow(nDotH, e) * nDotL * sunVisible
+                                    : 0.0f;
+
+  if (!material.glassLike) return albedo.cwiseProduct(irradiance) + lighting.sunRadiance * highlight;
+
+  // Glass: most light passes through (we see a dim tint of what lies behind), the rest
+  // is the reflected sky, strongest at grazing angles (Schlick, F0 = 0.04).
+  const float nDotV = std::clamp(normal.dot(toViewer), 0.0f, 1.0f);
+  const float reflectance = 0.04f + 0.96f * std::pow(1.0f - nDotV, 5.0f);
+  const Eigen::Vector3f reflected = 2.0f * normal.dot(toViewer) * normal - toViewer;
+  const Eigen::Vector3f sky = backgroundRadiance(lighting, reflected) * skyVisible;
+  return (1.0f - reflectance) * 0.35f * albedo.cwiseProduct(irradiance) + reflectance * sky +
+         lighting.sunRadiance * highlight;
+}
+
+}  // namespace fracture::render

@@ -1,0 +1,56 @@
+#pragma once
+// The lighting model both backends share, so a preview from OSMesa looks like the
+// Embree frame: a sun (with a disc for soft shadows), a sky dome whose light is
+// occluded by nearby geometry, a background gradient, and a checkered floor that fades
+// into the horizon. All colours are linear RGB.
+
+#include "render/render_settings.hpp"
+#include "render/surface_mesh.hpp"
+
+#include <Eigen/Core>
+
+namespace fracture::render {
+
+// Settings with every "0 = derive from the scene" resolved for one frame.
+struct ResolvedLighting {
+  Eigen::Vector3f sunDirection;  // unit, towards the sun
+  Eigen::Vector3f sunRadiance;   // color * intensity
+  float sunCosRadius;            // cos of the disc's angular radius
+  Eigen::Vector3f skyRadiance;   // color * intensity
+  bool ambientOcclusion;
+  float aoDistance;              // m
+  float sceneRadius;             // m, > 0
+  Eigen::Vector3f sceneCenter;   // world, m
+  float rayEpsilon;              // m; offset of secondary ray origins off the surface
+  bool groundEnabled;
+  float groundHeight;            // m
+  float checkerSize;             // m
+  float checkerContrast;
+  float floorFadeStart, floorFadeEnd;  // m from the scene centre (xy) where the floor melts into the horizon
+  Background background;
+};
+
+ResolvedLighting resolveLighting(const RenderSettings& settings, const Bounds& bounds);
+
+// Colour of the sky seen along a unit direction.
+Eigen::Vector3f backgroundRadiance(const ResolvedLighting& lighting, const Eigen::Vector3f& direction);
+
+// Floor albedo at a world point on the ground plane (checker of two tones).
+Eigen::Vector3f groundAlbedo(const ResolvedLighting& lighting, const Material& ground, const Eigen::Vector3f& x_world);
+
+// 0 near the scene, 1 far away: how much of the floor colour is replaced by the horizon.
+float floorFade(const ResolvedLighting& lighting, const Eigen::Vector3f& x_world);
+
+// Outgoing radiance of a surface point.
+// normal      unit shading normal, facing the viewer
+// toViewer    unit, from the point towards the eye
+// sunVisible  fraction of the sun disc seen (0..1, from shadow rays)
+// skyVisible  fraction of the sky hemisphere seen (0..1, from occlusion rays)
+Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& material,
+                             const Eigen::Vector3f& albedo, const Eigen::Vector3f& normal,
+                             const Eigen::Vector3f& toViewer, float sunVisible, float skyVisible);
+
+// Blinn-Phong exponent of a roughness (the usual 2 / r^4 - 2 mapping).
+float specularExponent(float roughness);
+
+}  // namespace fracture::render
