@@ -1,0 +1,19 @@
+#pragma once
+// The boundary surface of every body at one instant, compacted to the nodes it uses:
+// what the PLY writer and the renderer take.
+#include <array>
+#include <vector>
+
+#include "sim/world.hpp"
+
+namespace fracture::app {
+
+struct BodySurface {
+  std::vector<Eigen::Vector3f> vertices;           // world, m
+  std::vector<std::array<uint32_t, 3>> triangles;  // outward, counter-clockwise
+  std::vector<uint8_t> fracture;                   // per triangle: 1 crack surface, 0 original
+};
+
+std::vector<BodySurface> extractSurfaces(const sim::World& world);
+
+}  // namespace fracture::app

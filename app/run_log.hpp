@@ -1,0 +1,28 @@
+#pragma once
+// The run log: one JSON object per line (run.jsonl), one line per frame plus a first
+// line describing the run and, on a stop, a last line saying why. Rewritten
+// atomically after every frame so it is always complete.
+#include <string>
+
+#include "sim/world.hpp"
+
+namespace fracture::app {
+
+class RunLog {
+public:
+  explicit RunLog(std::string path) : path_(std::move(path)) {}
+  void header(const std::string& scene, const sim::World& world);
+  void frame(int frame, const sim::World& world, double renderSeconds);
+  void stop(const std::string& reason, int exitCode);
+  void flush();
+  const std::string& text() const { return text_; }
+
+private:
+  std::string path_, text_;
+};
+
+// JSON number: shortest exact form; non-finite values become null.
+std::string jsonNumber(double v);
+std::string jsonString(const std::string& s);
+
+}  // namespace fracture::app

@@ -1,0 +1,81 @@
+#pragma once
+// The scene file, parsed once into plain validated structs (SI units throughout).
+// Every struct keeps `where` ("file:line:column") for errors found after parsing.
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collide/ground_contact.hpp"
+#include "sim/fixed_region.hpp"
+#include "sim/integrator.hpp"
+#include "sim/material.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace fracture::app {
+
+using sim::Vec3;
+
+struct Placement {
+  Vec3 position = Vec3::Zero();                          // m
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+struct Shape {
+  enum class Type { Box, Sphere, Cylinder, Bowl, Union, Difference, Intersection, SurfaceFile, TetFile } type;
+  Vec3 size = Vec3::Zero();   // Box: edge lengths, m (centred on the origin)
+  double radius = 0;          // Sphere, Cylinder; Bowl: outer radius, m
+  double height = 0;          // Cylinder: along z, centred, m
+  double thickness = 0;       // Bowl: wall thickness, m
+  std::string path;           // SurfaceFile (.stl, .obj) or TetFile (.msh, .node/.ele), resolved
+  double scale = 1;           // files: factor applied to coordinates (e.g. 0.001 for mm)
+  std::vector<Shape> children;  // CSG operands, the first one is the base
+  Placement placement;        // relative to the parent (CSG) or to the body
+  std::string where;
+};
+
+struct BodySpec {
+  std::string name;
+  Shape shape;
+  double meshSize = 0;        // target element size, m
+  std::string material;
+  Placement placement;        // world from body
+  Vec3 velocity = Vec3::Zero();         // m/s, of the body's origin
+  Vec3 angularVelocity = Vec3::Zero();  // rad/s, about the body's origin
+  std::vector<sim::FixedRegion> fixed;  // world frame
+  std::string where;
+};
+
+struct ObstacleSpec {
+  enum class Type { Plane } type = Type::Plane;
+  collide::GroundSettings ground;
+  std::string where;
+};
+
+struct Scene {
+  std::string file;        // path of the scene file
+  std::string name;        // defaults to the file's stem
+  double duration = 1;     // s
+  double frameRate = 30;   // frames per simulated second
+  std::string output;      // output folder; default out/<name>
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  sim::Integrator integrator = sim::Integrator::SymplecticEuler;
+  double timeStep = 0;     // s; 0 = automatic
+  double safety = 0;       // 0 = default safety factor
+  std::map<std::string, sim::Material> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<ObstacleSpec> obstacles;
+  std::shared_ptr<YAML::Node> render;  // the render section, parsed by the render settings loader
+
+  int frameCount() const;  // frames after frame 0
+};
+
+// Parses and validates a scene file; throws Error(Input) with file:line:column.
+Scene loadScene(const std::string& path);
+
+}  // namespace fracture::app

@@ -1,0 +1,43 @@
+#include "app/world_builder.hpp"
+
+#include "app/meshing.hpp"
+#include "collide/ground_contact.hpp"
+#include "sim/error.hpp"
+
+namespace fracture::app {
+
+sim::World buildWorld(const Scene& scene, BuildReport* report) {
+  sim::World world;
+  world.gravity = scene.gravity;
+  world.integrator = scene.integrator;
+  world.requestedStep = scene.timeStep;
+  world.safetyFactor = scene.safety;
+  for (const BodySpec& spec : scene.bodies) {
+    RawTetMesh raw = meshShape(spec.shape, spec.meshSize);
+    sim::Body body;
+    body.name = spec.name;
+    body.material = scene.materials.at(spec.material);
+    sim::TetMesh& m = body.mesh;
+    // Material coordinates are the placed rest shape: the material frame is the
+    // world frame at t = 0.
+    for (const Vec3& u : raw.nodes) {
+      const Vec3 x = spec.placement.orientation * u + spec.placement.position;
+      const int32_t n = m.addNode(x);
+      m.velocity[n] = spec.velocity + spec.angularVelocity.cross(x - spec.placement.position);
+    }
+    m.elements = std::move(raw.elements);
+    m.initialize(body.material);
+    std::size_t pinned = 0;
+    for (const sim::FixedRegion& f : spec.fixed) pinned += sim::fixNodes(m, f);
+    if (!spec.fixed.empty() && pinned == 0)
+      throw inputError(spec.where + ": bodies." + spec.name + ".fixed selects no node of the body");
+    if (report) report->fixedNodes.push_back(pinned);
+    world.bodies.push_back(std::move(body));
+  }
+  for (const ObstacleSpec& o : scene.obstacles)
+    world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
+  world.initialize();
+  return world;
+}
+
+}  // namespace fracture::app

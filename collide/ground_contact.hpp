@@ -1,0 +1,48 @@
+#pragma once
+// Contact with a rigid half-space (the ground) by the overlap-volume penalty of
+// ALGORITHM.md section 4, specialised to a plane: every element pushes out with
+// force k V along the plane normal, V the volume of the element below the plane,
+// applied at the centroid of that volume. Summed over a body this is k times the
+// body's volume below the plane, so it does not depend on the tessellation.
+#include <map>
+#include <vector>
+
+#include "sim/external_force.hpp"
+
+namespace fracture::collide {
+
+struct GroundSettings {
+  sim::Vec3 normal = sim::Vec3::UnitZ();  // unit, pointing out of the ground
+  double offset = 0;                      // the surface is normal.x = offset, m
+  // Penalty stiffness k, N/m^3 (pressure per metre of penetration). 0: automatic,
+  // (lambda + 2 mu) / h per body, h its mean smallest element altitude, so a
+  // penetration of one element height costs a strain-of-one pressure.
+  double stiffness = 0;
+  // Damping of the normal penalty as a fraction of critical for the penetrating
+  // element, so a dropped block loses energy on impact and comes to rest.
+  double dampingRatio = 0.3;
+};
+
+class GroundContact : public sim::ExternalForce {
+public:
+  explicit GroundContact(GroundSettings settings) : settings_(settings) {}
+  std::string_view name() const override { return "ground"; }
+  void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
+  void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
+                            const sim::NodeForces& dv, sim::NodeForces& df) override;
+  double omegaSqBound(const sim::Body& body) const override;
+  double dampingRatioBound() const override { return settings_.dampingRatio; }
+  // Approximate: k V^2 / (2 A) per element (exact for a flat face pressed in).
+  double potentialEnergy(std::span<const sim::Body> bodies) const override;
+
+  const GroundSettings& settings() const { return settings_; }
+  double stiffnessFor(const sim::Body& body) const;
+
+private:
+  GroundSettings settings_;
+  // Automatic stiffness per body, fixed from the mesh it first sees so that contact
+  // does not change character as fracture refines the mesh.
+  mutable std::map<const sim::Body*, double> stiffness_;
+};
+
+}  // namespace fracture::collide

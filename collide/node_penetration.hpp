@@ -1,0 +1,43 @@
+#pragma once
+// The node-penetration penalty, the paper's cheaper alternative to overlap volumes
+// (O'Brien & Hodgins 1999, sec. 3.3; ALGORITHM.md sec. 4): a node inside another body's
+// tet is pushed out through the nearest face, and the reaction is spread over that tet's
+// nodes so that net force and moment are the negation of the node's.
+#include "collide/tet_geometry.hpp"
+
+namespace fracture::collide {
+
+/// Where a point sits relative to a tet.
+struct NodePenetration {
+  bool inside = false;  ///< strictly inside all four face planes
+  double depth = 0.0;   ///< distance below the nearest considered face plane, m (0 if not inside)
+  int face = -1;        ///< that face (the one opposite vertex `face`), -1 if not inside or none considered
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< that face's outward unit normal
+  Eigen::Vector4d weights = Eigen::Vector4d::Zero(); ///< barycentric coordinates of the point in the tet
+};
+
+/// Classify `point` (world, m) against `tet` (world, m, either orientation). Only faces
+/// whose bit is set in `face_mask` (bit f for face f) are candidates for the nearest face:
+/// pass the faces on the body's surface so a node is not pushed through an interior face
+/// into the next tet. For a point inside a convex tet the distance to its boundary is the
+/// smallest distance to a face plane, so depth is exact when all faces are considered.
+NodePenetration nodePenetration(const Eigen::Vector3d& point, const Tet& tet,
+                                unsigned face_mask = 0b1111u);
+
+/// Penalty force on the node and the reaction on the tet's nodes.
+struct NodePenalty {
+  Eigen::Vector3d on_node = Eigen::Vector3d::Zero();  ///< N, along the face normal: pushes the node out
+  TetNodeVectors on_tet{};                             ///< N, node-indexed as the tet
+};
+
+/// on_node = max(0, stiffness depth - damping v_n) normal, with stiffness in N/m, damping
+/// in N s/m and v_n = (v_node - v_tet(point)).normal the normal relative velocity
+/// (negative while the node moves deeper; v_tet interpolated barycentrically). The tet's
+/// node i gets -w_i on_node: sum_i w_i = 1 gives net force -on_node, and sum_i w_i p_i =
+/// point gives net moment -(point - o) x on_node about any o, the negation of the node's.
+NodePenalty nodePenalty(const NodePenetration& penetration, double stiffness, double damping = 0.0,
+                        const Eigen::Vector3d& node_velocity = Eigen::Vector3d::Zero(),
+                        const TetNodeVectors& tet_velocity = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                                              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+
+}  // namespace fracture::collide

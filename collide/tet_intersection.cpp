@@ -1,0 +1,242 @@
+#include "collide/tet_intersection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracture::collide {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// A convex polyhedron as a graph in which every vertex has exactly three neighbours,
+// listed in a consistent rotational order (r3d's convention: clockwise seen from
+// outside). corner[v][k] names the face between the edges to neighbour k and neighbour
+// k + 1 of v: 0..3 for A's faces, 4..7 for B's (4 + plane index). Walking a face: arrive
+// at v from neighbour k, leave to neighbour k + 1.
+constexpr int kMaxVertices = 48;  // a simple polyhedron with 8 faces has 12 vertices; a
+                                  // clip holds old and new ones at once, plus snapped duplicates
+struct ClipPolyhedron {
+  std::array<Vec3, kMaxVertices> pos;
+  std::array<std::array<std::int8_t, 3>, kMaxVertices> neighbour;
+  std::array<std::array<std::int8_t, 3>, kMaxVertices> corner;
+  int count = 0;
+};
+
+int slotOf(const ClipPolyhedron& p, int v, int target) {
+  const auto& n = p.neighbour[v];
+  return n[0] == target ? 0 : (n[1] == target ? 1 : 2);
+}
+
+void initTet(ClipPolyhedron& p, const Tet& tet, bool positive) {
+  // r3d's connectivity is for a positively oriented tet; swap two vertices otherwise.
+  const std::array<int, 4> original = positive ? std::array<int, 4>{0, 1, 2, 3} : std::array<int, 4>{0, 2, 1, 3};
+  static constexpr std::int8_t kNeighbour[4][3] = {{1, 3, 2}, {2, 3, 0}, {0, 3, 1}, {1, 2, 0}};
+  p.count = 4;
+  for (int v = 0; v < 4; ++v) {
+    p.pos[v] = tet[original[v]];
+    for (int k = 0; k < 3; ++k) {
+      p.neighbour[v][k] = kNeighbour[v][k];
+      // The corner spans v, neighbour k and neighbour k + 1: the face opposite the fourth
+      // vertex, labelled by that vertex's index in the caller's tet.
+      const int missing = 6 - v - kNeighbour[v][k] - kNeighbour[v][(k + 1) % 3];
+      p.corner[v][k] = static_cast<std::int8_t>(original[missing]);
+    }
+  }
+}
+
+// Clip by the half-space {x : normal.x <= offset}; the cap is labelled `cap`. A vertex
+// within eps of the plane counts as inside (distance clamped to zero), so a face lying on
+// the plane stays whole and no cap of zero area is made for it. New vertices sit where an
+// edge from a kept vertex (s >= 0) to a removed one (s < -eps) crosses, at the weighted
+// average (s_in x_out - s_out x_in) / (s_in - s_out): denominator above eps, weights in
+// [0, 1), never NaN. Returns false if nothing is left or a buffer would overflow.
+bool clipByPlane(ClipPolyhedron& p, const Vec3& normal, double offset, double eps, std::int8_t cap,
+                 bool& overflow) {
+  std::array<double, kMaxVertices> s;  // distance inside the plane, >= 0 kept
+  std::array<bool, kMaxVertices> removed;
+  int n_removed = 0;
+  for (int v = 0; v < p.count; ++v) {
+    const double d = offset - normal.dot(p.pos[v]);
+    removed[v] = d < -eps;
+    s[v] = removed[v] ? d : std::max(d, 0.0);
+    n_removed += removed[v];
+  }
+  if (n_removed == 0) return true;
+  if (n_removed == p.count) {
+    p.count = 0;
+    return false;
+  }
+  const int old_count = p.count;
+  for (int v = 0; v < old_count; ++v) {
+    if (removed[v]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = p.neighbour[v][k];
+      if (!removed[u]) continue;
+      if (p.count == kMaxVertices) {
+        overflow = true;
+        p.count = 0;
+        return false;
+      }
+      const int w = p.count++;
+      p.pos[w] = (s[v] * p.pos[u] - s[u] * p.pos[v]) / (s[v] - s[u]);
+      removed[w] = false;
+      // Edge v-u is cut at w: w keeps the two faces of that edge and gains the cap.
+      p.neighbour[w][0] = static_cast<std::int8_t>(v);
+      p.corner[w][0] = p.corner[v][(k + 2) % 3];
+      p.corner[w][1] = cap;
+      p.corner[w][2] = p.corner[v][k];
+      p.neighbour[v][k] = static_cast<std::int8_t>(w);
+    }
+  }
+  // Link the new vertices around the cap: from each, walk its face (corner 2) through
+  // kept vertices to the next new vertex.
+  for (int start = old_count; start < p.count; ++start) {
+    int prev = start, cur = p.neighbour[start][0];
+    int guard = 0;
+    while (cur < old_count) {
+      const int next = p.neighbour[cur][(slotOf(p, cur, prev) + 1) % 3];
+      prev = cur;
+      cur = next;
+      if (++guard > kMaxVertices) {
+        overflow = true;
+        p.count = 0;
+        return false;
+      }
+    }
+    p.neighbour[start][2] = static_cast<std::int8_t>(cur);
+    p.neighbour[cur][1] = static_cast<std::int8_t>(start);
+  }
+  // Compact: drop removed vertices and renumber.
+  std::array<std::int8_t, kMaxVertices> index;
+  int kept = 0;
+  for (int v = 0; v < p.count; ++v) {
+    if (removed[v]) continue;
+    index[v] = static_cast<std::int8_t>(kept);
+    p.pos[kept] = p.pos[v];
+    p.neighbour[kept] = p.neighbour[v];
+    p.corner[kept] = p.corner[v];
+    ++kept;
+  }
+  p.count = kept;
+  for (int v = 0; v < kept; ++v)
+    for (int k = 0; k < 3; ++k) p.neighbour[v][k] = index[p.neighbour[v][k]];
+  return true;
+}
+
+// Walk every face once and store it counter-clockwise seen from outside (the walk runs
+// clockwise, so the vertices are stored in reverse).
+void extractFaces(const ClipPolyhedron& p, TetIntersection& result) {
+  std::array<std::array<bool, 3>, kMaxVertices> visited{};
+  for (int v0 = 0; v0 < p.count; ++v0) {
+    for (int k0 = 0; k0 < 3; ++k0) {
+      if (visited[v0][k0]) continue;
+      if (result.count == kMaxIntersectionPolygons) {
+        result.overflow = true;
+        return;
+      }
+      IntersectionPolygon& poly = result.polygon[result.count];
+      std::array<int, kMaxPolygonVertices> walk;
+      int n = 0, v = v0, k = k0;
+      do {
+        visited[v][k] = true;
+        if (n == kMaxPolygonVertices) {
+          result.overflow = true;
+          return;
+        }
+        walk[n++] = v;
+        const int next = p.neighbour[v][(k + 1) % 3];
+        k = slotOf(p, next, v);
+        v = next;
+      } while (v != v0 || k != k0);
+      if (n < 3) continue;
+      for (int i = 0; i < n; ++i) poly.vertex[i] = p.pos[walk[n - 1 - i]];
+      poly.count = n;
+      const int label = p.corner[v0][k0];
+      poly.source = label < 4 ? FaceSource::A : FaceSource::B;
+      poly.face = label & 3;
+      ++result.count;
+    }
+  }
+}
+
+void appendWholeTet(const Tet& tet, bool positive, FaceSource source, TetIntersection& result) {
+  for (int f = 0; f < 4; ++f) {
+    const auto fv = outwardFace(f, positive);
+    IntersectionPolygon& out = result.polygon[result.count++];
+    out.count = 3;
+    for (int k = 0; k < 3; ++k) out.vertex[k] = tet[fv[k]];
+    out.source = source;
+    out.face = f;
+  }
+}
+
+}  // namespace
+
+TetIntersection intersectTets(const Tet& a_world, const Tet& b_world) {
+  TetIntersection result;
+  result.origin = a_world[0];
+
+  // Bounding boxes first: the cheapest rejection.
+  Vec3 lo_a = a_world[0], hi_a = a_world[0], lo_b = b_world[0], hi_b = b_world[0];
+  for (int i = 1; i < 4; ++i) {
+    lo_a = lo_a.cwiseMin(a_world[i]);
+    hi_a = hi_a.cwiseMax(a_world[i]);
+    lo_b = lo_b.cwiseMin(b_world[i]);
+    hi_b = hi_b.cwiseMax(b_world[i]);
+  }
+  const double length = (hi_a.cwiseMax(hi_b) - lo_a.cwiseMin(lo_b)).maxCoeff();
+  result.length_scale = length;
+  const double eps = kContactRelativeTolerance * length;
+  const Vec3 box_overlap = hi_a.cwiseMin(hi_b) - lo_a.cwiseMax(lo_b);
+  if (!(box_overlap.minCoeff() > eps)) return result;  // also catches NaN input
+
+  Tet a, b;
+  for (int i = 0; i < 4; ++i) {
+    a[i] = a_world[i] - result.origin;
+    b[i] = b_world[i] - result.origin;
+  }
+  const double vol6_a = sixSignedVolume(a), vol6_b = sixSignedVolume(b);
+  const double degenerate = kContactRelativeTolerance * length * length * length;
+  if (std::abs(vol6_a) <= degenerate || std::abs(vol6_b) <= degenerate) return result;
+  const TetPlanes planes_a = tetPlanes(a), planes_b = tetPlanes(b);
+
+  // Face-normal separating axes, from the same distance table the clipping reuses.
+  std::array<std::array<double, 4>, 4> dist_a_to_b, dist_b_to_a;  // [plane][vertex]
+  bool a_inside_b = true, b_inside_a = true;
+  for (int j = 0; j < 4; ++j) {
+    bool a_outside = true, b_outside = true;
+    for (int i = 0; i < 4; ++i) {
+      const double da = planes_b.signedDistance(j, a[i]);
+      const double db = planes_a.signedDistance(j, b[i]);
+      dist_a_to_b[j][i] = da;
+      dist_b_to_a[j][i] = db;
+      a_outside &= da >= -eps;
+      b_outside &= db >= -eps;
+      a_inside_b &= da <= eps;
+      b_inside_a &= db <= eps;
+    }
+    if (a_outside || b_outside) return result;
+  }
+
+  const bool positive_a = vol6_a > 0.0, positive_b = vol6_b > 0.0;
+  if (a_inside_b) {
+    result.relation = TetRelation::AInsideB;
+    appendWholeTet(a, positive_a, FaceSource::A, result);
+  } else if (b_inside_a) {
+    result.relation = TetRelation::BInsideA;
+    appendWholeTet(b, positive_b, FaceSource::B, result);
+  } else {
+    result.relation = TetRelation::Clipped;
+    ClipPolyhedron p;
+    initTet(p, a, positive_a);
+    bool alive = true;
+    for (int j = 0; j < 4 && alive; ++j) {
+      alive = clipByPlane(p, planes_b.normal[j], planes_b.offset[j], eps, static_cast<std::int8_t>(4 + j),
+                          result.overflow);
+    }
+    if (alive) extractFaces(p, result);
+  }
+  return result;
+}
+
+}  // namespace fracture::collide

@@ -1,0 +1,40 @@
+#pragma once
+// The interface through which sim asks for forces it does not compute itself
+// (contact with obstacles and between bodies: collide/ implements it, app wires it).
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "sim/body.hpp"
+
+namespace fracture::sim {
+
+using NodeForces = std::vector<std::vector<Vec3>>;  // [body][node], N
+
+class ExternalForce {
+public:
+  virtual ~ExternalForce() = default;
+  virtual std::string_view name() const = 0;
+  // Adds this source's forces on every body's nodes at time t (world state in `bodies`).
+  virtual void addForces(std::span<const Body> bodies, double time, NodeForces& force) = 0;
+  // Adds (df/dx) dx + (df/dv) dv, for the Taylor scheme's jerk. Default: none.
+  virtual void addForceDifferential(std::span<const Body> bodies, double time, const NodeForces& dx,
+                                    const NodeForces& dv, NodeForces& df) {}
+  // Upper bound on the w^2 (1/s^2) this force can add to any mode of `body`, and on
+  // the damping ratio of that added mode, for the automatic step.
+  virtual double omegaSqBound(const Body& body) const { return 0; }
+  virtual double dampingRatioBound() const { return 0; }
+  // Energy stored in this force (a penalty potential), J; 0 if not tracked.
+  virtual double potentialEnergy(std::span<const Body> bodies) const { return 0; }
+};
+
+// Work done after each integration step (fracture and remeshing).
+class PostStepStage {
+public:
+  virtual ~PostStepStage() = default;
+  virtual std::string_view name() const = 0;
+  // Returns true when it changed a mesh (the cached step bound is then recomputed).
+  virtual bool afterStep(std::span<Body> bodies, double time) = 0;
+};
+
+}  // namespace fracture::sim

@@ -1,0 +1,123 @@
+#include "sim/internal_force.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace fracture::sim {
+
+namespace {
+
+inline Mat3 gather3x4(const std::vector<Vec3>& x, const Tet& t, const ShapeGradients& g) {
+  // sum_i x_i g_i^T: P * beta for P = [x0 x1 x2 x3]
+  return x[t[0]] * g.row(0) + x[t[1]] * g.row(1) + x[t[2]] * g.row(2) + x[t[3]] * g.row(3);
+}
+
+inline Mat3 isotropic(const Mat3& e, double lam, double twoMu) {
+  Mat3 s = twoMu * e;
+  s.diagonal().array() += lam * e.trace();
+  return s;
+}
+
+// Sums element corner contributions into nodes in incidence order (deterministic).
+void gatherCorners(const TetMesh& mesh, const std::vector<Vec3>& corner, std::vector<Vec3>& out) {
+  const std::size_t nn = mesh.nodeCount();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      Vec3 sum = Vec3::Zero();
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sum += corner[mesh.incidence[k]];
+      out[n] += sum;
+    }
+  });
+}
+
+}  // namespace
+
+Mat3 deformationGradient(const TetMesh& mesh, std::size_t e) {
+  return gather3x4(mesh.world, mesh.elements[e], mesh.beta[e]);
+}
+
+Mat3 deformationRate(const TetMesh& mesh, std::size_t e) {
+  return gather3x4(mesh.velocity, mesh.elements[e], mesh.beta[e]);
+}
+
+Mat3 secondPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m) {
+  const Mat3 e = 0.5 * (F.transpose() * F - Mat3::Identity());
+  const Mat3 ftfd = F.transpose() * Fdot;
+  const Mat3 edot = 0.5 * (ftfd + ftfd.transpose());
+  return isotropic(e, m.lambda, 2 * m.mu) + isotropic(edot, m.phi, 2 * m.psi);
+}
+
+double elementEnergy(const Mat3& F, double volume, const Material& m) {
+  const Mat3 e = 0.5 * (F.transpose() * F - Mat3::Identity());
+  const double tr = e.trace();
+  return volume * (0.5 * m.lambda * tr * tr + m.mu * e.squaredNorm());
+}
+
+ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& s,
+                                   std::vector<Vec3>& force) {
+  const std::size_t ne = mesh.elementCount();
+  s.cornerForce.resize(ne * 4);
+  s.energy.resize(ne);
+  s.jacobian.resize(ne);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Tet& t = mesh.elements[e];
+      const ShapeGradients& g = mesh.beta[e];
+      const Mat3 F = gather3x4(mesh.world, t, g);
+      const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
+      const Mat3 green = 0.5 * (F.transpose() * F - Mat3::Identity());
+      const Mat3 ftfd = F.transpose() * Fdot;
+      const Mat3 S = isotropic(green, m.lambda, 2 * m.mu) + isotropic(0.5 * (ftfd + ftfd.transpose()), m.phi, 2 * m.psi);
+      // eq. 27: f_i = -vol F S beta_i
+      const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * (F * S) * g.transpose();
+      for (int c = 0; c < 4; ++c) s.cornerForce[e * 4 + c] = f.col(c);
+      const double tr = green.trace();
+      s.energy[e] = mesh.volume[e] * (0.5 * m.lambda * tr * tr + m.mu * green.squaredNorm());
+      s.jacobian[e] = F.determinant();
+    }
+  });
+  gatherCorners(mesh, s.cornerForce, force);
+
+  // Reductions in element order: deterministic, and cheap next to the pass above.
+  ForcePassSummary sum;
+  for (std::size_t e = 0; e < ne; ++e) {
+    sum.elasticEnergy += s.energy[e];
+    if (!(s.jacobian[e] >= sum.minJacobian)) {  // also catches NaN
+      sum.minJacobian = s.jacobian[e];
+      sum.minJacobianElement = e;
+    }
+  }
+  if (!std::isfinite(sum.elasticEnergy) || !std::isfinite(sum.minJacobian)) sum.finite = false;
+  return sum;
+}
+
+void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,
+                                  const std::vector<Vec3>& dv, ForceScratch& s, std::vector<Vec3>& df) {
+  const std::size_t ne = mesh.elementCount();
+  s.cornerForce.resize(ne * 4);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Tet& t = mesh.elements[e];
+      const ShapeGradients& g = mesh.beta[e];
+      const Mat3 F = gather3x4(mesh.world, t, g);
+      const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
+      const Mat3 dF = gather3x4(dx, t, g);
+      const Mat3 dFdot = gather3x4(dv, t, g);
+      const Mat3 ftfd = F.transpose() * Fdot;
+      const Mat3 S = isotropic(0.5 * (F.transpose() * F - Mat3::Identity()), m.lambda, 2 * m.mu) +
+                     isotropic(0.5 * (ftfd + ftfd.transpose()), m.phi, 2 * m.psi);
+      const Mat3 ftdf = F.transpose() * dF;
+      const Mat3 dE = 0.5 * (ftdf + ftdf.transpose());
+      const Mat3 dRate = dF.transpose() * Fdot + F.transpose() * dFdot;  // d(F^T Fdot)
+      const Mat3 dEdot = 0.5 * (dRate + dRate.transpose());
+      const Mat3 dS = isotropic(dE, m.lambda, 2 * m.mu) + isotropic(dEdot, m.phi, 2 * m.psi);
+      const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * (dF * S + F * dS) * g.transpose();
+      for (int c = 0; c < 4; ++c) s.cornerForce[e * 4 + c] = f.col(c);
+    }
+  });
+  gatherCorners(mesh, s.cornerForce, df);
+}
+
+}  // namespace fracture::sim

@@ -1,0 +1,48 @@
+#pragma once
+// Elastic and viscous node forces of ALGORITHM.md section 2 (eqs. 24-27).
+//
+// With Green strain E = (F^T F - I)/2, S = lambda tr(E) I + 2 mu E, strain rate
+// Edot = sym(F^T Fdot) and Sv = phi tr(Edot) I + 2 psi Edot, eq. 27 reads
+//   f_i = -vol * F (S + Sv) beta_i          (beta_i: row i of beta, as a column)
+// which is the negative gradient of the St. Venant-Kirchhoff energy
+//   W = vol (lambda/2 tr(E)^2 + mu E:E)
+// plus the viscous force. The paper's stress with doubled strain is 2 (S + Sv).
+#include <vector>
+
+#include "sim/material.hpp"
+#include "sim/tet_mesh.hpp"
+
+namespace fracture::sim {
+
+// Per-element results of one force pass, kept between passes so no step allocates.
+struct ForceScratch {
+  std::vector<Vec3> cornerForce;  // #E*4: force of element e on its local node c
+  std::vector<double> energy;     // #E elastic energy, J
+  std::vector<double> jacobian;   // #E det F (volume ratio)
+};
+
+struct ForcePassSummary {
+  double elasticEnergy = 0;  // J
+  double minJacobian = 1;    // smallest det F
+  std::size_t minJacobianElement = 0;
+  bool finite = true;  // false if any force or energy came out NaN or infinite
+};
+
+// Adds each node's internal force (elastic + viscous) to `force` (#N, N), gathering
+// per-element contributions in the mesh's fixed incidence order, so the result is
+// bit-identical for any number of threads.
+ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
+                                   std::vector<Vec3>& force);
+
+// Directional derivative of the internal force: df = (df/dx) dx + (df/dv) dv, added to
+// `df` (#N). Used by the Taylor scheme's jerk.
+void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,
+                                  const std::vector<Vec3>& dv, ForceScratch& scratch, std::vector<Vec3>& df);
+
+// Single-element kernels, for tests and for the fracture stage.
+Mat3 deformationGradient(const TetMesh& mesh, std::size_t e);       // F = P beta
+Mat3 deformationRate(const TetMesh& mesh, std::size_t e);           // Fdot = V beta
+Mat3 secondPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m);  // S + Sv
+double elementEnergy(const Mat3& F, double volume, const Material& m);
+
+}  // namespace fracture::sim

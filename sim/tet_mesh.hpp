@@ -1,0 +1,73 @@
+#pragma once
+// Linear tetrahedral mesh of one body as structure of arrays (ALGORITHM.md sec. 1).
+#include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fracture::sim {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Tet = std::array<int32_t, 4>;
+// beta(:, 0:3) of eq. 16: row i is the gradient of node i's shape function in
+// material space (1/m), so F = P * beta for P = [p0 p1 p2 p3] (3x4).
+using ShapeGradients = Eigen::Matrix<double, 4, 3>;
+
+// Local face f is the one opposite local node f; these orders make every face's
+// normal point out of a positively oriented element.
+inline constexpr std::array<std::array<int, 3>, 4> kTetFaces = {{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
+struct Material;
+
+struct TetMesh {
+  // Per node (#N):
+  std::vector<Vec3> material;   // material (rest) positions u, m
+  std::vector<Vec3> world;      // world positions x, m
+  std::vector<Vec3> velocity;   // m/s
+  std::vector<double> mass;     // lumped mass, kg (eq. 25: rho vol / 4 from each element)
+  std::vector<uint8_t> fixed;   // 1: pinned in place (not integrated)
+
+  // Per element (#E):
+  std::vector<Tet> elements;            // node indices, positive material volume
+  std::vector<ShapeGradients> beta;     // cached, recomputed when material positions change
+  std::vector<double> volume;           // material volume, m^3 (eq. 25)
+  std::vector<double> omegaSqBound;     // upper bound on the element's modal w^2 (1/s^2)
+  // Bit f set: local face f lies on the body's original (meshed) surface. Boundary
+  // faces without the bit are fracture surface.
+  std::vector<uint8_t> originalFaces;
+
+  // Node -> (element * 4 + corner) incidence, sorted by element: the fixed order in
+  // which per-element contributions are gathered at a node, for any thread count.
+  std::vector<int32_t> incidenceStart;  // #N + 1
+  std::vector<int32_t> incidence;
+
+  std::size_t nodeCount() const { return material.size(); }
+  std::size_t elementCount() const { return elements.size(); }
+
+  // Adds a node at rest (world = material, zero velocity); returns its index.
+  int32_t addNode(const Vec3& materialPosition);
+
+  // Recomputes beta, volume and the frequency bound of element e (after its nodes
+  // or material positions changed). Does not touch masses.
+  void updateElement(std::size_t e, const Material& m);
+  // Everything cached, from scratch: beta, volumes, bounds, masses, incidence,
+  // and originalFaces from the current boundary.
+  void initialize(const Material& m);
+  void recomputeMasses(double density);
+  void buildIncidence();
+  // Marks every boundary face (a face no other element shares) as original surface.
+  void markBoundaryAsOriginal();
+
+  double totalVolume() const;
+  double totalMass() const;
+};
+
+// Signed volume of the tetrahedron (a, b, c, d): det[b-a, c-a, d-a] / 6.
+double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+// Shape-function gradients of the element with material corners m (eq. 16).
+ShapeGradients shapeGradients(const std::array<Vec3, 4>& m);
+// Smallest distance from a vertex to the plane of its opposite face, m.
+double minimumAltitude(const std::array<Vec3, 4>& m);
+
+}  // namespace fracture::sim

@@ -1,0 +1,93 @@
+#include "sim/time_step.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "sim/material.hpp"
+
+namespace fracture::sim {
+
+double elementOmegaSqBound(const ShapeGradients& g, double volume, const Material& m) {
+  // Linear isotropic element stiffness: K[(i,a),(j,b)] =
+  //   vol (lambda g_ia g_jb + mu g_ib g_ja + mu delta_ab g_i . g_j).
+  Eigen::Matrix<double, 12, 12> k;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double gg = g.row(i).dot(g.row(j));
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          k(3 * i + a, 3 * j + b) =
+              volume * (m.lambda * g(i, a) * g(j, b) + m.mu * g(i, b) * g(j, a) + (a == b ? m.mu * gg : 0.0));
+    }
+  const double lambdaMax = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(k, Eigen::EigenvaluesOnly)
+                               .eigenvalues()
+                               .maxCoeff();
+  return lambdaMax / (m.density * volume / 4.0);
+}
+
+namespace {
+
+using Mat2 = Eigen::Matrix2d;
+
+// One step of the integrator on x'' = -w^2 x - 2 zeta w x', as a matrix on (x, v).
+Mat2 amplification(Integrator integrator, double w, double zeta, double h) {
+  const double k = w * w, c = 2 * zeta * w;
+  Mat2 a;  // acceleration as a row: acc = a_x x + a_v v
+  const double ax = -k, av = -c;
+  switch (integrator) {
+    case Integrator::SymplecticEuler: {
+      // v' = v + h (ax x + av v); x' = x + h v'
+      const double vx = h * ax, vv = 1 + h * av;
+      a << 1 + h * vx, h * vv, vx, vv;
+      return a;
+    }
+    case Integrator::ForwardEuler:
+      a << 1, h, h * ax, 1 + h * av;
+      return a;
+    case Integrator::Taylor2: {
+      // acc = ax x + av v; jerk = ax v + av acc
+      const double jx = av * ax, jv = ax + av * av;
+      a << 1 + h * h / 2 * ax, h + h * h / 2 * av, h * ax + h * h / 2 * jx, 1 + h * av + h * h / 2 * jv;
+      return a;
+    }
+  }
+  return Mat2::Identity();
+}
+
+bool stable(Integrator integrator, double w, double zeta, double h) {
+  const auto eig = Eigen::EigenSolver<Mat2>(amplification(integrator, w, zeta, h), false).eigenvalues();
+  // Symplectic Euler has |eigenvalue| = 1 exactly when undamped: allow rounding.
+  return std::max(std::abs(eig[0]), std::abs(eig[1])) <= 1 + 1e-12;
+}
+
+}  // namespace
+
+double oscillatorStableStep(Integrator integrator, double omega, double zeta) {
+  if (omega <= 0) return std::numeric_limits<double>::infinity();
+  // Search in units of 1/omega: every scheme here is unstable beyond w h = 4.
+  double lo = 0, hi = 4.0 / omega;
+  if (stable(integrator, omega, zeta, hi)) return hi;
+  if (!stable(integrator, omega, zeta, 1e-9 * hi)) return 0;
+  lo = 1e-9 * hi;
+  for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(integrator, omega, zeta, mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+double systemStableStep(Integrator integrator, double omegaMax, double dampingTime) {
+  if (omegaMax <= 0) return std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  // Modes from omega_max down six decades: below that the binding constraint of
+  // forward Euler (h <= 2 zeta / w = dampingTime) no longer changes.
+  for (int i = 0; i <= 60; ++i) {
+    const double w = omegaMax * std::pow(10.0, -i / 10.0);
+    best = std::min(best, oscillatorStableStep(integrator, w, w * dampingTime / 2));
+    if (best == 0) break;
+  }
+  return best;
+}
+
+}  // namespace fracture::sim

@@ -1,0 +1,36 @@
+#pragma once
+// The automatic time step: a CFL-type bound from the stiffest element mode, with
+// damping taken into account, for each integrator (ALGORITHM.md section 3).
+//
+// omega_max^2 <= max over elements of lambda_max(K_e) / (rho vol_e / 4), where K_e is
+// the element's linearized (rest) stiffness and rho vol/4 its lumped nodal mass: the
+// element eigenvalue inequality (Irons) bounds the assembled lumped-mass system's
+// highest frequency by the highest element frequency, so this is a guaranteed bound
+// at rest, not the heuristic h/c. Stretched elements stiffen under St. Venant-Kirchhoff,
+// which the safety factor and the stability monitor cover.
+#include "sim/integrator.hpp"
+#include "sim/tet_mesh.hpp"
+
+namespace fracture::sim {
+
+struct Material;
+
+// Upper bound on w^2 (1/s^2) of the modes of one element with lumped mass.
+double elementOmegaSqBound(const ShapeGradients& beta, double volume, const Material& m);
+
+// Largest step h for which the integrator is stable on the damped oscillator
+// x'' = -w^2 x - 2 zeta w x', found by bisection on the spectral radius of its 2x2
+// amplification matrix. Returns 0 when no positive step is stable (forward Euler and
+// Taylor without damping).
+double oscillatorStableStep(Integrator integrator, double omega, double zeta);
+
+// Stable step for a system whose modes reach omega_max, with damping ratio
+// w * dampingTime / 2 at frequency w (stiffness-proportional damping). Every mode
+// frequency in (0, omega_max] is checked, since for forward Euler the binding mode is
+// not always the stiffest one. Returns 0 when no positive step is stable.
+double systemStableStep(Integrator integrator, double omegaMax, double dampingTime);
+
+// The default safety factor applied to systemStableStep.
+inline constexpr double kDefaultSafetyFactor = 0.9;
+
+}  // namespace fracture::sim

@@ -1,0 +1,197 @@
+#include "sim/world.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/error.hpp"
+#include "sim/time_step.hpp"
+
+namespace fracture::sim {
+
+namespace {
+
+void resizeLike(const std::vector<Body>& bodies, NodeForces& f) {
+  f.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) f[b].resize(bodies[b].mesh.nodeCount());
+}
+
+void zero(NodeForces& f) {
+  for (auto& v : f) std::fill(v.begin(), v.end(), Vec3::Zero());
+}
+
+// Applies fn(n) to every node index of a mesh, in parallel (each node independent).
+template <class Fn>
+void forEachNode(std::size_t count, Fn fn) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) fn(n);
+  });
+}
+
+}  // namespace
+
+void World::initialize() {
+  resizeLike(bodies, force_);
+  lastPass_.assign(bodies.size(), ForcePassSummary{});
+  refreshStep();
+  // Fill lastPass_ (elastic energy and Jacobians) for the initial state.
+  computeForces(force_);
+  monitor.arm(*this);
+}
+
+StepBound World::stableStepBound() const {
+  StepBound best;
+  best.step = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    if (body.mesh.elementCount() == 0) continue;
+    double omegaSq = *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end());
+    double dampingTime = body.material.dampingTime();
+    for (const auto& ext : externalForces) {
+      const double add = ext->omegaSqBound(body);
+      if (add > 0) {
+        // A contact mode of damping ratio z at frequency w acts like dampingTime 2 z / w.
+        const double w = std::sqrt(omegaSq + add);
+        dampingTime = std::max(dampingTime, 2 * ext->dampingRatioBound() / w);
+      }
+      omegaSq += add;  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
+    }
+    const double omega = std::sqrt(omegaSq);
+    const double h = systemStableStep(integrator, omega, dampingTime);
+    if (h < best.step) best = StepBound{h, omega, dampingTime, b};
+  }
+  return best;
+}
+
+double World::automaticStep() const {
+  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
+  return safety * stableStepBound().step;
+}
+
+void World::refreshStep() {
+  if (requestedStep > 0) {
+    dt_ = requestedStep;
+    return;
+  }
+  const StepBound bound = stableStepBound();
+  if (!(bound.step > 0) || !std::isfinite(bound.step)) {
+    std::ostringstream s;
+    s << "integrator " << integratorName(integrator) << " has no stable time step for body '"
+      << (bodies.empty() ? "" : bodies[bound.body].name)
+      << "': forward Euler and Taylor are unstable at any step without damping (phi, psi = 0). "
+         "Use integrator.method: symplectic_euler, add damping, or set integrator.time_step explicitly";
+    throw Error(ErrorKind::Unstable, s.str());
+  }
+  dt_ = automaticStep();
+}
+
+void World::computeForces(NodeForces& force) {
+  zero(force);
+  {
+    ScopedStage t(times, "forces");
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      Body& body = bodies[b];
+      lastPass_[b] = addInternalForces(body.mesh, body.material, body.scratch, force[b]);
+      const Vec3 g = gravity;
+      forEachNode(body.mesh.nodeCount(), [&](std::size_t n) { force[b][n] += body.mesh.mass[n] * g; });
+    }
+  }
+  ScopedStage t(times, "contact");
+  for (auto& ext : externalForces) ext->addForces(bodies, time, force);
+}
+
+void World::advanceTo(double t) {
+  // A remainder below a millionth of a step is rounding, not time to simulate.
+  while (t - time > 1e-6 * dt_) stepBy(std::min(dt_, t - time));
+  time = t;
+}
+
+void World::stepBy(double h) {
+  computeForces(force_);
+  if (integrator == Integrator::Taylor2) {
+    // Jerk j = M^-1 (df/dx . v + df/dv . a) (ALGORITHM.md sec. 3).
+    ScopedStage t(times, "jerk");
+    resizeLike(bodies, accel_);
+    resizeLike(bodies, jerkForce_);
+    zero(jerkForce_);
+    NodeForces velocity(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const TetMesh& m = bodies[b].mesh;
+      velocity[b] = m.velocity;
+      forEachNode(m.nodeCount(), [&](std::size_t n) {
+        accel_[b][n] = m.fixed[n] ? Vec3::Zero() : Vec3(force_[b][n] / m.mass[n]);
+      });
+      addInternalForceDifferential(m, bodies[b].material, m.velocity, accel_[b], bodies[b].scratch, jerkForce_[b]);
+    }
+    for (auto& ext : externalForces) ext->addForceDifferential(bodies, time, velocity, accel_, jerkForce_);
+  }
+  {
+    ScopedStage t(times, "integrate");
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      TetMesh& m = bodies[b].mesh;
+      const std::vector<Vec3>& f = force_[b];
+      switch (integrator) {
+        case Integrator::SymplecticEuler:
+          forEachNode(m.nodeCount(), [&](std::size_t n) {
+            if (m.fixed[n]) return;
+            m.velocity[n] += h / m.mass[n] * f[n];
+            m.world[n] += h * m.velocity[n];
+          });
+          break;
+        case Integrator::ForwardEuler:
+          forEachNode(m.nodeCount(), [&](std::size_t n) {
+            if (m.fixed[n]) return;
+            m.world[n] += h * m.velocity[n];
+            m.velocity[n] += h / m.mass[n] * f[n];
+          });
+          break;
+        case Integrator::Taylor2:
+          forEachNode(m.nodeCount(), [&](std::size_t n) {
+            if (m.fixed[n]) return;
+            const Vec3 a = accel_[b][n];
+            const Vec3 j = jerkForce_[b][n] / m.mass[n];
+            m.world[n] += h * m.velocity[n] + (h * h / 2) * a;
+            m.velocity[n] += h * a + (h * h / 2) * j;
+          });
+          break;
+      }
+    }
+  }
+  time += h;
+  ++steps;
+  {
+    ScopedStage t(times, "monitor");
+    monitor.check(*this);
+  }
+  bool changed = false;
+  for (auto& stage : postStepStages) {
+    ScopedStage t(times, std::string(stage->name()));
+    changed = stage->afterStep(bodies, time) || changed;
+  }
+  if (changed) {
+    resizeLike(bodies, force_);
+    refreshStep();
+  }
+}
+
+Energies World::energies() const {
+  Energies e;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const TetMesh& m = bodies[b].mesh;
+    for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+      e.kinetic += 0.5 * m.mass[n] * m.velocity[n].squaredNorm();
+      e.gravity -= m.mass[n] * gravity.dot(m.world[n]);
+    }
+    // Evaluated at the current positions, not taken from the last force pass (which saw
+    // the state before the step), so kinetic and elastic energy refer to one instant.
+    for (std::size_t el = 0; el < m.elementCount(); ++el)
+      e.elastic += elementEnergy(deformationGradient(m, el), m.volume[el], bodies[b].material);
+  }
+  for (const auto& ext : externalForces) e.contact += ext->potentialEnergy(bodies);
+  return e;
+}
+
+}  // namespace fracture::sim

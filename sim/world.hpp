@@ -1,0 +1,70 @@
+#pragma once
+// The simulated world: bodies, gravity, external forces and post-step stages, and the
+// explicit step of ALGORITHM.md section 3.
+#include <memory>
+#include <vector>
+
+#include "sim/body.hpp"
+#include "sim/external_force.hpp"
+#include "sim/integrator.hpp"
+#include "sim/stability_monitor.hpp"
+#include "sim/stage_times.hpp"
+
+namespace fracture::sim {
+
+struct Energies {
+  double kinetic = 0;   // J
+  double elastic = 0;   // J, from the last force pass
+  double gravity = 0;   // J, -sum m g.x (relative to the origin)
+  double contact = 0;   // J, penalty potentials that report one
+  double total() const { return kinetic + elastic + gravity + contact; }
+};
+
+struct StepBound {
+  double step = 0;        // largest stable step before the safety factor, s (0: none)
+  double omegaMax = 0;    // 1/s
+  double dampingTime = 0; // s
+  std::size_t body = 0;   // body holding the stiffest element
+};
+
+class World {
+public:
+  std::vector<Body> bodies;
+  std::vector<std::unique_ptr<ExternalForce>> externalForces;
+  std::vector<std::unique_ptr<PostStepStage>> postStepStages;
+  Vec3 gravity = Vec3(0, 0, -9.81);  // m/s^2
+  Integrator integrator = Integrator::SymplecticEuler;
+  double safetyFactor = 0;  // 0: kDefaultSafetyFactor
+  double requestedStep = 0; // s; 0: automatic
+
+  double time = 0;          // s
+  long long steps = 0;
+  StageTimes times;
+  StabilityMonitor monitor;
+
+  // Call once the bodies and forces are in place: sizes buffers, picks the step,
+  // records the reference energy for the monitor.
+  void initialize();
+  // One explicit step of length timeStep(); throws Error(Unstable) when the monitor trips.
+  void step() { stepBy(dt_); }
+  // One step of length h <= timeStep() (to land exactly on a frame time).
+  void stepBy(double h);
+  // Steps until `time` reaches t, shortening the last step to land on it exactly.
+  void advanceTo(double t);
+  double timeStep() const { return dt_; }
+  StepBound stableStepBound() const;
+  // The automatic step: safety factor times the stable bound (0 if none exists).
+  double automaticStep() const;
+  Energies energies() const;
+  ForcePassSummary lastForcePass(std::size_t body) const { return lastPass_[body]; }
+
+private:
+  void computeForces(NodeForces& force);
+  void refreshStep();
+
+  double dt_ = 0;
+  NodeForces force_, jerkForce_, accel_;
+  std::vector<ForcePassSummary> lastPass_;
+};
+
+}  // namespace fracture::sim
