@@ -8,7 +8,9 @@ namespace fracture::collide {
 TetOverlap overlapMoments(const TetIntersection& intersection, const Tet& a, const Tet& b) {
   TetOverlap result;
   result.centroid = 0.5 * (vertexMean(a) + vertexMean(b));
-  if (intersection.relation == TetRelation::Separated || intersection.count == 0) return result;
+  if (intersection.relation == TetRelation::Separated || intersection.count == 0 || intersection.overflow) {
+    return result;
+  }
 
   // Divergence theorem on the closed polyhedron, each polygon fanned into triangles
   // (v0, vk, vk+1) with the local origin as apex: a triangle's cone has signed volume

@@ -200,16 +200,13 @@ TetIntersection intersectTets(const Tet& a_world, const Tet& b_world) {
   if (std::abs(vol6_a) <= degenerate || std::abs(vol6_b) <= degenerate) return result;
   const TetPlanes planes_a = tetPlanes(a), planes_b = tetPlanes(b);
 
-  // Face-normal separating axes, from the same distance table the clipping reuses.
-  std::array<std::array<double, 4>, 4> dist_a_to_b, dist_b_to_a;  // [plane][vertex]
+  // Face-normal separating axes; the same tests find containment.
   bool a_inside_b = true, b_inside_a = true;
   for (int j = 0; j < 4; ++j) {
     bool a_outside = true, b_outside = true;
     for (int i = 0; i < 4; ++i) {
       const double da = planes_b.signedDistance(j, a[i]);
       const double db = planes_a.signedDistance(j, b[i]);
-      dist_a_to_b[j][i] = da;
-      dist_b_to_a[j][i] = db;
       a_outside &= da >= -eps;
       b_outside &= db >= -eps;
       a_inside_b &= da <= eps;
