@@ -272,9 +272,11 @@ TEST(OverlapVolume, AreaNormalsOfATimesMinusB) {
 
 // Translating A by delta changes the overlap volume by area_normal_a . delta (A's faces
 // inside B sweep that volume; B's faces, fixed, sweep none). A central difference with
-// h = 1e-6 has truncation error O(h^2 L) (V is piecewise cubic in the shift) and rounding
-// 1e-16 / h, both below 1e-8 of the surface area. This checks direction and magnitude
-// of the normals independently of the divergence theorem.
+// h = 1e-6 has truncation error O(h^2) (V is piecewise cubic in the shift; a pair whose
+// combinatorics change within h would give O(h)) and rounding 1e-16 / h = 1e-10; 1e-6 of
+// the surface area covers both, while a wrong sign or a missing face is off by O(1).
+// This checks direction and magnitude of the normals independently of the divergence
+// theorem.
 TEST(OverlapVolume, AreaNormalIsTheVolumeGradient) {
   const double h = 1e-6;
   for (const Pair& p : overlappingPairs(100, 51)) {
