@@ -30,7 +30,9 @@ class Camera {
   Eigen::Matrix4f glProjection(float zNear, float zFar) const;
 
   const Eigen::Vector3f& position() const { return position_; }
-  const Eigen::Vector3f& forward() const { return forward_; }
+  const Eigen::Vector3f& forward() const { return forward_; }  // unit, world
+  const Eigen::Vector3f& right() const { return right_; }      // unit, world, image +x
+  const Eigen::Vector3f& up() const { return up_; }            // unit, world, image -y
   int width() const { return width_; }
   int height() const { return height_; }
 

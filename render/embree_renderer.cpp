@@ -151,7 +151,8 @@ SurfaceHit resolveHit(const FrameContext& f, const RTCRayHit8& rh, int lane) {
 // Fills an occlusion packet and returns, per lane, 1 if the ray reaches tfar unblocked.
 // Rays with direction below the surface or invalid lanes report 0.
 void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
-                     const Eigen::Vector3f (&dirs)[kPacket], float maxDistance, float (&visible)[kPacket]) {
+                     const Eigen::Vector3f (&dirs)[kPacket], float maxDistance, bool blockedByGround,
+                     float (&visible)[kPacket]) {
   alignas(64) int valid[kPacket];
   alignas(64) RTCRay8 ray;
   for (int lane = 0; lane < kPacket; ++lane) {
@@ -162,7 +163,10 @@ void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
     // Offset along the geometric normal (not along the ray) so grazing rays do not
     // re-hit their own triangle: no shadow acne.
     const Eigen::Vector3f o = hits[lane].position + f.lighting.rayEpsilon * hits[lane].geometricNormal;
-    if (groundDistance(f, o, dirs[lane]) < maxDistance && hits[lane].kind != SurfaceHit::Ground) continue;
+    // The ground blocks the sun, but not sky light: an unshadowed floor is bright, and
+    // counting it as an occluder would darken every wall twice (skyShape in
+    // shadeSurface already dims downward faces).
+    if (blockedByGround && groundDistance(f, o, dirs[lane]) < maxDistance) continue;
     valid[lane] = -1;
     ray.org_x[lane] = o.x();
     ray.org_y[lane] = o.y();
@@ -231,7 +235,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
                                stratified2D(pixelId[lane], sample, spp, kSunSalt));
     }
     float sunVisible[kPacket];
-    traceVisibility(f, hits, dirs, kInfinity, sunVisible);
+    traceVisibility(f, hits, dirs, kInfinity, true, sunVisible);
 
     float skyVisible[kPacket];
     for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] = 1.0f;
@@ -243,7 +247,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
                                                                              : hits[lane].geometricNormal,
                                         stratified2D(pixelId[lane], sample, spp, kAoSalt + uint32_t(a)));
         float open[kPacket];
-        traceVisibility(f, hits, dirs, f.lighting.aoDistance, open);
+        traceVisibility(f, hits, dirs, f.lighting.aoDistance, false, open);
         for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] += open[lane] / float(aoSamples);
       }
     }
@@ -273,7 +277,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
 
   for (int lane = 0; lane < kPacket && x0 + lane < s.width; ++lane) {
     const Eigen::Vector3f pixel = sum[lane] * (s.exposure / float(spp));
-    for (int c = 0; c < 3; ++c) out[3 * lane + c] = pixel[c];
+    for (int c = 0; c < 3; ++c) out[3 * lane + c] = s.highlightRolloff ? highlightRolloff(pixel[c]) : pixel[c];
   }
 }
 

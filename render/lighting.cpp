@@ -24,6 +24,11 @@ float smoothstep(float a, float b, float x) {
 
 }  // namespace
 
+float highlightRolloff(float x) {
+  constexpr float knee = 0.8f, room = 1.0f - knee;
+  return x <= knee ? x : knee + room * (1.0f - std::exp(-(x - knee) / room));
+}
+
 float specularExponent(float roughness) {
   const float r = std::clamp(roughness, 0.05f, 1.0f);
   return std::max(2.0f / (r * r * r * r) - 2.0f, 1.0f);
@@ -80,8 +85,12 @@ Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& m
   const float nDotL = std::max(normal.dot(l), 0.0f);
   // Sky light from above is brighter than the bounce from below.
   const float skyShape = 0.7f + 0.3f * normal.z();
+  // A quarter of the sky light arrives even where every occlusion ray is blocked: it
+  // stands in for light bounced off nearby surfaces, and keeps low-sample AO noise from
+  // punching black holes into shadows.
+  const float ambient = 0.25f + 0.75f * skyVisible;
   const Eigen::Vector3f irradiance =
-      lighting.sunRadiance * (nDotL * sunVisible) + lighting.skyRadiance * (skyVisible * skyShape);
+      lighting.sunRadiance * (nDotL * sunVisible) + lighting.skyRadiance * (ambient * skyShape);
 
   const Eigen::Vector3f h = (l + toViewer).normalized();
   const float nDotH = std::max(normal.dot(h), 0.0f);

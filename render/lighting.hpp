@@ -50,6 +50,9 @@ Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& m
                              const Eigen::Vector3f& albedo, const Eigen::Vector3f& normal,
                              const Eigen::Vector3f& toViewer, float sunVisible, float skyVisible);
 
+// Identity below 0.8, then an exponential shoulder that approaches 1 (per channel).
+float highlightRolloff(float linear);
+
 // Blinn-Phong exponent of a roughness (the usual 2 / r^4 - 2 mapping).
 float specularExponent(float roughness);
 

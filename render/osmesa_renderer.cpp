@@ -228,6 +228,7 @@ class OsMesaRenderer final : public Renderer {
     setUniform(surfaceProgram_, "floorFadeStart", lighting.floorFadeStart);
     setUniform(surfaceProgram_, "floorFadeEnd", lighting.floorFadeEnd);
     setUniform(surfaceProgram_, "exposure", settings.exposure);
+    glUniform1i(glGetUniformLocation(surfaceProgram_, "rolloff"), settings.highlightRolloff ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, shadowTexture_);
     glUniform1i(glGetUniformLocation(surfaceProgram_, "shadowMap"), 0);

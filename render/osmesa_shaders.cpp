@@ -50,6 +50,7 @@ uniform float checkerContrast;
 uniform float floorFadeStart;
 uniform float floorFadeEnd;
 uniform float exposure;
+uniform bool rolloff;
 uniform mat4 shadowFromWorld;  // to [0,1]^3 shadow-map coordinates
 uniform sampler2DShadow shadowMap;
 uniform float shadowTexel;
@@ -92,7 +93,8 @@ void main() {
 
   float nDotL = max(dot(n, sunDirection), 0.0);
   float skyShape = 0.7 + 0.3 * n.z;
-  vec3 irradiance = sunRadiance * (nDotL * sunVisible) + skyRadiance * (skyVisible * skyShape);
+  float ambient = 0.25 + 0.75 * skyVisible;
+  vec3 irradiance = sunRadiance * (nDotL * sunVisible) + skyRadiance * (ambient * skyShape);
   vec3 h = normalize(sunDirection + toViewer);
   float nDotH = max(dot(n, h), 0.0);
   float vDotH = clamp(dot(toViewer, h), 0.0, 1.0);
@@ -116,7 +118,10 @@ void main() {
     float fade = smoothstep(floorFadeStart, floorFadeEnd, d);
     radiance = mix(radiance, backgroundRadiance(vec3(1.0, 0.0, 0.0)), fade);
   }
-  fragColor = vec4(radiance * exposure, 1.0);
+  vec3 c = radiance * exposure;
+  // highlightRolloff() of lighting.cpp. Applied per sample, before the MSAA resolve.
+  if (rolloff) c = mix(c, 0.8 + 0.2 * (1.0 - exp(-(c - 0.8) / 0.2)), step(0.8, c));
+  fragColor = vec4(c, 1.0);
 }
 )";
 

@@ -27,7 +27,7 @@ struct CameraSettings {
 struct SunLight {
   Eigen::Vector3f direction{-0.15f, -0.60f, 0.78f};  // towards the sun, world (normalized on use)
   Eigen::Vector3f color{1.0f, 0.95f, 0.88f};        // linear RGB
-  float intensity = 1.25f;                          // irradiance scale on a facing surface
+  float intensity = 1.15f;                          // irradiance scale on a facing surface
   float angularRadiusDegrees = 2.5f;                // > 0 gives soft shadow edges
 };
 
@@ -70,12 +70,15 @@ struct RenderSettings {
   GroundSettings ground;
   Background background;
   float exposure = 1.0f;  // linear multiplier before the sRGB encode
+  // Above 0.8 values roll off smoothly towards 1 instead of clipping, so a sunlit
+  // white face keeps its shape.
+  bool highlightRolloff = true;
 
   // Indexed by SurfaceTag. Fracture faces are a warm raw colour so cracks stand out.
   std::array<Material, kSurfaceTagCount> tagMaterials = {
-      Material{{0.70f, 0.72f, 0.76f}, 0.35f, 0.35f, false},  // Outer
-      Material{{0.85f, 0.42f, 0.16f}, 0.9f, 0.05f, false},   // Fracture
-      Material{{0.30f, 0.33f, 0.40f}, 0.5f, 0.2f, false},    // Obstacle
+      Material{{0.60f, 0.62f, 0.66f}, 0.35f, 0.04f, false},  // Outer
+      Material{{0.80f, 0.38f, 0.14f}, 0.9f, 0.02f, false},   // Fracture
+      Material{{0.30f, 0.33f, 0.40f}, 0.5f, 0.04f, false},   // Obstacle
       Material{{0.42f, 0.42f, 0.40f}, 1.0f, 0.0f, false},    // Ground
   };
   // SurfaceMesh::material indexes this; a body material replaces the Outer and Obstacle
