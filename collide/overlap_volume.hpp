@@ -7,10 +7,11 @@ namespace fracture::collide {
 
 /// Volume below which an intersection counts as empty, relative to L^3 (L the pair's
 /// largest bounding-box edge). Touching configurations that no face plane separates (edge
-/// against edge) leave slivers of volume about tolerance x L^3 = 1e-12 L^3 from snapping
-/// and rounding; 1e-10 L^3 is a hundred times that and still a billionth of a unit-scale
-/// tet, far below any penalty force that matters.
-inline constexpr double kOverlapRelativeVolumeTolerance = 1e-10;
+/// on edge, vertex on face, the shared diagonal of a cube's Kuhn tets) reach the clipping
+/// and leave rounding-sized polyhedra: at most 1.6e-18 L^3 over 36,000 randomly rotated
+/// cases. 1e-13 L^3 is five orders above that, and small enough that dropping a genuine
+/// sliver changes a sum of overlaps by less than 1e-12 L^3 (the partition test).
+inline constexpr double kOverlapRelativeVolumeTolerance = 1e-13;
 
 /// Moments of the intersection polyhedron P = A n B.
 ///

@@ -293,5 +293,70 @@ TEST(OverlapVolume, AreaNormalIsTheVolumeGradient) {
   }
 }
 
+// The six Kuhn tets {0, e_p, e_p + e_q, (1,1,1)} (p, q, r a permutation) tile the unit
+// cube, sharing faces and the main diagonal: the degenerate contacts of a real mesh.
+std::array<Tet, 6> kuhnTets() {
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  std::array<Tet, 6> tets;
+  for (int k = 0; k < 6; ++k) {
+    const Vector3d e1 = Vector3d::Unit(perms[k][0]), e2 = Vector3d::Unit(perms[k][1]);
+    tets[k] = {Vector3d::Zero(), e1, e1 + e2, Vector3d::Ones()};
+  }
+  return tets;
+}
+
+// Partition of unity: for T inside the cube, sum_k |T n K_k| = |T| and sum_k |T n K_k| c_k
+// = |T| c_T, whatever T's position relative to the internal faces. Tets touching, sharing
+// and cutting the Kuhn faces, diagonal and vertices are all in the mix: T a Kuhn tet
+// itself (coplanar faces, shared vertices), one perturbed by 1e-13 .. 1e-7, and random
+// tets. Six overlaps of O(1) sums: 1e-12 relative is rounding with margin; the perturbed
+// Kuhn tets stay inside the cube only up to their perturbation, so they get that bound.
+TEST(OverlapVolume, KuhnPartitionOfTheCubeSumsToTheWhole) {
+  const auto kuhn = kuhnTets();
+  Random random(1234);
+  std::vector<std::pair<Tet, double>> probes;  // tet, allowed absolute volume error
+  for (const Tet& k : kuhn) probes.emplace_back(k, 1e-12);
+  for (double delta : {1e-13, 1e-10, 1e-7}) {
+    for (const Tet& k : kuhn) {
+      Tet t = k;
+      // Pull vertices inwards towards the cube centre, then jitter by delta: inside the
+      // cube up to delta, so the partition misses at most delta x cube surface (6).
+      for (auto& p : t) p = p + delta * (Vector3d::Constant(0.5) - p) + delta * random.point(1.0);
+      probes.emplace_back(t, 12 * delta + 1e-12);
+    }
+  }
+  for (int k = 0; k < 100; ++k) {
+    Tet t;
+    do {
+      for (auto& p : t) p = Vector3d::Constant(0.5) + random.point(0.5);
+    } while (naiveVolume(t) < 1e-3);
+    probes.emplace_back(t, 1e-12);
+  }
+  for (const auto& [t, tolerance] : probes) {
+    double total = 0.0;
+    Vector3d moment = Vector3d::Zero();
+    for (const Tet& k : kuhn) {
+      for (const TetOverlap& o : {overlapVolume(t, k), overlapVolume(k, t)}) {
+        ASSERT_TRUE(std::isfinite(o.volume) && o.centroid.allFinite() && o.area_normal_a.allFinite());
+        ASSERT_GE(o.volume, 0.0);
+        // Closed polyhedron even here (see AreaNormalsOfATimesMinusB).
+        EXPECT_NEAR((o.area_normal_a + o.area_normal_b).norm(), 0.0, 1e-10 * o.surface_area + 1e-300);
+      }
+      const TetOverlap o = overlapVolume(t, k);
+      total += o.volume;
+      moment += o.volume * o.centroid;
+    }
+    const double v = naiveVolume(t);
+    EXPECT_NEAR(total, v, tolerance);
+    EXPECT_NEAR((moment - v * vertexMean(t)).norm(), 0.0, 2 * tolerance);  // moments: |c| <= sqrt(3)
+  }
+  // Distinct Kuhn tets touch along faces or the diagonal only: exactly no overlap.
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      if (i == j) continue;
+      EXPECT_EQ(overlapVolume(kuhn[i], kuhn[j]).volume, 0.0) << i << " " << j;
+    }
+}
+
 }  // namespace
 }  // namespace fracture::collide
