@@ -8,8 +8,9 @@ double sixSignedVolume(const Tet& tet) {
   return (tet[1] - tet[0]).dot((tet[2] - tet[0]).cross(tet[3] - tet[0]));
 }
 
-TetPlanes tetPlanes(const Tet& tet) {
-  const bool positive = sixSignedVolume(tet) >= 0.0;
+TetPlanes tetPlanes(const Tet& tet) { return tetPlanes(tet, sixSignedVolume(tet) >= 0.0); }
+
+TetPlanes tetPlanes(const Tet& tet, bool positive) {
   TetPlanes planes;
   for (int f = 0; f < 4; ++f) {
     const auto v = outwardFace(f, positive);

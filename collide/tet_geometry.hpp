@@ -38,6 +38,8 @@ struct TetPlanes {
   double signedDistance(int f, const Eigen::Vector3d& x) const { return normal[f].dot(x) - offset[f]; }
 };
 TetPlanes tetPlanes(const Tet& tet);
+/// The same with the orientation already known (positive: sixSignedVolume(tet) >= 0).
+TetPlanes tetPlanes(const Tet& tet, bool positive);
 
 /// Barycentric coordinates w of x in tet: sum w_i = 1 and sum w_i p_i = x (up to
 /// rounding). Computed by Cramer's rule, w_i = (signed volume with p_i replaced by x) /

@@ -198,21 +198,28 @@ TetIntersection intersectTets(const Tet& a_world, const Tet& b_world) {
   const double vol6_a = sixSignedVolume(a), vol6_b = sixSignedVolume(b);
   const double degenerate = kContactRelativeTolerance * length * length * length;
   if (std::abs(vol6_a) <= degenerate || std::abs(vol6_b) <= degenerate) return result;
-  const TetPlanes planes_a = tetPlanes(a), planes_b = tetPlanes(b);
-
-  // Face-normal separating axes; the same tests find containment.
+  // Face-normal separating axes, B's planes first so a pair they separate never pays for
+  // A's; the same distances find containment.
+  const TetPlanes planes_b = tetPlanes(b, vol6_b > 0.0);
   bool a_inside_b = true, b_inside_a = true;
   for (int j = 0; j < 4; ++j) {
-    bool a_outside = true, b_outside = true;
+    bool a_outside = true;
     for (int i = 0; i < 4; ++i) {
-      const double da = planes_b.signedDistance(j, a[i]);
-      const double db = planes_a.signedDistance(j, b[i]);
-      a_outside &= da >= -eps;
-      b_outside &= db >= -eps;
-      a_inside_b &= da <= eps;
-      b_inside_a &= db <= eps;
+      const double d = planes_b.signedDistance(j, a[i]);
+      a_outside &= d >= -eps;
+      a_inside_b &= d <= eps;
     }
-    if (a_outside || b_outside) return result;
+    if (a_outside) return result;
+  }
+  const TetPlanes planes_a = tetPlanes(a, vol6_a > 0.0);
+  for (int j = 0; j < 4; ++j) {
+    bool b_outside = true;
+    for (int i = 0; i < 4; ++i) {
+      const double d = planes_a.signedDistance(j, b[i]);
+      b_outside &= d >= -eps;
+      b_inside_a &= d <= eps;
+    }
+    if (b_outside) return result;
   }
 
   const bool positive_a = vol6_a > 0.0, positive_b = vol6_b > 0.0;

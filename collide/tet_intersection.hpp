@@ -8,7 +8,8 @@
 // every face through it, so the surface is closed by construction even when faces are
 // nearly parallel. Clipping both tets' face lists separately would cut the two nearly
 // coplanar sheets along lines that disagree by rounding / angle and leak volume through
-// the gap; this was measured at 1e-5 relative for faces 1e-11 rad apart.
+// the gap; this was measured at up to 3e-5 relative for a tet against its copy turned by
+// 1e-11 rad.
 // The resulting polygons are tagged with the tet that contributed them. No heap allocation.
 #include "collide/tet_geometry.hpp"
 
