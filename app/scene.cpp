@@ -235,7 +235,7 @@ Scene loadScene(const std::string& path) {
         orr.string("stiffness");
       else
         o.ground.stiffness = orr.positive("stiffness", 0.0);
-      o.ground.dampingRatio = orr.nonNegative("damping_ratio", o.ground.dampingRatio);
+      o.ground.damping = orr.nonNegative("damping", o.ground.damping);
       orr.finish();
       s.obstacles.push_back(o);
     }

@@ -48,6 +48,7 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const double k = stiffnessFor(body);
+    const double impedance = settings_.damping * body.material.density * body.material.dilatationalWaveSpeed();
     const sim::TetMesh& m = body.mesh;
     forEachPenetrating(body, settings_, [&](std::size_t e, const std::array<Vec3, 4>& x, const HalfSpaceOverlap& o) {
       const sim::Tet& t = m.elements[e];
@@ -56,8 +57,7 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
       const auto w = barycentric(x, o.centroid);
       Vec3 vc = Vec3::Zero();
       for (int i = 0; i < 4; ++i) vc += w[i] * m.velocity[t[i]];
-      const double elementMass = body.material.density * m.volume[e];
-      const double cd = 2 * settings_.dampingRatio * std::sqrt(k * o.crossSection * elementMass / 4);
+      const double cd = impedance * o.crossSection;
       const double fn = std::max(0.0, k * o.volume - cd * settings_.normal.dot(vc));  // never pulls
       for (int i = 0; i < 4; ++i) force[b][t[i]] += (w[i] * fn) * settings_.normal;
     });
@@ -81,20 +81,32 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
   }
 }
 
-double GroundContact::omegaSqBound(const Body& body) const {
-  // Per element, the penalty adds stiffness at most k A_section w w^T (|w| <= 1) on
-  // nodes of lumped mass >= rho vol / 4; A_section is taken as 1.5 times the largest
-  // face area, a margin over any planar section of a tetrahedron.
-  const double k = stiffnessFor(body);
-  const sim::TetMesh& m = body.mesh;
+namespace {
+// Largest (1.5 x largest face area) / (volume / 4) over the elements: the bound on
+// section area per nodal volume used by both step bounds below (1/m).
+double maxSectionPerNodeVolume(const sim::TetMesh& m) {
   double best = 0;
   for (std::size_t e = 0; e < m.elementCount(); ++e) {
     const auto x = corners(m.material, m.elements[e]);
     double area = 0;
     for (const auto& f : sim::kTetFaces) area = std::max(area, 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm());
-    best = std::max(best, k * 1.5 * area / (body.material.density * m.volume[e] / 4));
+    best = std::max(best, 1.5 * area / (m.volume[e] / 4));
   }
   return best;
+}
+}  // namespace
+
+double GroundContact::omegaSqBound(const Body& body) const {
+  // Per element, the penalty adds stiffness at most k A_section w w^T (|w| <= 1) on
+  // nodes of lumped mass >= rho vol / 4; A_section is taken as 1.5 times the largest
+  // face area, a margin over any planar section of a tetrahedron.
+  return stiffnessFor(body) * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+}
+
+
+double GroundContact::dampingRateBound(const Body& body) const {
+  // c / m <= damping rho c A / (rho vol / 4)
+  return settings_.damping * body.material.dilatationalWaveSpeed() * maxSectionPerNodeVolume(body.mesh);
 }
 
 double GroundContact::potentialEnergy(std::span<const Body> bodies) const {

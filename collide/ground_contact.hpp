@@ -18,9 +18,14 @@ struct GroundSettings {
   // (lambda + 2 mu) / h per body, h its mean smallest element altitude, so a
   // penetration of one element height costs a strain-of-one pressure.
   double stiffness = 0;
-  // Damping of the normal penalty as a fraction of critical for the penetrating
-  // element, so a dropped block loses energy on impact and comes to rest.
-  double dampingRatio = 0.3;
+  // Normal damping as a fraction of the body's acoustic impedance rho c: a pressure
+  // -damping * rho c v_n on the contact patch. At 1 it absorbs a normally incident
+  // elastic wave completely (an infinitely deep floor of the same material); at the
+  // default 0.5 a wave hitting the floor keeps (1-0.5)^2/(1+0.5)^2 = 11% of its
+  // energy, so a dropped body loses most of its impact energy and comes to rest.
+  // Like the stiffness term it integrates over the patch area, so it does not
+  // depend on the tessellation.
+  double damping = 0.5;
 };
 
 class GroundContact : public sim::ExternalForce {
@@ -31,7 +36,7 @@ public:
   void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
                             const sim::NodeForces& dv, sim::NodeForces& df) override;
   double omegaSqBound(const sim::Body& body) const override;
-  double dampingRatioBound() const override { return settings_.dampingRatio; }
+  double dampingRateBound(const sim::Body& body) const override;
   // Approximate: k V^2 / (2 A) per element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
 

@@ -21,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -33,6 +34,7 @@ namespace {
 constexpr int kPacket = 8;
 constexpr int kTileWidth = 16;  // a multiple of kPacket
 constexpr int kTileHeight = 8;
+constexpr int kMaxAoSamples = 8;  // SkyLight::aoSamples is clamped to 1..8
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // Salts that keep the random dimensions of one sample independent.
@@ -192,12 +194,15 @@ void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
 void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonFiniteSamples) {
   const RenderSettings& s = f.settings;
   const auto spp = uint32_t(std::max(1, s.samplesPerPixel));
-  const int aoSamples = f.lighting.ambientOcclusion ? std::max(1, s.sky.aoSamples) : 0;
+  const int aoSamples = f.lighting.ambientOcclusion ? std::clamp(s.sky.aoSamples, 1, kMaxAoSamples) : 0;
   Eigen::Vector3f sum[kPacket];
-  uint32_t pixelId[kPacket];
+  StratifiedSequence lens[kPacket], sun[kPacket], ao[kMaxAoSamples][kPacket];
   for (int lane = 0; lane < kPacket; ++lane) {
     sum[lane].setZero();
-    pixelId[lane] = uint32_t(y) * uint32_t(s.width) + uint32_t(x0 + lane);
+    const uint32_t pixelId = uint32_t(y) * uint32_t(s.width) + uint32_t(x0 + lane);
+    lens[lane] = StratifiedSequence(pixelId, spp, kLensSalt);
+    sun[lane] = StratifiedSequence(pixelId, spp, kSunSalt);
+    for (int a = 0; a < aoSamples; ++a) ao[a][lane] = StratifiedSequence(pixelId, spp, kAoSalt + uint32_t(a));
   }
 
   for (uint32_t sample = 0; sample < spp; ++sample) {
@@ -205,7 +210,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
     alignas(64) RTCRayHit8 rh;
     for (int lane = 0; lane < kPacket; ++lane) {
       valid[lane] = x0 + lane < s.width ? -1 : 0;
-      const Eigen::Vector2f jitter = stratified2D(pixelId[lane], sample, spp, kLensSalt);
+      const Eigen::Vector2f jitter = lens[lane](sample);
       const Ray r = f.camera.generateRay(float(x0 + lane) + jitter.x(), float(y) + jitter.y());
       rh.ray.org_x[lane] = r.origin.x();
       rh.ray.org_y[lane] = r.origin.y();
@@ -232,7 +237,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
     for (int lane = 0; lane < kPacket; ++lane) {
       if (valid[lane]) hits[lane] = resolveHit(f, rh, lane);
       dirs[lane] = uniformCone(f.lighting.sunDirection, f.lighting.sunCosRadius,
-                               stratified2D(pixelId[lane], sample, spp, kSunSalt));
+                               sun[lane](sample));
     }
     float sunVisible[kPacket];
     traceVisibility(f, hits, dirs, kInfinity, true, sunVisible);
@@ -245,7 +250,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
         for (int lane = 0; lane < kPacket; ++lane)
           dirs[lane] = cosineHemisphere(hits[lane].kind == SurfaceHit::None ? Eigen::Vector3f::UnitZ()
                                                                              : hits[lane].geometricNormal,
-                                        stratified2D(pixelId[lane], sample, spp, kAoSalt + uint32_t(a)));
+                                        ao[a][lane](sample));
         float open[kPacket];
         traceVisibility(f, hits, dirs, f.lighting.aoDistance, false, open);
         for (int lane = 0; lane < kPacket; ++lane) skyVisible[lane] += open[lane] / float(aoSamples);
@@ -336,7 +341,7 @@ class EmbreeRenderer final : public Renderer {
     stats_.nonFiniteSamples = nonFinite.combine(std::plus<>());
     stats_.primaryRays = pixels * spp;
     stats_.secondaryRays =
-        pixels * spp * (1 + (settings.sky.ambientOcclusion ? size_t(std::max(1, settings.sky.aoSamples)) : 0));
+        pixels * spp * (1 + (settings.sky.ambientOcclusion ? size_t(std::clamp(settings.sky.aoSamples, 1, kMaxAoSamples)) : 0));
     stats_.sceneBuildSeconds = std::chrono::duration<double>(built - start).count();
     stats_.drawSeconds = std::chrono::duration<double>(done - built).count();
     return image;

@@ -125,8 +125,9 @@ DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const D
   std::error_code ec;
   const bool dirA = fs::is_directory(pathA, ec), dirB = fs::is_directory(pathB, ec);
   if (!fs::exists(pathA, ec) || !fs::exists(pathB, ec)) {
-    report.images.push_back(badInput(pathA, pathB, std::string("no such file or folder: ") +
-                                                       (fs::exists(pathA, ec) ? pathB : pathA)));
+    std::string why = "no such file or folder: ";
+    why.append(fs::exists(pathA, ec) ? pathB : pathA);
+    report.images.push_back(badInput(pathA, pathB, why));
     return report;
   }
   if (dirA != dirB) {
@@ -144,7 +145,11 @@ DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const D
   for (const std::string& name : all) {
     const std::string a = (fs::path(pathA) / name).string(), b = (fs::path(pathB) / name).string();
     if (!namesA.count(name) || !namesB.count(name))
-      report.images.push_back(badInput(a, b, "frame " + name + " missing in " + (namesA.count(name) ? pathB : pathA)));
+    {
+      std::string why = "frame ";
+      why.append(name).append(" missing in ").append(namesA.count(name) ? pathB : pathA);
+      report.images.push_back(badInput(a, b, why));
+    }
     else
       compareFiles(a, b, fs::path(name).stem().string(), options, report);
   }

@@ -97,7 +97,8 @@ Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& m
   const float vDotH = std::clamp(toViewer.dot(h), 0.0f, 1.0f);
   const float e = specularExponent(material.roughness);
   const float f0 = std::clamp(material.specular, 0.0f, 1.0f);
-  const float fresnel = f0 + (1.0f - f0) * std::pow(1.0f - vDotH, 5.0f);
+  const float m = 1.0f - vDotH, m2 = m * m;
+  const float fresnel = f0 + (1.0f - f0) * (m2 * m2 * m);
   // Normalized Blinn-Phong so rough materials do not glow and smooth ones get a
   // small bright highlight.
   const float highlight = f0 > 0.0f ? fresnel * (e + 8.0f) / (8.0f * std::numbers::pi_v<float>) *

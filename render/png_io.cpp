@@ -105,9 +105,11 @@ bool decodePng(FILE* file, std::vector<uint8_t>& pixels, std::vector<png_bytep>&
 std::string temporaryPathFor(const std::filesystem::path& target) {
   // Dot-prefixed and unique per process and call, in the same folder so rename() is atomic.
   static std::atomic<unsigned> counter{0};
-  return (target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "_" +
-                                  std::to_string(counter++)))
-      .string();
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+  std::string name = ".";
+  name.append(target.filename().string()).append(".tmp").append(std::to_string(::getpid()));
+  name.append("_").append(std::to_string(counter++));
+  return (target.parent_path() / name).string();
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ struct SkyLight {
   float intensity = 0.5f;
   bool ambientOcclusion = true;
   float aoDistance = 0.0f;  // m; 0 = 0.6 x scene bounding radius
-  int aoSamples = 2;        // occlusion rays per camera sample (Embree)
+  int aoSamples = 2;        // occlusion rays per camera sample (Embree), 1..8
 };
 
 struct Material {

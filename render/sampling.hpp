@@ -28,22 +28,36 @@ inline uint32_t hashCombine(uint32_t a, uint32_t b) { return hash32(a ^ (hash32(
 // Uniform in [0, 1): the top 24 bits, exactly representable as float.
 inline float hashToUnit(uint32_t h) { return float(h >> 8) * (1.0f / 16777216.0f); }
 
-// Sample `s` of `count` of a 2D stratified pattern for one pixel: the unit square is
-// cut into an n x n grid (n = ceil(sqrt(count))), the strata are visited in a
-// per-pixel shuffled order and jittered inside. `salt` separates uses (lens, sun, AO).
+// A 2D stratified pattern of `count` samples for one pixel: the unit square is cut
+// into an n x n grid (n = ceil(sqrt(count))), the strata are visited in a per-pixel
+// shuffled order and jittered inside. `salt` separates uses (lens, sun, AO). The
+// shuffle is set up once per pixel; each sample then costs two hashes.
+class StratifiedSequence {
+ public:
+  StratifiedSequence() = default;
+  StratifiedSequence(uint32_t pixel, uint32_t count, uint32_t salt)
+      : n_(uint32_t(std::ceil(std::sqrt(float(std::max(count, 1u)))))), cells_(n_ * n_),
+        seed_(hashCombine(pixel, salt)) {
+    // An affine permutation of the cells, (a s + b) mod cells, with a coprime to cells.
+    a_ = (hash32(seed_) % cells_) | 1u;
+    while (std::gcd(a_, cells_) != 1u) a_ += 2;
+    b_ = hash32(seed_ + 1) % cells_;
+  }
+
+  Eigen::Vector2f operator()(uint32_t s) const {
+    const uint32_t cell = (a_ * s + b_) % cells_;
+    const uint32_t h = hashCombine(seed_, s);
+    const float jx = hashToUnit(hash32(h));
+    const float jy = hashToUnit(hash32(h ^ 0x68e31da4U));
+    return {(float(cell % n_) + jx) / float(n_), (float(cell / n_) + jy) / float(n_)};
+  }
+
+ private:
+  uint32_t n_ = 1, cells_ = 1, seed_ = 0, a_ = 1, b_ = 0;
+};
+
 inline Eigen::Vector2f stratified2D(uint32_t pixel, uint32_t s, uint32_t count, uint32_t salt) {
-  const auto n = uint32_t(std::ceil(std::sqrt(float(count))));
-  const uint32_t cells = n * n;
-  const uint32_t seed = hashCombine(pixel, salt);
-  // An affine permutation of the cells: (a s + b) mod cells with a odd and coprime
-  // when cells is a power of two or a square; fall back to identity stride 1 otherwise.
-  uint32_t a = (hash32(seed) % cells) | 1u;
-  while (std::gcd(a, cells) != 1u) a += 2;
-  const uint32_t cell = (a * s + hash32(seed + 1) % cells) % cells;
-  const uint32_t h = hashCombine(seed, s);
-  const float jx = hashToUnit(hash32(h));
-  const float jy = hashToUnit(hash32(h ^ 0x68e31da4U));
-  return {(float(cell % n) + jx) / float(n), (float(cell / n) + jy) / float(n)};
+  return StratifiedSequence(pixel, count, salt)(s);
 }
 
 // Orthonormal basis with w as the third axis (Duff et al. 2017, branchless).

@@ -20,10 +20,10 @@ public:
   // Adds (df/dx) dx + (df/dv) dv, for the Taylor scheme's jerk. Default: none.
   virtual void addForceDifferential(std::span<const Body> bodies, double time, const NodeForces& dx,
                                     const NodeForces& dv, NodeForces& df) {}
-  // Upper bound on the w^2 (1/s^2) this force can add to any mode of `body`, and on
-  // the damping ratio of that added mode, for the automatic step.
+  // Upper bounds, for the automatic step, on the w^2 (1/s^2) this force can add to any
+  // mode of `body` and on the damping rate c/m (1/s) it can add at any node.
   virtual double omegaSqBound(const Body& body) const { return 0; }
-  virtual double dampingRatioBound() const { return 0; }
+  virtual double dampingRateBound(const Body& body) const { return 0; }
   // Energy stored in this force (a penalty potential), J; 0 if not tracked.
   virtual double potentialEnergy(std::span<const Body> bodies) const { return 0; }
 };

@@ -57,8 +57,10 @@ Mat2 amplification(Integrator integrator, double w, double zeta, double h) {
 
 bool stable(Integrator integrator, double w, double zeta, double h) {
   const auto eig = Eigen::EigenSolver<Mat2>(amplification(integrator, w, zeta, h), false).eigenvalues();
-  // Symplectic Euler has |eigenvalue| = 1 exactly when undamped: allow rounding.
-  return std::max(std::abs(eig[0]), std::abs(eig[1])) <= 1 + 1e-12;
+  // Symplectic Euler has |eigenvalue| = 1 exactly when undamped: allow rounding, but
+  // little enough that the slow growth of undamped Taylor (1 + (w h)^4 / 8 per step)
+  // counts as unstable for any usable step.
+  return std::max(std::abs(eig[0]), std::abs(eig[1])) <= 1 + 1e-13;
 }
 
 }  // namespace
@@ -68,8 +70,10 @@ double oscillatorStableStep(Integrator integrator, double omega, double zeta) {
   // Search in units of 1/omega: every scheme here is unstable beyond w h = 4.
   double lo = 0, hi = 4.0 / omega;
   if (stable(integrator, omega, zeta, hi)) return hi;
-  if (!stable(integrator, omega, zeta, 1e-9 * hi)) return 0;
-  lo = 1e-9 * hi;
+  // A step below 1e-3 / w (thousands of steps per oscillation) is no usable step:
+  // forward Euler and Taylor without damping are only "stable" below it by rounding.
+  lo = 1e-3 / omega;
+  if (!stable(integrator, omega, zeta, lo)) return 0;
   for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
     (stable(integrator, omega, zeta, mid) ? lo : hi) = mid;

@@ -50,15 +50,14 @@ StepBound World::stableStepBound() const {
     if (body.mesh.elementCount() == 0) continue;
     double omegaSq = *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end());
     double dampingTime = body.material.dampingTime();
+    double dampingRate = 0;
     for (const auto& ext : externalForces) {
-      const double add = ext->omegaSqBound(body);
-      if (add > 0) {
-        // A contact mode of damping ratio z at frequency w acts like dampingTime 2 z / w.
-        const double w = std::sqrt(omegaSq + add);
-        dampingTime = std::max(dampingTime, 2 * ext->dampingRatioBound() / w);
-      }
-      omegaSq += add;  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
+      omegaSq += ext->omegaSqBound(body);  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
+      dampingRate += ext->dampingRateBound(body);
     }
+    // A damper of rate g = c/m on a mode of frequency w has damping ratio g / (2 w),
+    // the same as stiffness-proportional damping with time g / w^2 at that mode.
+    if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);
     const double omega = std::sqrt(omegaSq);
     const double h = systemStableStep(integrator, omega, dampingTime);
     if (h < best.step) best = StepBound{h, omega, dampingTime, b};

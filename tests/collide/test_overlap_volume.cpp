@@ -202,6 +202,34 @@ TEST(OverlapVolume, InvariantUnderRigidMotion) {
   }
 }
 
+// Every tolerance is relative to the pair's size, so scaling both tets by s scales the
+// volume by s^3, the centroid by s and the area normals by s^2, from millimetre tets to
+// kilometre ones; touching stays exactly zero. Scaling by a power of two would be exact;
+// 1e-3 and 1e3 round the inputs, so 1e-12 relative (rounding with margin).
+TEST(OverlapVolume, ScalesWithTheTets) {
+  for (double scale : {1e-3, 1e3}) {
+    for (const Pair& p : overlappingPairs(50, 71)) {
+      Tet a = p.a, b = p.b;
+      for (int i = 0; i < 4; ++i) {
+        a[i] *= scale;
+        b[i] *= scale;
+      }
+      const TetOverlap o = overlapVolume(p.a, p.b), m = overlapVolume(a, b);
+      EXPECT_NEAR(m.volume, o.volume * scale * scale * scale, 1e-12 * m.volume);
+      EXPECT_NEAR((m.centroid - scale * o.centroid).norm(), 0.0, 1e-12 * scale);
+      EXPECT_NEAR((m.area_normal_a - scale * scale * o.area_normal_a).norm(), 0.0, 1e-12 * m.surface_area);
+    }
+    const Tet a = unitRightTet();
+    Tet mirror = {Vector3d(2.0 / 3, 2.0 / 3, 2.0 / 3), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)};
+    Tet sa = a;
+    for (int i = 0; i < 4; ++i) {
+      sa[i] *= scale;
+      mirror[i] *= scale;
+    }
+    EXPECT_EQ(overlapVolume(sa, mirror).volume, 0.0);
+  }
+}
+
 TEST(OverlapVolume, OneInsideTheOtherGivesTheSmallerVolume) {
   Random random(17);
   for (int k = 0; k < 50; ++k) {

@@ -48,7 +48,9 @@ TEST(ShadingNormals, FractureFacesAndTagBordersStayCrisp) {
   for (size_t t = 0; t < sphere.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const float error = (normals[3 * t + k] - faceNormal(sphere, t)).norm();
-      if (sphere.tags[t] == SurfaceTag::Fracture) EXPECT_LT(error, 1e-6f);  // flat by rule
+      if (sphere.tags[t] == SurfaceTag::Fracture) {
+        EXPECT_LT(error, 1e-6f);  // flat by rule (round-off only)
+      }
     }
 }
 

@@ -1,0 +1,59 @@
+// Render cost per frame at 1280x720 for ~100k triangles (five icospheres of 20,480
+// faces, every 7th face tagged Fracture), per backend, at 1 and 16 samples per pixel.
+// Counters: rays_per_s (Embree: camera + shadow + occlusion rays), build_ms (BVH or
+// vertex upload), triangles.
+//
+//   ./build-render/bench/bench_render --benchmark_min_time=1
+
+#include "render/renderer.hpp"
+#include "tests/render/test_meshes.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace fr = fracture::render;
+
+namespace {
+
+std::vector<fr::SurfaceMesh> hundredThousandTriangles() {
+  std::vector<fr::SurfaceMesh> meshes;
+  for (int i = 0; i < 5; ++i) {
+    fr::SurfaceMesh sphere = fr::testing::makeSphere({0.25f * float(i - 2), 0.1f * float(i % 2), 0.1f}, 0.1f, 5);
+    for (size_t t = 0; t < sphere.tags.size(); t += 7) sphere.tags[t] = fr::SurfaceTag::Fracture;
+    meshes.push_back(std::move(sphere));
+  }
+  return meshes;
+}
+
+void BM_RenderFrame(benchmark::State& state) {
+  const auto backend = state.range(0) == 0 ? fr::Backend::Embree : fr::Backend::OSMesa;
+  if (!fr::backendAvailable(backend)) {
+    state.SkipWithError("backend not compiled in");
+    return;
+  }
+  const auto meshes = hundredThousandTriangles();
+  fr::RenderSettings settings;  // defaults: 1280x720, 2 occlusion rays per sample
+  settings.samplesPerPixel = int(state.range(1));
+  auto renderer = fr::makeRenderer(backend);
+  double rays = 0.0, buildSeconds = 0.0;
+  for (auto _ : state) {
+    fr::Image image = renderer->render(meshes, settings);
+    benchmark::DoNotOptimize(image.rgb.data());
+    const auto& stats = renderer->lastStats();
+    rays += double(stats.primaryRays + stats.secondaryRays);
+    buildSeconds += stats.sceneBuildSeconds;
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  state.counters["build_ms"] = 1e3 * buildSeconds / double(state.iterations());
+  state.counters["triangles"] = double(renderer->lastStats().trianglesDrawn);
+  state.SetLabel(fr::backendName(backend));
+}
+
+// Args: backend (0 = Embree, 1 = OSMesa), samples per pixel.
+BENCHMARK(BM_RenderFrame)
+    ->ArgsProduct({{0, 1}, {1, 16}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,131 @@
+#include "sim/fracture.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
+
+namespace fracture::sim {
+
+namespace {
+
+void accumulate(FractureStatistics& into, const FractureStatistics& add) {
+  into.steps += add.steps;
+  into.elementsChecked += add.elementsChecked;
+  into.nodesFailed += add.nodesFailed;
+  into.nodesSplit += add.nodesSplit;
+  into.splitsRejected += add.splitsRejected;
+  into.elementsAdded += add.elementsAdded;
+  into.nodesAdded += add.nodesAdded;
+  into.peakSeparationRatio = std::max(into.peakSeparationRatio, add.peakSeparationRatio);
+}
+
+struct Candidate {
+  int32_t node;
+  double value;
+};
+
+}  // namespace
+
+bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
+                  FractureScratch& s, FractureStatistics& stats, std::vector<FractureEvent>& events) {
+  TetMesh& mesh = body.mesh;
+  const Material& mat = body.material;
+  if (!mat.breakable() || mesh.elementCount() == 0) return false;
+  const double tau = mat.toughness;
+
+  separationTensors(mesh, mat, s.separation, s.zeta);
+  stats.elementsChecked += static_cast<long long>(mesh.elementCount());
+
+  // Largest eigenvalue per node. The Gershgorin bound skips the eigen-solve at nodes that
+  // cannot fail; the others get the full solver (its eigenvector is the plane normal).
+  const std::size_t nn = mesh.nodeCount();
+  s.principal.resize(nn);
+  std::vector<double>& peak = s.peak;
+  peak.assign(nn, 0.0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      const double bound = largestEigenvalueBound(s.zeta[n]);
+      if (bound > tau) {
+        s.principal[n] = largestEigenpair(s.zeta[n]);
+        peak[n] = s.principal[n].value;
+      } else {
+        s.principal[n] = PrincipalValue{-std::numeric_limits<double>::infinity(), Vec3::UnitX()};
+        if (bound > 0) {
+          Eigen::SelfAdjointEigenSolver<Mat3> es;
+          es.computeDirect(s.zeta[n], Eigen::EigenvaluesOnly);
+          peak[n] = es.eigenvalues()[2];
+        }
+      }
+    }
+  });
+  std::vector<Candidate> candidates;
+  for (std::size_t n = 0; n < nn; ++n) {
+    stats.peakSeparationRatio = std::max(stats.peakSeparationRatio, peak[n] / tau);
+    if (s.principal[n].value > tau) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
+  }
+  if (candidates.empty()) return false;
+  // Deterministic order: largest eigenvalue first, node id breaking ties (ALGORITHM.md sec. 6).
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.value != b.value ? a.value > b.value : a.node < b.node;
+  });
+
+  s.dirty.assign(nn, 0);
+  bool changed = false;
+  int splits = 0;
+  for (const Candidate& c : candidates) {
+    if (settings.maxSplitsPerStep > 0 && splits >= settings.maxSplitsPerStep) break;
+    PrincipalValue p = s.principal[c.node];
+    if (s.dirty[c.node]) {  // its elements changed: recompute zeta before testing it
+      const Mat3 zeta = nodeSeparationTensor(mesh, mat, c.node);
+      stats.elementsChecked += mesh.incidenceStart[c.node + 1] - mesh.incidenceStart[c.node];
+      p = largestEigenpair(zeta);
+      if (!(p.value > tau)) continue;
+    }
+    ++stats.nodesFailed;
+    const std::size_t elementsBefore = mesh.elementCount();
+    const NodeSplit split = splitNode(mesh, mat, c.node, p.direction, settings.remesh);
+    if (!split.split) {
+      ++stats.splitsRejected;
+      continue;
+    }
+    changed = true;
+    ++splits;
+    s.dirty.resize(mesh.nodeCount(), 0);
+    for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
+    const int added = static_cast<int>(mesh.elementCount() - elementsBefore);
+    ++stats.nodesSplit;
+    stats.elementsAdded += added;
+    stats.nodesAdded += static_cast<long long>(split.newNodes.size());
+    events.push_back({bodyIndex, time, c.node, split.nodeMinus, p.value, p.direction, mesh.world[c.node],
+                      split.bisections, added});
+  }
+  return changed;
+}
+
+bool FractureStage::afterStep(std::span<Body> bodies, double time) {
+  if (scratch_.size() < bodies.size()) scratch_.resize(bodies.size());
+  FractureStatistics step;
+  step.steps = 1;
+  bool changed = false;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    changed = fractureBody(bodies[b], b, time, settings_, scratch_[b], step, frame_.events) || changed;
+  accumulate(total_, step);
+  accumulate(frame_.statistics, step);
+  return changed;
+}
+
+FractureFrame FractureStage::takeFrame() {
+  FractureFrame out = std::move(frame_);
+  frame_ = FractureFrame{};
+  return out;
+}
+
+const std::vector<Mat3>& FractureStage::separationTensors(std::size_t b) const {
+  static const std::vector<Mat3> kNone;
+  return b < scratch_.size() ? scratch_[b].zeta : kNone;
+}
+
+}  // namespace fracture::sim

@@ -1,0 +1,96 @@
+#pragma once
+// The fracture stage run after every step (ALGORITHM.md section 5, paper sec. 4):
+// separation tensors of every node of every breakable body, the failure test
+// v+ > toughness, and a local remesh (remesh.hpp) at each failing node.
+//
+// Order and scope, per body and step:
+//  - bodies whose material cannot break (infinite toughness) are skipped outright:
+//    no stress decomposition runs for them;
+//  - every node's zeta (eq. 32) is computed at the post-step state; nodes whose largest
+//    eigenvalue exceeds tau are processed largest first, node id breaking ties;
+//  - a node whose elements were changed by an earlier split this step has its zeta
+//    recomputed from its current elements before it is tested;
+//  - each node fractures at most once per step, along the eigenvector of its largest
+//    eigenvalue. A node with a second eigenvalue above tau, and the nodes a split
+//    creates, are tested again at the next step (the paper's "repeat" is spread over
+//    steps; cracks advance at most one element per step anyway, sec. 5).
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "sim/body.hpp"
+#include "sim/external_force.hpp"
+#include "sim/remesh.hpp"
+#include "sim/separation_tensor.hpp"
+
+namespace fracture::sim {
+
+struct FractureSettings {
+  RemeshSettings remesh;     // snapping thresholds (paper: 5 mm, 0.1 rad) and sliver guard
+  int maxSplitsPerStep = 0;  // per body; 0: no limit (a safety valve for runaway scenes)
+};
+
+// One node split.
+struct FractureEvent {
+  std::size_t body = 0;
+  double time = 0;          // s, end of the step that broke it
+  int32_t node = -1;        // the failing node (keeps the + side)
+  int32_t nodeMinus = -1;   // its new duplicate
+  double separation = 0;    // largest eigenvalue v+ of zeta, N
+  Vec3 normal;              // fracture plane normal (world), unit
+  Vec3 position;            // node world position, m
+  int bisections = 0;       // edges cut
+  int elementsAdded = 0;
+};
+
+struct FractureStatistics {
+  long long steps = 0;            // afterStep calls
+  long long elementsChecked = 0;  // element stress decompositions (the cost driver)
+  long long nodesFailed = 0;      // tests with v+ > tau
+  long long nodesSplit = 0;       // fractures performed
+  long long splitsRejected = 0;   // failures the remesher declined (see NodeSplit::reason)
+  long long elementsAdded = 0;
+  long long nodesAdded = 0;
+  double peakSeparationRatio = 0; // largest v+ / tau seen on any node (breakable bodies)
+};
+
+// What happened between two takeFrame() calls.
+struct FractureFrame {
+  FractureStatistics statistics;
+  std::vector<FractureEvent> events;
+};
+
+// Runs the check and the splits on one body; appends to `stats` and `events`.
+// Returns true when the mesh changed. Scratch buffers are reused between calls.
+struct FractureScratch {
+  SeparationScratch separation;
+  std::vector<Mat3> zeta;              // #N, N
+  std::vector<PrincipalValue> principal;
+  std::vector<double> peak;
+  std::vector<uint8_t> dirty;
+};
+bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
+                  FractureScratch& scratch, FractureStatistics& stats, std::vector<FractureEvent>& events);
+
+class FractureStage : public PostStepStage {
+public:
+  explicit FractureStage(FractureSettings settings = {}) : settings_(settings) {}
+  std::string_view name() const override { return "fracture"; }
+  bool afterStep(std::span<Body> bodies, double time) override;
+
+  const FractureSettings& settings() const { return settings_; }
+  // Totals since construction.
+  const FractureStatistics& total() const { return total_; }
+  // Statistics and events since the previous call; resets them (call once per frame).
+  FractureFrame takeFrame();
+  // Separation tensors of the last check of body b (empty if it cannot break).
+  const std::vector<Mat3>& separationTensors(std::size_t b) const;
+
+private:
+  FractureSettings settings_;
+  FractureStatistics total_;
+  FractureFrame frame_;
+  std::vector<FractureScratch> scratch_;
+};
+
+}  // namespace fracture::sim

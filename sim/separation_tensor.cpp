@@ -1,0 +1,133 @@
+#include "sim/separation_tensor.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "sim/internal_force.hpp"
+
+namespace fracture::sim {
+
+namespace {
+
+// The four corner contributions of element e (the one kernel both passes share).
+void elementCornerSeparation(const TetMesh& mesh, const Material& m, std::size_t e, CornerSeparation* out) {
+  const ElementForceSplit split = elementForceSplit(mesh, m, e);
+  for (int c = 0; c < 4; ++c) {
+    out[c].tensile = split.tensile.col(c);
+    out[c].compressive = split.compressive.col(c);
+    out[c].outerDifference = outerOverNorm(out[c].tensile) - outerOverNorm(out[c].compressive);
+  }
+}
+
+// eq. 32 from the gathered sums; one function so both passes round alike.
+Mat3 finishSeparation(const Vec3& tensileSum, const Vec3& compressiveSum, const Mat3& outerSum) {
+  return 0.5 * (outerSum - outerOverNorm(tensileSum) + outerOverNorm(compressiveSum));
+}
+
+}  // namespace
+
+Mat3 outerOverNorm(const Vec3& a) {
+  const double n = a.norm();
+  if (!(n > 0)) return Mat3::Zero();
+  return (a * a.transpose()) / n;
+}
+
+Mat3 paperStress(const TetMesh& mesh, const Material& m, std::size_t e) {
+  // sigma = 2 (S + Sv): the paper's strain has no 1/2 (ALGORITHM.md sec. 2).
+  return 2.0 * secondPiolaStress(deformationGradient(mesh, e), deformationRate(mesh, e), m);
+}
+
+StressSplit splitStress(const Mat3& sigma) {
+  // A repeated eigenvalue gets an orthonormal basis of its space from the solver;
+  // the split is the same for any such basis since both parts are spectral functions.
+  Eigen::SelfAdjointEigenSolver<Mat3> es(sigma);
+  const Vec3 v = es.eigenvalues();
+  const Mat3& n = es.eigenvectors();  // unit columns, so m(n_i) = n_i n_i^T
+  StressSplit out{Mat3::Zero(), Mat3::Zero()};
+  for (int i = 0; i < 3; ++i) {
+    const Mat3 nn = n.col(i) * n.col(i).transpose();
+    if (v[i] > 0)
+      out.tensile += v[i] * nn;
+    else
+      out.compressive += v[i] * nn;
+  }
+  return out;
+}
+
+ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e) {
+  const Mat3 F = deformationGradient(mesh, e);
+  const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m);
+  const StressSplit split = splitStress(sigma);
+  const ShapeGradients& beta = mesh.beta[e];
+  const double halfVol = 0.5 * mesh.volume[e];
+  // eq. 27: f_i = -(vol/2) F sigma beta_i, and with sigma+ for the tensile part.
+  const Eigen::Matrix<double, 3, 4> total = -halfVol * (F * sigma) * beta.transpose();
+  ElementForceSplit out;
+  out.tensile = -halfVol * (F * split.tensile) * beta.transpose();
+  out.compressive = total - out.tensile;
+  return out;
+}
+
+void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch& scratch,
+                       std::vector<Mat3>& zeta) {
+  const std::size_t ne = mesh.elementCount();
+  const std::size_t nn = mesh.nodeCount();
+  scratch.corner.resize(ne * 4);
+  zeta.resize(nn);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4]);
+  });
+  // Gather in incidence order (sorted by element): the same sums for any thread count.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
+      Mat3 outerSum = Mat3::Zero();
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+        const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
+        tensileSum += c.tensile;
+        compressiveSum += c.compressive;
+        outerSum += c.outerDifference;
+      }
+      zeta[n] = finishSeparation(tensileSum, compressiveSum, outerSum);
+    }
+  });
+}
+
+Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node) {
+  Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
+  Mat3 outerSum = Mat3::Zero();
+  CornerSeparation corners[4];
+  for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {
+    const int32_t ec = mesh.incidence[k];
+    elementCornerSeparation(mesh, m, ec / 4, corners);
+    const CornerSeparation& c = corners[ec % 4];
+    tensileSum += c.tensile;
+    compressiveSum += c.compressive;
+    outerSum += c.outerDifference;
+  }
+  return finishSeparation(tensileSum, compressiveSum, outerSum);
+}
+
+PrincipalValue largestEigenpair(const Mat3& zeta) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(zeta);
+  PrincipalValue p;
+  p.value = es.eigenvalues()[2];  // ascending order
+  p.direction = es.eigenvectors().col(2).normalized();
+  return p;
+}
+
+double largestEigenvalueBound(const Mat3& zeta) {
+  double bound = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    double r = zeta(i, i);
+    for (int j = 0; j < 3; ++j)
+      if (j != i) r += std::abs(zeta(i, j));
+    bound = std::max(bound, r);
+  }
+  return bound;
+}
+
+}  // namespace fracture::sim

@@ -1,0 +1,73 @@
+#pragma once
+// The separation tensor of ALGORITHM.md section 5 (paper sec. 4.1-4.2, eqs. 28-32).
+//
+// Per element, the paper's stress sigma = 2 (S + Sv) (doubled-strain convention, see
+// internal_force.hpp) is split by its eigen-decomposition into a tensile part
+//   sigma+ = sum_i max(0, v_i) m(n_i)        and a compressive part
+//   sigma- = sum_i min(0, v_i) m(n_i),       with m(a) = a a^T / |a| (eq. 28).
+// The tensile node forces f+_i come from eq. 27 with sigma+ in place of sigma,
+//   f+_i = -(vol/2) F sigma+ beta_i,   and the compressive ones are f-_i = f_i - f+_i.
+// Each node gathers {f+} and {f-} from its elements; their sums are F+ and F-, and
+//   zeta = 1/2 ( -m(F+) + sum_{f+} m(f+) + m(F-) - sum_{f-} m(f-) )      (eq. 32)
+// which ignores the unbalanced load and is frame invariant. zeta lives in the world
+// frame (forces are world vectors), in newtons.
+#include <vector>
+
+#include "sim/material.hpp"
+#include "sim/tet_mesh.hpp"
+
+namespace fracture::sim {
+
+// m(a) = a a^T / |a| for a != 0, else 0 (eq. 28).
+Mat3 outerOverNorm(const Vec3& a);
+
+// The paper's stress sigma = 2 (S + Sv), N/m^2, of element e at the mesh's current
+// world positions and velocities.
+Mat3 paperStress(const TetMesh& mesh, const Material& m, std::size_t e);
+
+// sigma = sigma+ + sigma-: tensile and compressive parts of a symmetric stress.
+struct StressSplit {
+  Mat3 tensile;
+  Mat3 compressive;
+};
+StressSplit splitStress(const Mat3& sigma);
+
+// Tensile and compressive node forces of one element (columns: local corners), N.
+struct ElementForceSplit {
+  Eigen::Matrix<double, 3, 4> tensile;      // f+ (eq. 27 with sigma+)
+  Eigen::Matrix<double, 3, 4> compressive;  // f- = f - f+
+};
+ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e);
+
+// What one element corner contributes to its node's separation tensor: f+, f-, and
+// m(f+) - m(f-) (its share of eq. 32's sums).
+struct CornerSeparation {
+  Vec3 tensile;
+  Vec3 compressive;
+  Mat3 outerDifference;
+};
+
+// Per-corner contributions of the last pass, kept between steps so no step allocates.
+struct SeparationScratch {
+  std::vector<CornerSeparation> corner;  // #E*4
+};
+
+// The separation tensor of every node (#N, N), computed in parallel per element and
+// gathered per node in the mesh's incidence order: bit-identical for any thread count.
+void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch& scratch,
+                       std::vector<Mat3>& zeta);
+
+// The separation tensor of one node from its incident elements only (after a local
+// remesh). Same arithmetic and order as separationTensors(), so the same bits.
+Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node);
+
+// Largest eigenvalue of a symmetric 3x3 tensor and its unit eigenvector.
+struct PrincipalValue {
+  double value = 0;
+  Vec3 direction = Vec3::UnitX();
+};
+PrincipalValue largestEigenpair(const Mat3& zeta);
+// Cheap upper bound on the largest eigenvalue (Gershgorin), to skip most nodes.
+double largestEigenvalueBound(const Mat3& zeta);
+
+}  // namespace fracture::sim

@@ -1,0 +1,114 @@
+// Elastic and viscous forces (ALGORITHM.md sec. 2): gradient of the energy, rigid-motion
+// invariance, zero net force and moment.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sim/internal_force.hpp"
+#include "support/box_mesh.hpp"
+
+using namespace fracture;
+using sim::Mat3;
+using sim::Vec3;
+
+namespace {
+
+double totalEnergy(const sim::TetMesh& m, const sim::Material& mat) {
+  double e = 0;
+  for (std::size_t i = 0; i < m.elementCount(); ++i)
+    e += sim::elementEnergy(sim::deformationGradient(m, i), m.volume[i], mat);
+  return e;
+}
+
+std::vector<Vec3> forces(const sim::TetMesh& m, const sim::Material& mat) {
+  sim::ForceScratch s;
+  std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
+  sim::addInternalForces(m, mat, s, f);
+  return f;
+}
+
+Mat3 randomRotation(std::mt19937& rng) {
+  std::normal_distribution<double> n;
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+TEST(InternalForce, IsNegativeGradientOfEnergy) {
+  const sim::Material mat = test::testMaterial(1e6, 0.3);
+  sim::TetMesh m = test::boxMesh(2, 2, 2, Vec3(0.1, 0.1, 0.1), mat);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);  // 10% strains: far from linear
+  for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
+  const auto f = forces(m, mat);
+  // Central differences have error O(h^2) f''' and rounding O(eps E / h): with E ~ 1 J
+  // and coordinates ~0.1 m, h = 1e-6 m balances them near 1e-9 relative.
+  const double h = 1e-6;
+  double worst = 0, scale = 0;
+  for (const Vec3& v : f) scale = std::max(scale, v.norm());
+  for (std::size_t n = 0; n < m.nodeCount(); ++n)
+    for (int a = 0; a < 3; ++a) {
+      const double x0 = m.world[n][a];
+      m.world[n][a] = x0 + h;
+      const double ep = totalEnergy(m, mat);
+      m.world[n][a] = x0 - h;
+      const double em = totalEnergy(m, mat);
+      m.world[n][a] = x0;
+      worst = std::max(worst, std::abs(-(ep - em) / (2 * h) - f[n][a]));
+    }
+  EXPECT_LT(worst / scale, 1e-6);
+}
+
+TEST(InternalForce, VanishesUnderRigidMotion) {
+  const sim::Material mat = test::testMaterial(1e6, 0.3);
+  sim::TetMesh m = test::boxMesh(3, 2, 2, Vec3(0.3, 0.2, 0.2), mat);
+  m.material[0].x() += 0;  // rest shape untouched
+  // Unit-strain force scale: E * area of an element face ~ E h^2.
+  const double h = 0.1, unitStrainForce = mat.youngsModulus() * h * h;
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Mat3 r = randomRotation(rng);
+    const Vec3 t(1.5 * trial, -2.0, 0.7);
+    for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+      m.world[n] = r * m.material[n] + t;
+      m.velocity[n] = Vec3(0.3, -1, 2) + Vec3(0.5, 1, -3).cross(m.world[n] - t);  // rigid velocity field
+    }
+    sim::Material damped = mat;
+    damped.phi = 50;
+    damped.psi = 80;
+    double worst = 0;
+    for (const Vec3& f : forces(m, damped)) worst = std::max(worst, f.norm());
+    // Rounding of a 3x3 product on O(1) entries: F^T F - I ~ 1e-16, times E h^2.
+    EXPECT_LT(worst, 1e-9 * unitStrainForce) << "trial " << trial;
+  }
+}
+
+TEST(InternalForce, NetForceAndMomentOfOneElementVanish) {
+  const sim::Material mat = test::testMaterial(1e6, 0.3);
+  sim::TetMesh m = test::boxMesh(1, 1, 1, Vec3(0.1, 0.1, 0.1), mat);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
+  for (auto& v : m.velocity) v = Vec3(u(rng), u(rng), u(rng)) * 100;
+  sim::Material damped = mat;
+  damped.phi = 100;
+  damped.psi = 100;
+  sim::ForceScratch s;
+  std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
+  sim::addInternalForces(m, damped, s, f);
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    Vec3 net = Vec3::Zero(), moment = Vec3::Zero();
+    double scale = 0;
+    for (int c = 0; c < 4; ++c) {
+      const Vec3& fc = s.cornerForce[e * 4 + c];
+      net += fc;
+      moment += m.world[m.elements[e][c]].cross(fc);
+      scale = std::max(scale, fc.norm());
+    }
+    // Exact in exact arithmetic (sum of beta rows is 0; F S F^T symmetric); rounding
+    // of sums of four O(scale) terms is ~1e-15 relative.
+    EXPECT_LT(net.norm(), 1e-12 * scale) << "element " << e;
+    EXPECT_LT(moment.norm(), 1e-12 * scale * 0.2) << "element " << e;
+  }
+}

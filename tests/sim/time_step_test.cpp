@@ -1,0 +1,42 @@
+// The automatic step's oscillator bounds against their closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/time_step.hpp"
+#include "support/box_mesh.hpp"
+
+using namespace fracture;
+
+TEST(TimeStep, SymplecticEulerUndampedBoundIsTwoOverOmega) {
+  // Closed form 2 / w; bisection runs to 1e-14 relative.
+  EXPECT_NEAR(sim::oscillatorStableStep(sim::Integrator::SymplecticEuler, 1000, 0), 2e-3, 1e-12);
+}
+
+TEST(TimeStep, SymplecticEulerDampedBoundMatchesClosedForm) {
+  const double w = 1000, z = 0.7;  // 2 (sqrt(1 + z^2) - z) / w (ALGORITHM.md sec. 3)
+  EXPECT_NEAR(sim::oscillatorStableStep(sim::Integrator::SymplecticEuler, w, z),
+              2 * (std::sqrt(1 + z * z) - z) / w, 1e-12);
+}
+
+TEST(TimeStep, ForwardEulerNeedsDamping) {
+  EXPECT_EQ(sim::oscillatorStableStep(sim::Integrator::ForwardEuler, 1000, 0), 0.0);
+  // Underdamped: |1 + h lambda| <= 1 exactly for h <= 2 zeta / w.
+  EXPECT_NEAR(sim::oscillatorStableStep(sim::Integrator::ForwardEuler, 1000, 0.1), 2e-4, 1e-12);
+  EXPECT_EQ(sim::oscillatorStableStep(sim::Integrator::Taylor2, 1000, 0), 0.0);
+}
+
+TEST(TimeStep, ElementBoundExceedsCourantEstimate) {
+  // The element eigenvalue bound must be at least as strict as the classic estimate
+  // c / h_alt for a regular-ish element: w_max >= 2 c / h_alt (ALGORITHM.md's single
+  // element bound 0.51..0.87 h/c corresponds to w_max h / c in 2.3..3.9).
+  const sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
+  const sim::TetMesh m = test::boxMesh(1, 1, 1, sim::Vec3(0.1, 0.1, 0.1), mat);
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const auto& t = m.elements[e];
+    const double h = sim::minimumAltitude({m.material[t[0]], m.material[t[1]], m.material[t[2]], m.material[t[3]]});
+    const double ratio = std::sqrt(m.omegaSqBound[e]) * h / mat.dilatationalWaveSpeed();
+    EXPECT_GT(ratio, 2.0);
+    EXPECT_LT(ratio, 6.0);  // and not absurdly pessimistic
+  }
+}
