@@ -27,7 +27,7 @@ NodePenetration nodePenetration(const Eigen::Vector3d& point, const Tet& tet,
 /// Penalty force on the node and the reaction on the tet's nodes.
 struct NodePenalty {
   Eigen::Vector3d on_node = Eigen::Vector3d::Zero();  ///< N, along the face normal: pushes the node out
-  TetNodeVectors on_tet{};                             ///< N, node-indexed as the tet
+  TetNodeVectors on_tet = zeroNodeVectors();                           ///< N, node-indexed as the tet
 };
 
 /// on_node = max(0, stiffness depth - damping v_n) normal, with stiffness in N/m, damping
@@ -37,7 +37,6 @@ struct NodePenalty {
 /// point gives net moment -(point - o) x on_node about any o, the negation of the node's.
 NodePenalty nodePenalty(const NodePenetration& penetration, double stiffness, double damping = 0.0,
                         const Eigen::Vector3d& node_velocity = Eigen::Vector3d::Zero(),
-                        const TetNodeVectors& tet_velocity = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                                                              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+                        const TetNodeVectors& tet_velocity = zeroNodeVectors());
 
 }  // namespace fracture::collide

@@ -39,8 +39,8 @@ struct PairPenalty {
   Eigen::Vector3d force_on_a = Eigen::Vector3d::Zero();  ///< N; the force on B is its negation
   Eigen::Vector3d point = Eigen::Vector3d::Zero();       ///< application point: the overlap centroid, world, m
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();   ///< separatingDirection(): unit, pushes A out of B
-  TetNodeVectors nodes_a{};                               ///< N, node-indexed as tet a
-  TetNodeVectors nodes_b{};                               ///< N, node-indexed as tet b
+  TetNodeVectors nodes_a = zeroNodeVectors();                             ///< N, node-indexed as tet a
+  TetNodeVectors nodes_b = zeroNodeVectors();                             ///< N, node-indexed as tet b
 };
 
 /// Elastic penalty: force_on_a = stiffness V n, n = separatingDirection(overlap, a, b).

@@ -12,6 +12,12 @@ using Tet = std::array<Eigen::Vector3d, 4>;
 /// Node-indexed per-node quantities of one tet (forces in N, velocities in m/s).
 using TetNodeVectors = std::array<Eigen::Vector3d, 4>;
 
+/// Four zero vectors. (`TetNodeVectors{}` would not do: Eigen's default constructor leaves
+/// the coefficients uninitialized.)
+inline TetNodeVectors zeroNodeVectors() {
+  return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+}
+
 /// Six times the signed volume, (p1-p0).((p2-p0)x(p3-p0)), m^3; positive when
 /// (p1-p0, p2-p0, p3-p0) is right-handed.
 double sixSignedVolume(const Tet& tet);

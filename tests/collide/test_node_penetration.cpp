@@ -46,6 +46,7 @@ TEST(NodePenetration, OutsideAndBoundaryPointsDoNotPenetrate) {
     EXPECT_EQ(p.depth, 0.0);
     const NodePenalty f = nodePenalty(p, 1e6);
     EXPECT_EQ(f.on_node.norm(), 0.0);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(f.on_tet[i].norm(), 0.0);  // zeroed, not left uninitialized
   }
 }
 
