@@ -146,6 +146,7 @@ private:
       const bool nearPlane = std::abs(v.distance) <= settings_.snapDistance;
       const bool lowAngle = len > 0 && std::asin(std::min(1.0, std::abs(v.distance) / len)) <= settings_.snapAngle;
       v.side = (nearPlane || lowAngle) ? 0 : (v.distance > 0 ? 1 : -1);
+      snapped_ += v.side == 0;
     }
   }
 

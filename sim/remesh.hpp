@@ -44,7 +44,7 @@ struct NodeSplit {
   std::vector<int32_t> touchedNodes;    // nodes of touched elements (masses recomputed), ascending
   std::vector<int32_t> newNodes;        // edge nodes, n-, surface twins, ascending
   int bisections = 0;
-  int snappedVertices = 0;
+  int snappedVertices = 0;             // vertices put onto the plane (thresholds or guard)
 };
 
 // Splits `node` along the plane through its world position with unit normal
