@@ -44,7 +44,8 @@ void compareFiles(const std::string& a, const std::string& b, const std::string&
                {{"Comment", "amplified |A - B|"}, {"A", a}, {"B", b}});
     } catch (const std::exception& e) {
       r.diffImagePath.clear();
-      r.error = std::string("diff picture not written: ") + e.what();
+      r.error = "diff picture not written: ";
+      r.error.append(e.what());
     }
   }
   report.images.push_back(std::move(r));
@@ -71,12 +72,13 @@ const char* statusName(ImageDiffResult::Status status) {
 }
 
 ImageDiffResult diffImages(const Rgb8Image& a, const Rgb8Image& b, const DiffThresholds& t) {
-  if (a.width != b.width || a.height != b.height)
-    return badInput("A", "B", "size mismatch: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
-                                  std::to_string(b.width) + "x" + std::to_string(b.height));
-  ImageDiffResult r;
-  r.nameA = "A";
-  r.nameB = "B";
+  if (a.width != b.width || a.height != b.height) {
+    std::string why = "size mismatch: ";  // appended: GCC 12 -Wrestrict false positive on "lit" + string&&
+    why.append(std::to_string(a.width)).append("x").append(std::to_string(a.height)).append(" vs ");
+    why.append(std::to_string(b.width)).append("x").append(std::to_string(b.height));
+    return badInput("A", "B", why);
+  }
+  ImageDiffResult r;  // names stay empty: diffPaths() fills in the file paths
   r.width = a.width;
   r.height = a.height;
   double sumSquares = 0.0;

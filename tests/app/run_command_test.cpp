@@ -1,0 +1,58 @@
+// `fracture run` end to end: frames and log on disk, identical bytes for 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kScene = R"(name: drop
+duration: 0.02
+frame_rate: 100
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, psi: 5, density: 1000}
+bodies:
+  - shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.04
+    material: m
+    position: [0, 0, 0.052]
+    velocity: [0, 0, -1]
+obstacles:
+  - type: plane
+)";
+
+int run(const std::string& args) { return std::system((std::string(FRACTURE_BINARY) + " " + args).c_str()); }
+
+}  // namespace
+
+TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_run_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "drop.yaml") << kScene;
+  ASSERT_EQ(0, run("--threads 1 run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "t1").string()));
+  ASSERT_EQ(0, run("--threads 2 run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "t2").string()));
+  // 0.02 s at 100 frames/s: frames 0, 1 and 2.
+  for (int f = 0; f <= 2; ++f) {
+    const std::string name = "frame_0000" + std::to_string(f) + ".ply";
+    ASSERT_TRUE(fs::exists(dir / "t1" / name)) << name;
+    const std::string a = slurp(dir / "t1" / name), b = slurp(dir / "t2" / name);
+    EXPECT_EQ(a.substr(0, 3), "ply");
+    EXPECT_TRUE(a == b) << name << " differs between 1 and 2 threads";
+  }
+  EXPECT_FALSE(fs::exists(dir / "t1" / "frame_00003.ply"));
+  // The log has a header line plus one line per frame, each a JSON object.
+  std::istringstream log(slurp(dir / "t1" / "run.jsonl"));
+  int lines = 0;
+  for (std::string line; std::getline(log, line); ++lines) EXPECT_EQ(line.front(), '{');
+  EXPECT_EQ(lines, 4);
+}
