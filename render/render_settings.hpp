@@ -27,7 +27,7 @@ struct CameraSettings {
 struct SunLight {
   Eigen::Vector3f direction{-0.15f, -0.60f, 0.78f};  // towards the sun, world (normalized on use)
   Eigen::Vector3f color{1.0f, 0.95f, 0.88f};        // linear RGB
-  float intensity = 1.15f;                          // irradiance scale on a facing surface
+  float intensity = 1.05f;                          // irradiance scale on a facing surface
   float angularRadiusDegrees = 2.5f;                // > 0 gives soft shadow edges
 };
 
@@ -76,7 +76,7 @@ struct RenderSettings {
 
   // Indexed by SurfaceTag. Fracture faces are a warm raw colour so cracks stand out.
   std::array<Material, kSurfaceTagCount> tagMaterials = {
-      Material{{0.60f, 0.62f, 0.66f}, 0.35f, 0.04f, false},  // Outer
+      Material{{0.54f, 0.56f, 0.60f}, 0.35f, 0.04f, false},  // Outer
       Material{{0.80f, 0.38f, 0.14f}, 0.9f, 0.02f, false},   // Fracture
       Material{{0.30f, 0.33f, 0.40f}, 0.5f, 0.04f, false},   // Obstacle
       Material{{0.42f, 0.42f, 0.40f}, 1.0f, 0.0f, false},    // Ground
