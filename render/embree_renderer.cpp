@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -40,9 +41,16 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // Salts that keep the random dimensions of one sample independent.
 enum Salt : uint32_t { kLensSalt = 0x1u, kSunSalt = 0x2u, kAoSalt = 0x100u };
 
+// Embree reports errors through a callback that may run on any worker thread.
+struct EmbreeErrors {
+  std::mutex mutex;
+  std::string last;
+};
+
 void embreeErrorHandler(void* userPtr, RTCError code, const char* message) {
-  auto* last = static_cast<std::string*>(userPtr);
-  *last = "embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+  auto* errors = static_cast<EmbreeErrors*>(userPtr);
+  const std::lock_guard lock(errors->mutex);
+  errors->last = "embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
 }
 
 // What a camera ray found, in one lane of a packet.
@@ -293,7 +301,7 @@ class EmbreeRenderer final : public Renderer {
     if (!device_)
       throw std::runtime_error("render: embree device failed to start (error " +
                                std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    rtcSetDeviceErrorFunction(device_, embreeErrorHandler, &lastError_);
+    rtcSetDeviceErrorFunction(device_, embreeErrorHandler, &errors_);
   }
   ~EmbreeRenderer() override { rtcReleaseDevice(device_); }
 
@@ -306,9 +314,9 @@ class EmbreeRenderer final : public Renderer {
     const RenderGeometry geometry = buildRenderGeometry(meshes, settings);
     const Camera camera = resolveCamera(settings, geometry.bounds);
     const ResolvedLighting lighting = resolveLighting(settings, geometry.bounds);
-    lastError_.clear();
+    errors_.last.clear();
     SceneHandle scene(device_, geometry);
-    if (!lastError_.empty()) throw std::runtime_error("render: " + lastError_);
+    if (!errors_.last.empty()) throw std::runtime_error("render: " + errors_.last);
     const auto built = Clock::now();
 
     Image image(settings.width, settings.height);
@@ -330,7 +338,7 @@ class EmbreeRenderer final : public Renderer {
           }
       }
     });
-    if (!lastError_.empty()) throw std::runtime_error("render: " + lastError_);
+    if (!errors_.last.empty()) throw std::runtime_error("render: " + errors_.last);
 
     const auto done = Clock::now();
     const size_t spp = size_t(std::max(1, settings.samplesPerPixel));
@@ -349,7 +357,7 @@ class EmbreeRenderer final : public Renderer {
 
  private:
   RTCDevice device_ = nullptr;
-  std::string lastError_;  // written by Embree's error callback
+  EmbreeErrors errors_;  // written by Embree's error callback
 };
 
 }  // namespace

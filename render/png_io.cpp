@@ -136,8 +136,12 @@ void writePng(const std::string& path, const Rgb8Image& image, const PngText& te
 
   PngErrorState state;
   std::string failure;
-  if (!encodePng(file, image, texts.data(), int(texts.size()), std::clamp(options.compressionLevel, 0, 9), state))
+  errno = 0;
+  if (!encodePng(file, image, texts.data(), int(texts.size()), std::clamp(options.compressionLevel, 0, 9), state)) {
+    // libpng says only "Write Error"; errno tells why (e.g. "No space left on device").
     failure = state.message;
+    if (errno != 0) failure.append(" (").append(std::strerror(errno)).append(")");
+  }
   // A full disk often shows up only at flush or close, so every step is checked.
   if (failure.empty() && std::fflush(file) != 0) failure = std::strerror(errno);
   if (failure.empty() && ::fsync(::fileno(file)) != 0) failure = std::strerror(errno);
