@@ -2,6 +2,7 @@
 // The `fracture` subcommands, callable from tests as well as from main().
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace fracture::app {
 
@@ -13,11 +14,36 @@ struct RunOptions {
   bool quiet = false;
   bool checkMesh = false;  // check the mesh invariants every frame
   bool ply = true;         // write the per-frame surface PLY files
+  // Render overrides (0 / empty: the scene's).
+  int width = 0, height = 0;
+  int spp = 0;
+  std::string backend;
+  bool video = false;      // encode frames to an MP4 with ffmpeg when it is installed
+};
+
+struct TurntableOptions {
+  std::string scene;
+  std::string output;
+  double time = 0;         // simulate to this time first, s
+  int views = 12;
+  int width = 0, height = 0, spp = 0;
+  std::string backend;
+  bool quiet = false;
+};
+
+struct ContactSheetCommandOptions {
+  std::string folder;      // a run's output folder (frame_NNNNN.png and run.jsonl)
+  std::string output;      // default <folder>/contact_sheet.png
+  int count = 12;          // frames to pick, evenly spaced
+  int columns = 0;
+  std::vector<int> frames; // explicit frame numbers instead of count
 };
 
 // Returns the process exit code; throws Error for bad input and unstable runs.
 int runCommand(const RunOptions& options);
 // Validates the scene, meshes it and prints what a run would do.
 int checkCommand(const std::string& scene, std::ostream& out);
+int turntableCommand(const TurntableOptions& options);
+int contactSheetCommand(const ContactSheetCommandOptions& options);
 
 }  // namespace fracture::app

@@ -6,7 +6,24 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/render_overrides.hpp"
+#include "render/image_diff.hpp"
 #include "sim/error.hpp"
+
+namespace {
+
+// "--resolution 1280x720" into width and height.
+void addResolution(CLI::App* cmd, int& width, int& height) {
+  cmd->add_option_function<std::string>(
+         "--resolution",
+         [&](const std::string& s) {
+           if (!fracture::app::parseResolution(s, width, height))
+             throw CLI::ValidationError("--resolution", "must be WIDTHxHEIGHT, 16 to 8192 each, got " + s);
+         },
+         "image size, e.g. 1280x720 (default: the scene's)");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace fracture;
@@ -26,10 +43,47 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--no-render", [&](std::size_t) { run.render = false; }, "skip rendering (no renderer starts)");
   runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
+  runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
+  addResolution(runCmd, run.width, run.height);
+  runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
+  runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")
+      ->check(CLI::IsMember({"embree", "osmesa"}));
 
   std::string checkScene;
   CLI::App* checkCmd = cli.add_subcommand("check", "validate a scene and print what a run would do");
   checkCmd->add_option("scene", checkScene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+
+  app::TurntableOptions turn;
+  CLI::App* turnCmd = cli.add_subcommand("turntable", "simulate to a time, then render views orbiting the bodies");
+  turnCmd->add_option("scene", turn.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  turnCmd->add_option("--time", turn.time, "simulated time to show, s (default 0)")->check(CLI::NonNegativeNumber);
+  turnCmd->add_option("--views", turn.views, "number of views (default 12)")->check(CLI::Range(1, 360));
+  turnCmd->add_option("--output,-o", turn.output, "output folder (default: the scene's)");
+  addResolution(turnCmd, turn.width, turn.height);
+  turnCmd->add_option("--spp", turn.spp, "samples per pixel")->check(CLI::Range(1, 1024));
+  turnCmd->add_option("--backend", turn.backend, "embree or osmesa")->check(CLI::IsMember({"embree", "osmesa"}));
+  turnCmd->add_flag("--quiet,-q", turn.quiet, "no progress output");
+
+  app::ContactSheetCommandOptions sheet;
+  CLI::App* sheetCmd = cli.add_subcommand("contact-sheet", "a grid of a run's frames in one PNG, labelled with time");
+  sheetCmd->add_option("folder", sheet.folder, "a run's output folder")->required();
+  sheetCmd->add_option("--output,-o", sheet.output, "PNG to write (default <folder>/contact_sheet.png)");
+  sheetCmd->add_option("--count,-n", sheet.count, "frames to pick, evenly spaced (default 12)")->check(CLI::Range(1, 400));
+  sheetCmd->add_option("--frames", sheet.frames, "explicit frame numbers instead of --count");
+  sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
+
+  std::string diffA, diffB;
+  render::DiffOptions diff;
+  CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
+  diffCmd->add_option("a", diffA, "reference image or folder")->required();
+  diffCmd->add_option("b", diffB, "image or folder to compare")->required();
+  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)");
+  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)");
+  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image");
+  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn");
+  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed");
+  diffCmd->add_option("--diff-folder", diff.diffFolder, "where amplified difference pictures go (default diff/)");
+  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (0: normalize)");
 
   try {
     cli.parse(argc, argv);
@@ -43,6 +97,9 @@ int main(int argc, char** argv) {
   try {
     if (*runCmd) return app::runCommand(run);
     if (*checkCmd) return app::checkCommand(checkScene, std::cout);
+    if (*turnCmd) return app::turntableCommand(turn);
+    if (*sheetCmd) return app::contactSheetCommand(sheet);
+    if (*diffCmd) return render::printDiffReport(render::diffPaths(diffA, diffB, diff), std::cout);
   } catch (const Error& e) {
     std::cerr << "fracture: " << e.what() << "\n";
     return e.exitCode();

@@ -47,7 +47,7 @@ void RunLog::header(const std::string& scene, const sim::World& world) {
   text_ += "]}\n";
 }
 
-void RunLog::frame(int frame, const sim::World& world, double renderSeconds) {
+void RunLog::frame(int frame, const sim::World& world, const Extra& extra) {
   const sim::Energies e = world.energies();
   std::size_t nodes = 0, elements = 0;
   for (const auto& b : world.bodies) {
@@ -57,13 +57,20 @@ void RunLog::frame(int frame, const sim::World& world, double renderSeconds) {
   std::string stages;
   for (const auto& [name, s] : world.times.seconds())
     stages += (stages.empty() ? "" : ",") + jsonString(name) + ":" + jsonNumber(s);
-  if (renderSeconds > 0) stages += (stages.empty() ? "" : ",") + std::string("\"render\":") + jsonNumber(renderSeconds);
+  std::size_t count = 0;
+  std::string volumes;
+  for (const auto& pieces : extra.fragments)
+    for (const sim::Fragment& f : pieces) {
+      volumes += (count++ ? "," : "") + jsonNumber(f.volume);
+    }
+  std::string fragments = "\"fragments\":" + std::to_string(count) + ",\"fragment_volumes\":[" + volumes + "]";
+  if (extra.fractureChecked) fragments += ",\"nodes_split\":" + std::to_string(extra.nodesSplit);
   text_ += "{\"frame\":" + std::to_string(frame) + ",\"time\":" + jsonNumber(world.time) +
            ",\"steps\":" + std::to_string(world.steps) + ",\"dt\":" + jsonNumber(world.timeStep()) +
            ",\"kinetic\":" + jsonNumber(e.kinetic) + ",\"elastic\":" + jsonNumber(e.elastic) +
            ",\"gravity\":" + jsonNumber(e.gravity) + ",\"contact\":" + jsonNumber(e.contact) +
            ",\"total\":" + jsonNumber(e.total()) + ",\"nodes\":" + std::to_string(nodes) +
-           ",\"elements\":" + std::to_string(elements) + ",\"stage_seconds\":{" + stages + "}}\n";
+           ",\"elements\":" + std::to_string(elements) + "," + fragments + ",\"stage_seconds\":{" + stages + "}}\n";
 }
 
 void RunLog::stop(const std::string& reason, int exitCode) {

@@ -4,6 +4,7 @@
 // atomically after every frame so it is always complete.
 #include <string>
 
+#include "sim/fragments.hpp"
 #include "sim/world.hpp"
 
 namespace fracture::app {
@@ -12,7 +13,12 @@ class RunLog {
 public:
   explicit RunLog(std::string path) : path_(std::move(path)) {}
   void header(const std::string& scene, const sim::World& world);
-  void frame(int frame, const sim::World& world, double renderSeconds);
+  struct Extra {
+    std::vector<std::vector<sim::Fragment>> fragments;  // per body
+    long long nodesSplit = 0;      // fracture splits since the previous frame
+    bool fractureChecked = false;  // a fracture stage ran (some body can break)
+  };
+  void frame(int frame, const sim::World& world, const Extra& extra);
   void stop(const std::string& reason, int exitCode);
   void flush();
   const std::string& text() const { return text_; }

@@ -242,8 +242,29 @@ Scene loadScene(const std::string& path) {
   } else {
     r.allow("obstacles");
   }
-  if (r.has("render")) s.render = std::make_shared<YAML::Node>(r.get("render"));
+  if (r.has("render")) {
+    const YAML::Node renderNode = r.get("render");
+    s.render = loadRenderSpec(path, &renderNode);
+  } else {
+    s.render = loadRenderSpec(path, nullptr);
+  }
   r.allow("render");
+  for (const auto& [name, material] : s.render.bodyMaterials) {
+    bool found = false;
+    for (const BodySpec& b : s.bodies) found = found || b.name == name;
+    if (!found) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
+  }
+  if (r.has("fracture")) {
+    MapReader fr = r.map("fracture");
+    s.fracture.remesh.snapDistance = fr.nonNegative("snap_distance", s.fracture.remesh.snapDistance);
+    s.fracture.remesh.snapAngle = fr.nonNegative("snap_angle", s.fracture.remesh.snapAngle);
+    s.fracture.remesh.minVolumeFraction = fr.nonNegative("min_volume_fraction", s.fracture.remesh.minVolumeFraction);
+    if (s.fracture.remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
+    s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
+    fr.finish();
+  } else {
+    r.allow("fracture");
+  }
   r.finish();
   return s;
 }

@@ -8,14 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "app/render_settings_loader.hpp"
 #include "collide/ground_contact.hpp"
+#include "sim/fracture.hpp"
 #include "sim/fixed_region.hpp"
 #include "sim/integrator.hpp"
 #include "sim/material.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace fracture::app {
 
@@ -70,7 +68,8 @@ struct Scene {
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;
   std::vector<ObstacleSpec> obstacles;
-  std::shared_ptr<YAML::Node> render;  // the render section, parsed by the render settings loader
+  sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
+  RenderSpec render;
 
   int frameCount() const;  // frames after frame 0
 };

@@ -2,6 +2,7 @@
 
 #include "app/meshing.hpp"
 #include "collide/ground_contact.hpp"
+#include "sim/fracture.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -34,6 +35,10 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
     if (report) report->fixedNodes.push_back(pinned);
     world.bodies.push_back(std::move(body));
   }
+  // Pay for use: the fracture stage exists only if some body can break.
+  bool breakable = false;
+  for (const sim::Body& b : world.bodies) breakable = breakable || b.material.breakable();
+  if (breakable) world.postStepStages.push_back(std::make_unique<sim::FractureStage>(scene.fracture));
   for (const ObstacleSpec& o : scene.obstacles)
     world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
   world.initialize();

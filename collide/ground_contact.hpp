@@ -4,6 +4,7 @@
 // force k V along the plane normal, V the volume of the element below the plane,
 // applied at the centroid of that volume. Summed over a body this is k times the
 // body's volume below the plane, so it does not depend on the tessellation.
+// Friction (optional): penalty Coulomb at the same point, see collide/friction.hpp.
 #include <map>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct GroundSettings {
   // Like the stiffness term it integrates over the patch area, so it does not
   // depend on the tessellation.
   double damping = 0.5;
+  // Coulomb coefficient against the ground (0: frictionless), and its regularization.
+  double friction = 0;
+  double frictionVelocity = 1e-3;  // m/s, see FrictionSettings
 };
 
 class GroundContact : public sim::ExternalForce {
@@ -39,6 +43,8 @@ public:
   double dampingRateBound(const sim::Body& body) const override;
   // Approximate: k V^2 / (2 A) per element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
+  // Remembers the step for the friction's stick limit.
+  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = h; }
 
   const GroundSettings& settings() const { return settings_; }
   double stiffnessFor(const sim::Body& body) const;
@@ -48,6 +54,7 @@ private:
   // Automatic stiffness per body, fixed from the mesh it first sees so that contact
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
+  double lastStep_ = 0;  // s, 0 before the first step
 };
 
 }  // namespace fracture::collide

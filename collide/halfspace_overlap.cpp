@@ -61,17 +61,25 @@ TetHalfSpaceOverlap halfSpaceOverlap(const Tet& tet, const Eigen::Vector3d& norm
   switch (n_below) {
     case 1: {
       const int i = below[0];
-      sum.add(p[i], cross(i, above[0]), cross(i, above[1]), cross(i, above[2]));
+      const Vec3 q0 = cross(i, above[0]), q1 = cross(i, above[1]), q2 = cross(i, above[2]);
+      sum.add(p[i], q0, q1, q2);
+      result.cross_section = 0.5 * (q1 - q0).cross(q2 - q0).norm();
       break;
     }
     case 2: {
       const int i = below[0], j = below[1], k = above[0], l = above[1];
-      sum.addPrism(p[i], cross(i, k), cross(i, l), p[j], cross(j, k), cross(j, l));
+      const Vec3 qik = cross(i, k), qil = cross(i, l), qjk = cross(j, k), qjl = cross(j, l);
+      sum.addPrism(p[i], qik, qil, p[j], qjk, qjl);
+      // The section is the planar quadrilateral qik, qil, qjl, qjk (consecutive vertices
+      // share a tet vertex); its area is half the cross product of its diagonals.
+      result.cross_section = 0.5 * (qjl - qik).cross(qjk - qil).norm();
       break;
     }
     case 3: {
       const int i = below[0], j = below[1], k = below[2], l = above[0];
-      sum.addPrism(p[i], p[j], p[k], cross(i, l), cross(j, l), cross(k, l));
+      const Vec3 qi = cross(i, l), qj = cross(j, l), qk = cross(k, l);
+      sum.addPrism(p[i], p[j], p[k], qi, qj, qk);
+      result.cross_section = 0.5 * (qj - qi).cross(qk - qi).norm();
       break;
     }
     default:
@@ -79,7 +87,10 @@ TetHalfSpaceOverlap halfSpaceOverlap(const Tet& tet, const Eigen::Vector3d& norm
       break;
   }
   // The pieces of one convex region share an orientation, so |sum| is the volume.
-  if (sum.six_volume == 0.0) return result;
+  if (sum.six_volume == 0.0) {
+    result.cross_section = 0.0;
+    return result;
+  }
   result.volume = std::abs(sum.six_volume) / 6.0;
   result.centroid = origin + sum.moment / (4.0 * sum.six_volume);
   return result;

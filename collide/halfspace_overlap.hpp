@@ -11,6 +11,9 @@ struct TetHalfSpaceOverlap {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();   ///< centre of mass of T n H, world, m (tet's vertex mean when volume is 0)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();     ///< unit normal / |normal|: points out of H, the direction of the penalty force on the tet
   int vertices_inside = 0;                              ///< vertices with normal.x < offset (0..4)
+  /// Area of the tet's section by the plane, m^2: dV/d(depth), the contact patch of a flat
+  /// penalty (a triangle for 1 or 3 vertices inside, a quadrilateral for 2; 0 for 0 or 4).
+  double cross_section = 0.0;
 };
 
 /// T n H for a tet (world points, m, either orientation) and the half-space

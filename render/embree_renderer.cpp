@@ -36,6 +36,7 @@ constexpr int kPacket = 8;
 constexpr int kTileWidth = 16;  // a multiple of kPacket
 constexpr int kTileHeight = 8;
 constexpr int kMaxAoSamples = 8;  // SkyLight::aoSamples is clamped to 1..8
+constexpr int kMaxGlassCrossings = 6;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // Salts that keep the random dimensions of one sample independent.
@@ -63,17 +64,29 @@ struct SurfaceHit {
   uint16_t material = 0;
 };
 
+// Glass is invisible to shadow and occlusion rays: it lets light through, and a
+// black shadow under a glass bowl would read as solid.
+void ignoreForOcclusion(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
+// Geometry ids in the Embree scene; primitive ids index triangleOf[id].
+enum GeometryId : unsigned { kOpaqueGeometry = 0, kGlassGeometry = 1 };
+
 class SceneHandle {
  public:
-  SceneHandle(RTCDevice device, const RenderGeometry& geometry) : scene_(rtcNewScene(device)) {
+  // triangleOf[g] lists the RenderGeometry triangles of Embree geometry g.
+  SceneHandle(RTCDevice device, const RenderGeometry& geometry, const std::vector<uint32_t> (&triangleOf)[2])
+      : scene_(rtcNewScene(device)) {
     if (!scene_) throw std::runtime_error("render: embree could not create a scene");
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);  // no leaks through shared crack edges
-    if (!geometry.triangles.empty()) {
+    for (unsigned g : {kOpaqueGeometry, kGlassGeometry}) {
+      if (triangleOf[g].empty()) continue;
       RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
           mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), geometry.vertices.size()));
       auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-          mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), geometry.triangles.size()));
+          mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), triangleOf[g].size()));
       if (!vertices || !indices) {
         rtcReleaseGeometry(mesh);
         throw std::runtime_error("render: embree could not allocate geometry buffers");
@@ -85,10 +98,11 @@ class SceneHandle {
         vertices[3 * v + 1] = p.y();
         vertices[3 * v + 2] = p.z();
       }
-      for (size_t t = 0; t < geometry.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) indices[3 * t + k] = geometry.triangles[t][k];
+      for (size_t i = 0; i < triangleOf[g].size(); ++i)
+        for (int k = 0; k < 3; ++k) indices[3 * i + k] = geometry.triangles[triangleOf[g][i]][k];
+      if (g == kGlassGeometry) rtcSetGeometryOccludedFilterFunction(mesh, ignoreForOcclusion);
       rtcCommitGeometry(mesh);
-      rtcAttachGeometry(scene_, mesh);
+      rtcAttachGeometryByID(scene_, mesh, g);
       rtcReleaseGeometry(mesh);
     }
     rtcCommitScene(scene_);
@@ -108,6 +122,8 @@ struct FrameContext {
   const RenderSettings& settings;
   const Camera& camera;
   const ResolvedLighting& lighting;
+  const std::vector<uint32_t> (&triangleOf)[2];
+  bool hasGlass;
   RTCScene scene;
 };
 
@@ -127,7 +143,7 @@ SurfaceHit resolveHit(const FrameContext& f, const RTCRayHit8& rh, int lane) {
   if (tMesh == kInfinity && tGround == kInfinity) return hit;
 
   if (tMesh <= tGround) {
-    const uint32_t prim = rh.hit.primID[lane];
+    const uint32_t prim = f.triangleOf[rh.hit.geomID[lane]][rh.hit.primID[lane]];
     const auto& tri = f.geometry.triangles[prim];
     const Eigen::Vector3f& a = f.geometry.vertices[tri[0]];
     Eigen::Vector3f ng = (f.geometry.vertices[tri[1]] - a).cross(f.geometry.vertices[tri[2]] - a).normalized();
@@ -198,6 +214,50 @@ void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
     if (valid[lane] && ray.tfar[lane] >= 0.0f) visible[lane] = 1.0f;  // Embree sets -inf when blocked
 }
 
+// Lanes whose camera ray hit glass collect its reflection, lose its transmittance
+// and continue straight on (see glassInterface) until they reach something opaque,
+// the floor or the sky. A bowl is 4 crossings; rays still in glass after
+// kMaxGlassCrossings see the sky.
+void traceThroughGlass(const FrameContext& f, const int (&primaryValid)[kPacket], RTCRayHit8& rh,
+                       SurfaceHit (&hits)[kPacket], Eigen::Vector3f (&throughput)[kPacket],
+                       Eigen::Vector3f (&glassLight)[kPacket]) {
+  for (int crossing = 0; crossing < kMaxGlassCrossings; ++crossing) {
+    alignas(64) int valid[kPacket];
+    bool any = false;
+    for (int lane = 0; lane < kPacket; ++lane) {
+      valid[lane] = 0;
+      SurfaceHit& h = hits[lane];
+      if (!primaryValid[lane] || h.kind != SurfaceHit::Mesh || !f.geometry.materials[h.material].glassLike) continue;
+      const Eigen::Vector3f dir(rh.ray.dir_x[lane], rh.ray.dir_y[lane], rh.ray.dir_z[lane]);
+      Eigen::Vector3f transmittance;
+      glassLight[lane] += throughput[lane].cwiseProduct(
+          glassInterface(f.lighting, f.geometry.materials[h.material], h.shadingNormal, -dir, transmittance));
+      throughput[lane] = throughput[lane].cwiseProduct(transmittance);
+      // Start just behind the surface (the geometric normal faces the eye).
+      const Eigen::Vector3f o = h.position - f.lighting.rayEpsilon * h.geometricNormal;
+      rh.ray.org_x[lane] = o.x();
+      rh.ray.org_y[lane] = o.y();
+      rh.ray.org_z[lane] = o.z();
+      rh.ray.tnear[lane] = 0.0f;
+      rh.ray.tfar[lane] = kInfinity;
+      rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.primID[lane] = RTC_INVALID_GEOMETRY_ID;
+      h = SurfaceHit{};
+      valid[lane] = -1;
+      any = true;
+    }
+    if (!any) return;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect8(valid, f.scene, &context, &rh);
+    for (int lane = 0; lane < kPacket; ++lane)
+      if (valid[lane]) hits[lane] = resolveHit(f, rh, lane);
+  }
+  for (int lane = 0; lane < kPacket; ++lane)  // still inside glass: let the sky show
+    if (hits[lane].kind == SurfaceHit::Mesh && f.geometry.materials[hits[lane].material].glassLike)
+      hits[lane] = SurfaceHit{};
+}
+
 // One packet: kPacket pixels of row y starting at x0, all samples; adds linear radiance.
 void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonFiniteSamples) {
   const RenderSettings& s = f.settings;
@@ -241,9 +301,16 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
     rtcIntersect8(valid, f.scene, &context, &rh);
 
     SurfaceHit hits[kPacket];
-    Eigen::Vector3f dirs[kPacket];
+    Eigen::Vector3f throughput[kPacket], glassLight[kPacket];
     for (int lane = 0; lane < kPacket; ++lane) {
       if (valid[lane]) hits[lane] = resolveHit(f, rh, lane);
+      throughput[lane].setOnes();
+      glassLight[lane].setZero();
+    }
+    if (f.hasGlass) traceThroughGlass(f, valid, rh, hits, throughput, glassLight);
+
+    Eigen::Vector3f dirs[kPacket];
+    for (int lane = 0; lane < kPacket; ++lane) {
       dirs[lane] = uniformCone(f.lighting.sunDirection, f.lighting.sunCosRadius,
                                sun[lane](sample));
     }
@@ -280,6 +347,7 @@ void renderPacket(const FrameContext& f, int x0, int y, float* out, size_t& nonF
           radiance = (1.0f - fade) * radiance + fade * backgroundRadiance(f.lighting, Eigen::Vector3f::UnitX());
         }
       }
+      radiance = glassLight[lane] + throughput[lane].cwiseProduct(radiance);
       if (!radiance.allFinite()) {
         ++nonFiniteSamples;
         continue;
@@ -314,13 +382,18 @@ class EmbreeRenderer final : public Renderer {
     const RenderGeometry geometry = buildRenderGeometry(meshes, settings);
     const Camera camera = resolveCamera(settings, geometry.bounds);
     const ResolvedLighting lighting = resolveLighting(settings, geometry.bounds);
+    std::vector<uint32_t> triangleOf[2];
+    for (size_t t = 0; t < geometry.triangles.size(); ++t)
+      triangleOf[geometry.materials[geometry.materialSlot[t]].glassLike ? kGlassGeometry : kOpaqueGeometry]
+          .push_back(uint32_t(t));
     errors_.last.clear();
-    SceneHandle scene(device_, geometry);
+    SceneHandle scene(device_, geometry, triangleOf);
     if (!errors_.last.empty()) throw std::runtime_error("render: " + errors_.last);
     const auto built = Clock::now();
 
     Image image(settings.width, settings.height);
-    const FrameContext frame{geometry, settings, camera, lighting, scene.get()};
+    const FrameContext frame{geometry, settings, camera, lighting, triangleOf, !triangleOf[kGlassGeometry].empty(),
+                             scene.get()};
     const int tilesX = (settings.width + kTileWidth - 1) / kTileWidth;
     const int tilesY = (settings.height + kTileHeight - 1) / kTileHeight;
     tbb::combinable<size_t> nonFinite([] { return size_t(0); });

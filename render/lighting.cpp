@@ -29,6 +29,25 @@ float highlightRolloff(float x) {
   return x <= knee ? x : knee + room * (1.0f - std::exp(-(x - knee) / room));
 }
 
+Eigen::Vector3f glassInterface(const ResolvedLighting& lighting, const Material& material,
+                               const Eigen::Vector3f& normal, const Eigen::Vector3f& toViewer,
+                               Eigen::Vector3f& transmittance) {
+  const float nDotV = std::clamp(normal.dot(toViewer), 0.0f, 1.0f);
+  const float m = 1.0f - nDotV, m2 = m * m;
+  const float reflectance = 0.04f + 0.96f * (m2 * m2 * m);
+  // A quarter of the body colour per crossing: a bowl (4 crossings) reads clearly
+  // tinted without going dark.
+  const Eigen::Vector3f tint = Eigen::Vector3f::Constant(0.75f) + 0.25f * material.baseColor;
+  transmittance = (1.0f - reflectance) * tint;
+  const Eigen::Vector3f reflected = 2.0f * normal.dot(toViewer) * normal - toViewer;
+  const Eigen::Vector3f& l = lighting.sunDirection;
+  const Eigen::Vector3f h = (l + toViewer).normalized();
+  const float e = specularExponent(material.roughness);
+  const float highlight = (e + 8.0f) / (8.0f * std::numbers::pi_v<float>) *
+                          std::pow(std::max(normal.dot(h), 0.0f), e) * std::max(normal.dot(l), 0.0f);
+  return reflectance * backgroundRadiance(lighting, reflected) + (0.04f * highlight) * lighting.sunRadiance;
+}
+
 float specularExponent(float roughness) {
   const float r = std::clamp(roughness, 0.05f, 1.0f);
   return std::max(2.0f / (r * r * r * r) - 2.0f, 1.0f);

@@ -50,6 +50,15 @@ Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& m
                              const Eigen::Vector3f& albedo, const Eigen::Vector3f& normal,
                              const Eigen::Vector3f& toViewer, float sunVisible, float skyVisible);
 
+// One crossing of a glass-like surface (Material::glassLike): returns the radiance it
+// reflects (sky by Schlick's Fresnel, F0 = 0.04, plus the sun's highlight) and sets
+// `transmittance`, the per-channel fraction of what lies behind that shows through.
+// Rays continue straight: for thin walls (a bowl, a pane) the in and out refractions
+// cancel, so only the small sideways shift is lost.
+Eigen::Vector3f glassInterface(const ResolvedLighting& lighting, const Material& material,
+                               const Eigen::Vector3f& normal, const Eigen::Vector3f& toViewer,
+                               Eigen::Vector3f& transmittance);
+
 // Identity below 0.8, then an exponential shoulder that approaches 1 (per channel).
 float highlightRolloff(float linear);
 

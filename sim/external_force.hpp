@@ -26,6 +26,15 @@ public:
   virtual double dampingRateBound(const Body& body) const { return 0; }
   // Energy stored in this force (a penalty potential), J; 0 if not tracked.
   virtual double potentialEnergy(std::span<const Body> bodies) const { return 0; }
+  // Kinetic plus gravitational energy of rigid bodies this source moves, J (so the
+  // stability monitor sees energy exchanged with them), and the work it has done on
+  // the world from outside (a scripted path injects energy), J.
+  virtual double rigidEnergy() const { return 0; }
+  virtual double injectedWork() const { return 0; }
+  // Called once per step after the deformable bodies are integrated: advance any
+  // state of its own (a rigid projectile, a scripted path) by h, consistently with the
+  // forces it applied in this step's addForces.
+  virtual void advance(std::span<const Body> bodies, double time, double h) {}
 };
 
 // Work done after each integration step (fracture and remeshing).

@@ -58,8 +58,9 @@ void StabilityMonitor::check(const World& w) const {
         stop(w, "non-finite position or velocity at node " + std::to_string(n) + " of body '" + body.name + "'");
   }
   if (energyCheckInterval > 0 && w.steps % energyCheckInterval == 0) {
-    const double total = w.energies().total();
-    if (!std::isfinite(total) || total - referenceEnergy_ > runawayFactor * energyScale_) {
+    const Energies e = w.energies();
+    const double total = e.total();
+    if (!std::isfinite(total) || total - e.injected - referenceEnergy_ > runawayFactor * energyScale_) {
       std::ostringstream s;
       s.precision(4);
       s << "runaway energy: total " << total << " J against " << referenceEnergy_ << " J at the start (scale "

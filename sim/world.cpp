@@ -159,6 +159,10 @@ void World::stepBy(double h) {
       }
     }
   }
+  {
+    ScopedStage t(times, "contact");
+    for (auto& ext : externalForces) ext->advance(bodies, time, h);
+  }
   time += h;
   ++steps;
   {
@@ -189,7 +193,10 @@ Energies World::energies() const {
     for (std::size_t el = 0; el < m.elementCount(); ++el)
       e.elastic += elementEnergy(deformationGradient(m, el), m.volume[el], bodies[b].material);
   }
-  for (const auto& ext : externalForces) e.contact += ext->potentialEnergy(bodies);
+  for (const auto& ext : externalForces) {
+    e.contact += ext->potentialEnergy(bodies) + ext->rigidEnergy();
+    e.injected += ext->injectedWork();
+  }
   return e;
 }
 

@@ -16,7 +16,8 @@ struct Energies {
   double kinetic = 0;   // J
   double elastic = 0;   // J, from the last force pass
   double gravity = 0;   // J, -sum m g.x (relative to the origin)
-  double contact = 0;   // J, penalty potentials that report one
+  double contact = 0;   // J, penalty potentials and rigid bodies that report one
+  double injected = 0;  // J, work done on the world by scripted (kinematic) motion
   double total() const { return kinetic + elastic + gravity + contact; }
 };
 

@@ -88,7 +88,7 @@ double uniformStretchSeparation(const GridSpec& g, const Material& m, double str
 
 GridSpec irregularBar() {
   GridSpec g;
-  g.nx = 12, g.ny = 3, g.nz = 3;
+  g.nx = std::getenv("NX") ? std::atoi(std::getenv("NX")) : 12; g.ny = g.nz = std::getenv("NY") ? std::atoi(std::getenv("NY")) : 3;
   g.h = 0.04;  // a 0.48 m x 0.12 m x 0.12 m bar of 648 elements
   g.jitter = 0.2;
   g.seed = 17;
@@ -103,26 +103,62 @@ double angleToAxisDegrees(const Vec3& normal, const Vec3& axis) {
   return std::acos(std::min(1.0, std::abs(normal.normalized().dot(axis)))) * 180 / kPi;
 }
 
+// A free bar set in motion with the velocity field v = rate (s - L/2) axis (its halves
+// flying apart). Tension builds everywhere until unloading waves from the free ends meet
+// in the middle, so the middle is loaded the most.
+struct FlyingApartBar {
+  World world;
+  FractureStage* stage = nullptr;
+  Vec3 axis;
+  double length;
+  MeshReference reference;
+  GridSpec grid;
+
+  FlyingApartBar(const GridSpec& g, const Material& m, double rate, const FractureSettings& settings) : grid(g) {
+    axis = g.rotation * Vec3::UnitX();
+    length = g.nx * g.h;
+    Body body;
+    body.name = "bar";
+    body.material = m;
+    body.mesh = testing::buildGridMesh(g, m);
+    for (std::size_t n = 0; n < body.mesh.nodeCount(); ++n)
+      body.mesh.velocity[n] = rate * (alongAxis(body.mesh.material[n]) - length / 2) * axis;
+    reference = referenceOf(body.mesh, m.density);
+    world.bodies.push_back(std::move(body));
+    world.gravity = Vec3::Zero();
+    auto s = std::make_unique<FractureStage>(settings);
+    stage = s.get();
+    world.postStepStages.push_back(std::move(s));
+    world.initialize();
+  }
+  double alongAxis(const Vec3& materialPosition) const { return axis.dot(materialPosition - grid.offset); }
+};
+
 TEST(FractureStage, BarPulledApartCracksAcrossItsAxis) {
   const GridSpec g = irregularBar();
   // Toughness: what a uniform 1% stretch would produce, so the bar breaks at about 1%.
   const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);
-  PulledBar bar(g, barMaterial(tau), 0.2);
+  FractureSettings settings;
+  settings.remesh.minVolumeFraction = std::getenv("MVF") ? std::atof(std::getenv("MVF")) : 0.01;
+  const double rate = std::getenv("RATE") ? std::atof(std::getenv("RATE")) : 6.0;
+  FlyingApartBar bar(g, barMaterial(tau), rate, settings);
   std::size_t pieces = 1;
-  while (bar.world.time < 0.1 && pieces < 2) {
-    bar.step();
-    if (bar.world.steps % 20 == 0) pieces = fragments(bar.world.bodies[0].mesh).size();
+  std::cout << "dt0 " << bar.world.timeStep() << "\n";
+  while (bar.world.time < (std::getenv("TEND") ? std::atof(std::getenv("TEND")) : 0.01) && pieces < 2) {
+    bar.world.step();
+    if (bar.world.steps % 10 == 0) pieces = fragments(bar.world.bodies[0].mesh).size();
   }
   const FractureFrame frame = bar.stage->takeFrame();
-  ASSERT_FALSE(frame.events.empty()) << "no fracture by strain " << bar.strain();
+  ASSERT_FALSE(frame.events.empty()) << "no fracture by t = " << bar.world.time;
   const FractureEvent& first = frame.events.front();
   // The first crack opens across the axis: 10 degrees allows for the irregular mesh.
-  EXPECT_LE(angleToAxisDegrees(first.normal, bar.axis), 10.0) << "strain " << bar.strain();
+  EXPECT_LE(angleToAxisDegrees(first.normal, bar.axis), 10.0);
   int across = 0;
-  for (const FractureEvent& e : frame.events) across += angleToAxisDegrees(e.normal, bar.axis) <= 10.0;
-  std::cout << "events " << frame.events.size() << " across " << across << " pieces " << pieces << " strain "
-            << bar.strain() << " first at " << first.time << " s, v+/tau " << first.separation / tau << "\n";
-  EXPECT_GE(pieces, 2u) << "the bar did not separate by strain " << bar.strain();
+  for (const FractureEvent& e : frame.events) { across += angleToAxisDegrees(e.normal, bar.axis) <= 10.0;
+    const auto& mm = bar.world.bodies[0].mesh;
+    std::cout << "  ev t " << e.time << " node " << e.node << " s " << bar.alongAxis(mm.material[e.node]) << " ang " << angleToAxisDegrees(e.normal, bar.axis) << " ratio " << e.separation / tau << " bis " << e.bisections << " added " << e.elementsAdded << "\n"; }
+  std::cout << "events " << frame.events.size() << " across " << across << " pieces " << pieces << " t " << bar.world.time << " dt " << bar.world.timeStep() << " steps " << bar.world.steps << "\n";
+  EXPECT_GE(pieces, 2u) << "the bar did not separate by t = " << bar.world.time;
   const std::vector<std::string> bad = checkMeshInvariants(bar.world.bodies[0].mesh, bar.reference);
   EXPECT_TRUE(bad.empty()) << bad.front();
 }

@@ -1,0 +1,155 @@
+#include "collide/broad_phase.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <algorithm>
+
+namespace fracture::collide {
+
+using sim::Vec3;
+
+bool shareNode(const sim::TetMesh& mesh, int32_t e, int32_t f) {
+  const sim::Tet& a = mesh.elements[e];
+  const sim::Tet& b = mesh.elements[f];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (a[i] == b[j]) return true;
+  return false;
+}
+
+namespace {
+
+struct Box {
+  Vec3 lo, hi;
+};
+
+Box elementBox(const sim::TetMesh& m, int32_t e, double margin) {
+  const sim::Tet& t = m.elements[e];
+  Box b{m.world[t[0]], m.world[t[0]]};
+  for (int i = 1; i < 4; ++i) {
+    b.lo = b.lo.cwiseMin(m.world[t[i]]);
+    b.hi = b.hi.cwiseMax(m.world[t[i]]);
+  }
+  b.lo.array() -= margin;
+  b.hi.array() += margin;
+  return b;
+}
+
+bool overlap(const Box& x, const Box& y) {
+  return (x.lo.array() <= y.hi.array()).all() && (y.lo.array() <= x.hi.array()).all();
+}
+
+// A leaf of the FCL tree whose world box is set directly (STACK.md: the fast path; the
+// geometry is a placeholder FCL never looks at in a broad-phase-only query).
+class ElementObject : public fcl::CollisionObjectd {
+public:
+  ElementObject(const std::shared_ptr<fcl::CollisionGeometryd>& g, ElementRef ref)
+      : fcl::CollisionObjectd(g), ref(ref) {}
+  void setBox(const Box& b) {
+    aabb.min_ = b.lo;
+    aabb.max_ = b.hi;
+  }
+  ElementRef ref;
+};
+
+struct Collector {
+  std::span<const sim::Body> bodies;
+  std::vector<CandidatePair>* pairs;
+};
+
+bool collect(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* c = static_cast<Collector*>(data);
+  ElementRef a = static_cast<ElementObject*>(o1)->ref;
+  ElementRef b = static_cast<ElementObject*>(o2)->ref;
+  if (b < a) std::swap(a, b);
+  if (a.body == b.body && (a.element == b.element || shareNode(c->bodies[a.body].mesh, a.element, b.element)))
+    return false;
+  c->pairs->push_back({a, b});
+  return false;  // never stop early
+}
+
+}  // namespace
+
+std::vector<CandidatePair> bruteForcePairs(std::span<const sim::Body> bodies, const BroadPhaseInput& input,
+                                           double margin) {
+  std::vector<ElementRef> refs;
+  std::vector<Box> boxes;
+  for (std::size_t b = 0; b < input.elements.size(); ++b)
+    for (int32_t e : input.elements[b]) {
+      refs.push_back({int32_t(b), e});
+      boxes.push_back(elementBox(bodies[b].mesh, e, margin));
+    }
+  std::vector<CandidatePair> pairs;
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    for (std::size_t j = i + 1; j < refs.size(); ++j) {
+      const ElementRef a = refs[i], b = refs[j];
+      if (a.body == b.body && (!input.selfContact[a.body] || shareNode(bodies[a.body].mesh, a.element, b.element)))
+        continue;
+      if (overlap(boxes[i], boxes[j])) pairs.push_back({a, b});
+    }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+struct FclBroadPhase::Trees {
+  std::shared_ptr<fcl::CollisionGeometryd> placeholder = std::make_shared<fcl::Sphered>(0.0);
+  std::vector<std::vector<std::unique_ptr<ElementObject>>> objects;  // [body]
+  std::vector<std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd>> managers;
+  bool registered = false;
+};
+
+FclBroadPhase::FclBroadPhase() : trees_(std::make_unique<Trees>()) {}
+FclBroadPhase::~FclBroadPhase() = default;
+FclBroadPhase::FclBroadPhase(FclBroadPhase&&) noexcept = default;
+FclBroadPhase& FclBroadPhase::operator=(FclBroadPhase&&) noexcept = default;
+
+void FclBroadPhase::reset() {
+  auto placeholder = trees_->placeholder;
+  trees_ = std::make_unique<Trees>();
+  trees_->placeholder = placeholder;
+}
+
+std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> bodies, const BroadPhaseInput& input,
+                                                    double margin) {
+  Trees& t = *trees_;
+  const std::size_t nb = input.elements.size();
+  if (!t.registered || t.objects.size() != nb) {
+    reset();
+    Trees& fresh = *trees_;
+    fresh.objects.resize(nb);
+    fresh.managers.resize(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::vector<fcl::CollisionObjectd*> raw;
+      for (int32_t e : input.elements[b]) {
+        auto o = std::make_unique<ElementObject>(fresh.placeholder, ElementRef{int32_t(b), e});
+        o->setBox(elementBox(bodies[b].mesh, e, margin));
+        raw.push_back(o.get());
+        fresh.objects[b].push_back(std::move(o));
+      }
+      fresh.managers[b] = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+      fresh.managers[b]->registerObjects(raw);
+      fresh.managers[b]->setup();
+    }
+    fresh.registered = true;
+  } else {
+    for (std::size_t b = 0; b < nb; ++b) {
+      for (auto& o : t.objects[b]) o->setBox(elementBox(bodies[b].mesh, o->ref.element, margin));
+      t.managers[b]->update();
+    }
+  }
+  Trees& u = *trees_;
+  std::vector<CandidatePair> pairs;
+  Collector c{bodies, &pairs};
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (u.objects[b].empty()) continue;
+    if (input.selfContact[b]) u.managers[b]->collide(&c, collect);
+    for (std::size_t o = b + 1; o < nb; ++o)
+      if (!u.objects[o].empty()) u.managers[b]->collide(u.managers[o].get(), &c, collect);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+}  // namespace fracture::collide
