@@ -6,8 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace fracture::sim {
 
@@ -91,7 +89,6 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     const NodeSplit split = splitNode(mesh, mat, c.node, p.direction, settings.remesh);
     if (!split.split) {
       ++stats.splitsRejected;
-      if (std::getenv("FDEBUG")) fprintf(stderr, "reject node %d: %s (v/tau %g)\n", c.node, split.reason.c_str(), p.value / tau);
       continue;
     }
     changed = true;

@@ -30,8 +30,10 @@ struct RemeshSettings {
   double snapDistance = 5e-3;     // m, paper sec. 4.3
   double snapAngle = 0.1;         // rad, paper sec. 4.3
   // Smallest volume of a produced element relative to its pre-split parent (not in the
-  // paper; 0 disables the guard, leaving only the two snapping thresholds).
-  double minVolumeFraction = 0.01;
+  // paper; 0 disables the guard, leaving only the two snapping thresholds). Slivers set
+  // the stable time step: measured on a pulled bar, 0.01 let the automatic step fall
+  // 1000-fold within a few dozen splits, 0.1 about 20-fold.
+  double minVolumeFraction = 0.1;
 };
 
 struct NodeSplit {

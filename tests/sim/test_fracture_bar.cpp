@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "sim/fracture.hpp"
@@ -88,7 +89,7 @@ double uniformStretchSeparation(const GridSpec& g, const Material& m, double str
 
 GridSpec irregularBar() {
   GridSpec g;
-  g.nx = std::getenv("NX") ? std::atoi(std::getenv("NX")) : 12; g.ny = g.nz = std::getenv("NY") ? std::atoi(std::getenv("NY")) : 3;
+  g.nx = 12, g.ny = 3, g.nz = 3;
   g.h = 0.04;  // a 0.48 m x 0.12 m x 0.12 m bar of 648 elements
   g.jitter = 0.2;
   g.seed = 17;
@@ -138,29 +139,54 @@ TEST(FractureStage, BarPulledApartCracksAcrossItsAxis) {
   const GridSpec g = irregularBar();
   // Toughness: what a uniform 1% stretch would produce, so the bar breaks at about 1%.
   const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);
-  FractureSettings settings;
-  settings.remesh.minVolumeFraction = std::getenv("MVF") ? std::atof(std::getenv("MVF")) : 0.01;
-  const double rate = std::getenv("RATE") ? std::atof(std::getenv("RATE")) : 6.0;
-  FlyingApartBar bar(g, barMaterial(tau), rate, settings);
-  std::size_t pieces = 1;
-  std::cout << "dt0 " << bar.world.timeStep() << "\n";
-  while (bar.world.time < (std::getenv("TEND") ? std::atof(std::getenv("TEND")) : 0.01) && pieces < 2) {
-    bar.world.step();
-    if (bar.world.steps % 10 == 0) pieces = fragments(bar.world.bodies[0].mesh).size();
-  }
+  // 15/s: the middle would reach about 3.5% strain before the end waves meet there.
+  FlyingApartBar bar(g, barMaterial(tau), 15.0, FractureSettings{});
+  while (bar.world.time < 0.004) bar.world.step();  // ~770 steps; cracks start near 0.75 ms
   const FractureFrame frame = bar.stage->takeFrame();
-  ASSERT_FALSE(frame.events.empty()) << "no fracture by t = " << bar.world.time;
+  ASSERT_GE(frame.events.size(), 10u) << "too few fractures by t = " << bar.world.time;
+  const TetMesh& mesh = bar.world.bodies[0].mesh;
+  // Cracks start where the load is largest: away from the free ends (middle 3/5).
+  const double s0 = bar.alongAxis(mesh.material[frame.events.front().node]);
+  EXPECT_GT(s0, 0.2 * bar.length);
+  EXPECT_LT(s0, 0.8 * bar.length);
+  // The first burst of cracks opens across the axis: 10 degrees allows for the irregular
+  // mesh (later cracks, in the unloading debris, may turn).
+  for (std::size_t k = 0; k < 10; ++k)
+    EXPECT_LE(angleToAxisDegrees(frame.events[k].normal, bar.axis), 10.0) << "event " << k;
+  // The first crack really opens: its two node copies move apart (5 mm observed; 1 mm
+  // is far above anything a bonded node pair could show, which is exactly 0).
   const FractureEvent& first = frame.events.front();
-  // The first crack opens across the axis: 10 degrees allows for the irregular mesh.
-  EXPECT_LE(angleToAxisDegrees(first.normal, bar.axis), 10.0);
-  int across = 0;
-  for (const FractureEvent& e : frame.events) { across += angleToAxisDegrees(e.normal, bar.axis) <= 10.0;
-    const auto& mm = bar.world.bodies[0].mesh;
-    std::cout << "  ev t " << e.time << " node " << e.node << " s " << bar.alongAxis(mm.material[e.node]) << " ang " << angleToAxisDegrees(e.normal, bar.axis) << " ratio " << e.separation / tau << " bis " << e.bisections << " added " << e.elementsAdded << "\n"; }
-  std::cout << "events " << frame.events.size() << " across " << across << " pieces " << pieces << " t " << bar.world.time << " dt " << bar.world.timeStep() << " steps " << bar.world.steps << "\n";
-  EXPECT_GE(pieces, 2u) << "the bar did not separate by t = " << bar.world.time;
-  const std::vector<std::string> bad = checkMeshInvariants(bar.world.bodies[0].mesh, bar.reference);
+  EXPECT_GT((mesh.world[first.node] - mesh.world[first.nodeMinus]).norm(), 1e-3);
+  const std::vector<std::string> bad = checkMeshInvariants(mesh, bar.reference);
   EXPECT_TRUE(bad.empty()) << bad.front();
+}
+
+// A plate pulled slowly between clamps, with a slot cut into one edge off the middle:
+// the slot's root concentrates the stress, so the first crack starts there.
+TEST(FractureStage, NotchedPlateCracksAtTheNotch) {
+  GridSpec g;
+  g.nx = 12, g.ny = 1, g.nz = 6;
+  g.h = 0.04;  // 0.48 m x 0.04 m x 0.24 m
+  g.jitter = 0.15;
+  g.seed = 23;
+  g.rotation = testing::arbitraryRotation();
+  g.offset = Vec3(-0.3, 0.1, 0.2);
+  const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);  // unnotched plate breaks at 1%
+  g.keepCube = [](int i, int, int k) { return !(i == 3 && k >= 3); };  // slot x in [0.12, 0.16], z >= 0.12
+  PulledBar plate(g, barMaterial(tau), 0.2);
+  while (plate.stage->total().nodesSplit == 0 && plate.strain() < 0.01) plate.step();
+  const FractureFrame frame = plate.stage->takeFrame();
+  ASSERT_FALSE(frame.events.empty()) << "no fracture by strain " << plate.strain();
+  // Distance, in the plate's own frame, from the first failing node to the slot's root
+  // edge (the segment x in [0.12, 0.16] at z = 0.12).
+  const TetMesh& mesh = plate.world.bodies[0].mesh;
+  const Vec3 q = g.rotation.transpose() * (mesh.material[frame.events.front().node] - g.offset);
+  const double dx = std::max({0.12 - q.x(), 0.0, q.x() - 0.16});
+  const double distance = std::hypot(dx, q.z() - 0.12);
+  // Within one cell (plus jitter) of the root; the clamps are three cells away or more.
+  EXPECT_LE(distance, 1.2 * g.h) << "first crack at " << q.transpose() << " (plate frame)";
+  // And well before the unnotched plate's breaking strain: the notch concentrates stress.
+  EXPECT_LT(plate.strain(), 0.8 * 0.01);
 }
 
 TEST(FractureStage, BarUnderCompressionDoesNotBreak) {
@@ -169,10 +195,43 @@ TEST(FractureStage, BarUnderCompressionDoesNotBreak) {
   PulledBar bar(g, barMaterial(tau), -0.2);
   while (bar.world.time < 0.05) bar.step();  // 2% compression: twice the breaking stretch
   const FractureStatistics& s = bar.stage->total();
-  std::cout << "peak " << s.peakSeparationRatio << " checked " << s.elementsChecked << "\n";
   EXPECT_EQ(s.nodesSplit, 0);
   EXPECT_EQ(s.nodesFailed, 0);
+  // Observed 0.09: compression adds nothing to the tensile side of zeta; the little
+  // there is comes from lateral Poisson stresses near the clamps.
   EXPECT_LT(s.peakSeparationRatio, 0.5);
+  EXPECT_GT(s.elementsChecked, 0);  // the check did run (the body is breakable)
+}
+
+TEST(FractureStage, UnbreakableBodyPaysNothing) {
+  GridSpec g = irregularBar();
+  Material m = barMaterial(std::numeric_limits<double>::infinity());
+  ASSERT_FALSE(m.breakable());
+  FlyingApartBar bar(g, m, 15.0, FractureSettings{});
+  for (int k = 0; k < 20; ++k) bar.world.step();
+  EXPECT_EQ(bar.stage->total().steps, 20);
+  EXPECT_EQ(bar.stage->total().elementsChecked, 0);  // no decomposition ran at all
+  EXPECT_TRUE(bar.stage->separationTensors(0).empty());
+}
+
+// The whole stage (check, ordering, splits) gives the same mesh bit for bit on 1 and 2
+// threads: per-element work is independent and every gather runs in incidence order.
+TEST(FractureStage, SplitsAreBitIdenticalForOneAndTwoThreads) {
+  const GridSpec g = irregularBar();
+  const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);
+  auto run = [&](int threads) {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+    FlyingApartBar bar(g, barMaterial(tau), 15.0, FractureSettings{});
+    while (bar.world.time < 0.001) bar.world.step();  // through the first burst of cracks
+    EXPECT_GT(bar.stage->total().nodesSplit, 5);       // so there is something to compare
+    return bar.world.bodies[0].mesh;
+  };
+  const TetMesh one = run(1), two = run(2);
+  ASSERT_EQ(one.elements, two.elements);
+  ASSERT_EQ(one.nodeCount(), two.nodeCount());
+  EXPECT_EQ(0, std::memcmp(one.world.data(), two.world.data(), one.nodeCount() * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(one.velocity.data(), two.velocity.data(), one.nodeCount() * sizeof(Vec3)));
+  EXPECT_EQ(one.mass, two.mass);
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ TEST(Remesh, ManyRandomCutsKeepEveryInvariantAndNoSlivers) {
   MeshReference ref = referenceOf(mesh, m.density);
   ref.volumeFloor = 0;
   const double area0 = originalSurfaceArea(mesh);
-  RemeshSettings settings;  // paper's 5 mm and 0.1 rad, 1% volume guard
+  RemeshSettings settings;  // paper's 5 mm and 0.1 rad, 10% volume guard
   int splits = 0, snapped = 0;
   for (int cut = 0; cut < 150; ++cut) {
     const int32_t node = std::uniform_int_distribution<int32_t>(0, int32_t(mesh.nodeCount()) - 1)(rng);
