@@ -4,7 +4,8 @@
 # makeRenderer() reports a backend that was left out.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT FRACTURE_WITH_EMBREE)
-  list(REMOVE_ITEM RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/embree_renderer.cpp)
+  list(REMOVE_ITEM RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/embree_renderer.cpp
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/embree_scene.cpp)
 endif()
 if(NOT FRACTURE_WITH_OSMESA)
   list(REMOVE_ITEM RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/osmesa_renderer.cpp

@@ -9,6 +9,7 @@
 // spp x (1 camera + 1 shadow + aoSamples occlusion) rays per pixel.
 
 #include "render/camera.hpp"
+#include "render/embree_scene.hpp"
 #include "render/lighting.hpp"
 #include "render/render_geometry.hpp"
 #include "render/renderer.hpp"
@@ -57,63 +58,11 @@ void embreeErrorHandler(void* userPtr, RTCError code, const char* message) {
 // What a camera ray found, in one lane of a packet.
 struct SurfaceHit {
   enum Kind : uint8_t { None, Mesh, Ground } kind = None;
-  Eigen::Vector3f position;       // world, m
-  Eigen::Vector3f geometricNormal; // unit, facing the ray origin
-  Eigen::Vector3f shadingNormal;   // unit, same hemisphere as geometricNormal
-  Eigen::Vector3f albedo;
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();         // world, m
+  Eigen::Vector3f geometricNormal = Eigen::Vector3f::UnitZ();  // unit, facing the ray origin
+  Eigen::Vector3f shadingNormal = Eigen::Vector3f::UnitZ();    // unit, same hemisphere as geometricNormal
+  Eigen::Vector3f albedo = Eigen::Vector3f::Zero();
   uint16_t material = 0;
-};
-
-// Glass is invisible to shadow and occlusion rays: it lets light through, and a
-// black shadow under a glass bowl would read as solid.
-void ignoreForOcclusion(const RTCFilterFunctionNArguments* args) {
-  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
-}
-
-// Geometry ids in the Embree scene; primitive ids index triangleOf[id].
-enum GeometryId : unsigned { kOpaqueGeometry = 0, kGlassGeometry = 1 };
-
-class SceneHandle {
- public:
-  // triangleOf[g] lists the RenderGeometry triangles of Embree geometry g.
-  SceneHandle(RTCDevice device, const RenderGeometry& geometry, const std::vector<uint32_t> (&triangleOf)[2])
-      : scene_(rtcNewScene(device)) {
-    if (!scene_) throw std::runtime_error("render: embree could not create a scene");
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);  // no leaks through shared crack edges
-    for (unsigned g : {kOpaqueGeometry, kGlassGeometry}) {
-      if (triangleOf[g].empty()) continue;
-      RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-          mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), geometry.vertices.size()));
-      auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-          mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), triangleOf[g].size()));
-      if (!vertices || !indices) {
-        rtcReleaseGeometry(mesh);
-        throw std::runtime_error("render: embree could not allocate geometry buffers");
-      }
-      for (size_t v = 0; v < geometry.vertices.size(); ++v) {
-        // Unreferenced NaN vertices stay in the buffer; zero them so Embree never sees NaN.
-        const Eigen::Vector3f p = geometry.vertices[v].allFinite() ? geometry.vertices[v] : Eigen::Vector3f::Zero();
-        vertices[3 * v + 0] = p.x();
-        vertices[3 * v + 1] = p.y();
-        vertices[3 * v + 2] = p.z();
-      }
-      for (size_t i = 0; i < triangleOf[g].size(); ++i)
-        for (int k = 0; k < 3; ++k) indices[3 * i + k] = geometry.triangles[triangleOf[g][i]][k];
-      if (g == kGlassGeometry) rtcSetGeometryOccludedFilterFunction(mesh, ignoreForOcclusion);
-      rtcCommitGeometry(mesh);
-      rtcAttachGeometryByID(scene_, mesh, g);
-      rtcReleaseGeometry(mesh);
-    }
-    rtcCommitScene(scene_);
-  }
-  ~SceneHandle() { rtcReleaseScene(scene_); }
-  SceneHandle(const SceneHandle&) = delete;
-  SceneHandle& operator=(const SceneHandle&) = delete;
-  RTCScene get() const { return scene_; }
-
- private:
-  RTCScene scene_;
 };
 
 // Everything one frame's tracing needs, read-only and shared by all tiles.
@@ -387,7 +336,7 @@ class EmbreeRenderer final : public Renderer {
       triangleOf[geometry.materials[geometry.materialSlot[t]].glassLike ? kGlassGeometry : kOpaqueGeometry]
           .push_back(uint32_t(t));
     errors_.last.clear();
-    SceneHandle scene(device_, geometry, triangleOf);
+    EmbreeScene scene(device_, geometry, triangleOf);
     if (!errors_.last.empty()) throw std::runtime_error("render: " + errors_.last);
     const auto built = Clock::now();
 

@@ -35,9 +35,9 @@ Eigen::Vector3f glassInterface(const ResolvedLighting& lighting, const Material&
   const float nDotV = std::clamp(normal.dot(toViewer), 0.0f, 1.0f);
   const float m = 1.0f - nDotV, m2 = m * m;
   const float reflectance = 0.04f + 0.96f * (m2 * m2 * m);
-  // A quarter of the body colour per crossing: a bowl (4 crossings) reads clearly
+  // A third of the body colour per crossing: a bowl (4 crossings) reads clearly
   // tinted without going dark.
-  const Eigen::Vector3f tint = Eigen::Vector3f::Constant(0.75f) + 0.25f * material.baseColor;
+  const Eigen::Vector3f tint = Eigen::Vector3f::Constant(0.65f) + 0.35f * material.baseColor;
   transmittance = (1.0f - reflectance) * tint;
   const Eigen::Vector3f reflected = 2.0f * normal.dot(toViewer) * normal - toViewer;
   const Eigen::Vector3f& l = lighting.sunDirection;
@@ -124,16 +124,7 @@ Eigen::Vector3f shadeSurface(const ResolvedLighting& lighting, const Material& m
                                           std::pow(nDotH, e) * nDotL * sunVisible
                                     : 0.0f;
 
-  if (!material.glassLike) return albedo.cwiseProduct(irradiance) + lighting.sunRadiance * highlight;
-
-  // Glass: most light passes through (we see a dim tint of what lies behind), the rest
-  // is the reflected sky, strongest at grazing angles (Schlick, F0 = 0.04).
-  const float nDotV = std::clamp(normal.dot(toViewer), 0.0f, 1.0f);
-  const float reflectance = 0.04f + 0.96f * std::pow(1.0f - nDotV, 5.0f);
-  const Eigen::Vector3f reflected = 2.0f * normal.dot(toViewer) * normal - toViewer;
-  const Eigen::Vector3f sky = backgroundRadiance(lighting, reflected) * skyVisible;
-  return (1.0f - reflectance) * 0.35f * albedo.cwiseProduct(irradiance) + reflectance * sky +
-         lighting.sunRadiance * highlight;
+  return albedo.cwiseProduct(irradiance) + lighting.sunRadiance * highlight;
 }
 
 }  // namespace fracture::render

@@ -41,7 +41,7 @@ Eigen::Vector3f groundAlbedo(const ResolvedLighting& lighting, const Material& g
 // 0 near the scene, 1 far away: how much of the floor colour is replaced by the horizon.
 float floorFade(const ResolvedLighting& lighting, const Eigen::Vector3f& x_world);
 
-// Outgoing radiance of a surface point.
+// Outgoing radiance of an opaque surface point (glass goes through glassInterface).
 // normal      unit shading normal, facing the viewer
 // toViewer    unit, from the point towards the eye
 // sunVisible  fraction of the sun disc seen (0..1, from shadow rays)

@@ -141,13 +141,19 @@ class OsMesaRenderer final : public Renderer {
     // Unindexed corners: normals are per corner (crisp creases), so vertices cannot be shared.
     std::vector<float> vertices;
     vertices.reserve((geometry.triangles.size() * 3 + 6) * kFloatsPerVertex);
-    for (size_t t = 0; t < geometry.triangles.size(); ++t) {
-      const Material& m = geometry.materials[geometry.materialSlot[t]];
-      for (int k = 0; k < 3; ++k)
-        appendVertex(vertices, geometry.vertices[geometry.triangles[t][k]], geometry.cornerNormals[3 * t + k],
-                     m.baseColor, m, false);
-    }
+    // Order: opaque triangles (also drawn into the shadow map), glass, floor.
+    for (bool glass : {false, true})
+      for (size_t t = 0; t < geometry.triangles.size(); ++t) {
+        const Material& m = geometry.materials[geometry.materialSlot[t]];
+        if (m.glassLike != glass) continue;
+        for (int k = 0; k < 3; ++k)
+          appendVertex(vertices, geometry.vertices[geometry.triangles[t][k]], geometry.cornerNormals[3 * t + k],
+                       m.baseColor, m, false);
+      }
     const auto meshVertices = GLsizei(vertices.size() / kFloatsPerVertex);
+    GLsizei opaqueVertices = 0;
+    for (size_t t = 0; t < geometry.triangles.size(); ++t)
+      opaqueVertices += geometry.materials[geometry.materialSlot[t]].glassLike ? 0 : 3;
     if (lighting.groundEnabled) {
       // The floor is a square reaching the fade-out radius; past it only the horizon shows.
       const Material& g = geometry.materials[size_t(SurfaceTag::Ground)];
@@ -185,7 +191,7 @@ class OsMesaRenderer final : public Renderer {
     glPolygonOffset(2.0f, 4.0f);  // slope-scaled bias: no acne on surfaces lit at grazing angles
     glUseProgram(shadowProgram_);
     setUniform(shadowProgram_, "lightFromWorld", lightFromWorld);
-    if (meshVertices > 0) glDrawArrays(GL_TRIANGLES, 0, meshVertices);
+    if (opaqueVertices > 0) glDrawArrays(GL_TRIANGLES, 0, opaqueVertices);  // glass casts no shadow (as in Embree)
     glDisable(GL_POLYGON_OFFSET_FILL);
 
     const float eyeDistance = (camera.position() - lighting.sceneCenter).norm();
@@ -232,7 +238,17 @@ class OsMesaRenderer final : public Renderer {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, shadowTexture_);
     glUniform1i(glGetUniformLocation(surfaceProgram_, "shadowMap"), 0);
-    if (allVertices > 0) glDrawArrays(GL_TRIANGLES, 0, allVertices);
+    if (opaqueVertices > 0) glDrawArrays(GL_TRIANGLES, 0, opaqueVertices);
+    if (allVertices > meshVertices) glDrawArrays(GL_TRIANGLES, meshVertices, allVertices - meshVertices);  // floor
+    if (meshVertices > opaqueVertices) {
+      // Glass last, over everything opaque: result = reflection + transmittance * behind.
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      glDrawArrays(GL_TRIANGLES, opaqueVertices, meshVertices - opaqueVertices);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
 
     if (samples > 1) {  // resolve the multisampled buffer into the single-sample one
       glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);

@@ -104,14 +104,19 @@ void main() {
   float fresnel = f0 + (1.0 - f0) * pow(1.0 - vDotH, 5.0);
   float highlight = f0 > 0.0 ? fresnel * (e + 8.0) / (8.0 * 3.14159265) * pow(nDotH, e) * nDotL * sunVisible : 0.0;
   vec3 radiance;
+  float alpha = 1.0;
   if (materialParams.z < 0.5) {
     radiance = albedo * irradiance + sunRadiance * highlight;
   } else {
+    // glassInterface() of lighting.cpp; blended over what lies behind with
+    // dst * alpha (one scalar transmittance: no per-channel blending in one pass).
     float nDotV = clamp(dot(n, toViewer), 0.0, 1.0);
     float reflectance = 0.04 + 0.96 * pow(1.0 - nDotV, 5.0);
+    vec3 tint = vec3(0.65) + 0.35 * albedo;
     vec3 reflected = 2.0 * dot(n, toViewer) * n - toViewer;
-    radiance = (1.0 - reflectance) * 0.35 * albedo * irradiance +
-               reflectance * backgroundRadiance(reflected) * skyVisible + sunRadiance * highlight;
+    float glassHighlight = (e + 8.0) / (8.0 * 3.14159265) * pow(nDotH, e) * nDotL;
+    radiance = reflectance * backgroundRadiance(reflected) + 0.04 * glassHighlight * sunRadiance;
+    alpha = (1.0 - reflectance) * dot(tint, vec3(1.0 / 3.0));
   }
   if (isGround) {
     float d = length(worldPosition.xy - sceneCenter.xy);
@@ -121,7 +126,7 @@ void main() {
   vec3 c = radiance * exposure;
   // highlightRolloff() of lighting.cpp. Applied per sample, before the MSAA resolve.
   if (rolloff) c = mix(c, 0.8 + 0.2 * (1.0 - exp(-(c - 0.8) / 0.2)), step(0.8, c));
-  fragColor = vec4(c, 1.0);
+  fragColor = vec4(c, alpha);
 }
 )";
 

@@ -50,3 +50,36 @@ TEST(Renderer, FractureFacesGetTheirOwnColour) {
 
 }  // namespace
 }  // namespace fracture::render
+
+namespace fracture::render {
+namespace {
+
+float luminance(const float* rgb) { return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2]; }
+
+TEST(Renderer, GlassShowsWhatIsBehindAndCastsNoShadow) {
+  // A pale glass ball over the floor, seen from straight above: the floor under its
+  // centre must show through, and the sun must still light it.
+  SurfaceMesh ball = testing::makeSphere({0, 0, 0.15f}, 0.1f, 3);
+  ball.material = 0;
+  RenderSettings s = testing::smallSettings(48, 48, 4);
+  s.bodyMaterials = {Material{{0.9f, 0.95f, 1.0f}, 0.1f, 0.04f, true}};
+  s.camera.mode = CameraSettings::Mode::Manual;
+  s.camera.position = {0, 0, 1.0f};
+  s.camera.lookAt = {0, 0, 0};
+  s.camera.up = {0, 1, 0};
+  s.sun.direction = {0, 0, 1};  // overhead: an opaque ball would shadow the floor under it
+  s.sky.ambientOcclusion = false;
+  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+    auto renderer = makeRenderer(backend);
+    const Image withBall = renderer->render(std::span(&ball, 1), s);
+    const Image floorOnly = renderer->render(std::span(&ball, 0), s);
+    const float ratio = luminance(withBall.pixel(24, 24)) / luminance(floorOnly.pixel(24, 24));
+    // Two crossings at normal incidence transmit ((1 - 0.04) x ~0.97 tint)^2 ~ 0.87
+    // and reflect ~0.04 of the sky; a shadowed floor would drop to ~0.3 (sky only).
+    EXPECT_GT(ratio, 0.7f) << backendName(backend);
+    EXPECT_LT(ratio, 1.05f) << backendName(backend);
+  }
+}
+
+}  // namespace
+}  // namespace fracture::render
