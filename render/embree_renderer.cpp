@@ -110,7 +110,10 @@ SurfaceHit resolveHit(const FrameContext& f, const RTCRayHit8& rh, int lane) {
     hit.geometricNormal = ng;
     hit.shadingNormal = ns;
     hit.material = f.geometry.materialSlot[prim];
-    hit.albedo = f.geometry.materials[hit.material].baseColor;
+    // Ground-tagged meshes (a table top, a ramp) get the floor's checker so motion reads on them too.
+    hit.albedo = hit.material == uint16_t(SurfaceTag::Ground)
+                     ? groundAlbedo(f.lighting, f.geometry.materials[hit.material], hit.position)
+                     : f.geometry.materials[hit.material].baseColor;
   } else {
     hit.kind = SurfaceHit::Ground;
     hit.position = origin + tGround * dir;

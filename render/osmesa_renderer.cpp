@@ -94,10 +94,11 @@ void setUniform(GLuint program, const char* name, const Eigen::Vector3f& v) {
 }
 void setUniform(GLuint program, const char* name, float f) { glUniform1f(glGetUniformLocation(program, name), f); }
 
+// kind: 0 = a mesh, 1 = the floor plane, 2 = a Ground-tagged mesh (checkered like the floor).
 void appendVertex(std::vector<float>& out, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
-                  const Eigen::Vector3f& albedo, const Material& m, bool ground) {
+                  const Eigen::Vector3f& albedo, const Material& m, float kind) {
   const float v[kFloatsPerVertex] = {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), albedo.x(), albedo.y(), albedo.z(),
-                                     m.roughness, m.specular, m.glassLike ? 1.0f : 0.0f, ground ? 1.0f : 0.0f};
+                                     m.roughness, m.specular, m.glassLike ? 1.0f : 0.0f, kind};
   out.insert(out.end(), v, v + kFloatsPerVertex);
 }
 
@@ -146,9 +147,10 @@ class OsMesaRenderer final : public Renderer {
       for (size_t t = 0; t < geometry.triangles.size(); ++t) {
         const Material& m = geometry.materials[geometry.materialSlot[t]];
         if (m.glassLike != glass) continue;
+        const float kind = geometry.materialSlot[t] == uint16_t(SurfaceTag::Ground) ? 2.0f : 0.0f;
         for (int k = 0; k < 3; ++k)
           appendVertex(vertices, geometry.vertices[geometry.triangles[t][k]], geometry.cornerNormals[3 * t + k],
-                       m.baseColor, m, false);
+                       m.baseColor, m, kind);
       }
     const auto meshVertices = GLsizei(vertices.size() / kFloatsPerVertex);
     GLsizei opaqueVertices = 0;
@@ -161,7 +163,7 @@ class OsMesaRenderer final : public Renderer {
       const Eigen::Vector2f c = lighting.sceneCenter.head<2>();
       const Eigen::Vector3f corners[4] = {{c.x() - r, c.y() - r, h}, {c.x() + r, c.y() - r, h},
                                           {c.x() + r, c.y() + r, h}, {c.x() - r, c.y() + r, h}};
-      for (int k : {0, 1, 2, 0, 2, 3}) appendVertex(vertices, corners[k], Eigen::Vector3f::UnitZ(), g.baseColor, g, true);
+      for (int k : {0, 1, 2, 0, 2, 3}) appendVertex(vertices, corners[k], Eigen::Vector3f::UnitZ(), g.baseColor, g, 1.0f);
     }
     const auto allVertices = GLsizei(vertices.size() / kFloatsPerVertex);
     glBindVertexArray(vao_);

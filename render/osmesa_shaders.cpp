@@ -16,7 +16,7 @@ const char* const kSurfaceVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 albedo;
-layout(location = 3) in vec4 material;  // roughness, specular, glassLike, isGround
+layout(location = 3) in vec4 material;  // roughness, specular, glassLike, kind (see appendVertex)
 uniform mat4 clipFromWorld;
 out vec3 worldPosition;
 out vec3 worldNormal;
@@ -81,10 +81,11 @@ void main() {
   vec3 n = normalize(worldNormal);
   if (dot(n, ng) < 0.0) n = -n;
   if (dot(n, toViewer) <= 0.0) n = ng;
-  bool isGround = materialParams.w > 0.5;
+  bool isGround = materialParams.w > 0.5 && materialParams.w < 1.5;  // the floor plane
+  bool checkered = materialParams.w > 0.5;                             // floor or Ground-tagged mesh
   vec3 albedo = baseAlbedo;
-  if (isGround) {
-    ng = n = vec3(0.0, 0.0, eye.z >= worldPosition.z ? 1.0 : -1.0);
+  if (isGround) ng = n = vec3(0.0, 0.0, eye.z >= worldPosition.z ? 1.0 : -1.0);
+  if (checkered) {
     ivec2 cell = ivec2(floor(worldPosition.xy / checkerSize));
     float sgn = ((cell.x + cell.y) & 1) != 0 ? -1.0 : 1.0;
     albedo = baseAlbedo * (1.0 + 0.5 * sgn * checkerContrast);
