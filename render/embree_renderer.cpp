@@ -5,8 +5,9 @@
 // or thread count.
 //
 // Cost per frame: the BVH is rebuilt from scratch every call (the topology changes as
-// bodies crack), ~0.1 s per 100k triangles on one core; tracing is
-// spp x (1 camera + 1 shadow + aoSamples occlusion) rays per pixel.
+// bodies crack), ~30 ms per 100k triangles on 2 cores (bench_render); tracing is
+// spp x (1 camera + 1 shadow + aoSamples occlusion) rays per pixel, plus one ray per
+// glass surface crossed.
 
 #include "render/camera.hpp"
 #include "render/embree_scene.hpp"
