@@ -83,3 +83,24 @@ TEST(Renderer, GlassShowsWhatIsBehindAndCastsNoShadow) {
 
 }  // namespace
 }  // namespace fracture::render
+
+namespace fracture::render {
+namespace {
+
+TEST(Renderer, ReusedRendererMatchesFreshOneAfterResize) {
+  // A renderer keeps buffers between frames (OSMesa: framebuffers sized to the last
+  // frame); changing size must not leak state into the next image.
+  const SurfaceMesh box = testing::makeGoldenBox();
+  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+    auto reused = makeRenderer(backend);
+    reused->render(std::span(&box, 1), testing::smallSettings(64, 40, 1));
+    const Image second = reused->render(std::span(&box, 1), testing::smallSettings(40, 30, 4));
+    const Image fresh = makeRenderer(backend)->render(std::span(&box, 1), testing::smallSettings(40, 30, 4));
+    ASSERT_EQ(second.rgb.size(), fresh.rgb.size());
+    // Bit-identical: both backends are deterministic for equal input.
+    EXPECT_TRUE(second.rgb == fresh.rgb) << backendName(backend);
+  }
+}
+
+}  // namespace
+}  // namespace fracture::render
