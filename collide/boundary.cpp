@@ -32,7 +32,7 @@ MeshBoundary meshBoundary(const sim::TetMesh& m) {
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;
     if (j - i == 1) {
       const auto& k = faces[i].key;
-      onBoundary[faces[i].element] = 1;
+      onBoundary[faces[i].element] |= uint8_t(1u << faces[i].local);
       const double a = 0.5 * (m.material[k[1]] - m.material[k[0]]).cross(m.material[k[2]] - m.material[k[0]]).norm();
       for (int32_t n : k) {
         area[n] += a / 3.0;
@@ -42,8 +42,12 @@ MeshBoundary meshBoundary(const sim::TetMesh& m) {
     i = j;
   }
   MeshBoundary out;
-  for (std::size_t e = 0; e < m.elementCount(); ++e)
-    if (onBoundary[e]) out.elements.push_back(int32_t(e));
+  out.faceMask = onBoundary;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const sim::Tet& t = m.elements[e];
+    if (boundaryNode[t[0]] || boundaryNode[t[1]] || boundaryNode[t[2]] || boundaryNode[t[3]])
+      out.elements.push_back(int32_t(e));
+  }
   for (std::size_t n = 0; n < m.nodeCount(); ++n)
     if (boundaryNode[n]) {
       out.nodes.push_back(int32_t(n));

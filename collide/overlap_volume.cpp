@@ -65,4 +65,34 @@ Eigen::Vector3d separatingDirection(const TetOverlap& overlap, const Tet& a, con
   return Eigen::Vector3d::Zero();
 }
 
+Eigen::Vector3d surfaceAreaNormal(const TetIntersection& intersection, const Tet& b, unsigned mask_a,
+                                  unsigned mask_b) {
+  Eigen::Vector3d twice[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  if (intersection.relation == TetRelation::Separated || intersection.overflow) return Eigen::Vector3d::Zero();
+  Tet local_b;
+  for (int i = 0; i < 4; ++i) local_b[i] = b[i] - intersection.origin;
+  const TetPlanes planes_b = tetPlanes(local_b);
+  // Same snapping scale as the clip (kContactRelativeTolerance L), widened 1000x for the
+  // polygon's own rounding; normals parallel to 1e-6 rad.
+  const double on_plane = 1e3 * kContactRelativeTolerance * intersection.length_scale;
+  for (int p = 0; p < intersection.count; ++p) {
+    const IntersectionPolygon& poly = intersection.polygon[p];
+    const int side = poly.source == FaceSource::A ? 0 : 1;
+    if (!(((side == 0 ? mask_a : mask_b) >> poly.face) & 1u)) continue;
+    const Eigen::Vector3d& v0 = poly.vertex[0];
+    Eigen::Vector3d twice_area = Eigen::Vector3d::Zero();
+    for (int k = 1; k + 1 < poly.count; ++k) twice_area += (poly.vertex[k] - v0).cross(poly.vertex[k + 1] - v0);
+    if (side == 0) {
+      const double length = twice_area.norm();
+      bool flush = false;
+      for (int g = 0; g < 4 && !flush && length > 0; ++g)
+        flush = (mask_b >> g & 1u) && planes_b.normal[g].dot(twice_area) > (1 - 1e-12) * length &&
+                std::abs(planes_b.signedDistance(g, v0)) < on_plane;
+      if (flush) continue;
+    }
+    twice[side] += twice_area;
+  }
+  return 0.25 * (twice[1] - twice[0]);
+}
+
 }  // namespace fracture::collide

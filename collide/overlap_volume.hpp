@@ -56,4 +56,17 @@ TetOverlap overlapMoments(const TetIntersection& intersection, const Tet& a, con
 /// coincide too, the zero vector (no force). Zero for zero volume.
 Eigen::Vector3d separatingDirection(const TetOverlap& overlap, const Tet& a, const Tet& b);
 
+/// The area-weighted normal 0.5 (N_b - N_a) (m^2, the direction of the penalty on A)
+/// taken over only those polygons of the intersection that lie on A's faces in `mask_a` or
+/// B's faces in `mask_b` (bit f: the face opposite vertex f). Passing the faces on the
+/// bodies' surfaces gives the contact normal of the two surfaces: the faces between
+/// neighbouring elements of one mesh tilt a single pair's direction (their contributions
+/// cancel only in the sum over neighbouring pairs), so a penalty k V n with n from all
+/// faces would depend on how the bodies are tessellated. A polygon on a face of A in mask_a
+/// that lies in the plane of a face of B in mask_b with the same outward normal (flush
+/// side faces of two bodies) is left out: it is surface of both, and the two
+/// contributions, equal and opposite, cancel (the clip keeps such a polygon once, as A's).
+Eigen::Vector3d surfaceAreaNormal(const TetIntersection& intersection, const Tet& b, unsigned mask_a,
+                                  unsigned mask_b);
+
 }  // namespace fracture::collide

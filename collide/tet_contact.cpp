@@ -1,0 +1,204 @@
+#include "collide/tet_contact.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "collide/contact_bounds.hpp"
+#include "collide/friction.hpp"
+#include "collide/overlap_volume.hpp"
+#include "collide/penalty_distribution.hpp"
+
+namespace fracture::collide {
+
+using sim::Body;
+using sim::Vec3;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Narrow-phase result of one pair that touches: the point force on A (the force on B is
+// its negation) and the penalty energy.
+struct Contact {
+  std::size_t pair;
+  Vec3 force;
+  Vec3 point;
+  double energy;
+};
+
+constexpr std::size_t kChunk = 512;  // pairs per parallel task; results kept per chunk
+
+}  // namespace
+
+bool TetContact::selfContact(const Body& body) const {
+  switch (settings_.self) {
+    case TetContactSettings::Self::All: return true;
+    case TetContactSettings::Self::None: return false;
+    default: return body.material.breakable();
+  }
+}
+
+double TetContact::stiffnessOf(const Body& body) const {
+  if (settings_.stiffness > 0) return settings_.stiffness;
+  if (auto it = stiffness_.find(&body); it != stiffness_.end()) return it->second;
+  return stiffness_[&body] = automaticStiffness(body);
+}
+
+void TetContact::refreshBoundaries(std::span<const Body> bodies) {
+  const auto t0 = Clock::now();
+  boundary_.resize(bodies.size());
+  elementCount_.resize(bodies.size());
+  nodeCount_.resize(bodies.size());
+  input_.elements.resize(bodies.size());
+  input_.selfContact.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    boundary_[b] = meshBoundary(m);
+    elementCount_[b] = m.elementCount();
+    nodeCount_[b] = m.nodeCount();
+    input_.elements[b] = boundary_[b].elements;
+    input_.selfContact[b] = selfContact(bodies[b]);
+  }
+  if (!(margin_ > 0)) {
+    if (settings_.margin > 0) {
+      margin_ = settings_.margin;
+    } else {
+      double h = std::numeric_limits<double>::infinity();
+      for (const Body& body : bodies)
+        if (body.mesh.elementCount() > 0) h = std::min(h, meanMinimumAltitude(body.mesh));
+      margin_ = std::isfinite(h) ? 0.2 * h : 0.0;
+    }
+  }
+  broad_.reset();
+  pairsValid_ = false;
+  stats_.broadSeconds += secondsSince(t0);
+}
+
+bool TetContact::movedBeyondMargin(std::span<const Body> bodies) const {
+  const double limit = margin_ * margin_;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const std::vector<Vec3>& x = bodies[b].mesh.world;
+    const std::vector<Vec3>& x0 = reference_[b];
+    for (int32_t n : boundary_[b].nodes)
+      if ((x[n] - x0[n]).squaredNorm() > limit) return true;
+  }
+  return false;
+}
+
+void TetContact::rebuildPairs(std::span<const Body> bodies) {
+  const auto t0 = Clock::now();
+  pairs_ = broad_.findPairs(bodies, input_, margin_);
+  reference_.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) reference_[b] = bodies[b].mesh.world;
+  pairsValid_ = true;
+  ++stats_.rebuilds;
+  stats_.candidatePairs = pairs_.size();
+  stats_.broadSeconds += secondsSince(t0);
+}
+
+void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces& force) {
+  ++stats_.steps;
+  bool changed = boundary_.size() != bodies.size();
+  for (std::size_t b = 0; !changed && b < bodies.size(); ++b)
+    changed = bodies[b].mesh.elementCount() != elementCount_[b] || bodies[b].mesh.nodeCount() != nodeCount_[b];
+  if (changed) {
+    if (!boundary_.empty()) ++stats_.meshChanges;
+    refreshBoundaries(bodies);
+  }
+  if (!pairsValid_ || movedBeyondMargin(bodies)) rebuildPairs(bodies);
+
+  for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
+  const auto t0 = Clock::now();
+  const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
+  std::vector<std::vector<Contact>> found(chunks);
+  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      const CandidatePair& p = pairs_[i];
+      const Body& ba = bodies[p.a.body];
+      const Body& bb = bodies[p.b.body];
+      const sim::TetMesh& ma = ba.mesh;
+      const sim::TetMesh& mb = bb.mesh;
+      const Tet a = worldCorners(ma, p.a.element);
+      const Tet b = worldCorners(mb, p.b.element);
+      const TetIntersection inter = intersectTets(a, b);
+      if (inter.relation == TetRelation::Separated) continue;
+      const TetOverlap o = overlapMoments(inter, a, b);
+      if (!(o.volume > 0)) continue;
+      // The normal from the two bodies' surfaces; failing that (no surface face inside
+      // the other tet, or opposite faces cancelling), from all faces.
+      Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
+                                 boundary_[p.b.body].faceMask[p.b.element]);
+      double area = n.norm();
+      if (area > 1e-9 * o.surface_area) {
+        n /= area;
+      } else {
+        n = separatingDirection(o, a, b);
+        area = (0.5 * (o.area_normal_b - o.area_normal_a)).norm();
+      }
+      if (n.squaredNorm() == 0) continue;
+      const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
+      const double za = impedance(ba), zb = impedance(bb);
+      const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
+      const sim::Tet& ta = ma.elements[p.a.element];
+      const sim::Tet& tb = mb.elements[p.b.element];
+      const Eigen::Vector4d wa = barycentricCoordinates(a, o.centroid);
+      const Eigen::Vector4d wb = barycentricCoordinates(b, o.centroid);
+      Vec3 vrel = Vec3::Zero();
+      double inverseMass = 0;
+      for (int j = 0; j < 4; ++j) {
+        vrel += wa[j] * ma.velocity[ta[j]] - wb[j] * mb.velocity[tb[j]];
+        if (!ma.fixed[ta[j]]) inverseMass += wa[j] * wa[j] / ma.mass[ta[j]];
+        if (!mb.fixed[tb[j]]) inverseMass += wb[j] * wb[j] / mb.mass[tb[j]];
+      }
+      const double vn = vrel.dot(n);
+      const double fn = std::max(0.0, k * o.volume - z * area * vn);
+      Vec3 f = fn * n;
+      if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * n, inverseMass, lastStep_);
+      const double energy = area > 0 ? k * o.volume * o.volume / (2 * area) : 0.0;
+      found[c].push_back({i, f, o.centroid, energy});
+    }
+  });
+
+  // The gather, in pair order.
+  bodyForce_.assign(bodies.size(), Vec3::Zero());
+  energy_ = 0;
+  std::size_t contacts = 0;
+  for (const auto& chunk : found)
+    for (const Contact& ct : chunk) {
+      const CandidatePair& p = pairs_[ct.pair];
+      const sim::TetMesh& ma = bodies[p.a.body].mesh;
+      const sim::TetMesh& mb = bodies[p.b.body].mesh;
+      const TetNodeVectors fa = distributePointForce(worldCorners(ma, p.a.element), ct.point, ct.force);
+      const TetNodeVectors fb = distributePointForce(worldCorners(mb, p.b.element), ct.point, -ct.force);
+      for (int j = 0; j < 4; ++j) {
+        force[p.a.body][ma.elements[p.a.element][j]] += fa[j];
+        force[p.b.body][mb.elements[p.b.element][j]] += fb[j];
+      }
+      bodyForce_[p.a.body] += ct.force;
+      bodyForce_[p.b.body] -= ct.force;
+      energy_ += ct.energy;
+      ++contacts;
+    }
+  stats_.pairTests += static_cast<long long>(pairs_.size());
+  stats_.contacts += static_cast<long long>(contacts);
+  stats_.lastContacts = contacts;
+  stats_.narrowSeconds += secondsSince(t0);
+}
+
+double TetContact::omegaSqBound(const Body& body) const {
+  return 2 * stiffnessOf(body) * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+}
+
+double TetContact::dampingRateBound(const Body& body) const {
+  // c / m <= damping Z A (1/m_a + 1/m_b) with Z <= Z_body = rho c: at most twice the
+  // ground's bound.
+  return 2 * settings_.damping * body.material.dilatationalWaveSpeed() * maxSectionPerNodeVolume(body.mesh);
+}
+
+}  // namespace fracture::collide

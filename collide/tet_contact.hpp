@@ -1,0 +1,108 @@
+#pragma once
+// Contact between the tetrahedra of deformable bodies, and between the fragments of one
+// body after fracture: the overlap-volume penalty of O'Brien & Hodgins 1999 sec. 3.3
+// (ALGORITHM.md sec. 4), with FCL pruning the pairs.
+//
+// Per step:
+//  - Only elements that reach the surface (original or crack) take part, those with a
+//    boundary node (collide/boundary.hpp says why not only those with a boundary face),
+//    recomputed when a body's element or node count changes
+//    (every remesh adds nodes, so a count is a sufficient generation stamp).
+//  - Broad phase (collide/broad_phase.hpp): element boxes inflated by `margin` on every
+//    side; the candidate list stays valid while no boundary node has moved more than
+//    `margin` from where it was when the list was built (two boxes apart by more than
+//    2 margin cannot touch before one of their nodes has moved more than margin), so it is
+//    rebuilt only then, or after a mesh change. Pairs sharing a node are skipped.
+//  - Narrow phase on every cached pair, in parallel: exact overlap V, centroid c and
+//    area-weighted normal N of the polygons on the two bodies' surfaces
+//    (surfaceAreaNormal; all faces when no surface face is inside, separatingDirection),
+//    n = N / |N|, A = |N| (the projected contact area), v_n the normal relative velocity at c, and
+//      f_n = max(0, k V - z A v_n),   f on A = f_n n + f_t (friction.hpp), -f on B,
+//    each split over its element's nodes by barycentric weights at c (net force and
+//    moment exact: momentum conserved). k V and z A both integrate over the contact patch,
+//    so the force does not depend on the tessellation.
+//  - Gathered in the sorted pair order: bit-identical results for any thread count.
+#include <map>
+#include <vector>
+
+#include "collide/boundary.hpp"
+#include "collide/broad_phase.hpp"
+#include "sim/external_force.hpp"
+
+namespace fracture::collide {
+
+struct TetContactSettings {
+  /// Penalty stiffness k, N/m^3. 0: automatic, the smaller of the two bodies' automatic
+  /// stiffness (lambda + 2 mu) / h (contact_bounds.hpp).
+  double stiffness = 0;
+  /// Normal damping as a fraction of the pair's impedance Z = Za Zb / (Za + Zb), Z = rho c
+  /// (the damper that absorbs a normally incident wave between two half-spaces is
+  /// Z v_rel with this Z; 0.5 as for the ground).
+  double damping = 0.5;
+  double friction = 0;             ///< Coulomb coefficient (0: off)
+  double frictionVelocity = 1e-3;  ///< m/s, see FrictionSettings
+  /// Box inflation, m. 0: automatic, 0.2 x the smallest mean element altitude of the bodies.
+  double margin = 0;
+  /// Which bodies collide with themselves: Breakable (the default: fragments of a body that
+  /// can break), All, or None. Distinct bodies always collide.
+  enum class Self { Breakable, All, None } self = Self::Breakable;
+};
+
+struct TetContactStatistics {
+  long long steps = 0;          ///< addForces calls
+  long long rebuilds = 0;       ///< candidate lists built (broad phase runs)
+  long long meshChanges = 0;    ///< boundary recomputations after a remesh
+  long long pairTests = 0;      ///< narrow-phase pair tests
+  long long contacts = 0;       ///< pairs with overlap volume, summed over steps
+  std::size_t candidatePairs = 0;  ///< in the current list
+  std::size_t lastContacts = 0;    ///< in the last step
+  double broadSeconds = 0;      ///< wall time in the broad phase (boundary, boxes, trees)
+  double narrowSeconds = 0;     ///< wall time in the narrow phase and the gather
+};
+
+class TetContact : public sim::ExternalForce {
+public:
+  explicit TetContact(TetContactSettings settings = {}) : settings_(settings) {}
+  std::string_view name() const override { return "tet_contact"; }
+  void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
+  /// Per element the penalty adds at most k A_section (1/m_a + 1/m_b) to a mode; bounded by
+  /// 2 k (1.5 max face area) / (rho vol / 4) with this body's own k and nodal masses.
+  double omegaSqBound(const sim::Body& body) const override;
+  double dampingRateBound(const sim::Body& body) const override;
+  /// sum k V^2 / (2 A) over the contacts of the last addForces (exact for flat faces
+  /// pressed together); the state one step old, which is what the monitor needs.
+  double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
+  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = h; }
+
+  const TetContactSettings& settings() const { return settings_; }
+  const TetContactStatistics& statistics() const { return stats_; }
+  const std::vector<CandidatePair>& candidates() const { return pairs_; }
+  /// The margin in use (after the first addForces when automatic), m.
+  double margin() const { return margin_; }
+  /// Total contact force on each body in the last addForces, N (for tests and logs).
+  const std::vector<sim::Vec3>& bodyForces() const { return bodyForce_; }
+
+private:
+  bool selfContact(const sim::Body& body) const;
+  void refreshBoundaries(std::span<const sim::Body> bodies);
+  bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
+  void rebuildPairs(std::span<const sim::Body> bodies);
+  double stiffnessOf(const sim::Body& body) const;
+
+  TetContactSettings settings_;
+  TetContactStatistics stats_;
+  std::vector<MeshBoundary> boundary_;        // [body]
+  std::vector<std::size_t> elementCount_, nodeCount_;  // [body], as when boundary_ was built
+  mutable std::map<const sim::Body*, double> stiffness_;  // automatic, fixed at first sight
+  std::vector<std::vector<sim::Vec3>> reference_;  // [body][node] positions at the last rebuild
+  BroadPhaseInput input_;
+  FclBroadPhase broad_;
+  std::vector<CandidatePair> pairs_;
+  bool pairsValid_ = false;
+  double margin_ = 0;
+  double energy_ = 0;
+  double lastStep_ = 0;
+  std::vector<sim::Vec3> bodyForce_;
+};
+
+}  // namespace fracture::collide

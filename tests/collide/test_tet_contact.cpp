@@ -1,0 +1,200 @@
+// Body-body contact through the overlap-volume penalty (collide/tet_contact.hpp): momentum
+// conservation, bouncing without passing through, tessellation independence, thread
+// determinism, the candidate list's reuse.
+#include "collide/tet_contact.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "collide/contact_scenes.hpp"
+#include "collide/ground_contact.hpp"
+
+namespace fracture::collide {
+namespace {
+
+using sim::Vec3;
+using testing::blockBody;
+
+// Two 0.1 m blocks of 3x3x3 cubes, A thrown at B off-centre (so the impact also spins
+// them), no gravity, no ground.
+sim::World twoBlocks(double speed, TetContactSettings settings = {}) {
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  mat.psi = 2;  // a little viscosity, as the demo scenes have
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  w.bodies.push_back(blockBody("a", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0.03, 0.01),
+                               Vec3(speed, 0.1 * speed, 0)));
+  w.bodies.push_back(blockBody("b", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.105, 0, 0),
+                               Vec3(-0.5 * speed, 0, 0)));
+  w.externalForces.push_back(std::make_unique<TetContact>(settings));
+  w.initialize();
+  return w;
+}
+
+const TetContact& contactOf(const sim::World& w) { return static_cast<const TetContact&>(*w.externalForces[0]); }
+
+TEST(TetContact, IsolatedCollisionConservesLinearAndAngularMomentum) {
+  sim::World w = twoBlocks(2.0);
+  const Vec3 p0 = testing::linearMomentum(w);
+  const Vec3 about(0.05, 0.05, 0.05);
+  const Vec3 l0 = testing::angularMomentum(w, about);
+  // Scales: sum m |v| and sum m |x - o| |v| over the nodes.
+  double pScale = 0, lScale = 0;
+  for (const sim::Body& b : w.bodies)
+    for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+      pScale += b.mesh.mass[n] * b.mesh.velocity[n].norm();
+      lScale += b.mesh.mass[n] * b.mesh.velocity[n].norm() * (b.mesh.world[n] - about).norm();
+    }
+  long long touching = 0;
+  while (w.time < 0.03) {
+    w.step();
+    touching += contactOf(w).statistics().lastContacts > 0;
+  }
+  ASSERT_GT(touching, 100);  // the blocks did collide, for many steps
+  // Node forces of a pair sum to zero and their moments cancel up to rounding (1e-16 of
+  // each force), and symplectic Euler changes sum m x x v by h sum x x f exactly: over
+  // ~10^4 steps the drift stays near 1e-12 of the scale; 1e-9 is the bound.
+  EXPECT_LT((testing::linearMomentum(w) - p0).norm(), 1e-9 * pScale);
+  EXPECT_LT((testing::angularMomentum(w, about) - l0).norm(), 1e-9 * lScale);
+}
+
+TEST(TetContact, ThrownBlocksBounceApartWithoutPassingThrough) {
+  const double speed = 2.0;
+  sim::World w = twoBlocks(speed);
+  const double element = 0.1 / 3;
+  double deepest = 0;
+  while (w.time < 0.06) {
+    w.step();
+    double maxA = -INFINITY, minB = INFINITY;
+    for (const Vec3& x : w.bodies[0].mesh.world) maxA = std::max(maxA, x.x());
+    for (const Vec3& x : w.bodies[1].mesh.world) minB = std::min(minB, x.x());
+    deepest = std::max(deepest, maxA - minB);
+  }
+  const Vec3 va = testing::bodyVelocity(w.bodies[0]), vb = testing::bodyVelocity(w.bodies[1]);
+  // Approach speed 1.5 x 2 = 3 m/s; afterwards they separate (no lock: the relative
+  // normal velocity has reversed) and A stays on its side of B (no pass-through).
+  EXPECT_LT(va.x() - vb.x(), -0.3) << "separation speed, m/s";
+  EXPECT_LT(testing::centreOfMass(w.bodies[0]).x(), testing::centreOfMass(w.bodies[1]).x() - 0.09);
+  // Penetration: the largest overlap of the x extents. At the automatic stiffness (a
+  // strain-of-one pressure per element height) and 3 m/s against a wave speed of ~37 m/s
+  // it stays a fraction of an element; the bound asked for here is half an element.
+  EXPECT_LT(deepest, 0.5 * element);
+  EXPECT_EQ(contactOf(w).statistics().meshChanges, 0);
+}
+
+TEST(TetContact, CandidateListIsReusedAcrossSteps) {
+  sim::World w = twoBlocks(2.0);
+  for (int i = 0; i < 2000; ++i) w.step();
+  const auto& s = contactOf(w).statistics();
+  // Nodes move at most ~3 m/s x 1e-5 s per step against a margin of 0.2 x 5 mm: dozens of
+  // steps per rebuild at least; 10x fewer rebuilds than steps is a loose bound.
+  EXPECT_LT(s.rebuilds * 10, s.steps);
+  EXPECT_GT(s.rebuilds, 0);
+}
+
+// The pressed-together force of two blocks overlapping by d over their whole face is
+// k A d for any tessellation (the overlap volume of the union of tets is exact).
+TEST(TetContact, StaticPressForceIsTessellationIndependent) {
+  const double k = 1e8, d = 0.002, side = 0.1;
+  const sim::Material mat = test::testMaterial();
+  TetContactSettings settings;
+  settings.stiffness = k;
+  double forces[2];
+  const int meshes[2][3] = {{2, 2, 2}, {4, 3, 3}};
+  for (int i = 0; i < 2; ++i) {
+    std::vector<sim::Body> bodies;
+    bodies.push_back(blockBody("low", meshes[i][0], meshes[i][1], meshes[i][2], Vec3(side, side, side), mat,
+                               Vec3::Zero()));
+    // The upper block is meshed differently from the lower one and from the other trial.
+    bodies.push_back(blockBody("high", meshes[1 - i][1], meshes[1 - i][0], 3, Vec3(side, side, side), mat,
+                               Vec3(0, 0, side - d)));
+    TetContact contact(settings);
+    sim::NodeForces f(2);
+    for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+    contact.addForces(bodies, 0, f);
+    forces[i] = contact.bodyForces()[1].z();
+    // Net force on the pair is zero (up to the rounding of ~100 contact terms).
+    EXPECT_NEAR((contact.bodyForces()[0] + contact.bodyForces()[1]).norm(), 0.0, 1e-9 * std::abs(forces[i]));
+  }
+  const double expected = k * side * side * d;  // 2000 N
+  // The volumes are exact; the direction is the surfaces' normal except for the few
+  // pairs whose overlap touches neither surface (an element reaching the surface only at
+  // a vertex), which take the tilted all-face normal: measured 1.5e-4 short. 1e-3 bounds
+  // that; 5% is the bound between meshings.
+  EXPECT_NEAR(forces[0], expected, 1e-3 * expected);
+  EXPECT_NEAR(forces[1], expected, 1e-3 * expected);
+  EXPECT_NEAR(forces[0], forces[1], 0.05 * expected);
+}
+
+TEST(GroundContact, StaticPressForceIsTessellationIndependent) {
+  const double k = 1e8, d = 0.003, side = 0.1;
+  const sim::Material mat = test::testMaterial();
+  GroundSettings g;
+  g.stiffness = k;
+  double forces[2];
+  const int meshes[2][3] = {{2, 2, 2}, {5, 3, 4}};
+  for (int i = 0; i < 2; ++i) {
+    std::vector<sim::Body> bodies;
+    bodies.push_back(blockBody("block", meshes[i][0], meshes[i][1], meshes[i][2], Vec3(side, side, side), mat,
+                               Vec3(0, 0, -d)));
+    GroundContact ground(g);
+    sim::NodeForces f(1, std::vector<Vec3>(bodies[0].mesh.nodeCount(), Vec3::Zero()));
+    ground.addForces(bodies, 0, f);
+    Vec3 total = Vec3::Zero();
+    for (const Vec3& x : f[0]) total += x;
+    forces[i] = total.z();
+  }
+  const double expected = k * side * side * d;
+  EXPECT_NEAR(forces[0], expected, 1e-9 * expected);  // a sum of exact clipped volumes
+  EXPECT_NEAR(forces[1], expected, 1e-9 * expected);
+  EXPECT_NEAR(forces[0], forces[1], 0.05 * expected);
+}
+
+// A block dropped on the ground and left to settle: the resting contact force equals
+// the weight, and the sink depth m g / (k A) (the tessellation-dependent quantity at a
+// given stiffness) agrees between meshings.
+TEST(GroundContact, RestingBlockSinksTheSameForTwoMeshings) {
+  const double k = 2e7, side = 0.1;
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  mat.psi = 20;  // settle quickly
+  double sink[2];
+  const int meshes[2][3] = {{2, 2, 2}, {3, 4, 3}};
+  for (int i = 0; i < 2; ++i) {
+    sim::World w;
+    w.bodies.push_back(blockBody("block", meshes[i][0], meshes[i][1], meshes[i][2], Vec3(side, side, side), mat,
+                                 Vec3(0, 0, 0.001)));
+    GroundSettings g;
+    g.stiffness = k;
+    g.damping = 1.0;
+    w.externalForces.push_back(std::make_unique<GroundContact>(g));
+    w.initialize();
+    w.advanceTo(0.25);
+    double lowest = INFINITY;
+    for (const Vec3& x : w.bodies[0].mesh.world) lowest = std::min(lowest, x.z());
+    sink[i] = -lowest;
+  }
+  // m g / (k A) = 1 kg x 9.81 / (2e7 x 0.01) = 4.9e-5 m, plus the block's own elastic
+  // sag at the bottom face (zero: it is uniform there). 5% is the bound.
+  const double expected = 1.0 * 9.81 / (k * side * side);
+  EXPECT_NEAR(sink[0], expected, 0.05 * expected);
+  EXPECT_NEAR(sink[1], expected, 0.05 * expected);
+}
+
+TEST(TetContact, BitIdenticalForOneAndTwoThreads) {
+  std::vector<Vec3> x[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    sim::World w = twoBlocks(2.0);
+    for (int i = 0; i < 1500; ++i) w.step();
+    x[threads - 1] = w.bodies[0].mesh.world;
+    x[threads - 1].insert(x[threads - 1].end(), w.bodies[1].mesh.world.begin(), w.bodies[1].mesh.world.end());
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(Vec3)), 0);
+}
+
+}  // namespace
+}  // namespace fracture::collide
