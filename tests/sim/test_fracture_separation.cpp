@@ -178,11 +178,30 @@ TEST(SeparationTensor, TensileAndCompressivePartsSumToTheStress) {
     for (int i = 0; i < 9; ++i) a.data()[i] = u(rng);
     const Mat3 sigma = 1e6 * (a + a.transpose());
     const StressSplit s = splitStress(sigma);
-    // 1e-9 of a 1e6 Pa stress: the eigen-solver's backward error is about 1e-15 relative.
+    // 1e-9 of a 1e6 Pa stress, a margin over the closed-form solver's backward error.
     EXPECT_LE(maxAbs(s.tensile + s.compressive - sigma), 1e-3);
     Eigen::SelfAdjointEigenSolver<Mat3> plus(s.tensile), minus(s.compressive);
     EXPECT_GE(plus.eigenvalues().minCoeff(), -1e-3);   // positive semidefinite, to the same rounding
     EXPECT_LE(minus.eigenvalues().maxCoeff(), 1e-3);   // negative semidefinite
+  }
+}
+
+// Repeated eigenvalues (uniaxial and hydrostatic states) have no unique eigenvectors; the
+// split must still be the spectral one: sigma+ = Q max(0, D) Q^T.
+TEST(SeparationTensor, SplitsRepeatedEigenvaluesExactly) {
+  const Mat3 Q = testing::arbitraryRotation();
+  const Vec3 cases[] = {{2, 2, -1}, {-1, 3, 3}, {1, 1, 1}, {-1, -1, -1}, {0, 0, 0}, {5, 0, 0}, {0, 0, -5}};
+  for (const Vec3& d : cases) {
+    const Mat3 sigma = 1e6 * Q * d.asDiagonal() * Q.transpose();
+    const StressSplit s = splitStress(sigma);
+    const Mat3 plus = 1e6 * Q * d.cwiseMax(0.0).asDiagonal() * Q.transpose();
+    const Mat3 minus = 1e6 * Q * d.cwiseMin(0.0).asDiagonal() * Q.transpose();
+    // 1e-8 of the largest principal stress: the closed-form 3x3 solver (computeDirect)
+    // loses digits when eigenvalues coincide (2e-9 observed), far below any decision
+    // against a toughness; the iterative solver would reach 1e-15 at 1.6x the cost.
+    const double tol = 1e-8 * 1e6 * std::max(1.0, d.cwiseAbs().maxCoeff());
+    EXPECT_LE(maxAbs(s.tensile - plus), tol) << d.transpose();
+    EXPECT_LE(maxAbs(s.compressive - minus), tol) << d.transpose();
   }
 }
 

@@ -1,0 +1,91 @@
+// Fracture kernels: the per-step check (stress decomposition, tensile forces, separation
+// tensors, failure test) in element-steps per second at 1 and 2 threads, and the cost of
+// one node split with local remeshing.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <random>
+
+#include "sim/fracture.hpp"
+#include "sim/remesh.hpp"
+#include "sim/separation_tensor.hpp"
+#include "../tests/sim/test_fracture_meshes.hpp"
+
+namespace {
+
+using namespace fracture::sim;
+
+// 15^3 cubes x 6 = 20250 elements, 4096 nodes, strained about 1% with a random field.
+Body makeBody(double toughness) {
+  testing::GridSpec g;
+  g.nx = g.ny = g.nz = 15;
+  g.h = 0.02;
+  g.jitter = 0.2;
+  g.rotation = testing::arbitraryRotation();
+  Body b;
+  b.material = testing::testMaterial(1e7, 0.25, 1000, toughness, 1e-4);
+  b.mesh = testing::buildGridMesh(g, b.material);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    b.mesh.world[n] = 1.01 * b.mesh.world[n] + 1e-4 * Vec3(u(rng), u(rng), u(rng));
+    b.mesh.velocity[n] = 0.01 * Vec3(u(rng), u(rng), u(rng));
+  }
+  return b;
+}
+
+void BM_FractureCheck(benchmark::State& state) {
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
+  Body body = makeBody(1e30);  // breakable, but nothing reaches it: the check alone
+  FractureScratch scratch;
+  FractureStatistics stats;
+  std::vector<FractureEvent> events;
+  for (auto _ : state) {
+    const bool changed = fractureBody(body, 0, 0.0, FractureSettings{}, scratch, stats, events);
+    benchmark::DoNotOptimize(changed);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(body.mesh.elementCount()));
+  state.counters["elements"] = static_cast<double>(body.mesh.elementCount());
+}
+BENCHMARK(BM_FractureCheck)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SeparationTensors(benchmark::State& state) {
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
+  Body body = makeBody(1e30);
+  SeparationScratch scratch;
+  std::vector<Mat3> zeta;
+  for (auto _ : state) {
+    separationTensors(body.mesh, body.material, scratch, zeta);
+    benchmark::DoNotOptimize(zeta.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(body.mesh.elementCount()));
+}
+BENCHMARK(BM_SeparationTensors)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One split of an interior node along a random plane, on the 20k-element mesh (the
+// incidence rebuild, O(#E), is part of it); the mesh is restored between iterations.
+void BM_NodeSplit(benchmark::State& state) {
+  const Body original = makeBody(1.0);
+  Body body = original;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int32_t node = static_cast<int32_t>(original.mesh.nodeCount() / 2 + 8);  // near the middle
+  int64_t splits = 0, elementsAdded = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    body.mesh = original.mesh;
+    const Vec3 normal = Vec3(u(rng), u(rng), u(rng)).normalized();
+    state.ResumeTiming();
+    const NodeSplit s = splitNode(body.mesh, body.material, node, normal);
+    benchmark::DoNotOptimize(s.split);
+    splits += s.split;
+    elementsAdded += static_cast<int64_t>(body.mesh.elementCount() - original.mesh.elementCount());
+  }
+  state.counters["split_fraction"] = double(splits) / double(state.iterations());
+  state.counters["elements_added"] = double(elementsAdded) / double(state.iterations());
+}
+BENCHMARK(BM_NodeSplit)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
