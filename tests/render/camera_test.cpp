@@ -61,6 +61,7 @@ SurfaceMesh markerAt(const Camera& camera, const Eigen::Vector3f& x_world, int h
 }
 
 void checkMarkerLandsOnProjection(Backend backend) {
+  FRACTURE_REQUIRE_BACKEND(backend);
   RenderSettings s = testing::smallSettings(96, 72, 64);
   s.camera = obliqueCamera();
   s.ground.enabled = false;

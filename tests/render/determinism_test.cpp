@@ -24,7 +24,7 @@ bool sameBits(const Image& a, const Image& b) {
 
 TEST(Determinism, SameFrameTwiceGivesIdenticalBytes) {
   const auto meshes = scene();
-  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+  for (Backend backend : testing::availableBackends()) {
     auto renderer = makeRenderer(backend);
     const Image first = renderer->render(meshes, testing::smallSettings());
     const Image second = renderer->render(meshes, testing::smallSettings());
@@ -35,6 +35,7 @@ TEST(Determinism, SameFrameTwiceGivesIdenticalBytes) {
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalBytes) {
+  FRACTURE_REQUIRE_BACKEND(Backend::Embree);
   const auto meshes = scene();
   Image one, two;
   {
@@ -54,7 +55,7 @@ TEST(NonFinite, NanVertexIsSkippedAndCounted) {
   size_t usingVertex0 = 0;
   for (const auto& tri : meshes[0].triangles) usingVertex0 += (tri[0] == 0 || tri[1] == 0 || tri[2] == 0);
   ASSERT_GT(usingVertex0, 0u);
-  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+  for (Backend backend : testing::availableBackends()) {
     auto renderer = makeRenderer(backend);
     const Image image = renderer->render(meshes, testing::smallSettings());
     size_t nonFinite = 0;
@@ -84,6 +85,7 @@ TEST(NonFinite, SrgbConversionNeverWritesNan) {
 }
 
 TEST(NonFinite, MalformedMeshIsAnError) {
+  FRACTURE_REQUIRE_BACKEND(Backend::Embree);
   SurfaceMesh mesh = testing::makeGoldenBox();
   mesh.triangles[3][1] = 99;  // no such vertex: a caller bug, not physics
   auto renderer = makeRenderer(Backend::Embree);

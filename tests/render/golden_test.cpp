@@ -45,6 +45,7 @@ Rgb8Image renderGolden(Backend backend) {
 }
 
 void checkGolden(Backend backend) {
+  FRACTURE_REQUIRE_BACKEND(backend);
   const std::string name = std::string("box_") + backendName(backend) + ".png";
   const Rgb8Image actual = renderGolden(backend);
   if (testing::updateGoldens()) {
@@ -67,6 +68,7 @@ TEST(GoldenEmbree, BoxOnFloorMatchesReference) { checkGolden(Backend::Embree); }
 TEST(GoldenOsMesa, BoxOnFloorMatchesReference) { checkGolden(Backend::OSMesa); }
 
 TEST(GoldenEmbree, OnePixelChangeIsCaught) {
+  // Reads the reference only; no renderer needed.
   const Rgb8Image reference = readPng(testing::goldenPath("box_embree.png")).image;
   Rgb8Image changed = reference;
   uint8_t* p = changed.pixel(48, 36);  // a pixel on the box

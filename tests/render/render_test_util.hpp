@@ -3,10 +3,12 @@
 
 #include "render/image.hpp"
 #include "render/render_settings.hpp"
+#include "render/renderer.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fracture::render::testing {
 
@@ -19,6 +21,17 @@ inline RenderSettings smallSettings(int width = 96, int height = 72, int spp = 4
   s.sky.aoSamples = 1;
   return s;
 }
+
+// The backends compiled into this build (CMake options can leave one out).
+inline std::vector<Backend> availableBackends() {
+  std::vector<Backend> out;
+  for (Backend b : {Backend::Embree, Backend::OSMesa})
+    if (backendAvailable(b)) out.push_back(b);
+  return out;
+}
+
+#define FRACTURE_REQUIRE_BACKEND(b) \
+  if (!::fracture::render::backendAvailable(b)) GTEST_SKIP() << backendName(b) << " not compiled in"
 
 inline std::string goldenPath(const std::string& name) {
   return std::string(FRACTURE_SOURCE_DIR) + "/tests/golden/" + name;

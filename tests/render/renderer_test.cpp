@@ -13,9 +13,23 @@ TEST(Renderer, ParsesBackendNames) {
   EXPECT_THROW(parseBackend("vulkan"), std::invalid_argument);
 }
 
-TEST(Renderer, OddSizesAndEmptyScenesRenderEveryPixel) {
+TEST(Renderer, MakeRendererGivesTheBackendOrNamesTheOption) {
   for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
-    if (!backendAvailable(backend)) continue;
+    if (backendAvailable(backend)) {
+      EXPECT_EQ(makeRenderer(backend)->backend(), backend);
+      continue;
+    }
+    try {
+      makeRenderer(backend);
+      ADD_FAILURE() << backendName(backend) << " is not compiled in but makeRenderer succeeded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("FRACTURE_WITH_"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Renderer, OddSizesAndEmptyScenesRenderEveryPixel) {
+  for (Backend backend : testing::availableBackends()) {
     auto renderer = makeRenderer(backend);
     EXPECT_EQ(renderer->backend(), backend);
     // 37 is not a multiple of the 8-ray packet width; 23 not of the tile height.
@@ -41,7 +55,7 @@ TEST(Renderer, FractureFacesGetTheirOwnColour) {
   // The golden box's -y face (tagged Fracture) faces the default camera; its pixels
   // must be the Fracture material's orange, not the Outer grey: red well above blue.
   const SurfaceMesh box = testing::makeGoldenBox();
-  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+  for (Backend backend : testing::availableBackends()) {
     const Image image = makeRenderer(backend)->render(std::span(&box, 1), testing::smallSettings());
     const float* centre = image.pixel(40, 45);  // on the front face in the golden view
     EXPECT_GT(centre[0], 2.0f * centre[2]) << backendName(backend);  // albedo ratio 0.80 / 0.14
@@ -69,7 +83,7 @@ TEST(Renderer, GlassShowsWhatIsBehindAndCastsNoShadow) {
   s.camera.up = {0, 1, 0};
   s.sun.direction = {0, 0, 1};  // overhead: an opaque ball would shadow the floor under it
   s.sky.ambientOcclusion = false;
-  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+  for (Backend backend : testing::availableBackends()) {
     auto renderer = makeRenderer(backend);
     const Image withBall = renderer->render(std::span(&ball, 1), s);
     const Image floorOnly = renderer->render(std::span(&ball, 0), s);
@@ -91,7 +105,7 @@ TEST(Renderer, ReusedRendererMatchesFreshOneAfterResize) {
   // A renderer keeps buffers between frames (OSMesa: framebuffers sized to the last
   // frame); changing size must not leak state into the next image.
   const SurfaceMesh box = testing::makeGoldenBox();
-  for (Backend backend : {Backend::Embree, Backend::OSMesa}) {
+  for (Backend backend : testing::availableBackends()) {
     auto reused = makeRenderer(backend);
     reused->render(std::span(&box, 1), testing::smallSettings(64, 40, 1));
     const Image second = reused->render(std::span(&box, 1), testing::smallSettings(40, 30, 4));
