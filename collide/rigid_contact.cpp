@@ -1,0 +1,249 @@
+#include "collide/rigid_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "collide/contact_bounds.hpp"
+#include "collide/friction.hpp"
+#include "collide/overlap_volume.hpp"
+#include "collide/penalty_distribution.hpp"
+
+namespace fracture::collide {
+
+using sim::Body;
+
+namespace {
+
+// The cube [-1, 1]^3 as six tets around its 0-7 diagonal (corner c: bit 0 -> +x, bit 1
+// -> +y, bit 2 -> +z), each with the mask of its faces on the cube's surface.
+struct KuhnTets {
+  std::array<std::array<Vec3, 4>, 6> corners;
+  std::array<unsigned, 6> surfaceMask;
+};
+
+const KuhnTets& kuhnTets() {
+  static const KuhnTets k = [] {
+    KuhnTets out;
+    const int paths[6][2] = {{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}};
+    const auto corner = [](int c) { return Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1); };
+    for (int t = 0; t < 6; ++t) {
+      const int ids[4] = {0, paths[t][0], paths[t][1], 7};
+      unsigned mask = 0;
+      for (int f = 0; f < 4; ++f) {  // face f: the three ids other than ids[f]
+        for (int axis = 0; axis < 3; ++axis) {
+          int ones = 0;
+          for (int i = 0; i < 4; ++i)
+            if (i != f) ones += (ids[i] >> axis) & 1;
+          if (ones == 0 || ones == 3) mask |= 1u << f;
+        }
+        out.corners[t][f] = corner(ids[f]);
+      }
+      out.surfaceMask[t] = mask;
+    }
+    return out;
+  }();
+  return k;
+}
+
+}  // namespace
+
+RigidContact::RigidContact(RigidObstacleSettings settings) : settings_(std::move(settings)) {
+  pose_ = scriptedPose(settings_.motion, settings_.gravity, 0.0);
+  if (settings_.motion.type == RigidMotion::Type::Dynamic) {
+    pose_ = settings_.motion.initial;
+    body_.initialize(pose_, settings_.motion.mass, settings_.motion.mass * settings_.shape.unitInertia());
+  }
+}
+
+double RigidContact::stiffnessFor(const Body& body) const {
+  if (settings_.stiffness > 0) return settings_.stiffness;
+  for (const auto& [b, k] : stiffness_)
+    if (b == &body) return k;
+  stiffness_.emplace_back(&body, automaticStiffness(body));
+  return stiffness_.back().second;
+}
+
+void RigidContact::refreshBoundaries(std::span<const Body> bodies) {
+  bool changed = boundary_.size() != bodies.size();
+  for (std::size_t b = 0; !changed && b < bodies.size(); ++b)
+    changed = bodies[b].mesh.elementCount() != elementCount_[b] || bodies[b].mesh.nodeCount() != nodeCount_[b];
+  if (!changed) return;
+  boundary_.resize(bodies.size());
+  elementCount_.resize(bodies.size());
+  nodeCount_.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    boundary_[b] = meshBoundary(bodies[b].mesh);
+    elementCount_[b] = bodies[b].mesh.elementCount();
+    nodeCount_[b] = bodies[b].mesh.nodeCount();
+  }
+}
+
+void RigidContact::react(const Vec3& f, const Vec3& point) {
+  force_ -= f;
+  torque_ -= (point - pose_.position).cross(f);
+  power_ += f.dot(pose_.velocityAt(point));
+}
+
+void RigidContact::addForces(std::span<const Body> bodies, double time, sim::NodeForces& force) {
+  if (settings_.motion.type == RigidMotion::Type::Dynamic)
+    pose_ = body_.pose;
+  else
+    pose_ = scriptedPose(settings_.motion, settings_.gravity, time);
+  time_ = time;
+  refreshBoundaries(bodies);
+  for (const Body& b : bodies) stiffnessFor(b);
+  force_.setZero();
+  torque_.setZero();
+  power_ = 0;
+  energy_ = 0;
+  if (settings_.shape.type == RigidShape::Type::Box)
+    boxContacts(bodies, force);
+  else
+    sphereContacts(bodies, force);
+}
+
+void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& force) {
+  const RigidShape& shape = settings_.shape;
+  const Mat3 r = pose_.orientation.toRotationMatrix();
+  const Vec3 reach = shape.worldHalfExtents(pose_.orientation);
+  const Vec3 lo = pose_.position - reach, hi = pose_.position + reach;
+  const KuhnTets& kuhn = kuhnTets();
+  std::array<Tet, 6> boxTets;
+  for (int t = 0; t < 6; ++t)
+    for (int i = 0; i < 4; ++i) boxTets[t][i] = pose_.position + r * kuhn.corners[t][i].cwiseProduct(shape.halfExtents);
+  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    const double k = stiffnessFor(bodies[b]);
+    const double z = settings_.damping * impedance(bodies[b]);
+    for (int32_t e : boundary_[b].elements) {
+      const sim::Tet& t = m.elements[e];
+      Vec3 elo = m.world[t[0]], ehi = m.world[t[0]];
+      for (int i = 1; i < 4; ++i) {
+        elo = elo.cwiseMin(m.world[t[i]]);
+        ehi = ehi.cwiseMax(m.world[t[i]]);
+      }
+      if ((ehi.array() < lo.array()).any() || (elo.array() > hi.array()).any()) continue;
+      const Tet x = worldCorners(m, e);
+      double volume = 0;
+      Vec3 moment = Vec3::Zero(), normal = Vec3::Zero();
+      for (int j = 0; j < 6; ++j) {
+        const TetIntersection inter = intersectTets(x, boxTets[j]);
+        if (inter.relation == TetRelation::Separated) continue;
+        const TetOverlap o = overlapMoments(inter, x, boxTets[j]);
+        if (!(o.volume > 0)) continue;
+        volume += o.volume;
+        moment += o.volume * o.centroid;
+        normal += surfaceAreaNormal(inter, boxTets[j], boundary_[b].faceMask[e], kuhn.surfaceMask[j]);
+      }
+      if (!(volume > 0)) continue;
+      const Vec3 c = moment / volume;
+      double area = normal.norm();
+      Vec3 n;
+      if (area > 0) {
+        n = normal / area;
+      } else {  // deep inside: out through the nearest face of the box
+        const Vec3 local = r.transpose() * (c - pose_.position);
+        int axis = 0;
+        double best = INFINITY;
+        for (int i = 0; i < 3; ++i)
+          if (shape.halfExtents[i] - std::abs(local[i]) < best) {
+            best = shape.halfExtents[i] - std::abs(local[i]);
+            axis = i;
+          }
+        n = r.col(axis) * (local[axis] < 0 ? -1.0 : 1.0);
+      }
+      const Eigen::Vector4d w = barycentricCoordinates(x, c);
+      Vec3 v = Vec3::Zero();
+      double inverseMass = 0;
+      for (int i = 0; i < 4; ++i) {
+        v += w[i] * m.velocity[t[i]];
+        if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+      }
+      const Vec3 vrel = v - pose_.velocityAt(c);
+      const double vn = vrel.dot(n);
+      const double fn = std::max(0.0, k * volume - z * area * vn);
+      Vec3 f = fn * n;
+      if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * n, inverseMass, lastStep_);
+      for (int i = 0; i < 4; ++i) force[b][t[i]] += w[i] * f;
+      react(f, c);
+      if (area > 0) energy_ += k * volume * volume / (2 * area);
+    }
+  }
+}
+
+void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces& force) {
+  const double radius = settings_.shape.radius;
+  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    const double k = stiffnessFor(bodies[b]);
+    const double z = settings_.damping * impedance(bodies[b]);
+    const MeshBoundary& bd = boundary_[b];
+    for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
+      const int32_t node = bd.nodes[i];
+      const Vec3 offset = m.world[node] - pose_.position;
+      const double distanceSq = offset.squaredNorm();
+      if (distanceSq >= radius * radius) continue;
+      const double distance = std::sqrt(distanceSq);
+      if (!(distance > 0)) continue;  // at the centre: no direction
+      const Vec3 n = offset / distance;
+      const double depth = radius - distance;
+      const double area = bd.nodeArea[i];
+      const Vec3 vrel = m.velocity[node] - pose_.velocityAt(m.world[node]);
+      const double vn = vrel.dot(n);
+      const double fn = std::max(0.0, area * (k * depth - z * vn));
+      Vec3 f = fn * n;
+      if (friction.coefficient > 0 && !m.fixed[node])
+        f += frictionForce(friction, fn, vrel - vn * n, 1.0 / m.mass[node], lastStep_);
+      force[b][node] += f;
+      react(f, m.world[node]);
+      energy_ += 0.5 * k * depth * depth * area;
+    }
+  }
+}
+
+void RigidContact::advance(std::span<const Body>, double, double h) {
+  lastStep_ = h;
+  switch (settings_.motion.type) {
+    case RigidMotion::Type::Dynamic:
+      body_.advance(force_, torque_, settings_.gravity, h);
+      pose_ = body_.pose;
+      break;
+    case RigidMotion::Type::Linear:
+    case RigidMotion::Type::Pendulum:
+      injected_ += h * power_;
+      pose_ = scriptedPose(settings_.motion, settings_.gravity, time_ + h);
+      break;
+    default:
+      break;
+  }
+}
+
+double RigidContact::rigidEnergy() const {
+  return settings_.motion.type == RigidMotion::Type::Dynamic ? body_.energy(settings_.gravity) : 0.0;
+}
+
+double RigidContact::omegaSqBound(const Body& body) const {
+  const double k = stiffnessFor(body);
+  if (settings_.shape.type == RigidShape::Type::Box) return k * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+  // Sphere: a node alone on a spring k A_i.
+  const MeshBoundary bd = meshBoundary(body.mesh);
+  double best = 0;
+  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
+    if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
+  return k * best;
+}
+
+double RigidContact::dampingRateBound(const Body& body) const {
+  const double z = settings_.damping * impedance(body);
+  if (settings_.shape.type == RigidShape::Type::Box)
+    return z * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+  const MeshBoundary bd = meshBoundary(body.mesh);
+  double best = 0;
+  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
+    if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
+  return z * best;
+}
+
+}  // namespace fracture::collide

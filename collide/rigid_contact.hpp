@@ -1,0 +1,87 @@
+#pragma once
+// Contact between the deformable bodies and one rigid obstacle (a box or a sphere; static,
+// scripted or dynamic), by the same penalty idea as the rest of collide/:
+//  - Box: exact overlap volume. The box is cut into its six Kuhn tetrahedra (around one
+//    main diagonal) and every element near it is intersected with each (overlapVolume),
+//    which sums to the element's exact overlap with the box; the force k V n acts at the
+//    overlap centroid, n from the area normals of the polygons on the element's boundary
+//    and the box's faces (the cuts between the six tets cancel). A box has edges and
+//    corners that poke into a body between its nodes, which a node test would miss.
+//  - Sphere: node penetration with an area-weighted pressure. A boundary node at depth
+//    d = r - |x - c| gets k d A_i along the sphere's normal, A_i its share of the boundary
+//    area (boundary.hpp): the pressure k d integrated over the surface, the same stiffness
+//    as the volume penalty (k V = k A d on a flat patch), so it does not depend on the
+//    tessellation, and it sees the exact round surface (a tet-sphere overlap volume has no
+//    closed form). It misses a sphere smaller than the elements (state that in a scene).
+// Both add the damper -z A v_n (z = damping x the body's impedance rho c, as for the
+// ground: the obstacle is rigid) and penalty Coulomb friction (friction.hpp), with v the
+// velocity of the body point relative to the obstacle's surface point.
+// The reaction -f acts on the obstacle at the same point (a dynamic one integrates it in
+// advance()), so the pair's linear and angular momentum balance exactly. A scripted
+// obstacle's work on the bodies, sum f . v_obstacle, is reported as injectedWork().
+// Not modelled: obstacles touching the ground or each other.
+#include <string>
+#include <vector>
+
+#include "collide/boundary.hpp"
+#include "collide/rigid_motion.hpp"
+#include "sim/external_force.hpp"
+
+namespace fracture::collide {
+
+struct RigidObstacleSettings {
+  std::string name = "obstacle";
+  RigidShape shape;
+  RigidMotion motion;
+  Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2: for a dynamic body and the pendulum's rate
+  double stiffness = 0;              ///< N/m^3; 0: each body's automatic (lambda + 2 mu) / h
+  double damping = 0.5;              ///< fraction of the body's impedance rho c
+  double friction = 0;               ///< Coulomb coefficient (0: off)
+  double frictionVelocity = 1e-3;    ///< m/s, see FrictionSettings
+};
+
+class RigidContact : public sim::ExternalForce {
+public:
+  explicit RigidContact(RigidObstacleSettings settings);
+  std::string_view name() const override { return settings_.name; }
+  void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
+  double omegaSqBound(const sim::Body& body) const override;
+  double dampingRateBound(const sim::Body& body) const override;
+  /// From the last addForces: sum k V^2 / (2 A) (box), sum k d^2 A / 2 (sphere), J.
+  double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
+  double rigidEnergy() const override;
+  double injectedWork() const override { return injected_; }
+  void advance(std::span<const sim::Body> bodies, double time, double h) override;
+
+  const RigidObstacleSettings& settings() const { return settings_; }
+  /// The pose at the last addForces or advance (the current one), world.
+  const RigidPose& pose() const { return pose_; }
+  const RigidBodyState& state() const { return body_; }  ///< Dynamic only
+  /// Total force and torque (about the centre) the bodies exerted on the obstacle in the
+  /// last addForces, N and N m.
+  const Vec3& reactionForce() const { return force_; }
+  const Vec3& reactionTorque() const { return torque_; }
+
+private:
+  double stiffnessFor(const sim::Body& body) const;
+  void refreshBoundaries(std::span<const sim::Body> bodies);
+  void boxContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  void sphereContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  // Adds f on the body (at `point`, already distributed by the caller) to the reaction.
+  void react(const Vec3& f, const Vec3& point);
+
+  RigidObstacleSettings settings_;
+  RigidPose pose_;
+  RigidBodyState body_;
+  double time_ = 0;
+  std::vector<MeshBoundary> boundary_;
+  std::vector<std::size_t> elementCount_, nodeCount_;
+  mutable std::vector<std::pair<const sim::Body*, double>> stiffness_;
+  Vec3 force_ = Vec3::Zero(), torque_ = Vec3::Zero();
+  double power_ = 0;     // sum f_on_bodies . v_obstacle(point) at the last addForces, W
+  double injected_ = 0;  // J
+  double energy_ = 0;    // J
+  double lastStep_ = 0;  // s
+};
+
+}  // namespace fracture::collide
