@@ -35,14 +35,6 @@ Camera::Camera(const CameraSettings& settings, int width, int height)
   aspect_ = float(width) / float(height);
 }
 
-Ray Camera::generateRay(float px, float py) const {
-  const float ndcX = 2.0f * px / float(width_) - 1.0f;
-  const float ndcY = 1.0f - 2.0f * py / float(height_);
-  const Eigen::Vector3f d =
-      forward_ + (ndcX * tanHalfFovY_ * aspect_) * right_ + (ndcY * tanHalfFovY_) * up_;
-  return {position_, d.normalized()};
-}
-
 Eigen::Vector3f Camera::project(const Eigen::Vector3f& x_world) const {
   const Eigen::Vector3f d = x_world - position_;
   const float depth = d.dot(forward_);

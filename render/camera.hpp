@@ -19,8 +19,14 @@ class Camera {
  public:
   Camera(const CameraSettings& settings, int width, int height);
 
-  // Ray through the continuous pixel position (px, py).
-  Ray generateRay(float px, float py) const;
+  // Ray through the continuous pixel position (px, py). Inline: called per sample.
+  Ray generateRay(float px, float py) const {
+    const float ndcX = 2.0f * px / float(width_) - 1.0f;
+    const float ndcY = 1.0f - 2.0f * py / float(height_);
+    const Eigen::Vector3f d =
+        forward_ + (ndcX * tanHalfFovY_ * aspect_) * right_ + (ndcY * tanHalfFovY_) * up_;
+    return {position_, d.normalized()};
+  }
   // Pixel position of a world point; z of the result is the depth along the view
   // axis (m, > 0 in front of the camera).
   Eigen::Vector3f project(const Eigen::Vector3f& x_world) const;
