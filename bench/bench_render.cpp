@@ -3,12 +3,17 @@
 // Counters: rays_per_s (Embree: camera + shadow + occlusion rays), build_ms (BVH or
 // vertex upload), triangles.
 //
-//   ./build-render/bench/bench_render --benchmark_min_time=1
+//   ./build-render/bench/bench_render
+//
+// Names read BM_RenderFrame/<backend>/<spp>/<threads>.
 
 #include "render/renderer.hpp"
 #include "tests/render/test_meshes.hpp"
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <memory>
 
 namespace fr = fracture::render;
 
@@ -26,6 +31,11 @@ std::vector<fr::SurfaceMesh> hundredThousandTriangles() {
 
 void BM_RenderFrame(benchmark::State& state) {
   const auto backend = state.range(0) == 0 ? fr::Backend::Embree : fr::Backend::OSMesa;
+  // Third argument: TBB thread limit (0 = all cores). One thread gives a figure that
+  // other work on the shared machine disturbs least. llvmpipe ignores it.
+  std::unique_ptr<tbb::global_control> threads;
+  if (state.range(2) > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(state.range(2)));
   if (!fr::backendAvailable(backend)) {
     state.SkipWithError("backend not compiled in");
     return;
@@ -48,9 +58,10 @@ void BM_RenderFrame(benchmark::State& state) {
   state.SetLabel(fr::backendName(backend));
 }
 
-// Args: backend (0 = Embree, 1 = OSMesa), samples per pixel.
+// Args: backend (0 = Embree, 1 = OSMesa), samples per pixel, thread limit.
 BENCHMARK(BM_RenderFrame)
-    ->ArgsProduct({{0, 1}, {1, 16}})
+    ->ArgsProduct({{0, 1}, {1, 16}, {0}})
+    ->Args({0, 16, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
