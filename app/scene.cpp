@@ -217,31 +217,7 @@ Scene loadScene(const std::string& path) {
     s.bodies.push_back(std::move(b));
   }
 
-  if (r.has("obstacles")) {
-    const auto obs = r.sequence("obstacles");
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      MapReader orr(path, obs[i], "obstacles[" + std::to_string(i) + "]");
-      ObstacleSpec o;
-      o.where = orr.where();
-      const std::string type = orr.string("type");
-      if (type != "plane") orr.fail("type", "must be plane (more obstacle types are not there yet), got '" + type + "'");
-      const Vec3 point = orr.vec3("point", Vec3::Zero());
-      Vec3 normal = orr.vec3("normal", Vec3::UnitZ());
-      if (normal.norm() == 0) orr.fail("normal", "must not be the zero vector");
-      normal.normalize();
-      o.ground.normal = normal;
-      o.ground.offset = normal.dot(point);
-      if (orr.has("stiffness") && orr.node()["stiffness"].IsScalar() && orr.node()["stiffness"].Scalar() == "auto")
-        orr.string("stiffness");
-      else
-        o.ground.stiffness = orr.positive("stiffness", 0.0);
-      o.ground.damping = orr.nonNegative("damping", o.ground.damping);
-      orr.finish();
-      s.obstacles.push_back(o);
-    }
-  } else {
-    r.allow("obstacles");
-  }
+  loadObstacles(r, s.gravity, s.obstacles, s.contact);
   if (r.has("render")) {
     const YAML::Node renderNode = r.get("render");
     s.render = loadRenderSpec(path, &renderNode);

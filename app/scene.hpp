@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/obstacle_loader.hpp"
 #include "app/render_settings_loader.hpp"
 #include "collide/ground_contact.hpp"
 #include "sim/fracture.hpp"
@@ -49,12 +50,6 @@ struct BodySpec {
   std::string where;
 };
 
-struct ObstacleSpec {
-  enum class Type { Plane } type = Type::Plane;
-  collide::GroundSettings ground;
-  std::string where;
-};
-
 struct Scene {
   std::string file;        // path of the scene file
   std::string name;        // defaults to the file's stem
@@ -67,7 +62,8 @@ struct Scene {
   double safety = 0;       // 0 = default safety factor
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;
-  std::vector<ObstacleSpec> obstacles;
+  std::vector<ObstacleSpec> obstacles;  // app/obstacle_loader.hpp
+  ContactSpec contact;                  // body-body contact settings
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
   RenderSpec render;
 

@@ -2,6 +2,8 @@
 
 #include "app/meshing.hpp"
 #include "collide/ground_contact.hpp"
+#include "collide/rigid_contact.hpp"
+#include "collide/tet_contact.hpp"
 #include "sim/fracture.hpp"
 #include "sim/error.hpp"
 
@@ -39,8 +41,21 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   bool breakable = false;
   for (const sim::Body& b : world.bodies) breakable = breakable || b.material.breakable();
   if (breakable) world.postStepStages.push_back(std::make_unique<sim::FractureStage>(scene.fracture));
-  for (const ObstacleSpec& o : scene.obstacles)
-    world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
+  for (const ObstacleSpec& o : scene.obstacles) {
+    if (o.type == ObstacleSpec::Type::Plane) {
+      world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
+    } else {
+      collide::RigidObstacleSettings rigid = o.rigid;
+      rigid.gravity = scene.gravity;
+      world.externalForces.push_back(std::make_unique<collide::RigidContact>(rigid));
+    }
+  }
+  // Pay for use: the tet-tet broad phase exists only when two bodies could meet or a
+  // body could break into fragments that meet (or the scene asks for self contact).
+  // Planes and rigid obstacles test the bodies directly and never need it.
+  const bool selfAlways = scene.contact.settings.self == collide::TetContactSettings::Self::All;
+  if (world.bodies.size() > 1 || breakable || selfAlways)
+    world.externalForces.push_back(std::make_unique<collide::TetContact>(scene.contact.settings));
   world.initialize();
   return world;
 }

@@ -13,6 +13,7 @@ namespace {
 
 void accumulate(FractureStatistics& into, const FractureStatistics& add) {
   into.steps += add.steps;
+  into.elementsScreened += add.elementsScreened;
   into.elementsChecked += add.elementsChecked;
   into.nodesFailed += add.nodesFailed;
   into.nodesSplit += add.nodesSplit;
@@ -36,8 +37,10 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   if (!mat.breakable() || mesh.elementCount() == 0) return false;
   const double tau = mat.toughness;
 
-  separationTensors(mesh, mat, s.separation, s.zeta);
-  stats.elementsChecked += static_cast<long long>(mesh.elementCount());
+  // Only nodes whose cheap bound exceeds tau can fail; only their elements are decomposed.
+  stats.elementsScreened += static_cast<long long>(mesh.elementCount());
+  stats.elementsChecked +=
+      static_cast<long long>(screenedSeparationTensors(mesh, mat, tau, s.separation, s.zeta, s.computed));
 
   // Largest eigenvalue per node. The Gershgorin bound skips the eigen-solve at nodes that
   // cannot fail; the others get the full solver (its eigenvector is the plane normal).
@@ -47,7 +50,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   peak.assign(nn, 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
-      const double bound = largestEigenvalueBound(s.zeta[n]);
+      const double bound = s.computed[n] ? largestEigenvalueBound(s.zeta[n]) : 0.0;
       if (bound > tau) {
         s.principal[n] = largestEigenpair(s.zeta[n]);
         peak[n] = s.principal[n].value;

@@ -6,8 +6,9 @@
 // Order and scope, per body and step:
 //  - bodies whose material cannot break (infinite toughness) are skipped outright:
 //    no stress decomposition runs for them;
-//  - every node's zeta (eq. 32) is computed at the post-step state; nodes whose largest
-//    eigenvalue exceeds tau are processed largest first, node id breaking ties;
+//  - every node's zeta (eq. 32) is computed at the post-step state, except where a cheap
+//    bound proves its largest eigenvalue <= tau (screenedSeparationTensors); nodes whose
+//    largest eigenvalue exceeds tau are processed largest first, node id breaking ties;
 //  - a node whose elements were changed by an earlier split this step has its zeta
 //    recomputed from its current elements before it is tested;
 //  - each node fractures at most once per step, along the eigenvector of its largest
@@ -45,13 +46,16 @@ struct FractureEvent {
 
 struct FractureStatistics {
   long long steps = 0;            // afterStep calls
+  long long elementsScreened = 0; // elements whose cheap bound was evaluated
   long long elementsChecked = 0;  // element stress decompositions (the cost driver)
   long long nodesFailed = 0;      // tests with v+ > tau
   long long nodesSplit = 0;       // fractures performed
   long long splitsRejected = 0;   // failures the remesher declined (see NodeSplit::reason)
   long long elementsAdded = 0;
   long long nodesAdded = 0;
-  double peakSeparationRatio = 0; // largest v+ / tau seen on any node (breakable bodies)
+  // Largest v+ / tau over the nodes whose zeta was computed (those the bound could not
+  // clear); nodes screened out have v+ / tau <= 1 but are not counted here.
+  double peakSeparationRatio = 0;
 };
 
 // What happened between two takeFrame() calls.
@@ -67,6 +71,7 @@ struct FractureScratch {
   std::vector<Mat3> zeta;              // #N, N
   std::vector<PrincipalValue> principal;
   std::vector<double> peak;
+  std::vector<uint8_t> computed;       // #N: 1 where zeta was computed (bound above tau)
   std::vector<uint8_t> dirty;
 };
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
@@ -83,7 +88,8 @@ public:
   const FractureStatistics& total() const { return total_; }
   // Statistics and events since the previous call; resets them (call once per frame).
   FractureFrame takeFrame();
-  // Separation tensors of the last check of body b (empty if it cannot break).
+  // Separation tensors of the last check of body b, before that step's splits (empty if
+  // it cannot break; zero where the screen cleared the node).
   const std::vector<Mat3>& separationTensors(std::size_t b) const;
 
 private:

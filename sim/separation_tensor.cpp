@@ -99,6 +99,68 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
   });
 }
 
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+                                      SeparationScratch& scratch, std::vector<Mat3>& zeta,
+                                      std::vector<uint8_t>& computed) {
+  const std::size_t ne = mesh.elementCount();
+  const std::size_t nn = mesh.nodeCount();
+  scratch.corner.resize(ne * 4);
+  scratch.cornerBound.resize(ne * 4);
+  scratch.elementNeeded.resize(ne);
+  zeta.resize(nn);
+  computed.resize(nn);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Mat3 F = deformationGradient(mesh, e);
+      const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m);
+      const double b = 0.5 * mesh.volume[e] * F.norm() * sigma.norm();
+      for (int c = 0; c < 4; ++c) scratch.cornerBound[e * 4 + c] = b * mesh.beta[e].row(c).norm();
+    }
+  });
+  // A relative margin far above rounding keeps the screen conservative.
+  const double screen = threshold * (1 - 1e-9);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      double bound = 0;
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
+        bound += scratch.cornerBound[mesh.incidence[k]];
+      computed[n] = bound > screen;
+    }
+  });
+  std::size_t decomposed = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const Tet& t = mesh.elements[e];
+    scratch.elementNeeded[e] = computed[t[0]] | computed[t[1]] | computed[t[2]] | computed[t[3]];
+    decomposed += scratch.elementNeeded[e];
+  }
+  if (decomposed == 0) {
+    std::fill(zeta.begin(), zeta.end(), Mat3::Zero());
+    return 0;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e)
+      if (scratch.elementNeeded[e]) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4]);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      if (!computed[n]) {
+        zeta[n] = Mat3::Zero();
+        continue;
+      }
+      Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
+      Mat3 outerSum = Mat3::Zero();
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+        const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
+        tensileSum += c.tensile;
+        compressiveSum += c.compressive;
+        outerSum += c.outerDifference;
+      }
+      zeta[n] = finishSeparation(tensileSum, compressiveSum, outerSum);
+    }
+  });
+  return decomposed;
+}
+
 Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node) {
   Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
   Mat3 outerSum = Mat3::Zero();

@@ -50,12 +50,26 @@ struct CornerSeparation {
 // Per-corner contributions of the last pass, kept between steps so no step allocates.
 struct SeparationScratch {
   std::vector<CornerSeparation> corner;  // #E*4
+  std::vector<double> cornerBound;       // #E*4, N (screened pass)
+  std::vector<uint8_t> elementNeeded;    // #E (screened pass)
 };
 
 // The separation tensor of every node (#N, N), computed in parallel per element and
 // gathered per node in the mesh's incidence order: bit-identical for any thread count.
 void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch& scratch,
                        std::vector<Mat3>& zeta);
+
+// The same, screened: a node's zeta is computed only when a cheap bound on its largest
+// eigenvalue exceeds `threshold`, and only elements touching such nodes are decomposed.
+// The bound follows from lambda_max(zeta) <= 1/2 (sum |f+| + sum |f-|) and
+// |f+-_i| <= (vol/2) |F|_F |sigma|_F |beta_i|, so per element corner
+//   b_i = (vol/2) |F|_F |sigma|_F |beta_i|,  and  lambda_max(zeta_n) <= sum b_i.
+// computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
+// elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
+// Returns the number of elements decomposed.
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+                                      SeparationScratch& scratch, std::vector<Mat3>& zeta,
+                                      std::vector<uint8_t>& computed);
 
 // The separation tensor of one node from its incident elements only (after a local
 // remesh). Same arithmetic and order as separationTensors(), so the same bits.

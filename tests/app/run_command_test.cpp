@@ -39,8 +39,10 @@ TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
   const fs::path dir = fs::temp_directory_path() / ("fracture_run_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "drop.yaml") << kScene;
-  ASSERT_EQ(0, run("--threads 1 run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "t1").string()));
-  ASSERT_EQ(0, run("--threads 2 run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "t2").string()));
+  // Rendered at a small size so the PNGs are compared too.
+  const std::string opts = " run -q --resolution 64x48 --spp 2 " + (dir / "drop.yaml").string() + " -o ";
+  ASSERT_EQ(0, run("--threads 1" + opts + (dir / "t1").string()));
+  ASSERT_EQ(0, run("--threads 2" + opts + (dir / "t2").string()));
   // 0.02 s at 100 frames/s: frames 0, 1 and 2.
   for (int f = 0; f <= 2; ++f) {
     const std::string name = "frame_0000" + std::to_string(f) + ".ply";
@@ -48,8 +50,16 @@ TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
     const std::string a = slurp(dir / "t1" / name), b = slurp(dir / "t2" / name);
     EXPECT_EQ(a.substr(0, 3), "ply");
     EXPECT_TRUE(a == b) << name << " differs between 1 and 2 threads";
+    const std::string png = "frame_0000" + std::to_string(f) + ".png";
+    const std::string pa = slurp(dir / "t1" / png), pb = slurp(dir / "t2" / png);
+    EXPECT_EQ(pa.substr(1, 3), "PNG") << png;
+    EXPECT_TRUE(pa == pb) << png << " differs between 1 and 2 threads";
   }
   EXPECT_FALSE(fs::exists(dir / "t1" / "frame_00003.ply"));
+  // --no-render writes no PNG and starts no renderer (no "render" stage in the log).
+  ASSERT_EQ(0, run("run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "nr").string()));
+  EXPECT_FALSE(fs::exists(dir / "nr" / "frame_00000.png"));
+  EXPECT_EQ(slurp(dir / "nr" / "run.jsonl").find("\"render\""), std::string::npos);
   // The log has a header line plus one line per frame, each a JSON object.
   std::istringstream log(slurp(dir / "t1" / "run.jsonl"));
   int lines = 0;

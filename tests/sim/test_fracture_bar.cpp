@@ -197,10 +197,15 @@ TEST(FractureStage, BarUnderCompressionDoesNotBreak) {
   const FractureStatistics& s = bar.stage->total();
   EXPECT_EQ(s.nodesSplit, 0);
   EXPECT_EQ(s.nodesFailed, 0);
-  // Observed 0.09: compression adds nothing to the tensile side of zeta; the little
-  // there is comes from lateral Poisson stresses near the clamps.
-  EXPECT_LT(s.peakSeparationRatio, 0.5);
-  EXPECT_GT(s.elementsChecked, 0);  // the check did run (the body is breakable)
+  EXPECT_GT(s.elementsScreened, 0);  // the check did run (the body is breakable)
+  // Exact tensors at the end, unscreened. Observed 0.09: compression adds nothing to the
+  // tensile side of zeta; the little there is comes from lateral Poisson stresses.
+  SeparationScratch scratch;
+  std::vector<Mat3> zeta;
+  separationTensors(bar.world.bodies[0].mesh, bar.world.bodies[0].material, scratch, zeta);
+  double peak = 0;
+  for (const Mat3& z : zeta) peak = std::max(peak, largestEigenpair(z).value);
+  EXPECT_LT(peak / tau, 0.5);
 }
 
 TEST(FractureStage, UnbreakableBodyPaysNothing) {
@@ -210,7 +215,8 @@ TEST(FractureStage, UnbreakableBodyPaysNothing) {
   FlyingApartBar bar(g, m, 15.0, FractureSettings{});
   for (int k = 0; k < 20; ++k) bar.world.step();
   EXPECT_EQ(bar.stage->total().steps, 20);
-  EXPECT_EQ(bar.stage->total().elementsChecked, 0);  // no decomposition ran at all
+  EXPECT_EQ(bar.stage->total().elementsScreened, 0);  // not even the cheap bound ran
+  EXPECT_EQ(bar.stage->total().elementsChecked, 0);   // no decomposition ran at all
   EXPECT_TRUE(bar.stage->separationTensors(0).empty());
 }
 

@@ -186,6 +186,35 @@ TEST(SeparationTensor, TensileAndCompressivePartsSumToTheStress) {
   }
 }
 
+// The screen never hides a node that could fail: wherever it skips a node, the exact
+// largest eigenvalue is below the threshold, and where it computes, the bits agree.
+TEST(SeparationTensor, ScreenIsConservativeAndExact) {
+  DeformedMesh d(6, 3, 3);
+  SeparationScratch full, screened;
+  std::vector<Mat3> exact, partial;
+  std::vector<uint8_t> computed;
+  separationTensors(d.mesh, d.material, full, exact);
+  double peak = 0;
+  for (const Mat3& z : exact) peak = std::max(peak, largestEigenpair(z).value);
+  ASSERT_GT(peak, 0);
+  int skipped = 0, kept = 0;
+  for (double fraction : {0.05, 0.3, 0.7, 1.2}) {
+    const double threshold = fraction * peak;
+    screenedSeparationTensors(d.mesh, d.material, threshold, screened, partial, computed);
+    for (std::size_t n = 0; n < exact.size(); ++n) {
+      if (computed[n]) {
+        ++kept;
+        EXPECT_EQ(0, std::memcmp(partial[n].data(), exact[n].data(), sizeof(Mat3))) << "node " << n;
+      } else {
+        ++skipped;
+        EXPECT_LE(largestEigenpair(exact[n]).value, threshold) << "node " << n;  // a proven bound: no tolerance
+      }
+    }
+  }
+  EXPECT_GT(skipped, 0);  // the screen does skip work at the higher thresholds
+  EXPECT_GT(kept, 0);     // and keeps the nodes near the peak at the lower ones
+}
+
 // Repeated eigenvalues (uniaxial and hydrostatic states) have no unique eigenvectors; the
 // split must still be the spectral one: sigma+ = Q max(0, D) Q^T.
 TEST(SeparationTensor, SplitsRepeatedEigenvaluesExactly) {
