@@ -1,0 +1,103 @@
+// Shapes meshed by gmsh and tetrahedral files read by hand: volumes against the
+// analytic ones, and the readers against each other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/meshing.hpp"
+#include "app/tet_file.hpp"
+#include "sim/error.hpp"
+
+using namespace fracture;
+using app::Shape;
+
+namespace {
+
+double volume(const app::RawTetMesh& m) {
+  double v = 0;
+  for (const auto& t : m.elements) v += sim::signedVolume(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], m.nodes[t[3]]);
+  return v;
+}
+
+Shape primitive(Shape::Type type) {
+  Shape s;
+  s.type = type;
+  s.where = "test";
+  return s;
+}
+
+}  // namespace
+
+TEST(Meshing, BoxVolumeIsExact) {
+  Shape s = primitive(Shape::Type::Box);
+  s.size = sim::Vec3(0.2, 0.1, 0.05);
+  // Planar faces are meshed exactly: the volume is exact up to rounding.
+  EXPECT_NEAR(volume(app::meshShape(s, 0.02)), 0.2 * 0.1 * 0.05, 1e-12);
+}
+
+TEST(Meshing, CurvedShapesApproachTheirVolume) {
+  // A polyhedral mesh of a curved surface with chord h / R = 0.1 loses about
+  // (h / R)^2 / 8 ~ 0.1% ... 1% of the volume per curved face; 3% bounds it.
+  Shape sphere = primitive(Shape::Type::Sphere);
+  sphere.radius = 0.1;
+  EXPECT_NEAR(volume(app::meshShape(sphere, 0.01)), 4.0 / 3 * M_PI * 1e-3, 0.03 * 4.0 / 3 * M_PI * 1e-3);
+  Shape bowl = primitive(Shape::Type::Bowl);
+  bowl.radius = 0.1;
+  bowl.thickness = 0.02;
+  const double bowlVolume = 2.0 / 3 * M_PI * (std::pow(0.1, 3) - std::pow(0.08, 3));
+  EXPECT_NEAR(volume(app::meshShape(bowl, 0.01)), bowlVolume, 0.03 * bowlVolume);
+}
+
+TEST(Meshing, CsgDifferenceRemovesTheTool) {
+  Shape box = primitive(Shape::Type::Box);
+  box.size = sim::Vec3(0.2, 0.2, 0.2);
+  Shape hole = primitive(Shape::Type::Cylinder);
+  hole.radius = 0.05;
+  hole.height = 0.4;
+  Shape diff = primitive(Shape::Type::Difference);
+  diff.children = {box, hole};
+  const double expected = 0.008 - M_PI * 0.05 * 0.05 * 0.2;
+  EXPECT_NEAR(volume(app::meshShape(diff, 0.02)), expected, 0.03 * expected);
+}
+
+TEST(Meshing, ClosedObjSurfaceIsTetrahedralized) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fracture_mesh_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // A unit cube, faces counter-clockwise seen from outside.
+  std::ofstream(dir / "cube.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  Shape s = primitive(Shape::Type::SurfaceFile);
+  s.path = (dir / "cube.obj").string();
+  s.scale = 0.1;
+  EXPECT_NEAR(volume(app::meshShape(s, 0.03)), 1e-3, 1e-12);
+}
+
+TEST(TetFile, GmshAndTetGenReadTheSameTetrahedron) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fracture_tetfile_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "t.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 0 1\n1 0 0 0 1 1 1 0 0\n$EndEntities\n"
+                                  "$Nodes\n1 4 10 13\n3 1 0 4\n10\n11\n12\n13\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n"
+                                  "$Elements\n1 1 1 1\n3 1 4 1\n7 10 11 12 13\n$EndElements\n";
+  std::ofstream(dir / "t.node") << "# a tet\n4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n";
+  std::ofstream(dir / "t.ele") << "1 4 0\n0 0 1 3 2\n";
+  app::RawTetMesh a = app::readTetFile((dir / "t.msh").string(), 2.0);
+  app::RawTetMesh b = app::readTetFile((dir / "t.ele").string(), 2.0);
+  app::validateTetMesh(a, "a");
+  app::validateTetMesh(b, "b");  // TetGen's order is negatively oriented: flipped
+  EXPECT_NEAR(volume(a), 8.0 / 6, 1e-15);
+  EXPECT_NEAR(volume(b), 8.0 / 6, 1e-15);
+}
+
+TEST(TetFile, HugeCountIsRejectedBeforeAllocating) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fracture_tetfile_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "huge.node") << "4000000000000 3 0 0\n1 0 0 0\n";
+  try {
+    app::readTetFile((dir / "huge.node").string(), 1.0);
+    FAIL() << "a count larger than the file must be rejected";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.node:1: expected the number of points"), std::string::npos) << e.what();
+  }
+}
