@@ -16,7 +16,10 @@ namespace {
   const double suggested = std::min(0.5 * w.timeStep(), 0.5 * w.stableStepBound().step);
   s << "simulation unstable at t = " << w.time << " s (step " << w.steps << ", dt = " << w.timeStep()
     << " s, integrator " << integratorName(w.integrator) << "): " << what << ". ";
-  if (suggested > 0)
+  if (suggested > 0 && w.requestedStep > 0)
+    s << "Try integrator.time_step: " << suggested << " (the requested step; the stable bound estimate is "
+      << w.stableStepBound().step << " s)";
+  else if (suggested > 0)
     s << "Try integrator.time_step: " << suggested << " (or a smaller integrator.safety)";
   else
     s << "This integrator has no stable step without damping: use integrator.method: symplectic_euler";
