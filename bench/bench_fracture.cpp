@@ -1,6 +1,6 @@
 // Fracture kernels: the per-step check (stress decomposition, tensile forces, separation
-// tensors, failure test) in element-steps per second at 1 and 2 threads, and the cost of
-// one node split with local remeshing.
+// tensors, failure test) in element-steps per second (items_per_second) at 1 and 2
+// threads, and the cost of one node split with local remeshing.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -34,9 +34,20 @@ Body makeBody(double toughness) {
   return b;
 }
 
-void BM_FractureCheck(benchmark::State& state) {
+// fractureBody() at 1 and 2 threads. toughness_scale 0: so tough that the cheap bound
+// clears every node (a quiet body: the screen alone). Otherwise toughness is that
+// multiple of the mesh's largest v+, so nodes pass the screen but none splits.
+void fractureCheck(benchmark::State& state, double toughnessScale) {
   tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
-  Body body = makeBody(1e30);  // breakable, but nothing reaches it: the check alone
+  Body body = makeBody(1e30);
+  if (toughnessScale > 0) {
+    SeparationScratch s;
+    std::vector<Mat3> zeta;
+    separationTensors(body.mesh, body.material, s, zeta);
+    double peak = 0;
+    for (const Mat3& z : zeta) peak = std::max(peak, largestEigenpair(z).value);
+    body.material.toughness = toughnessScale * peak;
+  }
   FractureScratch scratch;
   FractureStatistics stats;
   std::vector<FractureEvent> events;
@@ -45,10 +56,15 @@ void BM_FractureCheck(benchmark::State& state) {
     benchmark::DoNotOptimize(changed);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(body.mesh.elementCount()));
-  state.counters["elements"] = static_cast<double>(body.mesh.elementCount());
+  state.counters["decomposed_fraction"] = double(stats.elementsChecked) / double(stats.elementsScreened);
+  state.counters["splits"] = double(stats.nodesSplit);
 }
-BENCHMARK(BM_FractureCheck)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_FractureCheckQuiet(benchmark::State& state) { fractureCheck(state, 0); }
+void BM_FractureCheckLoaded(benchmark::State& state) { fractureCheck(state, 1.01); }
+BENCHMARK(BM_FractureCheckQuiet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FractureCheckLoaded)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The unscreened pass: decomposition, tensile forces and zeta for every element and node.
 void BM_SeparationTensors(benchmark::State& state) {
   tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
   Body body = makeBody(1e30);
