@@ -10,6 +10,7 @@
 #include "app/ply_writer.hpp"
 #include "app/progress.hpp"
 #include "app/render_overrides.hpp"
+#include "app/run_guard.hpp"
 #include "app/run_log.hpp"
 #include "app/scene.hpp"
 #include "app/world_builder.hpp"
@@ -68,6 +69,9 @@ int runCommand(const RunOptions& o) {
   const int frames = o.frames >= 0 ? o.frames : scene.frameCount();
   sim::World world = buildWorld(scene);
   ensureDirectory(scene.output);
+  const OutputLock lock(scene.output);
+  const InterruptGuard interrupt;
+  world.interrupt = interrupt.flag();
   removeStaleFrames(scene.output);
   RunLog log((std::filesystem::path(scene.output) / "run.jsonl").string());
   log.header(scene.name, world);
@@ -121,6 +125,10 @@ int runCommand(const RunOptions& o) {
     progress.finish();
     log.stop(e.what(), e.exitCode());
     log.flush();
+    if (e.kind() == ErrorKind::Interrupted)
+      throw Error(ErrorKind::Interrupted, std::string(e.what()) + "; frames 0 to " +
+                                              std::to_string(int(world.time * scene.frameRate)) + " are in " +
+                                              scene.output + " (resuming is not there yet: rerun to start over)");
     throw;
   } catch (const std::exception& e) {
     progress.finish();

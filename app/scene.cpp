@@ -230,6 +230,14 @@ Scene loadScene(const std::string& path) {
     for (const BodySpec& b : s.bodies) found = found || b.name == name;
     if (!found) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
   }
+  if (r.has("limits")) {
+    MapReader lr = r.map("limits");
+    s.maxElements = static_cast<std::size_t>(lr.integer("max_elements", 0, 0, 2000000000));
+    s.maxNodes = static_cast<std::size_t>(lr.integer("max_nodes", 0, 0, 2000000000));
+    lr.finish();
+  } else {
+    r.allow("limits");
+  }
   if (r.has("fracture")) {
     MapReader fr = r.map("fracture");
     s.fracture.remesh.snapDistance = fr.nonNegative("snap_distance", s.fracture.remesh.snapDistance);

@@ -64,6 +64,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<ObstacleSpec> obstacles;  // app/obstacle_loader.hpp
   ContactSpec contact;                  // body-body contact settings
+  std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
   RenderSpec render;
 

@@ -15,6 +15,8 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   world.integrator = scene.integrator;
   world.requestedStep = scene.timeStep;
   world.safetyFactor = scene.safety;
+  world.maxElements = scene.maxElements;
+  world.maxNodes = scene.maxNodes;
   for (const BodySpec& spec : scene.bodies) {
     RawTetMesh raw = meshShape(spec.shape, spec.meshSize);
     sim::Body body;

@@ -36,6 +36,7 @@ void forEachNode(std::size_t count, Fn fn) {
 void World::initialize() {
   resizeLike(bodies, force_);
   lastPass_.assign(bodies.size(), ForcePassSummary{});
+  checkBudget();
   refreshStep();
   // Fill lastPass_ (elastic energy and Jacobians) for the initial state.
   computeForces(force_);
@@ -104,7 +105,14 @@ void World::computeForces(NodeForces& force) {
 
 void World::advanceTo(double t) {
   // A remainder below a millionth of a step is rounding, not time to simulate.
-  while (t - time > 1e-6 * dt_) stepBy(std::min(dt_, t - time));
+  while (t - time > 1e-6 * dt_) {
+    if (interrupt && interrupt->load(std::memory_order_relaxed)) {
+      std::ostringstream s;
+      s << "interrupted at t = " << time << " s (step " << steps << ")";
+      throw Error(ErrorKind::Interrupted, s.str());
+    }
+    stepBy(std::min(dt_, t - time));
+  }
   time = t;
 }
 
@@ -177,7 +185,25 @@ void World::stepBy(double h) {
   if (changed) {
     resizeLike(bodies, force_);
     refreshStep();
+    checkBudget();
   }
+}
+
+void World::checkBudget() const {
+  std::size_t nodes = 0, elements = 0;
+  for (const Body& b : bodies) {
+    nodes += b.mesh.nodeCount();
+    elements += b.mesh.elementCount();
+  }
+  std::ostringstream s;
+  if (maxElements > 0 && elements > maxElements)
+    s << "the mesh grew to " << elements << " elements, past the budget limits.max_elements = " << maxElements;
+  else if (maxNodes > 0 && nodes > maxNodes)
+    s << "the mesh grew to " << nodes << " nodes, past the budget limits.max_nodes = " << maxNodes;
+  else
+    return;
+  s << " at t = " << time << " s (step " << steps << "); raise the limit or coarsen the mesh";
+  throw Error(ErrorKind::Budget, s.str());
 }
 
 Energies World::energies() const {

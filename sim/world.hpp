@@ -1,6 +1,7 @@
 #pragma once
 // The simulated world: bodies, gravity, external forces and post-step stages, and the
 // explicit step of ALGORITHM.md section 3.
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -40,6 +41,12 @@ public:
 
   double time = 0;          // s
   long long steps = 0;
+  // Checked at every step boundary by advanceTo: when set, it throws
+  // Error(Interrupted) there, leaving the state of a whole step (SIGINT, SIGTERM).
+  const std::atomic<bool>* interrupt = nullptr;
+  // Resource budget (0: none): reaching it stops the run with Error(Budget), since
+  // fracture can grow a mesh without bound.
+  std::size_t maxElements = 0, maxNodes = 0;
   StageTimes times;
   StabilityMonitor monitor;
 
@@ -62,6 +69,7 @@ public:
 private:
   void computeForces(NodeForces& force);
   void refreshStep();
+  void checkBudget() const;
 
   double dt_ = 0;
   NodeForces force_, jerkForce_, accel_;
