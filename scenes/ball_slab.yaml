@@ -14,7 +14,7 @@ materials:
 bodies:
   - name: slab
     shape: {type: box, size: [0.6, 0.6, 0.06]}
-    mesh_size: 0.04
+    mesh_size: 0.03       # 0.04 leaves a sliver in the 6 cm slab (a 5e-9 s step)
     material: foam
     position: [0, 0, 0.031]
 obstacles:
