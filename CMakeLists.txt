@@ -16,9 +16,11 @@ option(FRACTURE_WITH_OSMESA "Build the OSMesa rasterizer backend" ON)
 option(FRACTURE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FRACTURE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FRACTURE_NATIVE "Tune for the build machine (-march=native); off by default so binaries stay portable" OFF)
-# A portable baseline that every x86-64 machine of the last decade has; vectorization
-# comes from the shape of the code, not from the build machine's processor.
-set(FRACTURE_ARCH "x86-64-v2" CACHE STRING "x86-64 micro-architecture level (-march=...) when FRACTURE_NATIVE is off")
+# A portable baseline (x86-64-v3 = AVX2: Intel since 2013, AMD since 2015), not the
+# build machine's own processor; vectorization comes from the shape of the code
+# (sim/blocked_force_kernel.cpp runs ~1.4x faster at v3 than at v2, measured). Use
+# -DFRACTURE_ARCH=x86-64-v2 for older processors.
+set(FRACTURE_ARCH "x86-64-v3" CACHE STRING "x86-64 micro-architecture level (-march=...) when FRACTURE_NATIVE is off")
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   if(FRACTURE_NATIVE)

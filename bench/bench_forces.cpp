@@ -10,6 +10,7 @@
 
 using namespace fracture;
 
+template <bool Reference>
 static void BM_InternalForces(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
@@ -24,12 +25,17 @@ static void BM_InternalForces(benchmark::State& state) {
   std::vector<sim::Vec3> force(mesh.nodeCount());
   for (auto _ : state) {
     std::fill(force.begin(), force.end(), sim::Vec3::Zero());
-    benchmark::DoNotOptimize(sim::addInternalForces(mesh, mat, scratch, force));
+    if constexpr (Reference)
+      benchmark::DoNotOptimize(sim::addInternalForcesReference(mesh, mat, scratch, force));
+    else
+      benchmark::DoNotOptimize(sim::addInternalForces(mesh, mat, scratch, force));
   }
   state.counters["element_steps_per_s"] =
       benchmark::Counter(double(mesh.elementCount()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["elements"] = double(mesh.elementCount());
 }
-BENCHMARK(BM_InternalForces)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+// Blocked (the real pass) and the scalar per-element reference, side by side.
+BENCHMARK(BM_InternalForces<false>)->Name("InternalForces/blocked")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InternalForces<true>)->Name("InternalForces/reference")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "sim/blocked_force_kernel.hpp"
+
 namespace fracture::sim {
 
 namespace {
@@ -55,11 +57,46 @@ double elementEnergy(const Mat3& F, double volume, const Material& m) {
   return volume * (0.5 * m.lambda * tr * tr + m.mu * e.squaredNorm());
 }
 
+namespace {
+ForcePassSummary summarize(const std::vector<double>& jacobian, std::size_t ne) {
+  // A reduction in element order: deterministic, and cheap next to the pass itself.
+  ForcePassSummary sum;
+  for (std::size_t e = 0; e < ne; ++e)
+    if (!(jacobian[e] >= sum.minJacobian)) {  // also catches NaN
+      sum.minJacobian = jacobian[e];
+      sum.minJacobianElement = e;
+    }
+  if (!std::isfinite(sum.minJacobian)) sum.finite = false;
+  return sum;
+}
+}  // namespace
+
 ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& s,
                                    std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
-  s.energy.resize(ne);
+  s.jacobian.resize(ne);
+  if (!s.blocks.current(mesh)) s.blocks.build(mesh);
+  const bool viscous = m.phi != 0 || m.psi != 0;
+  // 32 blocks of 8 elements per task: large enough to amortize scheduling.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t b = r.begin(); b < r.end(); ++b) {
+      if (viscous)
+        blockedElementForces<true>(s.blocks, b, mesh.world.data(), mesh.velocity.data(), m, s.cornerForce.data(),
+                                   s.jacobian.data());
+      else
+        blockedElementForces<false>(s.blocks, b, mesh.world.data(), mesh.velocity.data(), m, s.cornerForce.data(),
+                                    s.jacobian.data());
+    }
+  });
+  gatherCorners(mesh, s.cornerForce, force);
+  return summarize(s.jacobian, ne);
+}
+
+ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& s,
+                                            std::vector<Vec3>& force) {
+  const std::size_t ne = mesh.elementCount();
+  s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
@@ -73,24 +110,11 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
       // eq. 27: f_i = -vol F S beta_i
       const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * (F * S) * g.transpose();
       for (int c = 0; c < 4; ++c) s.cornerForce[e * 4 + c] = f.col(c);
-      const double tr = green.trace();
-      s.energy[e] = mesh.volume[e] * (0.5 * m.lambda * tr * tr + m.mu * green.squaredNorm());
       s.jacobian[e] = F.determinant();
     }
   });
   gatherCorners(mesh, s.cornerForce, force);
-
-  // Reductions in element order: deterministic, and cheap next to the pass above.
-  ForcePassSummary sum;
-  for (std::size_t e = 0; e < ne; ++e) {
-    sum.elasticEnergy += s.energy[e];
-    if (!(s.jacobian[e] >= sum.minJacobian)) {  // also catches NaN
-      sum.minJacobian = s.jacobian[e];
-      sum.minJacobianElement = e;
-    }
-  }
-  if (!std::isfinite(sum.elasticEnergy) || !std::isfinite(sum.minJacobian)) sum.finite = false;
-  return sum;
+  return summarize(s.jacobian, ne);
 }
 
 void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,

@@ -9,6 +9,7 @@
 // plus the viscous force. The paper's stress with doubled strain is 2 (S + Sv).
 #include <vector>
 
+#include "sim/element_blocks.hpp"
 #include "sim/material.hpp"
 #include "sim/tet_mesh.hpp"
 
@@ -17,22 +18,26 @@ namespace fracture::sim {
 // Per-element results of one force pass, kept between passes so no step allocates.
 struct ForceScratch {
   std::vector<Vec3> cornerForce;  // #E*4: force of element e on its local node c
-  std::vector<double> energy;     // #E elastic energy, J
   std::vector<double> jacobian;   // #E det F (volume ratio)
+  ElementBlocks blocks;           // the mesh regrouped for the vectorized kernel
 };
 
 struct ForcePassSummary {
-  double elasticEnergy = 0;  // J
   double minJacobian = 1;    // smallest det F
   std::size_t minJacobianElement = 0;
-  bool finite = true;  // false if any force or energy came out NaN or infinite
+  bool finite = true;  // false if det F came out NaN or infinite (a non-finite position)
 };
 
 // Adds each node's internal force (elastic + viscous) to `force` (#N, N), gathering
 // per-element contributions in the mesh's fixed incidence order, so the result is
-// bit-identical for any number of threads.
+// bit-identical for any number of threads. Runs the blocked, vectorized kernel; the
+// viscous terms are skipped when phi = psi = 0.
 ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
                                    std::vector<Vec3>& force);
+// The same with plain per-element Eigen code: the reference the blocked kernel is
+// tested against.
+ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
+                                            std::vector<Vec3>& force);
 
 // Directional derivative of the internal force: df = (df/dx) dx + (df/dv) dv, added to
 // `df` (#N). Used by the Taylor scheme's jerk.

@@ -53,6 +53,7 @@ void TetMesh::updateElement(std::size_t e, const Material& m) {
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
   omegaSqBound[e] = elementOmegaSqBound(beta[e], volume[e], m);
+  ++version;
 }
 
 void TetMesh::initialize(const Material& m) {
@@ -74,6 +75,7 @@ void TetMesh::recomputeMasses(double density) {
 }
 
 void TetMesh::buildIncidence() {
+  ++version;
   const std::size_t nn = material.size();
   incidenceStart.assign(nn + 1, 0);
   for (const Tet& t : elements)

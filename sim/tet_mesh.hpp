@@ -42,6 +42,10 @@ struct TetMesh {
   std::vector<int32_t> incidenceStart;  // #N + 1
   std::vector<int32_t> incidence;
 
+  // Bumped by every change to elements or their cached data (updateElement,
+  // buildIncidence), so caches derived from them know when to rebuild.
+  std::uint64_t version = 0;
+
   std::size_t nodeCount() const { return material.size(); }
   std::size_t elementCount() const { return elements.size(); }
 

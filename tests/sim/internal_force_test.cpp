@@ -112,3 +112,33 @@ TEST(InternalForce, NetForceAndMomentOfOneElementVanish) {
     EXPECT_LT(moment.norm(), 1e-12 * scale * 0.2) << "element " << e;
   }
 }
+
+TEST(InternalForce, BlockedKernelMatchesReference) {
+  // 2 x 3 x 2 cubes = 72 elements: 9 full blocks, so a mesh of 71 (a partial block)
+  // is checked too by dropping one element.
+  sim::Material mat = test::testMaterial(1e6, 0.3);
+  for (int viscous = 0; viscous < 2; ++viscous) {
+    mat.phi = viscous ? 30 : 0;
+    mat.psi = viscous ? 50 : 0;
+    sim::TetMesh m = test::boxMesh(2, 3, 2, Vec3(0.1, 0.15, 0.1), mat);
+    m.elements.pop_back();
+    m.initialize(mat);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
+    for (auto& v : m.velocity) v = Vec3(u(rng), u(rng), u(rng)) * 100;
+    sim::ForceScratch sa, sb;
+    std::vector<Vec3> fa(m.nodeCount(), Vec3::Zero()), fb(m.nodeCount(), Vec3::Zero());
+    const auto pa = sim::addInternalForces(m, mat, sa, fa);
+    const auto pb = sim::addInternalForcesReference(m, mat, sb, fb);
+    double scale = 0, worst = 0;
+    for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+      scale = std::max(scale, fb[n].norm());
+      worst = std::max(worst, (fa[n] - fb[n]).norm());
+    }
+    // Same formulas in another order: agreement to a few ulps of the largest force.
+    EXPECT_LT(worst, 1e-12 * scale) << "viscous " << viscous;
+    EXPECT_NEAR(pa.minJacobian, pb.minJacobian, 1e-14);
+    EXPECT_EQ(pa.minJacobianElement, pb.minJacobianElement);
+  }
+}

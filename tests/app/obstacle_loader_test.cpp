@@ -1,0 +1,131 @@
+// The scene's obstacles list and contact section (app/obstacle_loader.hpp): every key
+// lands in the typed spec, and mistakes are reported with file:line:column, the key,
+// what was expected and what was found.
+#include "app/obstacle_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/scene.hpp"
+#include "sim/error.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracture;
+
+namespace {
+
+const char* kHead = R"(name: obstacles
+duration: 0.01
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+bodies:
+  - shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m
+)";
+
+std::string writeScene(const std::string& name, const std::string& tail) {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_obstacles_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / (name + ".yaml");
+  std::ofstream(p) << kHead << tail;
+  return p.string();
+}
+
+std::string errorOf(const std::string& name, const std::string& tail) {
+  const std::string path = writeScene(name, tail);
+  try {
+    app::loadScene(path);
+  } catch (const sim::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
+  const app::Scene s = app::loadScene(writeScene("all", R"(obstacles:
+  - type: plane
+    normal: [0, 0, 2]
+    point: [0, 0, -1]
+    stiffness: 1.0e7
+    damping: 0.3
+    friction: 0.4
+  - type: box
+    name: table
+    size: [1, 2, 0.5]
+    position: [0, 0, -0.25]
+  - type: sphere
+    name: ball
+    radius: 0.1
+    motion: dynamic
+    density: 1000
+    position: [0, 0, 1]
+    velocity: [1, 0, 0]
+  - type: sphere
+    name: wrecker
+    radius: 0.2
+    motion: pendulum
+    pivot: [0, 0, 3]
+    length: 2
+    angle_deg: 30
+contact:
+  friction: 0.2
+  margin: 0.001
+  self: always
+)"));
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  const auto& plane = s.obstacles[0];
+  EXPECT_EQ(plane.type, app::ObstacleSpec::Type::Plane);
+  EXPECT_EQ(plane.ground.offset, -1.0);  // n.point with n normalized: exact
+  EXPECT_EQ(plane.ground.friction, 0.4);
+  EXPECT_EQ(plane.ground.damping, 0.3);
+  const auto& box = s.obstacles[1];
+  EXPECT_EQ(box.type, app::ObstacleSpec::Type::Box);
+  EXPECT_EQ(box.rigid.shape.halfExtents, sim::Vec3(0.5, 1, 0.25));
+  EXPECT_EQ(box.rigid.motion.type, collide::RigidMotion::Type::Static);
+  const auto& ball = s.obstacles[2];
+  // mass = density x 4/3 pi r^3 = 4.18879 kg (1e-12 relative: one product)
+  EXPECT_NEAR(ball.rigid.motion.mass, 1000 * 4.0 / 3.0 * M_PI * 1e-3, 1e-12 * 4.2);
+  EXPECT_EQ(ball.rigid.motion.initial.velocity, sim::Vec3(1, 0, 0));
+  const auto& wrecker = s.obstacles[3];
+  EXPECT_EQ(wrecker.rigid.motion.type, collide::RigidMotion::Type::Pendulum);
+  EXPECT_NEAR(wrecker.rigid.motion.angle, M_PI / 6, 1e-15);  // one multiplication of rounding
+  EXPECT_EQ(wrecker.rigid.gravity, s.gravity);
+  EXPECT_EQ(s.contact.settings.friction, 0.2);
+  EXPECT_EQ(s.contact.settings.margin, 0.001);
+  EXPECT_EQ(s.contact.settings.self, collide::TetContactSettings::Self::All);
+}
+
+TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
+  struct Case {
+    const char* name;
+    const char* tail;
+    const char* expected;
+  } cases[] = {
+      {"unknown_type", "obstacles:\n  - type: cone\n", ":10:11: obstacles[0].type must be plane, box or sphere, got 'cone'"},
+      {"static_velocity", "obstacles:\n  - type: sphere\n    radius: 0.1\n    position: [0, 0, 1]\n    velocity: [0, 0, 1]\n",
+       ":14:5: unknown key obstacles[0].velocity"},
+      {"pendulum_position",
+       "obstacles:\n  - type: sphere\n    radius: 0.1\n    motion: pendulum\n    position: [0, 0, 1]\n",
+       ":14:15: obstacles[0].position is set by pivot, length and angle"},
+      {"mass_and_density",
+       "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    motion: dynamic\n    position: [0, 0, 0]\n"
+       "    mass: 1\n    density: 2\n",
+       "obstacles[0].density a dynamic obstacle needs exactly one of mass (kg) or density (kg/m^3)"},
+      {"bad_motion", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    motion: flying\n    position: [0, 0, 0]\n",
+       ":13:13: obstacles[0].motion must be static, linear, pendulum or dynamic, got 'flying'"},
+      {"negative_radius", "obstacles:\n  - type: sphere\n    radius: -1\n    position: [0, 0, 0]\n",
+       ":12:13: obstacles[0].radius must be > 0, got -1"},
+      {"bad_self", "contact:\n  self: sometimes\n", ":11:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
+      {"contact_unknown", "contact:\n  stifness: 3\n", ":11:3: unknown key contact.stifness"},
+  };
+  for (const Case& c : cases) {
+    const std::string message = errorOf(c.name, c.tail);
+    EXPECT_NE(message.find(std::string(c.name) + ".yaml"), std::string::npos) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
+  }
+}
