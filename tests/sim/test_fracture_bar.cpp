@@ -161,6 +161,32 @@ TEST(FractureStage, BarPulledApartCracksAcrossItsAxis) {
   EXPECT_TRUE(bad.empty()) << bad.front();
 }
 
+// One cell across, the crack has few nodes to cut through, so the same loading
+// separates the bar within a few dozen steps (a 3 x 3 section nucleates cracks at many
+// nodes instead and stays in one piece over the budget of the test above).
+TEST(FractureStage, ThinBarPulledApartSeparatesIntoTwoPieces) {
+  GridSpec g = irregularBar();
+  g.ny = g.nz = 1;
+  const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);
+  FlyingApartBar bar(g, barMaterial(tau), 15.0, FractureSettings{});
+  std::vector<Fragment> pieces = fragments(bar.world.bodies[0].mesh);
+  while (bar.world.time < 0.005 && pieces.size() < 2) {
+    bar.world.step();
+    pieces = fragments(bar.world.bodies[0].mesh);
+  }
+  ASSERT_GE(pieces.size(), 2u) << "still one piece at t = " << bar.world.time;
+  double volume = 0;
+  for (const Fragment& f : pieces) {
+    volume += f.volume;
+    EXPECT_GT(f.volume, 0.1 * bar.reference.totalVolume);  // a break, not a chip (26% observed)
+  }
+  EXPECT_NEAR(volume, bar.reference.totalVolume, 1e-12 * bar.reference.totalVolume);  // rounding
+  for (const FractureEvent& e : bar.stage->takeFrame().events)
+    EXPECT_LE(angleToAxisDegrees(e.normal, bar.axis), 10.0) << "node " << e.node;  // as above
+  const std::vector<std::string> bad = checkMeshInvariants(bar.world.bodies[0].mesh, bar.reference);
+  EXPECT_TRUE(bad.empty()) << bad.front();
+}
+
 // A plate pulled slowly between clamps, with a slot cut into one edge off the middle:
 // the slot's root concentrates the stress, so the first crack starts there.
 TEST(FractureStage, NotchedPlateCracksAtTheNotch) {
