@@ -38,7 +38,7 @@ std::string errorOf(const std::string& name, const std::string& tail) {
   const std::string path = writeScene(name, tail);
   try {
     app::loadScene(path);
-  } catch (const sim::Error& e) {
+  } catch (const fracture::Error& e) {
     return e.what();
   }
   return "no error";
@@ -108,20 +108,20 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
   } cases[] = {
       {"unknown_type", "obstacles:\n  - type: cone\n", ":10:11: obstacles[0].type must be plane, box or sphere, got 'cone'"},
       {"static_velocity", "obstacles:\n  - type: sphere\n    radius: 0.1\n    position: [0, 0, 1]\n    velocity: [0, 0, 1]\n",
-       ":14:5: unknown key obstacles[0].velocity"},
+       ":13:5: unknown key obstacles[0].velocity; expected one of:"},
       {"pendulum_position",
        "obstacles:\n  - type: sphere\n    radius: 0.1\n    motion: pendulum\n    position: [0, 0, 1]\n",
-       ":14:15: obstacles[0].position is set by pivot, length and angle"},
+       ":13:15: obstacles[0].position is set by pivot, length and angle"},
       {"mass_and_density",
        "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    motion: dynamic\n    position: [0, 0, 0]\n"
        "    mass: 1\n    density: 2\n",
        "obstacles[0].density a dynamic obstacle needs exactly one of mass (kg) or density (kg/m^3)"},
       {"bad_motion", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    motion: flying\n    position: [0, 0, 0]\n",
-       ":13:13: obstacles[0].motion must be static, linear, pendulum or dynamic, got 'flying'"},
+       ":12:13: obstacles[0].motion must be static, linear, pendulum or dynamic, got 'flying'"},
       {"negative_radius", "obstacles:\n  - type: sphere\n    radius: -1\n    position: [0, 0, 0]\n",
-       ":12:13: obstacles[0].radius must be > 0, got -1"},
-      {"bad_self", "contact:\n  self: sometimes\n", ":11:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
-      {"contact_unknown", "contact:\n  stifness: 3\n", ":11:3: unknown key contact.stifness"},
+       ":11:13: obstacles[0].radius must be > 0, got -1"},
+      {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
+      {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction margin self stiffness"},
   };
   for (const Case& c : cases) {
     const std::string message = errorOf(c.name, c.tail);
