@@ -2,8 +2,9 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <map>
+#include <unordered_map>
 
+#include "sim/face_key.hpp"
 #include "sim/material.hpp"
 #include "sim/time_step.hpp"
 
@@ -88,13 +89,8 @@ void TetMesh::buildIncidence() {
 }
 
 void TetMesh::markBoundaryAsOriginal() {
-  using Key = std::array<int32_t, 3>;
-  std::map<Key, int> count;
-  auto key = [&](std::size_t e, int f) {
-    Key k = {elements[e][kTetFaces[f][0]], elements[e][kTetFaces[f][1]], elements[e][kTetFaces[f][2]]};
-    std::sort(k.begin(), k.end());
-    return k;
-  };
+  std::unordered_map<FaceKey, int, FaceKeyHash> count;
+  auto key = [&](std::size_t e, int f) { return faceKey(elements[e], f); };
   for (std::size_t e = 0; e < elements.size(); ++e)
     for (int f = 0; f < 4; ++f) ++count[key(e, f)];
   originalFaces.assign(elements.size(), 0);

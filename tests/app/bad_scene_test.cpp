@@ -2,6 +2,8 @@
 // executable (so the CLI's error path is what is tested).
 #include <gtest/gtest.h>
 
+#include "support/run_fracture.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,20 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exitCode;
-  std::string output;
-};
-
-Result runFracture(const std::string& args) {
-  const std::string cmd = std::string(FRACTURE_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using fracture::test::runFracture;
+using Result = fracture::test::CommandResult;
 
 fs::path scratch() {
   const fs::path dir = fs::temp_directory_path() / ("fracture_bad_scene_" + std::to_string(::getpid()));

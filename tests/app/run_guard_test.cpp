@@ -1,5 +1,7 @@
 // Interrupts, the output lock and the element budget, through the real executable.
 #include <gtest/gtest.h>
+
+#include "support/run_fracture.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -105,12 +107,7 @@ TEST(RunGuard, ElementBudgetStopsTheRun) {
   std::string scene = kLongScene;
   scene.insert(scene.find("materials:"), "limits: {max_elements: 10}\n");
   std::ofstream(dir / "b.yaml") << scene;
-  const std::string cmd = std::string(FRACTURE_BINARY) + " check " + (dir / "b.yaml").string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  EXPECT_EQ(WEXITSTATUS(status), 5) << out;  // ErrorKind::Budget
+  const auto [code, out] = fracture::test::runFracture("check " + (dir / "b.yaml").string());
+  EXPECT_EQ(code, 5) << out;  // ErrorKind::Budget
   EXPECT_NE(out.find("past the budget limits.max_elements = 10"), std::string::npos) << out;
 }

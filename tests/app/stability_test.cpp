@@ -2,6 +2,8 @@
 // the run with the cause and a step to try, exit code 3, and the frames so far kept.
 #include <gtest/gtest.h>
 
+#include "support/run_fracture.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
+using namespace fracture;
 
 TEST(StabilityMonitor, StepAboveBoundStopsWithCauseAndSuggestion) {
   const fs::path dir = fs::temp_directory_path() / ("fracture_unstable_" + std::to_string(::getpid()));
@@ -19,15 +22,9 @@ TEST(StabilityMonitor, StepAboveBoundStopsWithCauseAndSuggestion) {
                                    "materials:\n  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}\n"
                                    "bodies:\n  - shape: {type: box, size: [0.1, 0.1, 0.1]}\n    mesh_size: 0.05\n"
                                    "    material: m\n    velocity: [0, 0, -1]\n    angular_velocity: [3, 1, 0]\n";
-  const std::string cmd = std::string(FRACTURE_BINARY) + " run -q --no-render " + (dir / "s.yaml").string() + " -o " +
-                          (dir / "out").string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 3) << out;
+  const auto [code, out] =
+      test::runFracture("run -q --no-render " + (dir / "s.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(code, 3) << out;
   EXPECT_NE(out.find("simulation unstable at t = "), std::string::npos) << out;
   EXPECT_NE(out.find("Try integrator.time_step: "), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(dir / "out" / "frame_00000.ply"));
