@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "app/scene.hpp"
+#include "app/world_builder.hpp"
 #include "sim/error.hpp"
 
 namespace fs = std::filesystem;
@@ -128,4 +129,29 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
     EXPECT_NE(message.find(std::string(c.name) + ".yaml"), std::string::npos) << message;
     EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
   }
+}
+
+TEST(ObstacleWiring, BroadPhaseOnlyWhenBodiesCanMeet) {
+  // Pay for use: one unbreakable body over a plane and beside a rigid ball gets no
+  // tet-tet contact; a second body brings it in.
+  const std::string obstacles = R"(obstacles:
+  - type: plane
+  - type: sphere
+    radius: 0.05
+    position: [1, 0, 0]
+)";
+  const auto names = [](const sim::World& w) {
+    std::vector<std::string> n;
+    for (const auto& f : w.externalForces) n.emplace_back(f->name());
+    return n;
+  };
+  const sim::World one = app::buildWorld(app::loadScene(writeScene("one", obstacles)));
+  EXPECT_EQ(names(one), (std::vector<std::string>{"ground", "obstacle1"}));
+  const sim::World two = app::buildWorld(app::loadScene(writeScene("two", std::string(R"(  - name: second
+    shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m
+    position: [0, 0, 0.3]
+)") + obstacles)));
+  EXPECT_EQ(names(two), (std::vector<std::string>{"ground", "obstacle1", "tet_contact"}));
 }

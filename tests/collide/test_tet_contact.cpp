@@ -198,3 +198,90 @@ TEST(TetContact, BitIdenticalForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace fracture::collide
+
+namespace fracture::collide {
+namespace {
+
+// Two blocks in one mesh (as fragments of one body are after fracture), thrown at each
+// other: with self contact (the body can break) they bounce; with it off they pass.
+sim::World fragmentsWorld(TetContactSettings::Self self) {
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  mat.psi = 2;
+  mat.toughness = 1e12;  // breakable in principle: self contact on by default
+  sim::Body a = blockBody("a", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0, 0), Vec3(1.5, 0, 0));
+  const sim::Body b = blockBody("b", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.105, 0.02, 0), Vec3(-1.5, 0, 0));
+  sim::TetMesh& m = a.mesh;
+  const int32_t offset = static_cast<int32_t>(m.nodeCount());
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    const int32_t id = m.addNode(b.mesh.material[n]);
+    m.velocity[id] = b.mesh.velocity[n];
+  }
+  for (sim::Tet t : b.mesh.elements) {
+    for (int32_t& i : t) i += offset;
+    m.elements.push_back(t);
+  }
+  m.initialize(mat);
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  w.bodies.push_back(std::move(a));
+  TetContactSettings s;
+  s.self = self;
+  w.externalForces.push_back(std::make_unique<TetContact>(s));
+  w.initialize();
+  return w;
+}
+
+double meanVelocityX(const sim::TetMesh& m, std::size_t from, std::size_t to) {
+  double v = 0;
+  for (std::size_t n = from; n < to; ++n) v += m.velocity[n].x();
+  return v / static_cast<double>(to - from);
+}
+
+TEST(TetContact, FragmentsOfOneBodyCollideWithEachOther) {
+  for (const auto self : {TetContactSettings::Self::Breakable, TetContactSettings::Self::None}) {
+    sim::World w = fragmentsWorld(self);
+    const std::size_t half = w.bodies[0].mesh.nodeCount() / 2;
+    while (w.time < 0.06) w.step();
+    const sim::TetMesh& m = w.bodies[0].mesh;
+    const double va = meanVelocityX(m, 0, half), vb = meanVelocityX(m, half, m.nodeCount());
+    if (self == TetContactSettings::Self::Breakable) {
+      // They met (3 m/s closing) and separate again: the first fragment now moves back.
+      EXPECT_LT(va - vb, -0.3) << "separation speed, m/s";
+      EXPECT_GT(contactOf(w).statistics().contacts, 0);
+    } else {
+      // No self contact: they pass through each other untouched (speeds unchanged up to
+      // the viscous wobble, 1e-9 of 1.5 m/s: no force acted at all).
+      EXPECT_NEAR(va, 1.5, 1e-9);
+      EXPECT_NEAR(vb, -1.5, 1e-9);
+    }
+  }
+}
+
+TEST(TetContact, MeshChangeRefreshesTheSurfaceAndThePairs) {
+  // Start with one mesh, then swap in a finer one (as a remesh changes the counts): the
+  // contact notices, recomputes the boundary, and its pairs equal the brute-force set.
+  const sim::Material mat = test::testMaterial();
+  std::vector<sim::Body> bodies;
+  bodies.push_back(blockBody("low", 2, 2, 2, Vec3(0.1, 0.1, 0.1), mat, Vec3::Zero()));
+  bodies.push_back(blockBody("high", 2, 2, 2, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.01, 0, 0.098)));
+  TetContact contact;
+  sim::NodeForces f(2);
+  const auto run = [&] {
+    for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+    contact.addForces(bodies, 0, f);
+  };
+  run();
+  EXPECT_EQ(contact.statistics().meshChanges, 0);
+  bodies[1] = blockBody("high", 3, 2, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.01, 0, 0.098));
+  run();
+  EXPECT_EQ(contact.statistics().meshChanges, 1);
+  BroadPhaseInput input;
+  for (const sim::Body& b : bodies) {
+    input.elements.push_back(meshBoundary(b.mesh).elements);
+    input.selfContact.push_back(0);
+  }
+  EXPECT_EQ(contact.candidates(), bruteForcePairs(bodies, input, contact.margin()));
+}
+
+}  // namespace
+}  // namespace fracture::collide
