@@ -56,6 +56,15 @@ TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
     EXPECT_TRUE(pa == pb) << png << " differs between 1 and 2 threads";
   }
   EXPECT_FALSE(fs::exists(dir / "t1" / "frame_00003.ply"));
+  // The frames of the two runs compare equal with `fracture diff` (exit 0), a contact
+  // sheet of them is written, and a two-view turntable of the scene.
+  EXPECT_EQ(0, run("diff " + (dir / "t1").string() + " " + (dir / "t2").string() + " > /dev/null"));
+  EXPECT_EQ(0, run("contact-sheet " + (dir / "t1").string() + " -n 3 2> /dev/null"));
+  EXPECT_TRUE(fs::exists(dir / "t1" / "contact_sheet.png"));
+  EXPECT_EQ(0, run("turntable -q --views 2 --resolution 64x48 --spp 1 " + (dir / "drop.yaml").string() + " -o " +
+                   (dir / "tt").string()));
+  EXPECT_TRUE(fs::exists(dir / "tt" / "turntable_001.png"));
+  EXPECT_TRUE(fs::exists(dir / "tt" / "turntable_sheet.png"));
   // --no-render writes no PNG and starts no renderer (no "render" stage in the log).
   ASSERT_EQ(0, run("run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "nr").string()));
   EXPECT_FALSE(fs::exists(dir / "nr" / "frame_00000.png"));
