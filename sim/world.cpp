@@ -99,8 +99,12 @@ void World::computeForces(NodeForces& force) {
       forEachNode(body.mesh.nodeCount(), [&](std::size_t n) { force[b][n] += body.mesh.mass[n] * g; });
     }
   }
-  ScopedStage t(times, "contact");
-  for (auto& ext : externalForces) ext->addForces(bodies, time, force);
+  // One stage per external force ("contact:ground", "contact:tet_contact", ...), so the
+  // run log says which contact stages ran and what each cost.
+  for (auto& ext : externalForces) {
+    ScopedStage t(times, "contact:" + std::string(ext->name()));
+    ext->addForces(bodies, time, force);
+  }
 }
 
 void World::advanceTo(double t) {
@@ -167,9 +171,9 @@ void World::stepBy(double h) {
       }
     }
   }
-  {
-    ScopedStage t(times, "contact");
-    for (auto& ext : externalForces) ext->advance(bodies, time, h);
+  for (auto& ext : externalForces) {
+    ScopedStage t(times, "contact:" + std::string(ext->name()));
+    ext->advance(bodies, time, h);
   }
   time += h;
   ++steps;
