@@ -19,6 +19,7 @@ struct RunOptions {
   int spp = 0;
   std::string backend;
   bool video = false;      // encode frames to an MP4 with ffmpeg when it is installed
+  bool profile = false;    // print the per-stage time table at the end
 };
 
 struct TurntableOptions {

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--no-render", [&](std::size_t) { run.render = false; }, "skip rendering (no renderer starts)");
   runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
+  runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
   runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
   addResolution(runCmd, run.width, run.height);
   runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));

@@ -1,3 +1,5 @@
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -60,9 +62,22 @@ void removeStaleFrames(const std::string& dir) {
   }
 }
 
+void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements) {
+  std::fprintf(stderr, "\n%-20s %10s %8s %12s\n", "stage", "seconds", "share", "us/step");
+  double sum = 0;
+  for (const auto& [name, s] : times.seconds()) sum += s;
+  for (const auto& [name, s] : times.seconds())
+    std::fprintf(stderr, "%-20s %10.3f %7.1f%% %12.2f\n", name.c_str(), s, 100 * s / wall,
+                 steps ? 1e6 * s / steps : 0.0);
+  std::fprintf(stderr, "%-20s %10.3f %7.1f%%\n", "other", wall - sum, 100 * (wall - sum) / wall);
+  std::fprintf(stderr, "%-20s %10.3f   (%lld steps, %.3g element-steps/s in the force pass)\n", "total", wall, steps,
+               times.seconds().count("forces") ? double(elements) * steps / times.seconds().at("forces") : 0.0);
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& o) {
+  const auto wallStart = std::chrono::steady_clock::now();
   Scene scene = loadScene(o.scene);
   if (!o.output.empty()) scene.output = o.output;
   applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
@@ -140,6 +155,12 @@ int runCommand(const RunOptions& o) {
   if (!o.quiet)
     std::cerr << "wrote " << frames + 1 << " frames to " << scene.output << " (" << world.steps << " steps of "
               << world.timeStep() << " s)\n";
+  if (o.profile) {
+    std::size_t elements = 0;
+    for (const auto& b : world.bodies) elements += b.mesh.elementCount();
+    printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
+                 world.steps, elements);
+  }
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";
   return 0;
