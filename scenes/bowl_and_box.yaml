@@ -31,3 +31,9 @@ obstacles:
   - type: plane
     point: [0, 0, 0]
     normal: [0, 0, 1]
+render:
+  resolution: [960, 540]
+  spp: 8
+  bodies:
+    bowl: {color: [0.62, 0.30, 0.16], roughness: 0.5}
+    box: {color: [0.20, 0.32, 0.55], roughness: 0.6}
