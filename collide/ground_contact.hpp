@@ -5,6 +5,7 @@
 // applied at the centroid of that volume. Summed over a body this is k times the
 // body's volume below the plane, so it does not depend on the tessellation.
 // Friction (optional): penalty Coulomb at the same point, see collide/friction.hpp.
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -44,7 +45,7 @@ public:
   // Approximate: k V^2 / (2 A) per element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
   // Remembers the step for the friction's stick limit.
-  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = h; }
+  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
 
   const GroundSettings& settings() const { return settings_; }
   double stiffnessFor(const sim::Body& body) const;

@@ -204,7 +204,7 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
 }
 
 void RigidContact::advance(std::span<const Body>, double, double h) {
-  lastStep_ = h;
+  lastStep_ = std::max(lastStep_, h);
   switch (settings_.motion.type) {
     case RigidMotion::Type::Dynamic:
       body_.advance(force_, torque_, settings_.gravity, h);

@@ -22,6 +22,7 @@
 //    moment exact: momentum conserved). k V and z A both integrate over the contact patch,
 //    so the force does not depend on the tessellation.
 //  - Gathered in the sorted pair order: bit-identical results for any thread count.
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -72,7 +73,7 @@ public:
   /// sum k V^2 / (2 A) over the contacts of the last addForces (exact for flat faces
   /// pressed together); the state one step old, which is what the monitor needs.
   double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
-  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = h; }
+  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
 
   const TetContactSettings& settings() const { return settings_; }
   const TetContactStatistics& statistics() const { return stats_; }
