@@ -90,6 +90,13 @@ void BM_NodeSplit(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     body.mesh = original.mesh;
+    // Spare capacity, as a running mesh has (vector growth is amortized there; an exact
+    // copy would reallocate and copy every array on the first push_back).
+    TetMesh& m = body.mesh;
+    const std::size_t ne = m.elementCount() + 64, nn = m.nodeCount() + 64;
+    m.elements.reserve(ne), m.beta.reserve(ne), m.volume.reserve(ne), m.omegaSqBound.reserve(ne);
+    m.originalFaces.reserve(ne), m.material.reserve(nn), m.world.reserve(nn), m.velocity.reserve(nn);
+    m.mass.reserve(nn), m.fixed.reserve(nn);
     const Vec3 normal = Vec3(u(rng), u(rng), u(rng)).normalized();
     state.ResumeTiming();
     const NodeSplit s = splitNode(body.mesh, body.material, node, normal);
@@ -101,6 +108,16 @@ void BM_NodeSplit(benchmark::State& state) {
   state.counters["elements_added"] = double(elementsAdded) / double(state.iterations());
 }
 BENCHMARK(BM_NodeSplit)->Unit(benchmark::kMicrosecond);
+
+// The O(#E) part of a split: the incidence rebuild alone, for comparison.
+void BM_BuildIncidence(benchmark::State& state) {
+  Body body = makeBody(1.0);
+  for (auto _ : state) {
+    body.mesh.buildIncidence();
+    benchmark::DoNotOptimize(body.mesh.incidence.data());
+  }
+}
+BENCHMARK(BM_BuildIncidence)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -23,6 +23,7 @@ struct PatchTet {
   double worstFactor = 1;       // smallest bisection factor in its ancestry
   int32_t snapCandidate = -1;   // the edge endpoint nearest that worst bisection point
   int side = 0;                 // for elements attached to the failing node: -1 or +1
+  bool bisected = false;        // its corners' material positions differ from its parent's
 };
 
 struct CutEdge {
@@ -206,6 +207,7 @@ private:
         keepA.nodes[cb] = p;
         keepA.faces &= uint8_t(~(1u << ca));
         auto scale = [](PatchTet& x, double factor, int32_t nearEnd) {
+          x.bisected = true;
           x.fraction *= factor;
           if (factor < x.worstFactor) {
             x.worstFactor = factor;
@@ -283,7 +285,10 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
     }
     mesh.elements[e] = t;
     mesh.originalFaces[e] = pt.faces;
-    mesh.updateElement(e, m);
+    // An element only handed to a side keeps its corners' material positions (n- and the
+    // twins copy them), so its cached beta, volume and bound stay exact: skip the
+    // 12x12 eigen-solve of updateElement() for it.
+    if (pt.bisected) mesh.updateElement(e, m);
     out.touchedElements.push_back(e);
     out.parentElements.push_back(pt.parent);
   }
