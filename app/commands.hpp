@@ -40,11 +40,23 @@ struct ContactSheetCommandOptions {
   std::vector<int> frames; // explicit frame numbers instead of count
 };
 
+struct StudyOptions {
+  std::string scene;                     // a scene, usually a benchmark (with `measure:`)
+  std::vector<std::string> integrators;  // default: the scene's
+  std::vector<double> stepFactors = {0.9, 0.45, 0.225, 0.1125};  // fractions of the stable bound
+  std::vector<double> meshSizes;         // m; default: the scene's
+  std::string output;                    // default out/study/<name>
+  long long stabilitySteps = 0;          // > 0: also bisect each integrator's largest stable step
+  bool structured = false;               // regular meshes for box bodies (app/structured_box.hpp)
+  bool quiet = false;
+};
+
 // Returns the process exit code; throws Error for bad input and unstable runs.
 int runCommand(const RunOptions& options);
 // Validates the scene, meshes it and prints what a run would do.
 int checkCommand(const std::string& scene, std::ostream& out);
 int turntableCommand(const TurntableOptions& options);
 int contactSheetCommand(const ContactSheetCommandOptions& options);
+int studyCommand(const StudyOptions& options);  // app/study_command.cpp
 
 }  // namespace fracture::app

@@ -86,6 +86,17 @@ int main(int argc, char** argv) {
   diffCmd->add_option("--diff-folder", diff.diffFolder, "where amplified difference pictures go (default diff/)");
   diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (0: normalize)");
 
+  app::StudyOptions study;
+  CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
+  studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
+  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 (default: the scene's)");
+  studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");
+  studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
+  studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
+  studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +111,7 @@ int main(int argc, char** argv) {
     if (*checkCmd) return app::checkCommand(checkScene, std::cout);
     if (*turnCmd) return app::turntableCommand(turn);
     if (*sheetCmd) return app::contactSheetCommand(sheet);
+    if (*studyCmd) return app::studyCommand(study);
     if (*diffCmd) return render::printDiffReport(render::diffPaths(diffA, diffB, diff), std::cout);
   } catch (const Error& e) {
     std::cerr << "fracture: " << e.what() << "\n";

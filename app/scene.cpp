@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/probe_loader.hpp"
 #include "app/yaml_reader.hpp"
 #include "sim/error.hpp"
 
@@ -249,6 +250,7 @@ Scene loadScene(const std::string& path) {
   } else {
     r.allow("fracture");
   }
+  s.measure = loadProbe(r);
   r.finish();
   return s;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/obstacle_loader.hpp"
+#include "app/probe.hpp"
 #include "app/render_settings_loader.hpp"
 #include "collide/ground_contact.hpp"
 #include "sim/fracture.hpp"
@@ -67,6 +68,7 @@ struct Scene {
   std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
   RenderSpec render;
+  std::optional<ProbeSpec> measure;  // benchmark scenes: what to measure (app/probe_loader)
 
   int frameCount() const;  // frames after frame 0
 };
