@@ -224,26 +224,39 @@ double RigidContact::rigidEnergy() const {
   return settings_.motion.type == RigidMotion::Type::Dynamic ? body_.energy(settings_.gravity) : 0.0;
 }
 
+namespace {
+// A dynamic obstacle on the penalty springs: at most half its surface pressed in, k A / M
+// (and z A / M for the damper). Added to the body's bound so the step also keeps the
+// light projectile stable.
+double rigidShare(const RigidObstacleSettings& s, double perArea) {
+  if (s.motion.type != RigidMotion::Type::Dynamic || !(s.motion.mass > 0)) return 0.0;
+  return perArea * 0.5 * s.shape.surfaceArea() / s.motion.mass;
+}
+}  // namespace
+
 double RigidContact::omegaSqBound(const Body& body) const {
   const double k = stiffnessFor(body);
-  if (settings_.shape.type == RigidShape::Type::Box) return k * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+  const double own = rigidShare(settings_, k);
+  if (settings_.shape.type == RigidShape::Type::Box)
+    return own + k * maxSectionPerNodeVolume(body.mesh) / body.material.density;
   // Sphere: a node alone on a spring k A_i.
   const MeshBoundary bd = meshBoundary(body.mesh);
   double best = 0;
   for (std::size_t i = 0; i < bd.nodes.size(); ++i)
     if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
-  return k * best;
+  return own + k * best;
 }
 
 double RigidContact::dampingRateBound(const Body& body) const {
   const double z = settings_.damping * impedance(body);
+  const double own = rigidShare(settings_, z);
   if (settings_.shape.type == RigidShape::Type::Box)
-    return z * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+    return own + z * maxSectionPerNodeVolume(body.mesh) / body.material.density;
   const MeshBoundary bd = meshBoundary(body.mesh);
   double best = 0;
   for (std::size_t i = 0; i < bd.nodes.size(); ++i)
     if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
-  return z * best;
+  return own + z * best;
 }
 
 }  // namespace fracture::collide

@@ -9,6 +9,12 @@ double RigidShape::volume() const {
   return 8 * halfExtents.prod();
 }
 
+double RigidShape::surfaceArea() const {
+  if (type == Type::Sphere) return 4 * M_PI * radius * radius;
+  const Vec3 e = 2 * halfExtents;
+  return 2 * (e.x() * e.y() + e.y() * e.z() + e.x() * e.z());
+}
+
 Mat3 RigidShape::unitInertia() const {
   if (type == Type::Sphere) return Mat3::Identity() * (0.4 * radius * radius);
   const Vec3 e = 2 * halfExtents;  // I = m (b^2 + c^2) / 12 about each axis

@@ -15,6 +15,7 @@ struct RigidShape {
   Vec3 halfExtents = Vec3::Zero();  ///< Box: half edge lengths along its own axes, m
   double radius = 0;                ///< Sphere, m
   double volume() const;            ///< m^3
+  double surfaceArea() const;       ///< m^2
   /// Inertia tensor per unit mass of the uniform solid about its centre, own frame, m^2.
   Mat3 unitInertia() const;
   /// Half extents of the world-axis box around the shape at that orientation, m.
