@@ -1,6 +1,9 @@
 #include "app/obstacle_loader.hpp"
 
 #include <cmath>
+#include <filesystem>
+
+#include "app/surface_file.hpp"
 
 namespace fracture::app {
 
@@ -105,12 +108,33 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
     const Vec3 size = r.vec3("size");
     if ((size.array() <= 0).any()) r.fail("size", "must have three positive edge lengths");
     s.shape.halfExtents = 0.5 * size;
-  } else {
+  } else if (type == "sphere") {
     o.type = ObstacleSpec::Type::Sphere;
     s.shape.type = RigidShape::Type::Sphere;
     s.shape.radius = r.positive("radius");
+  } else {
+    o.type = ObstacleSpec::Type::Mesh;
+    s.shape.type = RigidShape::Type::Mesh;
+    const std::string rel = r.string("path");
+    const double scale = r.positive("scale", 1.0);
+    namespace fs = std::filesystem;
+    const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(r.file()).parent_path() / rel;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) r.fail("path", "names a file that does not exist: " + p.string());
+    const std::string ext = p.extension().string();
+    if (ext != ".stl" && ext != ".STL" && ext != ".obj" && ext != ".OBJ")
+      r.fail("path", "must name a closed .stl or .obj surface, got '" + rel + "'");
+    TriangleSurface surface = readSurfaceFile(p.string(), scale);
+    requireClosedSurface(surface, p.string());
+    auto shape = std::make_shared<collide::TriangleSurfaceShape>();
+    shape->vertices = std::move(surface.vertices);
+    shape->triangles = std::move(surface.triangles);
+    for (const Vec3& v : shape->vertices) s.shape.radius = std::max(s.shape.radius, v.norm());
+    s.shape.surface = std::move(shape);
   }
   readMotion(r, s);
+  if (o.type == ObstacleSpec::Type::Mesh && s.motion.type == RigidMotion::Type::Dynamic)
+    r.fail("motion", "dynamic needs a box or a sphere (a mesh obstacle can be static, linear or pendulum)");
   readPenalty(r, s.stiffness, s.damping, s.friction);
   return o;
 }
@@ -148,10 +172,10 @@ void loadObstacles(MapReader& root, const Vec3& gravity, std::vector<ObstacleSpe
       ObstacleSpec o;
       if (type == "plane")
         o = readPlane(r);
-      else if (type == "box" || type == "sphere")
+      else if (type == "box" || type == "sphere" || type == "mesh")
         o = readRigid(r, type, gravity);
       else
-        r.fail("type", "must be plane, box or sphere, got '" + type + "'");
+        r.fail("type", "must be plane, box, sphere or mesh, got '" + type + "'");
       o.rigid.name = name;
       o.where = r.where();
       r.finish();

@@ -1,7 +1,7 @@
 #pragma once
-// The scene's `obstacles` list (ground planes, rigid boxes and spheres: static, scripted
-// or dynamic) and its `contact` section (body-body and fragment-fragment contact),
-// parsed into typed specs. Errors name file:line:column, the key, what was expected and
+// The scene's `obstacles` list (ground planes; rigid boxes, spheres and closed triangle
+// meshes: static, scripted or dynamic) and its `contact` section (body-body and
+// fragment-fragment contact), parsed into typed specs. Errors name file:line:column, the key, what was expected and
 // what was found; unknown keys are errors.
 #include <string>
 #include <vector>
@@ -14,9 +14,9 @@
 namespace fracture::app {
 
 struct ObstacleSpec {
-  enum class Type { Plane, Box, Sphere } type = Type::Plane;
+  enum class Type { Plane, Box, Sphere, Mesh } type = Type::Plane;
   collide::GroundSettings ground;         // Plane
-  collide::RigidObstacleSettings rigid;   // Box, Sphere (gravity is the scene's, set when wired)
+  collide::RigidObstacleSettings rigid;   // Box, Sphere, Mesh (gravity is the scene's, set when wired)
   std::string where;
 };
 

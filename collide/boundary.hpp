@@ -8,6 +8,7 @@
 // under it (near a surface vertex every element around it does). Leaving those out lost
 // 4% of the overlap of two flat faces pressed together on a box mesh, and made the force
 // depend on the tessellation; with them the force is k A d to 1.5e-4.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +24,16 @@ struct MeshBoundary {
   /// node, m^2 (the areas sum to the boundary's area; a node's pressure x its area is its
   /// share of a pressure on the surface).
   std::vector<double> nodeArea;
+  std::vector<std::array<int32_t, 3>> faces;  ///< boundary faces, node ids, counter-clockwise seen from outside
+  std::vector<int32_t> nodeIndex;             ///< [mesh node] its index in `nodes`, -1 if not on the boundary
 };
+
+/// Per entry of boundary.nodes: a third of the area-weighted outward normal of each
+/// boundary face through the node, at the current world positions, m^2. A pressure p
+/// along a contact normal n pushes node i with p max(0, -n . out[i]): the area the node's
+/// surface presents to the contact (faces edge-on to it, like a block's sides against a
+/// floor, count for nothing).
+void nodeAreaNormals(const sim::TetMesh& mesh, const MeshBoundary& boundary, std::vector<sim::Vec3>& out);
 
 /// Found by sorting the element faces by their node triples: O(E log E).
 MeshBoundary meshBoundary(const sim::TetMesh& mesh);

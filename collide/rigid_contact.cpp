@@ -96,10 +96,16 @@ void RigidContact::addForces(std::span<const Body> bodies, double time, sim::Nod
   torque_.setZero();
   power_ = 0;
   energy_ = 0;
+  if (settings_.shape.type != RigidShape::Type::Box) {
+    areaNormal_.resize(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) nodeAreaNormals(bodies[b].mesh, boundary_[b], areaNormal_[b]);
+  }
   if (settings_.shape.type == RigidShape::Type::Box)
     boxContacts(bodies, force);
-  else
+  else if (settings_.shape.type == RigidShape::Type::Sphere)
     sphereContacts(bodies, force);
+  else
+    meshContacts(bodies, force);
 }
 
 void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& force) {
@@ -172,33 +178,60 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
   }
 }
 
+void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, const Vec3& n, double depth,
+                               sim::NodeForces& force) {
+  const sim::TetMesh& m = body.mesh;
+  const int32_t node = boundary_[b].nodes[i];
+  const double area = std::max(0.0, -n.dot(areaNormal_[b][i]));
+  if (!(area > 0)) return;
+  const double k = stiffnessFor(body);
+  const double z = settings_.damping * impedance(body);
+  const Vec3 vrel = m.velocity[node] - pose_.velocityAt(m.world[node]);
+  const double vn = vrel.dot(n);
+  const double fn = std::max(0.0, area * (k * depth - z * vn));
+  Vec3 f = fn * n;
+  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  if (friction.coefficient > 0 && !m.fixed[node])
+    f += frictionForce(friction, fn, vrel - vn * n, 1.0 / m.mass[node], lastStep_);
+  force[b][node] += f;
+  react(f, m.world[node]);
+  energy_ += 0.5 * k * depth * depth * area;
+}
+
 void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces& force) {
   const double radius = settings_.shape.radius;
-  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
-    const double k = stiffnessFor(bodies[b]);
-    const double z = settings_.damping * impedance(bodies[b]);
     const MeshBoundary& bd = boundary_[b];
     for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
-      const int32_t node = bd.nodes[i];
-      const Vec3 offset = m.world[node] - pose_.position;
+      const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
       const double distanceSq = offset.squaredNorm();
       if (distanceSq >= radius * radius) continue;
       const double distance = std::sqrt(distanceSq);
       if (!(distance > 0)) continue;  // at the centre: no direction
-      const Vec3 n = offset / distance;
-      const double depth = radius - distance;
-      const double area = bd.nodeArea[i];
-      const Vec3 vrel = m.velocity[node] - pose_.velocityAt(m.world[node]);
-      const double vn = vrel.dot(n);
-      const double fn = std::max(0.0, area * (k * depth - z * vn));
-      Vec3 f = fn * n;
-      if (friction.coefficient > 0 && !m.fixed[node])
-        f += frictionForce(friction, fn, vrel - vn * n, 1.0 / m.mass[node], lastStep_);
-      force[b][node] += f;
-      react(f, m.world[node]);
-      energy_ += 0.5 * k * depth * depth * area;
+      nodeContact(bodies[b], b, i, offset / distance, radius - distance, force);
+    }
+  }
+}
+
+void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& force) {
+  if (!distance_) {
+    double reach = 0;
+    for (const Body& body : bodies) reach = std::max(reach, meanMinimumAltitude(body.mesh));
+    const TriangleSurfaceShape& s = *settings_.shape.surface;
+    distance_ = std::make_unique<TriangleMeshDistance>(s.vertices, s.triangles, reach);
+  }
+  const Mat3 r = pose_.orientation.toRotationMatrix();
+  const double outer = distance_->boundingRadius() + distance_->reach();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    const MeshBoundary& bd = boundary_[b];
+    for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
+      const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
+      if (offset.squaredNorm() > outer * outer) continue;
+      TriangleMeshDistance::Hit hit;
+      if (!distance_->nearest(r.transpose() * offset, hit) || !(hit.signedDistance < 0)) continue;
+      nodeContact(bodies[b], b, i, r * hit.normal, -hit.signedDistance, force);
     }
   }
 }
@@ -239,7 +272,7 @@ double RigidContact::omegaSqBound(const Body& body) const {
   const double own = rigidShare(settings_, k);
   if (settings_.shape.type == RigidShape::Type::Box)
     return own + k * maxSectionPerNodeVolume(body.mesh) / body.material.density;
-  // Sphere: a node alone on a spring k A_i.
+  // Sphere and mesh: a node alone on a spring k A_i.
   const MeshBoundary bd = meshBoundary(body.mesh);
   double best = 0;
   for (std::size_t i = 0; i < bd.nodes.size(); ++i)

@@ -8,11 +8,18 @@
 //    and the box's faces (the cuts between the six tets cancel). A box has edges and
 //    corners that poke into a body between its nodes, which a node test would miss.
 //  - Sphere: node penetration with an area-weighted pressure. A boundary node at depth
-//    d = r - |x - c| gets k d A_i along the sphere's normal, A_i its share of the boundary
-//    area (boundary.hpp): the pressure k d integrated over the surface, the same stiffness
+//    d = r - |x - c| gets k d A_i along the sphere's normal n, A_i = max(0, -n . N_i) with
+//    N_i its share of the area-weighted outward normal of the boundary (nodeAreaNormals,
+//    at the current positions): the pressure k d integrated over the surface that faces
+//    the sphere (faces edge-on to it, a block's sides, add nothing), the same stiffness
 //    as the volume penalty (k V = k A d on a flat patch), so it does not depend on the
 //    tessellation, and it sees the exact round surface (a tet-sphere overlap volume has no
 //    closed form). It misses a sphere smaller than the elements (state that in a scene).
+//  - Triangle mesh (a closed surface; static or scripted): the same node test against the
+//    nearest triangle (triangle_mesh_distance.hpp), depth along that triangle's normal,
+//    for nodes at most one element height deep (deeper ones are not pushed: the
+//    automatic stiffness keeps penetration far below that). Like the sphere it can miss
+//    mesh features smaller than the elements.
 // Both add the damper -z A v_n (z = damping x the body's impedance rho c, as for the
 // ground: the obstacle is rigid) and penalty Coulomb friction (friction.hpp), with v the
 // velocity of the body point relative to the obstacle's surface point.
@@ -20,11 +27,13 @@
 // advance()), so the pair's linear and angular momentum balance exactly. A scripted
 // obstacle's work on the bodies, sum f . v_obstacle, is reported as injectedWork().
 // Not modelled: obstacles touching the ground or each other.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "collide/boundary.hpp"
 #include "collide/rigid_motion.hpp"
+#include "collide/triangle_mesh_distance.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -67,6 +76,10 @@ private:
   void refreshBoundaries(std::span<const sim::Body> bodies);
   void boxContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void sphereContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  void meshContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  // Pressure k d - z v_n over a node's area along n, plus friction; shared by the node tests.
+  void nodeContact(const sim::Body& body, std::size_t b, std::size_t i, const Vec3& n, double depth,
+                   sim::NodeForces& force);
   // Adds f on the body (at `point`, already distributed by the caller) to the reaction.
   void react(const Vec3& f, const Vec3& point);
 
@@ -82,6 +95,8 @@ private:
   double injected_ = 0;  // J
   double energy_ = 0;    // J
   double lastStep_ = 0;  // s
+  std::unique_ptr<TriangleMeshDistance> distance_;  // Mesh: built at the first addForces
+  std::vector<std::vector<Vec3>> areaNormal_;       // [body][boundary node], nodeAreaNormals
 };
 
 }  // namespace fracture::collide

@@ -24,7 +24,7 @@ Mat3 RigidShape::unitInertia() const {
 }
 
 Vec3 RigidShape::worldHalfExtents(const Eigen::Quaterniond& q) const {
-  if (type == Type::Sphere) return Vec3::Constant(radius);
+  if (type != Type::Box) return Vec3::Constant(radius);
   return q.toRotationMatrix().cwiseAbs() * halfExtents;
 }
 

@@ -2,6 +2,9 @@
 // Rigid obstacles and projectiles: their shape, how they move (static, a scripted path,
 // or a rigid body pushed by what it hits) and the integration of that motion.
 #include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <vector>
 
 #include "sim/tet_mesh.hpp"
 
@@ -10,10 +13,17 @@ namespace fracture::collide {
 using sim::Mat3;
 using sim::Vec3;
 
+/// A closed, consistently oriented triangle surface in the shape's own frame.
+struct TriangleSurfaceShape {
+  std::vector<Vec3> vertices;                     ///< m
+  std::vector<std::array<int32_t, 3>> triangles;  ///< counter-clockwise seen from outside
+};
+
 struct RigidShape {
-  enum class Type { Box, Sphere } type = Type::Sphere;
+  enum class Type { Box, Sphere, Mesh } type = Type::Sphere;
   Vec3 halfExtents = Vec3::Zero();  ///< Box: half edge lengths along its own axes, m
-  double radius = 0;                ///< Sphere, m
+  double radius = 0;                ///< Sphere, m; Mesh: bounding radius about the origin
+  std::shared_ptr<const TriangleSurfaceShape> surface;  ///< Mesh (static or scripted only)
   double volume() const;            ///< m^3
   double surfaceArea() const;       ///< m^2
   /// Inertia tensor per unit mass of the uniform solid about its centre, own frame, m^2.

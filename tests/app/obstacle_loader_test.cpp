@@ -107,7 +107,7 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
     const char* tail;
     const char* expected;
   } cases[] = {
-      {"unknown_type", "obstacles:\n  - type: cone\n", ":10:11: obstacles[0].type must be plane, box or sphere, got 'cone'"},
+      {"unknown_type", "obstacles:\n  - type: cone\n", ":10:11: obstacles[0].type must be plane, box, sphere or mesh, got 'cone'"},
       {"static_velocity", "obstacles:\n  - type: sphere\n    radius: 0.1\n    position: [0, 0, 1]\n    velocity: [0, 0, 1]\n",
        ":13:5: unknown key obstacles[0].velocity; expected one of:"},
       {"pendulum_position",
@@ -154,4 +154,33 @@ TEST(ObstacleWiring, BroadPhaseOnlyWhenBodiesCanMeet) {
     position: [0, 0, 0.3]
 )") + obstacles)));
   EXPECT_EQ(names(two), (std::vector<std::string>{"ground", "obstacle1", "tet_contact"}));
+}
+
+TEST(ObstacleLoader, ReadsATriangleMeshObstacle) {
+  // A unit cube as OBJ (outward faces), scaled by 2 and placed; dynamic is refused.
+  const std::string path = writeScene("mesh_dummy", "");
+  const fs::path obj = fs::path(path).parent_path() / "cube.obj";
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+                        "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\n"
+                        "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+  const app::Scene s = app::loadScene(writeScene("mesh", R"(obstacles:
+  - type: mesh
+    path: cube.obj
+    scale: 2
+    position: [0, 0, -2]
+)"));
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  const auto& o = s.obstacles[0];
+  EXPECT_EQ(o.type, app::ObstacleSpec::Type::Mesh);
+  ASSERT_TRUE(o.rigid.shape.surface);
+  EXPECT_EQ(o.rigid.shape.surface->triangles.size(), 12u);
+  EXPECT_NEAR(o.rigid.shape.radius, 2 * std::sqrt(3.0), 1e-12);  // the far corner, scaled
+  const std::string message = errorOf("mesh_dynamic", R"(obstacles:
+  - type: mesh
+    path: cube.obj
+    motion: dynamic
+    position: [0, 0, 0]
+    mass: 1
+)");
+  EXPECT_NE(message.find(":12:13: obstacles[0].motion dynamic needs a box or a sphere"), std::string::npos) << message;
 }

@@ -166,3 +166,69 @@ TEST(RigidContact, KinematicPendulumFollowsItsPathExactly) {
 
 }  // namespace
 }  // namespace fracture::collide
+
+namespace fracture::collide {
+namespace {
+
+// A closed box surface of 12 triangles, outward, centred on the origin.
+std::shared_ptr<TriangleSurfaceShape> boxSurface(const Vec3& half) {
+  auto s = std::make_shared<TriangleSurfaceShape>();
+  for (int c = 0; c < 8; ++c)
+    s->vertices.push_back(Vec3(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z()));
+  // Each face as two triangles, counter-clockwise seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    s->triangles.push_back({q[0], q[1], q[2]});
+    s->triangles.push_back({q[0], q[2], q[3]});
+  }
+  return s;
+}
+
+TEST(TriangleMeshDistance, SignedDistanceToABoxSurface) {
+  const auto box = boxSurface(Vec3(1, 2, 3));
+  TriangleMeshDistance d(box->vertices, box->triangles, 0.5);
+  TriangleMeshDistance::Hit hit;
+  // 0.2 inside the top face: depth 0.2 along +z (1e-15: 3 - 2.8 is not exact in binary).
+  ASSERT_TRUE(d.nearest(Vec3(0.3, -0.5, 2.8), hit));
+  EXPECT_NEAR(hit.signedDistance, -0.2, 1e-15);
+  EXPECT_EQ(hit.normal, Vec3(0, 0, 1));
+  // 0.1 outside a side face: positive.
+  ASSERT_TRUE(d.nearest(Vec3(1.1, 0, 0), hit));
+  EXPECT_NEAR(hit.signedDistance, 0.1, 1e-15);
+  // Outside near a convex edge: nearest the edge, positive, distance sqrt(0.02).
+  ASSERT_TRUE(d.nearest(Vec3(1.1, 2.1, 0), hit));
+  EXPECT_NEAR(hit.signedDistance, std::sqrt(0.02), 1e-15);
+  // Beyond the reach (1.0 deep, reach 0.5): not found.
+  EXPECT_FALSE(d.nearest(Vec3(0, 0, 0), hit));
+}
+
+TEST(RigidContact, StaticMeshPressForceIsPressureTimesArea) {
+  // A block sunk d into a static triangle-mesh table: every bottom node is d deep, and
+  // the areas that face the table sum to the bottom's area, so the force is k A d; the
+  // block's sides, edge-on to the table, add nothing.
+  const double k = 1e8, d = 0.002, side = 0.1;
+  const sim::Material mat = test::testMaterial();
+  RigidObstacleSettings s;
+  s.name = "table";
+  s.shape.type = RigidShape::Type::Mesh;
+  s.shape.surface = boxSurface(Vec3(0.5, 0.5, 0.25));
+  s.shape.radius = Vec3(0.5, 0.5, 0.25).norm();
+  s.motion.initial.position = Vec3(0.05, 0.05, -0.25);
+  s.stiffness = k;
+  for (const int n : {2, 3}) {
+    std::vector<sim::Body> bodies;
+    bodies.push_back(blockBody("block", n, n + 1, n, Vec3(side, side, side), mat, Vec3(0, 0, -d)));
+    RigidContact table(s);
+    sim::NodeForces f(1, std::vector<Vec3>(bodies[0].mesh.nodeCount(), Vec3::Zero()));
+    table.addForces(bodies, 0, f);
+    Vec3 total = Vec3::Zero();
+    for (const Vec3& x : f[0]) total += x;
+    const double expected = k * side * side * d;
+    // Exact up to rounding of the area sums (1e-9 relative).
+    EXPECT_NEAR(total.z(), expected, 1e-9 * expected) << n;
+    EXPECT_NEAR(std::hypot(total.x(), total.y()), 0.0, 1e-9 * expected) << n;
+  }
+}
+
+}  // namespace
+}  // namespace fracture::collide
