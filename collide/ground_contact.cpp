@@ -1,5 +1,7 @@
 #include "collide/ground_contact.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,30 +40,54 @@ double GroundContact::stiffnessFor(const Body& body) const {
 }
 
 void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeForces& force) {
+  // Elements in parallel, in fixed chunks whose results are gathered in element order:
+  // the same sums for any thread count.
+  struct Push {
+    std::size_t element;
+    Eigen::Vector4d w;
+    Vec3 f;
+  };
+  constexpr std::size_t kChunk = 1024;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  const GroundSettings& s = settings_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const double k = stiffnessFor(body);
-    const double z = settings_.damping * impedance(body);
+    const double z = s.damping * impedance(body);
     const sim::TetMesh& m = body.mesh;
-    forEachPenetrating(body, settings_, [&](std::size_t e, const Tet& x, const TetHalfSpaceOverlap& o) {
-      const sim::Tet& t = m.elements[e];
-      // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
-      // node forces have the applied force's net force and moment.
-      const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
-      Vec3 vc = Vec3::Zero();
-      double inverseMass = 0;
-      for (int i = 0; i < 4; ++i) {
-        vc += w[i] * m.velocity[t[i]];
-        if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+    const std::size_t chunks = (m.elementCount() + kChunk - 1) / kChunk;
+    std::vector<std::vector<Push>> found(chunks);
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+      const std::size_t end = std::min(m.elementCount(), (c + 1) * kChunk);
+      for (std::size_t e = c * kChunk; e < end; ++e) {
+        const sim::Tet& t = m.elements[e];
+        const double lowest = std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]),
+                                        s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
+        if (lowest >= s.offset) continue;
+        const Tet x = worldCorners(m, e);
+        const TetHalfSpaceOverlap o = halfSpaceOverlap(x, s.normal, s.offset);
+        if (!(o.volume > 0)) continue;
+        // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
+        // node forces have the applied force's net force and moment.
+        const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
+        Vec3 vc = Vec3::Zero();
+        double inverseMass = 0;
+        for (int i = 0; i < 4; ++i) {
+          vc += w[i] * m.velocity[t[i]];
+          if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+        }
+        const double vn = s.normal.dot(vc);
+        const double fn = std::max(0.0, k * o.volume - z * o.cross_section * vn);  // never pulls
+        Vec3 f = fn * s.normal;
+        if (friction.coefficient > 0) f += frictionForce(friction, fn, vc - vn * s.normal, inverseMass, lastStep_);
+        found[c].push_back({e, w, f});
       }
-      const double vn = settings_.normal.dot(vc);
-      const double fn = std::max(0.0, k * o.volume - z * o.cross_section * vn);  // never pulls
-      Vec3 f = fn * settings_.normal;
-      if (friction.coefficient > 0)
-        f += frictionForce(friction, fn, vc - vn * settings_.normal, inverseMass, lastStep_);
-      for (int i = 0; i < 4; ++i) force[b][t[i]] += w[i] * f;
     });
+    for (const auto& chunk : found)
+      for (const Push& p : chunk) {
+        const sim::Tet& t = m.elements[p.element];
+        for (int i = 0; i < 4; ++i) force[b][t[i]] += p.w[i] * p.f;
+      }
   }
 }
 

@@ -327,3 +327,28 @@ TEST(GroundContact, FrictionStopsASlidingBlockAtTheCoulombDistance) {
 
 }  // namespace
 }  // namespace fracture::collide
+
+namespace fracture::collide {
+namespace {
+
+TEST(GroundContact, BitIdenticalForOneAndTwoThreads) {
+  // 1200 elements: more than one parallel chunk of the ground pass; sliding with friction.
+  std::vector<Vec3> x[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+    mat.psi = 2;
+    sim::World w;
+    w.bodies.push_back(blockBody("slab", 10, 10, 2, Vec3(0.3, 0.3, 0.06), mat, Vec3(0, 0, -0.001), Vec3(0.5, 0, 0)));
+    GroundSettings g;
+    g.friction = 0.4;
+    w.externalForces.push_back(std::make_unique<GroundContact>(g));
+    w.initialize();
+    for (int i = 0; i < 300; ++i) w.step();
+    x[threads - 1] = w.bodies[0].mesh.world;
+  }
+  EXPECT_EQ(std::memcmp(x[0].data(), x[1].data(), x[0].size() * sizeof(Vec3)), 0);
+}
+
+}  // namespace
+}  // namespace fracture::collide
