@@ -144,6 +144,13 @@ void readContact(MapReader& r, ContactSpec& c) {
   collide::TetContactSettings& s = c.settings;
   readPenalty(r, s.stiffness, s.damping, s.friction);
   s.margin = autoOrPositive(r, "margin");
+  const std::string method = r.string("method", "overlap_volume");
+  if (method == "overlap_volume")
+    s.method = collide::TetContactSettings::Method::OverlapVolume;
+  else if (method == "node_penetration")
+    s.method = collide::TetContactSettings::Method::NodePenetration;
+  else
+    r.fail("method", "must be overlap_volume or node_penetration, got '" + method + "'");
   const std::string self = r.string("self", "auto");
   if (self == "auto")
     s.self = collide::TetContactSettings::Self::Breakable;

@@ -97,6 +97,7 @@ void TetContact::rebuildPairs(std::span<const Body> bodies) {
   pairsValid_ = true;
   ++stats_.rebuilds;
   stats_.candidatePairs = pairs_.size();
+  if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
   stats_.broadSeconds += secondsSince(t0);
 }
 
@@ -112,6 +113,13 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
   if (!pairsValid_ || movedBeyondMargin(bodies)) rebuildPairs(bodies);
 
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
+  if (settings_.method == TetContactSettings::Method::NodePenetration)
+    nodePenetrationForces(bodies, force);
+  else
+    overlapForces(bodies, force);
+}
+
+void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(chunks);

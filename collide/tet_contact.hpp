@@ -24,6 +24,7 @@
 //  - Gathered in the sorted pair order: bit-identical results for any thread count.
 #include <algorithm>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "collide/boundary.hpp"
@@ -47,6 +48,14 @@ struct TetContactSettings {
   /// Which bodies collide with themselves: Breakable (the default: fragments of a body that
   /// can break), All, or None. Distinct bodies always collide.
   enum class Self { Breakable, All, None } self = Self::Breakable;
+  /// The criterion (ALGORITHM.md sec. 4): OverlapVolume (the default, robust) or
+  /// NodePenetration, the paper's cheaper alternative (tet_node_contact.cpp): each surface
+  /// node inside an element of the other side is pushed out through that element's
+  /// nearest surface face with the pressure (k / 2) d over the node's area facing it
+  /// (half, because both sides' nodes push: two flat faces pressed d together then carry
+  /// k A d, as with overlap volumes). Misses edge-edge crossings and can lock when a node
+  /// passes an element with no surface face.
+  enum class Method { OverlapVolume, NodePenetration } method = Method::OverlapVolume;
 };
 
 struct TetContactStatistics {
@@ -89,6 +98,9 @@ private:
   bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
   void rebuildPairs(std::span<const sim::Body> bodies);
   double stiffnessOf(const sim::Body& body) const;
+  void overlapForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  void nodePenetrationForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  void buildNodeCandidates(std::span<const sim::Body> bodies);
 
   TetContactSettings settings_;
   TetContactStatistics stats_;
@@ -99,6 +111,16 @@ private:
   BroadPhaseInput input_;
   FclBroadPhase broad_;
   std::vector<CandidatePair> pairs_;
+  // NodePenetration: (surface node, element of the other side) candidates from pairs_.
+  struct NodeCandidate {
+    int32_t nodeBody, node, tetBody, tet;
+    friend bool operator<(const NodeCandidate& x, const NodeCandidate& y) {
+      return std::tie(x.nodeBody, x.node, x.tetBody, x.tet) < std::tie(y.nodeBody, y.node, y.tetBody, y.tet);
+    }
+    friend bool operator==(const NodeCandidate& x, const NodeCandidate& y) = default;
+  };
+  std::vector<NodeCandidate> nodeCandidates_;
+  std::vector<std::vector<sim::Vec3>> areaNormal_;  // [body][boundary node]
   bool pairsValid_ = false;
   double margin_ = 0;
   double energy_ = 0;

@@ -352,3 +352,59 @@ TEST(GroundContact, BitIdenticalForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace fracture::collide
+
+namespace fracture::collide {
+namespace {
+
+TEST(TetContact, NodePenetrationConservesMomentumAndBounces) {
+  TetContactSettings s;
+  s.method = TetContactSettings::Method::NodePenetration;
+  sim::World w = twoBlocks(2.0, s);
+  const Vec3 p0 = testing::linearMomentum(w);
+  const Vec3 about(0.05, 0.05, 0.05);
+  const Vec3 l0 = testing::angularMomentum(w, about);
+  double pScale = 0, lScale = 0;
+  for (const sim::Body& b : w.bodies)
+    for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+      pScale += b.mesh.mass[n] * b.mesh.velocity[n].norm();
+      lScale += b.mesh.mass[n] * b.mesh.velocity[n].norm() * (b.mesh.world[n] - about).norm();
+    }
+  while (w.time < 0.06) w.step();
+  ASSERT_GT(contactOf(w).statistics().contacts, 100);
+  // The reaction -w_i f on the element has the node force's net force and moment
+  // (sum w = 1, sum w p = x): exact up to rounding, as for overlap volumes.
+  EXPECT_LT((testing::linearMomentum(w) - p0).norm(), 1e-9 * pScale);
+  EXPECT_LT((testing::angularMomentum(w, about) - l0).norm(), 1e-9 * lScale);
+  const Vec3 va = testing::bodyVelocity(w.bodies[0]), vb = testing::bodyVelocity(w.bodies[1]);
+  EXPECT_LT(va.x() - vb.x(), -0.3) << "separation speed, m/s";
+  EXPECT_LT(testing::centreOfMass(w.bodies[0]).x(), testing::centreOfMass(w.bodies[1]).x() - 0.09);
+}
+
+TEST(TetContact, NodePenetrationPressForceIsNearOverlapVolumes) {
+  // A 6 cm block pressed d into a 10 cm one. With overlap volumes this is k A d exactly;
+  // with node penetration each surface node d deep carries (k/2) d over its facing area
+  // only if the element it is in has a surface face it can leave through, and only the
+  // nodes that happen to lie in the footprint count: measured 0.35 k A d on these meshes
+  // (the method's tessellation dependence, README). The test pins that it pushes, in the
+  // right direction, balanced, and not more than k A d.
+  const double k = 1e8, d = 0.002, side = 0.1, small = 0.06;
+  const sim::Material mat = test::testMaterial();
+  TetContactSettings s;
+  s.stiffness = k;
+  s.method = TetContactSettings::Method::NodePenetration;
+  std::vector<sim::Body> bodies;
+  bodies.push_back(blockBody("low", 2, 2, 2, Vec3(side, side, side), mat, Vec3::Zero()));
+  bodies.push_back(blockBody("high", 3, 3, 3, Vec3(small, small, small), mat, Vec3(0.02, 0.02, side - d)));
+  TetContact contact(s);
+  sim::NodeForces f(2);
+  for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+  contact.addForces(bodies, 0, f);
+  const double expected = k * small * small * d;
+  EXPECT_GT(contact.bodyForces()[1].z(), 0.2 * expected);
+  EXPECT_LT(contact.bodyForces()[1].z(), 1.0 * expected);
+  EXPECT_LT(std::hypot(contact.bodyForces()[1].x(), contact.bodyForces()[1].y()), 0.05 * expected);
+  EXPECT_NEAR((contact.bodyForces()[0] + contact.bodyForces()[1]).norm(), 0.0, 1e-9 * expected);
+}
+
+}  // namespace
+}  // namespace fracture::collide
