@@ -29,6 +29,21 @@ double maxSectionPerNodeVolume(const sim::TetMesh& m) {
   return best;
 }
 
+double maxSectionPerNodeMass(const sim::TetMesh& m) {
+  std::vector<double> section(m.nodeCount(), 0.0);
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const auto x = materialCorners(m, e);
+    double area = 0;
+    for (const auto& f : sim::kTetFaces)
+      area = std::max(area, 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm());
+    for (int32_t n : m.elements[e]) section[n] += 1.5 * area;
+  }
+  double best = 0;
+  for (std::size_t n = 0; n < m.nodeCount(); ++n)
+    if (!m.fixed[n] && m.mass[n] > 0) best = std::max(best, section[n] / m.mass[n]);
+  return best;
+}
+
 double meanMinimumAltitude(const sim::TetMesh& m) {
   double h = 0;
   for (std::size_t e = 0; e < m.elementCount(); ++e) h += sim::minimumAltitude(materialCorners(m, e));

@@ -12,6 +12,16 @@ namespace fracture::collide {
 /// planar section of a tetrahedron (the largest is below the largest face times 1.5).
 double maxSectionPerNodeVolume(const sim::TetMesh& mesh);
 
+/// The bound the automatic step uses, m^2/kg: the largest over the free nodes i of
+///   S_i = sum over the elements e around i of (1.5 x e's largest face area) / m_i,
+/// m_i the lumped mass. A penalty k V (or damper z A v) in element e adds k A_e w w^T to
+/// the stiffness (w the barycentric weights, in [0, 1], summing to one), so a row of
+/// M^-1 K_contact sums to at most k S_i (Gershgorin; twice that when the other side
+/// moves too). Never above the per-element maxSectionPerNodeVolume / rho (a mediant of
+/// its ratios), and far below it for a sliver: its big faces share nodes with fat
+/// elements whose mass the node carries.
+double maxSectionPerNodeMass(const sim::TetMesh& mesh);
+
 /// Mean over the elements of the smallest vertex-to-face altitude, material frame, m.
 double meanMinimumAltitude(const sim::TetMesh& mesh);
 

@@ -110,14 +110,14 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
 }
 
 double GroundContact::omegaSqBound(const Body& body) const {
-  // Per element, the penalty adds stiffness at most k A_section w w^T (|w| <= 1) on
-  // nodes of lumped mass >= rho vol / 4.
-  return stiffnessFor(body) * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+  // Per element, the penalty adds stiffness at most k A_section w w^T: see
+  // maxSectionPerNodeMass.
+  return stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double GroundContact::dampingRateBound(const Body& body) const {
-  // c / m <= damping rho c A / (rho vol / 4)
-  return settings_.damping * body.material.dilatationalWaveSpeed() * maxSectionPerNodeVolume(body.mesh);
+  // c / m <= damping rho c S (maxSectionPerNodeMass)
+  return settings_.damping * impedance(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double GroundContact::potentialEnergy(std::span<const Body> bodies) const {

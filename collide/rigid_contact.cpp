@@ -271,7 +271,7 @@ double RigidContact::omegaSqBound(const Body& body) const {
   const double k = stiffnessFor(body);
   const double own = rigidShare(settings_, k);
   if (settings_.shape.type == RigidShape::Type::Box)
-    return own + k * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+    return own + k * maxSectionPerNodeMass(body.mesh);
   // Sphere and mesh: a node alone on a spring k A_i.
   const MeshBoundary bd = meshBoundary(body.mesh);
   double best = 0;
@@ -284,7 +284,7 @@ double RigidContact::dampingRateBound(const Body& body) const {
   const double z = settings_.damping * impedance(body);
   const double own = rigidShare(settings_, z);
   if (settings_.shape.type == RigidShape::Type::Box)
-    return own + z * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+    return own + z * maxSectionPerNodeMass(body.mesh);
   const MeshBoundary bd = meshBoundary(body.mesh);
   double best = 0;
   for (std::size_t i = 0; i < bd.nodes.size(); ++i)

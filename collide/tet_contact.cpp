@@ -200,13 +200,14 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
 }
 
 double TetContact::omegaSqBound(const Body& body) const {
-  return 2 * stiffnessOf(body) * maxSectionPerNodeVolume(body.mesh) / body.material.density;
+  // Twice the ground's: the other side's nodes move too (Gershgorin row sums, see
+  // maxSectionPerNodeMass), with the pair's k no larger than this body's.
+  return 2 * stiffnessOf(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double TetContact::dampingRateBound(const Body& body) const {
-  // c / m <= damping Z A (1/m_a + 1/m_b) with Z <= Z_body = rho c: at most twice the
-  // ground's bound.
-  return 2 * settings_.damping * body.material.dilatationalWaveSpeed() * maxSectionPerNodeVolume(body.mesh);
+  // The pair's Z = Za Zb / (Za + Zb) is below this body's rho c.
+  return 2 * settings_.damping * impedance(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 }  // namespace fracture::collide

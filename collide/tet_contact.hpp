@@ -75,8 +75,8 @@ public:
   explicit TetContact(TetContactSettings settings = {}) : settings_(settings) {}
   std::string_view name() const override { return "tet_contact"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
-  /// Per element the penalty adds at most k A_section (1/m_a + 1/m_b) to a mode; bounded by
-  /// 2 k (1.5 max face area) / (rho vol / 4) with this body's own k and nodal masses.
+  /// 2 k S and 2 z S with S = maxSectionPerNodeMass (contact_bounds.hpp): twice the
+  /// ground's, since both sides move.
   double omegaSqBound(const sim::Body& body) const override;
   double dampingRateBound(const sim::Body& body) const override;
   /// sum k V^2 / (2 A) over the contacts of the last addForces (exact for flat faces
