@@ -37,6 +37,7 @@ struct ContactSheetCommandOptions {
   std::string output;      // default <folder>/contact_sheet.png
   int count = 12;          // frames to pick, evenly spaced
   int columns = 0;
+  int downscale = 1;       // shrink each frame by this integer factor first
   std::vector<int> frames; // explicit frame numbers instead of count
 };
 

@@ -52,7 +52,7 @@ int contactSheetCommand(const ContactSheetCommandOptions& o) {
         std::snprintf(b, sizeof b, "t = %.3f s", std::atof(value.c_str()));
         label = b;
       }
-    images.push_back(std::move(png.image));
+    images.push_back(render::downscale(png.image, o.downscale));
     labels.push_back(label);
   }
   render::ContactSheetOptions options;

@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
   sheetCmd->add_option("--count,-n", sheet.count, "frames to pick, evenly spaced (default 12)")->check(CLI::Range(1, 400));
   sheetCmd->add_option("--frames", sheet.frames, "explicit frame numbers instead of --count");
   sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
+  sheetCmd->add_option("--downscale", sheet.downscale, "shrink each frame by this factor (default 1)")
+      ->check(CLI::Range(1, 16));
 
   std::string diffA, diffB;
   render::DiffOptions diff;

@@ -43,3 +43,22 @@ Rgb8Image toSrgb8(const Image& linear, SrgbConversionStats* stats) {
 }
 
 }  // namespace fracture::render
+
+namespace fracture::render {
+
+Rgb8Image downscale(const Rgb8Image& image, int factor) {
+  if (factor <= 1) return image;
+  Rgb8Image out(image.width / factor, image.height / factor);
+  const float norm = 1.0f / float(factor * factor);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        float sum = 0;
+        for (int j = 0; j < factor; ++j)
+          for (int i = 0; i < factor; ++i) sum += srgbToLinear(image.pixel(x * factor + i, y * factor + j)[c] / 255.0f);
+        out.pixel(x, y)[c] = static_cast<uint8_t>(std::lround(255.0f * linearToSrgb(sum * norm)));
+      }
+  return out;
+}
+
+}  // namespace fracture::render

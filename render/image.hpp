@@ -48,4 +48,8 @@ float srgbToLinear(float encoded);
 // run still produces frames.
 Rgb8Image toSrgb8(const Image& linear, SrgbConversionStats* stats = nullptr);
 
+// Shrinks by an integer factor, averaging each factor x factor block in linear light
+// (averaging sRGB codes would darken edges). Partial blocks at the border are dropped.
+Rgb8Image downscale(const Rgb8Image& image, int factor);
+
 }  // namespace fracture::render
