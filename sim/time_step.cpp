@@ -65,14 +65,14 @@ bool stable(Integrator integrator, double w, double zeta, double h) {
 
 }  // namespace
 
-double oscillatorStableStep(Integrator integrator, double omega, double zeta) {
+double oscillatorStableStep(Integrator integrator, double omega, double zeta, double minUsable) {
   if (omega <= 0) return std::numeric_limits<double>::infinity();
   // Search in units of 1/omega: every scheme here is unstable beyond w h = 4.
   double lo = 0, hi = 4.0 / omega;
   if (stable(integrator, omega, zeta, hi)) return hi;
   // A step below 1e-3 / w (thousands of steps per oscillation) is no usable step:
   // forward Euler and Taylor without damping are only "stable" below it by rounding.
-  lo = 1e-3 / omega;
+  lo = minUsable > 0 ? std::min(minUsable, hi) : 1e-3 / omega;
   if (!stable(integrator, omega, zeta, lo)) return 0;
   for (int it = 0; it < 100 && hi - lo > 1e-14 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -88,7 +88,11 @@ double systemStableStep(Integrator integrator, double omegaMax, double dampingTi
   // forward Euler (h <= 2 zeta / w = dampingTime) no longer changes.
   for (int i = 0; i <= 60; ++i) {
     const double w = omegaMax * std::pow(10.0, -i / 10.0);
-    best = std::min(best, oscillatorStableStep(integrator, w, w * dampingTime / 2));
+    // "Usable" is measured against the stiffest mode: with stiffness-proportional
+    // damping forward Euler needs h <= dampingTime at every underdamped mode, which
+    // for the slow modes is far below 1e-3 of their own period yet a fine step for
+    // the system (it was reported as no step at all before).
+    best = std::min(best, oscillatorStableStep(integrator, w, w * dampingTime / 2, 1e-3 / omegaMax));
     if (best == 0) break;
   }
   return best;

@@ -21,8 +21,9 @@ double elementOmegaSqBound(const ShapeGradients& beta, double volume, const Mate
 // Largest step h for which the integrator is stable on the damped oscillator
 // x'' = -w^2 x - 2 zeta w x', found by bisection on the spectral radius of its 2x2
 // amplification matrix. Returns 0 when no positive step is stable (forward Euler and
-// Taylor without damping).
-double oscillatorStableStep(Integrator integrator, double omega, double zeta);
+// Taylor without damping). Steps below `minUsable` (default 1e-3 / omega: thousands of
+// steps per oscillation) count as none, since rounding alone keeps them "stable".
+double oscillatorStableStep(Integrator integrator, double omega, double zeta, double minUsable = 0);
 
 // Stable step for a system whose modes reach omega_max, with damping ratio
 // w * dampingTime / 2 at frequency w (stiffness-proportional damping). Every mode

@@ -26,6 +26,17 @@ TEST(TimeStep, ForwardEulerNeedsDamping) {
   EXPECT_EQ(sim::oscillatorStableStep(sim::Integrator::Taylor2, 1000, 0), 0.0);
 }
 
+TEST(TimeStep, ForwardEulerWithStiffnessDampingStepsAtTheDampingTime) {
+  // Every mode with damping ratio w tau / 2 < 1 needs h <= 2 zeta / w = tau exactly
+  // (|1 + h lambda|^2 = 1 - w^2 h tau + w^2 h^2); here w_max tau = 0.2, so all modes
+  // are underdamped and the system step is tau. Without damping there is still none.
+  // Tolerance: the stability test allows |eigenvalue| up to 1 + 1e-13 (rounding), which
+  // at w_max lets h exceed tau by about 1e-10 s.
+  EXPECT_NEAR(sim::systemStableStep(sim::Integrator::ForwardEuler, 1e4, 2e-5), 2e-5, 1e-9);
+  EXPECT_EQ(sim::systemStableStep(sim::Integrator::ForwardEuler, 1e4, 0), 0.0);
+  EXPECT_EQ(sim::systemStableStep(sim::Integrator::Taylor2, 1e4, 0), 0.0);
+}
+
 TEST(TimeStep, ElementBoundExceedsCourantEstimate) {
   // The element eigenvalue bound must be at least as strict as the classic estimate
   // c / h_alt for a regular-ish element: w_max >= 2 c / h_alt (ALGORITHM.md's single
