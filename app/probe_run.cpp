@@ -180,7 +180,10 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
     return sim::Vec3(c / mass);
   };
   const sim::Vec3 startCentre = centreOfMass();
-  if (settings.maxSteps > 0) endSteps = endSteps > 0 ? std::min(endSteps, settings.maxSteps) : settings.maxSteps;
+  // A stability trial runs exactly maxSteps, whatever the probe's own length: a
+  // barely unstable step needs many steps to show.
+  const bool trial = settings.maxSteps > 0;
+  if (trial) endSteps = settings.maxSteps, endTime = INFINITY;
 
   // Energy drift of symplectic Euler is read from its conserved (shadow) energy
   // 1/2 sum m v_n . v_{n+1} + U(x_n): the naive 1/2 m v^2 + U oscillates by O(w h).
@@ -226,7 +229,7 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
             peakForce = std::max(peakForce, fn);
           } else if (contactStart >= 0) {
             contactOver = true;  // the first contact is over
-            endTime = world.time;
+            if (!trial) endTime = world.time;
           }
           break;
         }
@@ -260,12 +263,14 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
       break;
     case ProbeSpec::Type::Cantilever: {
       // w(t) = w_s (1 - cos w t) + higher modes: the mean over whole periods is the
-      // static deflection. Whole periods: between the first and last crossing of the
-      // mean, refined once.
+      // static deflection. Whole periods: between the first crossing of the mean and
+      // the last one an even number of crossings later (a half period between two
+      // crossings is all one sign of the cosine), refined once.
       double mean = 0;
       for (double v : values) mean += v / std::max<std::size_t>(values.size(), 1);
       for (int pass = 0; pass < 2; ++pass) {
-        const auto c = crossingsOf(times, values, mean);
+        auto c = crossingsOf(times, values, mean);
+        if (c.size() % 2 == 0 && !c.empty()) c.pop_back();
         if (c.size() < 3) break;
         double sum = 0, span = 0;
         for (std::size_t i = 1; i < times.size(); ++i)
@@ -289,7 +294,7 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
       break;
     }
     case ProbeSpec::Type::EnergyDrift:
-      add("energy_drift", "1", world.steps >= probe.steps ? (lastEnergy - firstEnergy) / firstEnergy : NAN, 0.0);
+      add("energy_drift", "1", world.steps >= probe.steps && !trial ? (lastEnergy - firstEnergy) / firstEnergy : NAN, 0.0);
       break;
     case ProbeSpec::Type::CentreOfMass:
       add("com_displacement", "m", result.unstable ? NAN : (centreOfMass() - startCentre).norm(), NAN);

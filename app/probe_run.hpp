@@ -14,7 +14,7 @@ struct ProbeSettings {
   std::optional<sim::Integrator> integrator;  // default: the scene's
   double stepFactor = 0;  // step = factor x World::stableStepBound(); 0: the scene's step
   double meshSize = 0;    // m, for every body; 0: the scene's
-  long long maxSteps = 0; // stop after this many steps (stability checks); 0: the probe's length
+  long long maxSteps = 0; // > 0: run exactly this many steps (stability trials); 0: the probe's length
   // Adds a 1e-9 relative random perturbation to the initial positions, so that every
   // mode, the stiffest included, starts above rounding (stability bisection).
   bool seedAllModes = false;

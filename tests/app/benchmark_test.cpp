@@ -46,11 +46,12 @@ TEST(AxialBarBenchmark, FrequencyWithinOnePermilleOfQuarterWave) {
 TEST(CantileverBenchmark, TipDeflectionAndFrequencyWithinLockingBounds) {
   const app::ProbeResult r = app::runProbe(benchmark("cantilever"), {});
   ASSERT_TRUE(r.failure.empty()) << r.failure;
-  // About four linear tets through the thickness lock in bending: measured 4.3% too
-  // little deflection and a 10.3% too high frequency against Euler-Bernoulli (shear
-  // adds under 1% at L / h = 10). Bounds: measured plus a third.
-  EXPECT_LT(quantity(r, "tip_deflection").error(), 0.06);
-  EXPECT_LT(quantity(r, "bending_frequency").error(), 0.14);
+  // About four linear tets through the thickness lock in bending: measured 15.3% too
+  // little deflection and an 8.5% too high frequency against Euler-Bernoulli (the
+  // same 18% excess stiffness seen twice; shear adds under 1% at L / h = 10).
+  // Bounds: measured plus a third.
+  EXPECT_LT(quantity(r, "tip_deflection").error(), 0.20);
+  EXPECT_LT(quantity(r, "bending_frequency").error(), 0.115);
   // Locking stiffens, never softens: both errors have that sign.
   EXPECT_LT(quantity(r, "tip_deflection").measured, quantity(r, "tip_deflection").exact);
   EXPECT_GT(quantity(r, "bending_frequency").measured, quantity(r, "bending_frequency").exact);
