@@ -82,9 +82,10 @@ std::string markdownOf(const Study& study, const std::vector<StableStep>& stable
 // quantity; data blocks are inlined so the script stands alone.
 std::string plotScript(const Study& study, const std::string& png) {
   std::ostringstream s;
-  s << "set terminal pngcairo size 900,640\nset output '" << png << "'\nset logscale xy\n"
+  // noenhanced: names like symplectic_euler are text, not subscripts.
+  s << "set terminal pngcairo size 960,640 noenhanced\nset output '" << png << "'\nset logscale xy\n"
     << "set xlabel 'wall-clock time of the stepping loop (s)'\nset ylabel 'relative error'\n"
-    << "set title 'fracture study: " << study.scene << "'\nset key outside right\nset grid\n";
+    << "set title 'fracture study: " << study.scene << "'\nset key outside bottom center\nset grid\n";
   std::vector<std::pair<std::string, std::string>> series;  // title, data
   for (const StudyRun& r : study.runs)
     for (std::size_t q = 0; q < r.result.quantities.size(); ++q) {
