@@ -68,10 +68,13 @@ render::Rgb8Image FrameRenderer::renderImage(const std::vector<render::SurfaceMe
   }
 }
 
-double FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces, int frame, double time,
+double FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces,
+                                  const std::vector<render::SurfaceMesh>& obstacles, int frame, double time,
                                   const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  const render::Rgb8Image image = renderImage(toRenderMeshes(surfaces));
+  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
+  meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
+  const render::Rgb8Image image = renderImage(meshes);
   char t[32];
   std::snprintf(t, sizeof t, "%.6f", time);
   try {

@@ -21,7 +21,9 @@ public:
   FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto);
   // Renders and writes `path` atomically with scene, frame and time in text chunks.
   // Returns the seconds spent.
-  double renderFrame(const std::vector<BodySurface>& surfaces, int frame, double time, const std::string& path);
+  // `obstacles` are drawn as they are (tagged Obstacle).
+  double renderFrame(const std::vector<BodySurface>& surfaces, const std::vector<render::SurfaceMesh>& obstacles,
+                     int frame, double time, const std::string& path);
   render::Rgb8Image renderImage(const std::vector<render::SurfaceMesh>& meshes);
   const render::RenderSettings& settings() const { return settings_; }
   // Frames the camera on these meshes (and the ground beneath them).

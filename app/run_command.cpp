@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/frame_renderer.hpp"
 #include "app/frame_surface.hpp"
+#include "app/obstacle_surface.hpp"
 #include "app/ply_writer.hpp"
 #include "app/progress.hpp"
 #include "app/render_overrides.hpp"
@@ -107,8 +108,9 @@ int runCommand(const RunOptions& o) {
       sim::ScopedStage t(world.times, "ply");
       writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
     }
-    if (renderer) world.times.add("render", renderer->renderFrame(surfaces, frame, world.time,
-                                                                  framePath(scene.output, "frame", frame, "png")));
+    if (renderer)
+      world.times.add("render", renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
+                                                      framePath(scene.output, "frame", frame, "png")));
     RunLog::Extra extra;
     for (const auto& b : world.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
     if (fracture) {

@@ -5,6 +5,7 @@
 #include "app/atomic_file.hpp"
 #include "app/commands.hpp"
 #include "app/frame_renderer.hpp"
+#include "app/obstacle_surface.hpp"
 #include "app/render_overrides.hpp"
 #include "app/world_builder.hpp"
 #include "render/contact_sheet.hpp"
@@ -24,7 +25,8 @@ int turntableCommand(const TurntableOptions& o) {
   }
   ensureDirectory(scene.output);
   FrameRenderer renderer(scene, scene.render.settings, false);
-  const auto meshes = toRenderMeshes(extractSurfaces(world));
+  auto meshes = toRenderMeshes(extractSurfaces(world));
+  for (auto& m : obstacleMeshes(world)) meshes.push_back(std::move(m));
   render::Bounds bounds = render::computeBounds(meshes);
   const render::RenderSettings& base = renderer.settings();
   if (base.ground.enabled) bounds.extend(Eigen::Vector3f(bounds.center().x(), bounds.center().y(), base.ground.height));
