@@ -59,6 +59,14 @@ std::string markdownOf(const Study& study, const std::vector<StableStep>& stable
         << (r.result.unstable ? std::string("unstable") : num(x.measured, 6)) << " | " << num(x.exact, 6) << " | "
         << num(r.errors[q], 3) << " |\n";
     }
+  bool anyStopped = false;
+  for (const StudyRun& r : study.runs)
+    if (!r.result.failure.empty()) {
+      if (!anyStopped) s << "\n## Stopped runs\n\n";
+      anyStopped = true;
+      s << "- " << sim::integratorName(r.integrator) << ", factor " << r.stepFactor << ", mesh " << r.meshSize << ": "
+        << r.result.failure << "\n";
+    }
   s << "\n## Measured convergence orders\n\nTime: against the smallest factor's run at the finest mesh "
        "(self-convergence). Space: at the smallest factor, against the exact answer (else the finest mesh).\n\n"
        "| integrator | quantity | kind | order | points |\n|---|---|---|---|---|\n";
