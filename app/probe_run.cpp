@@ -9,6 +9,8 @@
 #include "app/structured_box.hpp"
 #include "app/world_builder.hpp"
 #include "sim/error.hpp"
+#include "sim/fragments.hpp"
+#include "sim/surface.hpp"
 
 namespace fracture::app {
 
@@ -296,9 +298,25 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
     case ProbeSpec::Type::EnergyDrift:
       add("energy_drift", "1", world.steps >= probe.steps && !trial ? (lastEnergy - firstEnergy) / firstEnergy : NAN, 0.0);
       break;
-    case ProbeSpec::Type::CentreOfMass:
-      add("com_displacement", "m", result.unstable ? NAN : (centreOfMass() - startCentre).norm(), NAN);
+    case ProbeSpec::Type::CentreOfMass: {
+      // Without an exact answer: what a fracture run is judged by, compared with the
+      // finest run (the centre of mass's path end, the pieces, the crack area).
+      double pieces = 0, crackArea = 0;
+      for (const sim::Body& body : world.bodies) {
+        pieces += double(sim::fragments(body.mesh).size());
+        for (const sim::BoundaryFace& f : sim::boundaryFaces(body.mesh))
+          if (f.fracture) {
+            const auto& u = body.mesh.material;
+            crackArea += 0.5 * (u[f.nodes[1]] - u[f.nodes[0]]).cross(u[f.nodes[2]] - u[f.nodes[0]]).norm();
+          }
+      }
+      const bool ok = !result.unstable;
+      add("com_displacement", "m", ok ? (centreOfMass() - startCentre).norm() : NAN, NAN);
+      add("fragments", "1", ok ? pieces : NAN, NAN);
+      // Each crack face bounds both of its sides: half the fracture surface.
+      add("crack_area", "m^2", ok ? crackArea / 2 : NAN, NAN);
       break;
+    }
   }
   return result;
 }
