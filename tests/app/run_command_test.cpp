@@ -69,6 +69,12 @@ TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
   ASSERT_EQ(0, run("run -q --no-render " + (dir / "drop.yaml").string() + " -o " + (dir / "nr").string()));
   EXPECT_FALSE(fs::exists(dir / "nr" / "frame_00000.png"));
   EXPECT_EQ(slurp(dir / "nr" / "run.jsonl").find("\"render\""), std::string::npos);
+  // Pay for use: one unbreakable body over a plane runs no fracture stage and no
+  // body-body broad phase; the ground's own stage is there.
+  const std::string stages = slurp(dir / "nr" / "run.jsonl");
+  EXPECT_EQ(stages.find("\"fracture\""), std::string::npos);
+  EXPECT_EQ(stages.find("\"contact:tet_contact\""), std::string::npos);
+  EXPECT_NE(stages.find("\"contact:ground\""), std::string::npos);
   // The log has a header line plus one line per frame, each a JSON object.
   std::istringstream log(slurp(dir / "t1" / "run.jsonl"));
   int lines = 0;
