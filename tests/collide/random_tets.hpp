@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace fracture::collide::testing {
 
@@ -95,5 +96,22 @@ inline Tet translated(const Tet& t, const Eigen::Vector3d& shift) {
 
 /// Same tet with the opposite vertex order (the other orientation).
 inline Tet flipped(const Tet& t) { return {t[0], t[2], t[1], t[3]}; }
+
+struct TetPair {
+  Tet a, b;
+};
+
+/// Random pairs guaranteed to overlap with positive volume: one tet's vertex mean lies
+/// inside the other (checked by the naive determinant test, not by the code under test).
+inline std::vector<TetPair> overlappingPairs(int count, std::uint64_t seed) {
+  Random random(seed);
+  std::vector<TetPair> pairs;
+  while (static_cast<int>(pairs.size()) < count) {
+    TetPair p{randomTet(random, Eigen::Vector3d::Zero(), 1.0), randomTet(random, random.point(0.6), 1.0)};
+    const auto mean = [](const Tet& t) { return Eigen::Vector3d((t[0] + t[1] + t[2] + t[3]) / 4); };
+    if (naiveInside(p.b, mean(p.a)) || naiveInside(p.a, mean(p.b))) pairs.push_back(p);
+  }
+  return pairs;
+}
 
 }  // namespace fracture::collide::testing

@@ -21,21 +21,8 @@ using testing::translated;
 using testing::unitRightTet;
 using Eigen::Vector3d;
 
-struct Pair {
-  Tet a, b;
-};
-
-// Random pairs guaranteed to overlap with positive volume: one tet's vertex mean lies
-// inside the other (checked by the naive determinant test, not by the code under test).
-std::vector<Pair> overlappingPairs(int count, std::uint64_t seed) {
-  Random random(seed);
-  std::vector<Pair> pairs;
-  while (static_cast<int>(pairs.size()) < count) {
-    Pair p{randomTet(random, Vector3d::Zero(), 1.0), randomTet(random, random.point(0.6), 1.0)};
-    if (naiveInside(p.b, vertexMean(p.a)) || naiveInside(p.a, vertexMean(p.b))) pairs.push_back(p);
-  }
-  return pairs;
-}
+using testing::overlappingPairs;
+using Pair = testing::TetPair;
 
 // The unit right tet T = {x, y, z >= 0, x + y + z <= 1} and T + t e_x intersect in
 // {x >= t, y >= 0, z >= 0, x + y + z <= 1}: T scaled by (1 - t) about (t, 0, 0), so

@@ -19,19 +19,8 @@ using testing::translated;
 using testing::unitRightTet;
 using Eigen::Vector3d;
 
-struct Pair {
-  Tet a, b;
-};
-
-std::vector<Pair> overlappingPairs(int count, std::uint64_t seed) {
-  Random random(seed);
-  std::vector<Pair> pairs;
-  while (static_cast<int>(pairs.size()) < count) {
-    Pair p{randomTet(random, Vector3d::Zero(), 1.0), randomTet(random, random.point(0.6), 1.0)};
-    if (naiveInside(p.b, vertexMean(p.a)) || naiveInside(p.a, vertexMean(p.b))) pairs.push_back(p);
-  }
-  return pairs;
-}
+using testing::overlappingPairs;
+using Pair = testing::TetPair;
 
 Vector3d sum(const TetNodeVectors& f) { return f[0] + f[1] + f[2] + f[3]; }
 
