@@ -20,6 +20,9 @@ struct RunOptions {
   std::string backend;
   bool video = false;      // encode frames to an MP4 with ffmpeg when it is installed
   bool profile = false;    // print the per-stage time table at the end
+  int checkpointEvery = 0; // write DIR/checkpoint.bin every this many frames (0: only on interrupt)
+  std::string resume;      // a run's output folder: go on from its checkpoint
+  std::string program = "fracture";  // argv[0], for the resume command an interrupt prints
 };
 
 struct TurntableOptions {

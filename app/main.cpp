@@ -45,6 +45,12 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
   runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
   runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
+  runCmd->add_option("--checkpoint-every", run.checkpointEvery,
+                     "write the whole state to <output>/checkpoint.bin every N frames (and on SIGINT/SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_option("--resume", run.resume,
+                     "go on from the checkpoint in this output folder; the frames come out as if never stopped");
+  run.program = argv[0];
   addResolution(runCmd, run.width, run.height);
   runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
   runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")

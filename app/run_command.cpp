@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "app/atomic_file.hpp"
+#include "app/checkpoint.hpp"
 #include "app/commands.hpp"
 #include "app/frame_renderer.hpp"
 #include "app/frame_surface.hpp"
@@ -63,6 +64,54 @@ void removeStaleFrames(const std::string& dir) {
   }
 }
 
+// Frames after `last` (and the video): a resumed run writes them again.
+void removeFramesAfter(const std::string& dir, int last) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 &&
+                       (name.ends_with(".ply") || name.ends_with(".png"));
+    if ((frame && std::atoi(name.c_str() + 6) > last) || name == "video.mp4") std::filesystem::remove(entry.path());
+  }
+}
+
+// Temporary files of a killed run (the atomic writers' NAME.tmp<pid> and
+// .NAME.tmp<pid>_<n>): never output, removed once this run holds the folder's lock.
+void removeTemporaries(const std::string& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 == name.size()) continue;
+    if (name.find_first_not_of("0123456789_", at + 4) == std::string::npos) std::filesystem::remove(entry.path());
+  }
+}
+
+std::string shellQuoted(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./-=:+,@") ==
+                        std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Resumed runs render as the run they continue: the checkpoint's options, unless the
+// command line asks for different ones, which is refused.
+void useCheckpointRendering(render::RenderSettings& s, const CheckpointRun& r, const RunOptions& o,
+                            const std::string& path) {
+  render::RenderSettings asked = s;
+  applyRenderOverrides(asked, o.width, o.height, o.spp, o.backend);
+  if ((o.width > 0 && (asked.width != r.width || asked.height != r.height)) ||
+      (o.spp > 0 && asked.samplesPerPixel != r.spp) || (!o.backend.empty() && int(asked.backend) != r.backend))
+    throw inputError(path + ": the frames so far were rendered at " + std::to_string(r.width) + "x" +
+                     std::to_string(r.height) + ", " + std::to_string(r.spp) +
+                     " samples per pixel: a resumed run renders the same way (leave out --resolution, --spp and "
+                     "--backend)");
+  s.width = r.width;
+  s.height = r.height;
+  s.samplesPerPixel = r.spp;
+  s.backend = static_cast<render::Backend>(r.backend);
+}
+
 void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements) {
   std::fprintf(stderr, "\n%-20s %10s %8s %12s\n", "stage", "seconds", "share", "us/step");
   double sum = 0;
@@ -78,46 +127,98 @@ void printProfile(const sim::StageTimes& times, double wall, long long steps, st
 }  // namespace
 
 int runCommand(const RunOptions& o) {
+  namespace fs = std::filesystem;
   const auto wallStart = std::chrono::steady_clock::now();
   Scene scene = loadScene(o.scene);
-  if (!o.output.empty()) scene.output = o.output;
-  applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
-  const int frames = o.frames >= 0 ? o.frames : scene.frameCount();
+  if (!o.resume.empty()) {
+    const std::string dir = fs::is_directory(o.resume) ? o.resume : fs::path(o.resume).parent_path().string();
+    if (!o.output.empty() && fs::weakly_canonical(o.output) != fs::weakly_canonical(dir))
+      throw inputError("--resume " + o.resume + " and -o " + o.output + " name different folders: give one");
+    scene.output = dir.empty() ? "." : dir;
+  } else if (!o.output.empty()) {
+    scene.output = o.output;
+  }
   sim::World world = buildWorld(scene);
+  // Taken before anything runs: a checkpoint names the scene and the state it started from.
+  const CheckpointIdentity identity = identityFor(o.scene, world);
   ensureDirectory(scene.output);
   const OutputLock lock(scene.output);
+  std::optional<LoadedCheckpoint> resumed;
+  if (!o.resume.empty()) resumed = readCheckpoint(o.resume, identity);
+  if (resumed)
+    useCheckpointRendering(scene.render.settings, resumed->run, o, resumed->path);
+  else
+    applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
+  const int frames = o.frames >= 0 ? o.frames : scene.frameCount();
+  const int every = o.checkpointEvery > 0 ? o.checkpointEvery : resumed ? resumed->run.checkpointEvery : 0;
+  const bool render = o.render && (!resumed || resumed->run.render);
+  const bool ply = o.ply && (!resumed || resumed->run.ply);
+  if (resumed && resumed->run.lastFrame >= frames) {
+    if (!o.quiet)
+      std::cerr << resumed->path << ": the checkpoint is at frame " << resumed->run.lastFrame
+                << ", at or past the last frame " << frames << ": nothing to do (give --frames to go further)\n";
+    return 0;
+  }
   const InterruptGuard interrupt;
   world.interrupt = interrupt.flag();
-  removeStaleFrames(scene.output);
-  RunLog log((std::filesystem::path(scene.output) / "run.jsonl").string());
-  log.header(scene.name, world);
+  RunLog log((fs::path(scene.output) / "run.jsonl").string());
+  if (resumed) {
+    removeFramesAfter(scene.output, resumed->run.lastFrame);
+    log.resumeFrom(resumed->run.runLog);
+    log.flush();
+  } else {
+    removeStaleFrames(scene.output);
+    fs::remove(fs::path(scene.output) / kCheckpointFile);
+    fs::remove(fs::path(scene.output) / kPreviousCheckpointFile);
+    log.header(scene.name, world);
+  }
+  removeTemporaries(scene.output);
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;
-  if (o.render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
+  if (render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
   sim::FractureStage* fracture = fractureStage(world);
   std::vector<sim::MeshReference> reference;
   for (const auto& b : world.bodies) reference.push_back(sim::referenceOf(b.mesh, b.material.density));
+  if (resumed) {
+    // The automatic camera is framed on frame 0: this world, before the restore.
+    if (renderer && scene.render.cameraAuto) {
+      std::vector<render::SurfaceMesh> meshes = toRenderMeshes(extractSurfaces(world));
+      const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(world);
+      meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
+      renderer->frameCamera(meshes);
+    }
+    restoreWorld(*resumed, world);
+    if (!o.quiet)
+      std::cerr << "resuming from " << resumed->path << " at frame " << resumed->run.lastFrame << " (t = " << world.time
+                << " s, step " << world.steps << ")\n";
+  }
 
+  StagePartRecorder parts(world);
   auto writeFrame = [&](int frame) {
     std::vector<BodySurface> surfaces;
     {
       sim::ScopedStage t(world.times, "surface");
       surfaces = extractSurfaces(world);
     }
-    if (o.ply) {
+    if (ply) {
       sim::ScopedStage t(world.times, "ply");
       writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
     }
-    if (renderer)
-      world.times.add("render", renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
-                                                      framePath(scene.output, "frame", frame, "png")));
+    if (renderer) {
+      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
+                                               framePath(scene.output, "frame", frame, "png"));
+      world.times.add("render", spent.render);
+      world.times.add("png", spent.png);
+    }
     RunLog::Extra extra;
     for (const auto& b : world.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
     if (fracture) {
       const sim::FractureFrame f = fracture->takeFrame();
       extra.nodesSplit = f.statistics.nodesSplit;
       extra.fractureChecked = true;
+      parts.addFracture(world, f.statistics);
     }
+    parts.addContact(world);
     if (o.checkMesh) {
       for (std::size_t b = 0; b < world.bodies.size(); ++b) {
         const auto bad = sim::checkMeshInvariants(world.bodies[b].mesh, reference[b]);
@@ -126,26 +227,64 @@ int runCommand(const RunOptions& o) {
                                    std::to_string(frame) + ": " + bad.front());
       }
     }
+    extra.state = hex(stateHash(world));
     log.frame(frame, world, extra);
     log.flush();
   };
+  // Frames 0..lastFrame are on disk and in the log; the world is at a step boundary.
+  auto checkpoint = [&](int lastFrame) {
+    CheckpointRun c;
+    c.lastFrame = lastFrame;
+    c.checkpointEvery = every;
+    c.width = scene.render.settings.width;
+    c.height = scene.render.settings.height;
+    c.spp = scene.render.settings.samplesPerPixel;
+    c.backend = static_cast<int>(scene.render.settings.backend);
+    c.render = render;
+    c.ply = ply;
+    c.runLog = log.text();
+    c.stageSeconds = world.times.seconds();
+    writeCheckpoint(scene.output, identity, c, world);
+  };
 
   Progress progress(frames, frames / scene.frameRate, o.quiet);
+  int written = resumed ? resumed->run.lastFrame : -1;
   try {
-    writeFrame(0);
-    for (int k = 1; k <= frames; ++k) {
+    if (!resumed) {
+      writeFrame(0);
+      written = 0;
+    }
+    for (int k = written + 1; k <= frames; ++k) {
       world.advanceTo(k / scene.frameRate);
       writeFrame(k);
+      written = k;
+      if (every > 0 && (k % every == 0 || k == frames)) {
+        sim::ScopedStage t(world.times, "checkpoint");
+        checkpoint(k);
+      }
       progress.update(k, world.time, world.steps);
     }
   } catch (const Error& e) {
     progress.finish();
+    if (e.kind() == ErrorKind::Interrupted && written >= 0) {
+      // advanceTo stopped between two steps: a whole state, safe to write.
+      std::string how;
+      try {
+        checkpoint(written);
+        std::string cmd = o.program + " run " + shellQuoted(o.scene) + " --resume " + shellQuoted(scene.output);
+        if (o.frames >= 0) cmd += " --frames " + std::to_string(o.frames);
+        how = "; checkpoint written to " + (fs::path(scene.output) / kCheckpointFile).string() +
+              ": resume with: " + cmd;
+      } catch (const Error& w) {
+        how = std::string("; no checkpoint could be written (") + w.what() + "): rerun to start over";
+      }
+      log.stop(e.what(), e.exitCode());
+      log.flush();
+      throw Error(ErrorKind::Interrupted, std::string(e.what()) + "; frames 0 to " + std::to_string(written) +
+                                              " are in " + scene.output + how);
+    }
     log.stop(e.what(), e.exitCode());
     log.flush();
-    if (e.kind() == ErrorKind::Interrupted)
-      throw Error(ErrorKind::Interrupted, std::string(e.what()) + "; frames 0 to " +
-                                              std::to_string(int(world.time * scene.frameRate)) + " are in " +
-                                              scene.output + " (resuming is not there yet: rerun to start over)");
     throw;
   } catch (const std::exception& e) {
     progress.finish();
@@ -155,13 +294,13 @@ int runCommand(const RunOptions& o) {
   }
   progress.finish();
   if (!o.quiet)
-    std::cerr << "wrote " << frames + 1 << " frames to " << scene.output << " (" << world.steps << " steps of "
-              << world.timeStep() << " s)\n";
+    std::cerr << "wrote frames " << (resumed ? resumed->run.lastFrame + 1 : 0) << " to " << frames << " to "
+              << scene.output << " (" << world.steps << " steps of " << world.timeStep() << " s)\n";
   if (o.profile) {
     std::size_t elements = 0;
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
     printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements);
+                 world.steps, elements, fracture ? &fracture->total() : nullptr);
   }
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";

@@ -17,11 +17,14 @@ public:
     std::vector<std::vector<sim::Fragment>> fragments;  // per body
     long long nodesSplit = 0;      // fracture splits since the previous frame
     bool fractureChecked = false;  // a fracture stage ran (some body can break)
+    std::string state;             // hex state hash (app/checkpoint.hpp), empty: none
   };
   void frame(int frame, const sim::World& world, const Extra& extra);
   void stop(const std::string& reason, int exitCode);
   void flush();
   const std::string& text() const { return text_; }
+  // A resumed run goes on from the log its checkpoint kept (header and frames so far).
+  void resumeFrom(std::string text) { text_ = std::move(text); }
 
 private:
   std::string path_, text_;

@@ -46,6 +46,10 @@ public:
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
   // Remembers the step for the friction's stick limit.
   void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
+  // Checkpoints (collide/contact_state.cpp): the automatic stiffness per body and the
+  // largest step.
+  void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
+  void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
   const GroundSettings& settings() const { return settings_; }
   double stiffnessFor(const sim::Body& body) const;

@@ -61,6 +61,10 @@ public:
   double rigidEnergy() const override;
   double injectedWork() const override { return injected_; }
   void advance(std::span<const sim::Body> bodies, double time, double h) override;
+  // Checkpoints (collide/contact_state.cpp): pose, rigid-body state, reaction, injected
+  // work, stiffness per body, the mesh distance's reach, largest step.
+  void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
+  void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
   const RigidObstacleSettings& settings() const { return settings_; }
   /// The pose at the last addForces or advance (the current one), world.

@@ -83,6 +83,10 @@ public:
   /// pressed together); the state one step old, which is what the monitor needs.
   double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
   void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
+  // Checkpoints (collide/contact_state.cpp): stiffness per body, margin, the candidate
+  // pairs with the positions they were found at, largest step (not the statistics).
+  void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
+  void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
   const TetContactSettings& settings() const { return settings_; }
   const TetContactStatistics& statistics() const { return stats_; }

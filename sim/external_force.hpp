@@ -9,6 +9,9 @@
 
 namespace fracture::sim {
 
+class StateWriter;
+class StateReader;
+
 using NodeForces = std::vector<std::vector<Vec3>>;  // [body][node], N
 
 class ExternalForce {
@@ -35,6 +38,13 @@ public:
   // state of its own (a rigid projectile, a scripted path) by h, consistently with the
   // forces it applied in this step's addForces.
   virtual void advance(std::span<const Body> bodies, double time, double h) {}
+  // Checkpoints (sim/state_archive.hpp): every member that carries over from one step to
+  // the next and changes the bits of later steps (caches fixed at first sight, the
+  // largest step so far, a rigid body's state). loadState runs on a source built from
+  // the same scene, after the bodies' meshes are restored. A source with such state that
+  // does not write it breaks bit-identical resume.
+  virtual void saveState(StateWriter& out, std::span<const Body> bodies) const {}
+  virtual void loadState(StateReader& in, std::span<const Body> bodies) {}
 };
 
 // Work done after each integration step (fracture and remeshing).
@@ -44,6 +54,9 @@ public:
   virtual std::string_view name() const = 0;
   // Returns true when it changed a mesh (the cached step bound is then recomputed).
   virtual bool afterStep(std::span<Body> bodies, double time) = 0;
+  // Checkpoints, as for ExternalForce.
+  virtual void saveState(StateWriter& out, std::span<const Body> bodies) const {}
+  virtual void loadState(StateReader& in, std::span<const Body> bodies) {}
 };
 
 }  // namespace fracture::sim

@@ -82,6 +82,10 @@ public:
   explicit FractureStage(FractureSettings settings = {}) : settings_(settings) {}
   std::string_view name() const override { return "fracture"; }
   bool afterStep(std::span<Body> bodies, double time) override;
+  // The statistics (total and since the last takeFrame, with its events); the scratch
+  // holds nothing that carries over between steps.
+  void saveState(StateWriter& out, std::span<const Body> bodies) const override;
+  void loadState(StateReader& in, std::span<const Body> bodies) override;
 
   const FractureSettings& settings() const { return settings_; }
   // Totals since construction.

@@ -8,6 +8,8 @@
 namespace fracture::sim {
 
 class World;
+class StateWriter;
+class StateReader;
 
 class StabilityMonitor {
 public:
@@ -25,6 +27,9 @@ public:
   void check(const World& world) const;
   double energyScale() const { return energyScale_; }
   double referenceEnergy() const { return referenceEnergy_; }
+  // Checkpoints (sim/world_state.cpp): the reference taken by arm() at the start.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
 private:
   double referenceEnergy_ = 0;

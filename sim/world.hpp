@@ -10,6 +10,7 @@
 #include "sim/integrator.hpp"
 #include "sim/stability_monitor.hpp"
 #include "sim/stage_times.hpp"
+#include "sim/state_archive.hpp"
 
 namespace fracture::sim {
 
@@ -65,6 +66,15 @@ public:
   double automaticStep() const;
   Energies energies() const;
   ForcePassSummary lastForcePass(std::size_t body) const { return lastPass_[body]; }
+
+  // Checkpoints (sim/world_state.cpp): everything that decides the bits of later steps,
+  // at a step boundary: time, step count and length, the monitor's reference, every
+  // body's mesh, and each external force's and post-step stage's own state. loadState
+  // expects a world built from the same scene (same bodies, forces and stages, in
+  // order) and throws Error(Input) when the archive does not fit it. Stage times are
+  // not part of it (they are wall-clock measurements, not state).
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
 private:
   void computeForces(NodeForces& force);
