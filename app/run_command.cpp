@@ -131,6 +131,8 @@ int runCommand(const RunOptions& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   Scene scene = loadScene(o.scene);
   if (!o.resume.empty()) {
+    if (!fs::exists(o.resume))
+      throw inputError("--resume " + o.resume + ": no such folder (give a run's output folder)");
     const std::string dir = fs::is_directory(o.resume) ? o.resume : fs::path(o.resume).parent_path().string();
     if (!o.output.empty() && fs::weakly_canonical(o.output) != fs::weakly_canonical(dir))
       throw inputError("--resume " + o.resume + " and -o " + o.output + " name different folders: give one");
@@ -193,7 +195,6 @@ int runCommand(const RunOptions& o) {
                 << " s, step " << world.steps << ")\n";
   }
 
-  StagePartRecorder parts(world);
   auto writeFrame = [&](int frame) {
     std::vector<BodySurface> surfaces;
     {
@@ -204,21 +205,16 @@ int runCommand(const RunOptions& o) {
       sim::ScopedStage t(world.times, "ply");
       writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
     }
-    if (renderer) {
-      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
-                                               framePath(scene.output, "frame", frame, "png"));
-      world.times.add("render", spent.render);
-      world.times.add("png", spent.png);
-    }
+    if (renderer)
+      world.times.add("render", renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
+                                                      framePath(scene.output, "frame", frame, "png")));
     RunLog::Extra extra;
     for (const auto& b : world.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
     if (fracture) {
       const sim::FractureFrame f = fracture->takeFrame();
       extra.nodesSplit = f.statistics.nodesSplit;
       extra.fractureChecked = true;
-      parts.addFracture(world, f.statistics);
     }
-    parts.addContact(world);
     if (o.checkMesh) {
       for (std::size_t b = 0; b < world.bodies.size(); ++b) {
         const auto bad = sim::checkMeshInvariants(world.bodies[b].mesh, reference[b]);
@@ -300,7 +296,7 @@ int runCommand(const RunOptions& o) {
     std::size_t elements = 0;
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
     printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements, fracture ? &fracture->total() : nullptr);
+                 world.steps, elements);
   }
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";
