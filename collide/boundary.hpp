@@ -10,6 +10,7 @@
 // depend on the tessellation; with them the force is k A d to 1.5e-4.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/tet_mesh.hpp"
@@ -35,7 +36,14 @@ struct MeshBoundary {
 /// floor, count for nothing).
 void nodeAreaNormals(const sim::TetMesh& mesh, const MeshBoundary& boundary, std::vector<sim::Vec3>& out);
 
-/// Found by sorting the element faces by their node triples: O(E log E).
+/// From the mesh's node-element incidence (which must be current): O(E). Faces and
+/// areas are listed in element order.
 MeshBoundary meshBoundary(const sim::TetMesh& mesh);
+
+/// The same after a local change: the face bits of the `recheck` elements are found
+/// again (every element with a node that an added, removed or changed element had or
+/// has: no other face can have gained or lost its neighbour), the rest kept, and the
+/// lists assembled anew in O(E + N); equal to meshBoundary(mesh).
+void updateMeshBoundary(const sim::TetMesh& mesh, MeshBoundary& boundary, std::span<const int32_t> recheck);
 
 }  // namespace fracture::collide

@@ -18,23 +18,31 @@ bool shareNode(const sim::TetMesh& mesh, int32_t e, int32_t f) {
   return false;
 }
 
+bool excludedSelfPair(const sim::TetMesh& mesh, const BroadPhaseInput& input, int32_t b, int32_t e, int32_t f) {
+  if (e == f) return true;
+  if (static_cast<std::size_t>(b) < input.neighbours.size() && !input.neighbours[b].empty())
+    return nearInMesh(input.neighbours[b], mesh, e, f);
+  return shareNode(mesh, e, f);
+}
+
 namespace {
 
 struct Box {
   Vec3 lo, hi;
 };
 
-Box elementBox(const sim::TetMesh& m, int32_t e, double margin) {
-  const sim::Tet& t = m.elements[e];
-  Box b{m.world[t[0]], m.world[t[0]]};
+Box elementBox(const sim::Tet& t, const std::vector<Vec3>& x, double margin) {
+  Box b{x[t[0]], x[t[0]]};
   for (int i = 1; i < 4; ++i) {
-    b.lo = b.lo.cwiseMin(m.world[t[i]]);
-    b.hi = b.hi.cwiseMax(m.world[t[i]]);
+    b.lo = b.lo.cwiseMin(x[t[i]]);
+    b.hi = b.hi.cwiseMax(x[t[i]]);
   }
   b.lo.array() -= margin;
   b.hi.array() += margin;
   return b;
 }
+
+Box elementBox(const sim::TetMesh& m, int32_t e, double margin) { return elementBox(m.elements[e], m.world, margin); }
 
 bool overlap(const Box& x, const Box& y) {
   return (x.lo.array() <= y.hi.array()).all() && (y.lo.array() <= x.hi.array()).all();
@@ -55,6 +63,7 @@ public:
 
 struct Collector {
   std::span<const sim::Body> bodies;
+  const BroadPhaseInput* input;
   std::vector<CandidatePair>* pairs;
 };
 
@@ -63,7 +72,7 @@ bool collect(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
   ElementRef a = static_cast<ElementObject*>(o1)->ref;
   ElementRef b = static_cast<ElementObject*>(o2)->ref;
   if (b < a) std::swap(a, b);
-  if (a.body == b.body && (a.element == b.element || shareNode(c->bodies[a.body].mesh, a.element, b.element)))
+  if (a.body == b.body && excludedSelfPair(c->bodies[a.body].mesh, *c->input, a.body, a.element, b.element))
     return false;
   c->pairs->push_back({a, b});
   return false;  // never stop early
@@ -84,7 +93,8 @@ std::vector<CandidatePair> bruteForcePairs(std::span<const sim::Body> bodies, co
   for (std::size_t i = 0; i < refs.size(); ++i)
     for (std::size_t j = i + 1; j < refs.size(); ++j) {
       const ElementRef a = refs[i], b = refs[j];
-      if (a.body == b.body && (!input.selfContact[a.body] || shareNode(bodies[a.body].mesh, a.element, b.element)))
+      if (a.body == b.body &&
+          (!input.selfContact[a.body] || excludedSelfPair(bodies[a.body].mesh, input, a.body, a.element, b.element)))
         continue;
       if (overlap(boxes[i], boxes[j])) pairs.push_back({a, b});
     }
@@ -95,6 +105,7 @@ std::vector<CandidatePair> bruteForcePairs(std::span<const sim::Body> bodies, co
 struct FclBroadPhase::Trees {
   std::shared_ptr<fcl::CollisionGeometryd> placeholder = std::make_shared<fcl::Sphered>(0.0);
   std::vector<std::vector<std::unique_ptr<ElementObject>>> objects;  // [body]
+  std::vector<std::vector<ElementObject*>> byElement;  // [body][element id], null if not registered
   std::vector<std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd>> managers;
   bool registered = false;
 };
@@ -118,6 +129,7 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
     reset();
     Trees& fresh = *trees_;
     fresh.objects.resize(nb);
+    fresh.byElement.resize(nb);
     fresh.managers.resize(nb);
     for (std::size_t b = 0; b < nb; ++b) {
       std::vector<fcl::CollisionObjectd*> raw;
@@ -125,6 +137,8 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
         auto o = std::make_unique<ElementObject>(fresh.placeholder, ElementRef{int32_t(b), e});
         o->setBox(elementBox(bodies[b].mesh, e, margin));
         raw.push_back(o.get());
+        if (fresh.byElement[b].size() <= std::size_t(e)) fresh.byElement[b].resize(e + 1, nullptr);
+        fresh.byElement[b][e] = o.get();
         fresh.objects[b].push_back(std::move(o));
       }
       fresh.managers[b] = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
@@ -140,12 +154,56 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
   }
   Trees& u = *trees_;
   std::vector<CandidatePair> pairs;
-  Collector c{bodies, &pairs};
+  Collector c{bodies, &input, &pairs};
   for (std::size_t b = 0; b < nb; ++b) {
     if (u.objects[b].empty()) continue;
     if (input.selfContact[b]) u.managers[b]->collide(&c, collect);
     for (std::size_t o = b + 1; o < nb; ++o)
       if (!u.objects[o].empty()) u.managers[b]->collide(u.managers[o].get(), &c, collect);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+bool FclBroadPhase::built() const { return trees_->registered; }
+
+std::vector<CandidatePair> FclBroadPhase::pairsOfChanged(std::span<const sim::Body> bodies,
+                                                         const BroadPhaseInput& input, double margin,
+                                                         const std::vector<std::vector<int32_t>>& changed,
+                                                         const std::vector<std::vector<Vec3>>& reference) {
+  Trees& t = *trees_;
+  const std::size_t nb = input.elements.size();
+  std::vector<ElementObject*> queries;
+  for (std::size_t b = 0; b < nb; ++b) {
+    // One rebalance per tree: FCL's single-object update and insert each mark the tree
+    // for a rebalance, which update(vector) and setup() then do once.
+    std::vector<fcl::CollisionObjectd*> refit;
+    for (int32_t e : changed[b]) {
+      if (t.byElement[b].size() <= std::size_t(e)) t.byElement[b].resize(e + 1, nullptr);
+      ElementObject*& o = t.byElement[b][e];
+      const Box box = elementBox(bodies[b].mesh.elements[e], reference[b], margin);
+      if (!o) {
+        auto fresh = std::make_unique<ElementObject>(t.placeholder, ElementRef{int32_t(b), e});
+        o = fresh.get();
+        o->setBox(box);
+        t.objects[b].push_back(std::move(fresh));
+        t.managers[b]->registerObject(o);
+      } else {
+        o->setBox(box);
+        refit.push_back(o);
+      }
+      queries.push_back(o);
+    }
+    if (!refit.empty()) t.managers[b]->update(refit);
+    t.managers[b]->setup();
+  }
+  std::vector<CandidatePair> pairs;
+  Collector c{bodies, &input, &pairs};
+  for (ElementObject* q : queries) {
+    const std::size_t b = q->ref.body;
+    for (std::size_t o = 0; o < nb; ++o)
+      if ((o != b || input.selfContact[b]) && !t.objects[o].empty()) t.managers[o]->collide(q, &c, collect);
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -1,7 +1,9 @@
 #pragma once
 // Candidate element pairs for tet-tet contact: every pair of participating elements whose
 // axis-aligned boxes, inflated by a margin, overlap; pairs of one body that share a node
-// are left out (neighbours in a conforming mesh never overlap with volume). An FCL
+// are left out, and so are pairs one edge apart when the input gives the body's node
+// neighbours (collide/mesh_proximity.hpp: neighbours in a conforming mesh never overlap
+// with volume). An FCL
 // dynamic AABB tree does the search (one tree per body: pairs between two bodies come
 // from tree-vs-tree traversal, pairs within a body from its own tree when that body
 // takes self contact); bruteForcePairs is the O(n^2) reference the tests compare it with.
@@ -10,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "collide/mesh_proximity.hpp"
 #include "sim/body.hpp"
 
 namespace fracture::collide {
@@ -38,7 +41,13 @@ struct CandidatePair {
 struct BroadPhaseInput {
   std::vector<std::vector<int32_t>> elements;  // [body] -> element ids
   std::vector<uint8_t> selfContact;            // [body]
+  /// [body] node neighbours: same-body pairs nearInMesh are left out. A body without them
+  /// (or a shorter vector) leaves out only the pairs sharing a node.
+  std::vector<NodeNeighbours> neighbours;
 };
+
+/// Whether the broad phase leaves out the same-body pair (e, f) of body b.
+bool excludedSelfPair(const sim::TetMesh& mesh, const BroadPhaseInput& input, int32_t b, int32_t e, int32_t f);
 
 /// True if elements e and f of one mesh share a node.
 bool shareNode(const sim::TetMesh& mesh, int32_t e, int32_t f);
@@ -62,6 +71,17 @@ public:
   std::vector<CandidatePair> findPairs(std::span<const sim::Body> bodies, const BroadPhaseInput& input,
                                        double margin);
   void reset();
+
+  /// After a local mesh change that kept element ids (elements modified or appended, as
+  /// splitting and remeshing do), on trees built by findPairs: the boxes of the `changed`
+  /// elements ([body] -> ids, each in input.elements) are set from `reference` ([body] ->
+  /// node positions the candidate list is valid about) and registered if new, and the
+  /// pairs involving a changed element are returned, sorted. The boxes of the other
+  /// elements are left as they were, so the caller's list stays valid for both.
+  std::vector<CandidatePair> pairsOfChanged(std::span<const sim::Body> bodies, const BroadPhaseInput& input,
+                                            double margin, const std::vector<std::vector<int32_t>>& changed,
+                                            const std::vector<std::vector<sim::Vec3>>& reference);
+  bool built() const;
 
 private:
   struct Trees;

@@ -55,6 +55,7 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
   nodeCount_.resize(bodies.size());
   input_.elements.resize(bodies.size());
   input_.selfContact.resize(bodies.size());
+  input_.neighbours.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
     boundary_[b] = meshBoundary(m);
@@ -62,6 +63,9 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
     nodeCount_[b] = m.nodeCount();
     input_.elements[b] = boundary_[b].elements;
     input_.selfContact[b] = selfContact(bodies[b]);
+    input_.neighbours[b] = input_.selfContact[b] ? nodeNeighbours(m) : NodeNeighbours{};
+    elementsSeen_.resize(bodies.size());
+    elementsSeen_[b] = m.elements;
   }
   if (!(margin_ > 0)) {
     if (settings_.margin > 0) {
@@ -79,14 +83,94 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
 }
 
 bool TetContact::movedBeyondMargin(std::span<const Body> bodies) const {
+  // Every node, not only the boundary's: a participating element's box is the hull of
+  // all four of its nodes.
   const double limit = margin_ * margin_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const std::vector<Vec3>& x = bodies[b].mesh.world;
     const std::vector<Vec3>& x0 = reference_[b];
-    for (int32_t n : boundary_[b].nodes)
+    for (std::size_t n = 0; n < x.size(); ++n)
       if ((x[n] - x0[n]).squaredNorm() > limit) return true;
   }
   return false;
+}
+
+bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
+  if (!pairsValid_ || !broad_.built() || elementsSeen_.size() != bodies.size()) return false;
+  const auto t0 = Clock::now();
+  const std::size_t nb = bodies.size();
+  std::vector<std::vector<int32_t>> modified(nb);
+  std::size_t total = 0, elements = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    const std::vector<sim::Tet>& seen = elementsSeen_[b];
+    if (m.elementCount() < seen.size() || m.nodeCount() < reference_[b].size()) return false;  // ids not kept
+    for (std::size_t e = 0; e < m.elementCount(); ++e)
+      if (e >= seen.size() || m.elements[e] != seen[e]) modified[b].push_back(int32_t(e));
+    total += modified[b].size();
+    elements += m.elementCount();
+  }
+  if (4 * total > elements) return false;  // not local: a rebuild is cheaper
+
+  // The elements whose candidate pairs may differ: the modified ones, every element
+  // around a node of their old or new version (a node split removes edges, so pairs of
+  // unmodified elements near it may stop being nearInMesh), and elements that start to
+  // take part (a crack made their node a boundary node).
+  std::vector<std::vector<int32_t>> affected(nb);
+  std::vector<std::vector<uint8_t>> isAffected(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    std::vector<uint8_t> before(m.elementCount(), 0);
+    for (int32_t e : input_.elements[b]) before[e] = 1;
+    std::vector<uint8_t> node(m.nodeCount(), 0);
+    for (int32_t e : modified[b]) {
+      for (int32_t n : m.elements[e]) node[n] = 1;
+      if (std::size_t(e) < elementsSeen_[b].size())
+        for (int32_t n : elementsSeen_[b][e]) node[n] = 1;
+    }
+    std::vector<int32_t> touched;
+    std::vector<uint8_t>& mark = isAffected[b];
+    mark.assign(m.elementCount(), 0);
+    for (int32_t e : modified[b]) mark[e] = 1;
+    for (std::size_t n = 0; n < m.nodeCount(); ++n)
+      if (node[n]) {
+        touched.push_back(int32_t(n));
+        for (int32_t k = m.incidenceStart[n]; k < m.incidenceStart[n + 1]; ++k) mark[m.incidence[k] / 4] = 1;  // e * 4 + corner
+      }
+    std::vector<int32_t> recheck;
+    for (std::size_t e = 0; e < m.elementCount(); ++e)
+      if (mark[e]) recheck.push_back(int32_t(e));
+    updateMeshBoundary(m, boundary_[b], recheck);
+    input_.elements[b] = boundary_[b].elements;
+    if (input_.selfContact[b]) updateNodeNeighbours(m, input_.neighbours[b], touched);
+    for (int32_t e : input_.elements[b])
+      if (!before[e]) mark[e] = 1;
+    std::vector<uint8_t> takesPart(m.elementCount(), 0);
+    for (int32_t e : input_.elements[b]) takesPart[e] = 1;
+    for (std::size_t e = 0; e < m.elementCount(); ++e)
+      if (mark[e] && takesPart[e]) affected[b].push_back(int32_t(e));
+    // New nodes are valid about where they are now (they were made where the node they
+    // split from, or the edge they cut, is now).
+    const std::size_t known = reference_[b].size();
+    reference_[b].resize(m.nodeCount());
+    for (std::size_t n = known; n < m.nodeCount(); ++n) reference_[b][n] = m.world[n];
+    elementsSeen_[b] = m.elements;
+    elementCount_[b] = m.elementCount();
+    nodeCount_[b] = m.nodeCount();
+  }
+  std::erase_if(pairs_, [&](const CandidatePair& p) {
+    return isAffected[p.a.body][p.a.element] || isAffected[p.b.body][p.b.element];
+  });
+  std::vector<CandidatePair> found = broad_.pairsOfChanged(bodies, input_, margin_, affected, reference_);
+  const std::size_t kept = pairs_.size();
+  pairs_.insert(pairs_.end(), found.begin(), found.end());
+  std::inplace_merge(pairs_.begin(), pairs_.begin() + kept, pairs_.end());
+  pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
+  stats_.candidatePairs = pairs_.size();
+  ++stats_.patches;
+  if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
+  stats_.broadSeconds += secondsSince(t0);
+  return true;
 }
 
 void TetContact::rebuildPairs(std::span<const Body> bodies) {
@@ -108,7 +192,7 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
     changed = bodies[b].mesh.elementCount() != elementCount_[b] || bodies[b].mesh.nodeCount() != nodeCount_[b];
   if (changed) {
     if (!boundary_.empty()) ++stats_.meshChanges;
-    refreshBoundaries(bodies);
+    if (boundary_.size() != bodies.size() || !patchAfterMeshChange(bodies)) refreshBoundaries(bodies);
   }
   if (!pairsValid_ || movedBeyondMargin(bodies)) rebuildPairs(bodies);
 

@@ -8,6 +8,11 @@
 //    boundary node (collide/boundary.hpp says why not only those with a boundary face),
 //    recomputed when a body's element or node count changes
 //    (every remesh adds nodes, so a count is a sufficient generation stamp).
+//  - After such a local change (ids kept, elements modified or appended), the candidate
+//    list is patched rather than rebuilt: the pairs of the elements around what changed
+//    are dropped and found again by querying their boxes against the FCL trees
+//    (patchAfterMeshChange). A crack running splits nodes on most steps, and a full
+//    rebuild each time cost 27 ms on slab_pull's 4k elements.
 //  - Broad phase (collide/broad_phase.hpp): element boxes inflated by `margin` on every
 //    side; the candidate list stays valid while no boundary node has moved more than
 //    `margin` from where it was when the list was built (two boxes apart by more than
@@ -62,6 +67,7 @@ struct TetContactStatistics {
   long long steps = 0;          ///< addForces calls
   long long rebuilds = 0;       ///< candidate lists built (broad phase runs)
   long long meshChanges = 0;    ///< boundary recomputations after a remesh
+  long long patches = 0;        ///< of those, the ones that patched the candidate list locally
   long long pairTests = 0;      ///< narrow-phase pair tests
   long long contacts = 0;       ///< pairs with overlap volume, summed over steps
   std::size_t candidatePairs = 0;  ///< in the current list
@@ -99,6 +105,7 @@ public:
 private:
   bool selfContact(const sim::Body& body) const;
   void refreshBoundaries(std::span<const sim::Body> bodies);
+  bool patchAfterMeshChange(std::span<const sim::Body> bodies);
   bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
   void rebuildPairs(std::span<const sim::Body> bodies);
   double stiffnessOf(const sim::Body& body) const;
@@ -110,6 +117,7 @@ private:
   TetContactStatistics stats_;
   std::vector<MeshBoundary> boundary_;        // [body]
   std::vector<std::size_t> elementCount_, nodeCount_;  // [body], as when boundary_ was built
+  std::vector<std::vector<sim::Tet>> elementsSeen_;     // [body] element list then
   mutable std::map<const sim::Body*, double> stiffness_;  // automatic, fixed at first sight
   std::vector<std::vector<sim::Vec3>> reference_;  // [body][node] positions at the last rebuild
   BroadPhaseInput input_;

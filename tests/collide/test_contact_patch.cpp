@@ -1,0 +1,183 @@
+// What self contact does around a crack (collide/mesh_proximity.hpp) and how its surface
+// and candidate list follow a local mesh change without a rebuild (updateMeshBoundary,
+// TetContact::patchAfterMeshChange).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "collide/boundary.hpp"
+#include "collide/broad_phase.hpp"
+#include "collide/contact_scenes.hpp"
+#include "collide/mesh_proximity.hpp"
+#include "collide/tet_contact.hpp"
+
+namespace fracture::collide {
+namespace {
+
+using sim::Vec3;
+using testing::blockBody;
+
+constexpr double kSize = 0.09;  // a 3 x 3 x 3 block of 3 cm cubes
+
+sim::Material breakableMaterial() {
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  mat.toughness = 1e12;  // breakable in principle: self contact on by default
+  return mat;
+}
+
+// Cut the mesh along the plane x = x0 where yStart <= y < yEnd, as node splitting does:
+// every node on that part of the plane gets a copy, which the elements on the +x side
+// take. Returns the elements changed. A crack front runs along y = yEnd (those nodes are
+// not split) unless yEnd is beyond the block.
+std::vector<int32_t> cut(sim::TetMesh& m, const sim::Material& mat, double x0, double yStart, double yEnd) {
+  const double eps = 1e-9;
+  std::vector<int32_t> copy(m.nodeCount(), -1);
+  const std::size_t nodes = m.nodeCount();
+  for (std::size_t n = 0; n < nodes; ++n)
+    if (std::abs(m.material[n].x() - x0) < eps && m.material[n].y() > yStart - eps && m.material[n].y() < yEnd - eps) {
+      copy[n] = m.addNode(m.material[n]);
+      m.world[copy[n]] = m.world[n];
+      m.velocity[copy[n]] = m.velocity[n];
+    }
+  std::vector<int32_t> changed;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    sim::Tet& t = m.elements[e];
+    const double cx = 0.25 * (m.material[t[0]] + m.material[t[1]] + m.material[t[2]] + m.material[t[3]]).x();
+    if (cx < x0) continue;
+    bool touched = false;
+    for (int32_t& i : t)
+      if (i < int32_t(nodes) && copy[i] >= 0) {
+        i = copy[i];
+        touched = true;
+      }
+    if (touched) changed.push_back(int32_t(e));
+  }
+  m.initialize(mat);
+  return changed;
+}
+
+bool sameBoundary(const MeshBoundary& x, const MeshBoundary& y) {
+  return x.elements == y.elements && x.faceMask == y.faceMask && x.nodes == y.nodes && x.nodeArea == y.nodeArea &&
+         x.faces == y.faces && x.nodeIndex == y.nodeIndex;
+}
+
+TEST(MeshBoundary, UpdateAfterACutEqualsAFreshBoundary) {
+  const sim::Material mat = breakableMaterial();
+  sim::Body body = blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero());
+  MeshBoundary boundary = meshBoundary(body.mesh);
+  // 6 sides of 3 x 3 squares, two triangles each.
+  EXPECT_EQ(boundary.faces.size(), 108u);
+  const std::vector<sim::Tet> before = body.mesh.elements;
+  const std::vector<int32_t> changed = cut(body.mesh, mat, kSize / 3, -1.0, 1.0);  // right through
+  // Recheck every element around a node of a changed element, old version and new.
+  const sim::TetMesh& m = body.mesh;
+  std::set<int32_t> recheck(changed.begin(), changed.end());
+  for (int32_t e : changed)
+    for (const sim::Tet& t : {before[e], m.elements[e]})
+      for (int32_t n : t)
+        for (int32_t k = m.incidenceStart[n]; k < m.incidenceStart[n + 1]; ++k) recheck.insert(m.incidence[k] / 4);
+  const std::vector<int32_t> list(recheck.begin(), recheck.end());
+  updateMeshBoundary(m, boundary, list);
+  EXPECT_TRUE(sameBoundary(boundary, meshBoundary(m)));
+  // The cut adds both of its faces: 3 x 3 squares, two triangles each, twice.
+  EXPECT_EQ(boundary.faces.size(), 108u + 36u);
+}
+
+TEST(MeshProximity, NeighboursAreTheNodesOfTheElementsAround) {
+  const sim::Material mat = breakableMaterial();
+  const sim::Body body = blockBody("block", 2, 2, 2, Vec3(kSize, kSize, kSize), mat, Vec3::Zero());
+  const sim::TetMesh& m = body.mesh;
+  const NodeNeighbours nb = nodeNeighbours(m);
+  for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+    std::set<int32_t> expected;
+    for (const sim::Tet& t : m.elements)
+      if (std::find(t.begin(), t.end(), int32_t(n)) != t.end())
+        for (int32_t v : t)
+          if (v != int32_t(n)) expected.insert(v);
+    EXPECT_EQ(nb.of[n], std::vector<int32_t>(expected.begin(), expected.end())) << "node " << n;
+  }
+}
+
+// Same-body pairs joined by an edge are left out: that prunes most pairs of one piece
+// (those left cannot overlap either: they are the discretisation's, boxes of tets
+// touching across a cube), and keeps the pairs across a cut, except at its front.
+TEST(MeshProximity, SelfPairsAcrossACutAreKeptAndNeighboursLeftOut) {
+  const sim::Material mat = breakableMaterial();
+  std::vector<sim::Body> bodies;
+  bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
+  const auto pairsOf = [&](bool withNeighbours) {
+    // Every element (the interior ones too, which the cut brings to the surface).
+    std::vector<int32_t> all(bodies[0].mesh.elementCount());
+    for (std::size_t e = 0; e < all.size(); ++e) all[e] = int32_t(e);
+    BroadPhaseInput input{{all}, {1}, {}};
+    if (withNeighbours) input.neighbours.push_back(nodeNeighbours(bodies[0].mesh));
+    FclBroadPhase fcl;
+    const auto pairs = fcl.findPairs(bodies, input, 1e-4);
+    EXPECT_EQ(pairs, bruteForcePairs(bodies, input, 1e-4));
+    return pairs;
+  };
+  const std::size_t sharingNoNode = pairsOf(false).size();
+  const std::vector<CandidatePair> uncut = pairsOf(true);
+  EXPECT_LT(3 * uncut.size(), sharingNoNode) << "most pairs sharing no node are one edge apart";
+
+  cut(bodies[0].mesh, mat, kSize / 3, -1.0, 2 * kSize / 3);  // a crack across two thirds of it
+  const sim::TetMesh& m = bodies[0].mesh;
+  const NodeNeighbours nb = nodeNeighbours(m);
+  const auto centroid = [&](int32_t e) {
+    const sim::Tet& t = m.elements[e];
+    return Vec3(0.25 * (m.material[t[0]] + m.material[t[1]] + m.material[t[2]] + m.material[t[3]]));
+  };
+  std::size_t across = 0;
+  for (const CandidatePair& p : pairsOf(true)) {
+    EXPECT_FALSE(nearInMesh(nb, m, p.a.element, p.b.element));
+    if (std::binary_search(uncut.begin(), uncut.end(), p)) continue;
+    // A pair the cut made: one element on each side, at least one by the cut part.
+    const Vec3 ca = centroid(p.a.element), cb = centroid(p.b.element);
+    EXPECT_LT((ca.x() - kSize / 3) * (cb.x() - kSize / 3), 0);
+    EXPECT_LT(std::min(ca.y(), cb.y()), 2 * kSize / 3);
+    ++across;
+  }
+  // Both faces of the cut, 3 x 2 squares of 2 triangles, see each other: at least one
+  // pair per triangle.
+  EXPECT_GE(across, 12u);
+}
+
+// After a cut the candidate list is patched, not rebuilt, and equals a fresh search.
+TEST(TetContact, PatchedCandidatesEqualAFreshSearchAfterACut) {
+  const sim::Material mat = breakableMaterial();
+  std::vector<sim::Body> bodies;
+  bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
+  bodies.push_back(blockBody("other", 2, 2, 2, Vec3(kSize, kSize, kSize), mat, Vec3(0.01, 0.02, 0.0895)));
+  TetContact contact;
+  sim::NodeForces f(2);
+  const auto step = [&] {
+    for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+    contact.addForces(bodies, 0, f);
+  };
+  const auto fresh = [&] {
+    BroadPhaseInput input;
+    for (const sim::Body& b : bodies) {
+      input.elements.push_back(meshBoundary(b.mesh).elements);
+      input.selfContact.push_back(b.material.breakable());
+      input.neighbours.push_back(nodeNeighbours(b.mesh));
+    }
+    return bruteForcePairs(bodies, input, contact.margin());
+  };
+  step();
+  EXPECT_EQ(contact.candidates(), fresh());
+  cut(bodies[0].mesh, mat, kSize / 3, -1.0, 2 * kSize / 3);
+  step();
+  EXPECT_EQ(contact.statistics().meshChanges, 1);
+  EXPECT_EQ(contact.statistics().patches, 1);
+  EXPECT_EQ(contact.statistics().rebuilds, 1);
+  EXPECT_EQ(contact.candidates(), fresh());
+  // And again, the crack run through the block.
+  cut(bodies[0].mesh, mat, kSize / 3, 2 * kSize / 3, 1.0);
+  step();
+  EXPECT_EQ(contact.statistics().patches, 2);
+  EXPECT_EQ(contact.candidates(), fresh());
+}
+
+}  // namespace
+}  // namespace fracture::collide
