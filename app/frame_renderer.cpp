@@ -68,13 +68,14 @@ render::Rgb8Image FrameRenderer::renderImage(const std::vector<render::SurfaceMe
   }
 }
 
-double FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces,
+FrameRenderer::Seconds FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces,
                                   const std::vector<render::SurfaceMesh>& obstacles, int frame, double time,
                                   const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
   meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
   const render::Rgb8Image image = renderImage(meshes);
+  const auto rendered = std::chrono::steady_clock::now();
   char t[32];
   std::snprintf(t, sizeof t, "%.6f", time);
   try {
@@ -82,7 +83,8 @@ double FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces,
   } catch (const std::exception& e) {
     throw Error(ErrorKind::Output, e.what());
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {std::chrono::duration<double>(rendered - start).count(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - rendered).count()};
 }
 
 }  // namespace fracture::app

@@ -20,9 +20,12 @@ class FrameRenderer {
 public:
   FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto);
   // Renders and writes `path` atomically with scene, frame and time in text chunks.
-  // Returns the seconds spent.
+  // Returns the seconds spent rendering (with the surface conversion) and writing the PNG.
   // `obstacles` are drawn as they are (tagged Obstacle).
-  double renderFrame(const std::vector<BodySurface>& surfaces, const std::vector<render::SurfaceMesh>& obstacles,
+  struct Seconds {
+    double render = 0, png = 0;
+  };
+  Seconds renderFrame(const std::vector<BodySurface>& surfaces, const std::vector<render::SurfaceMesh>& obstacles,
                      int frame, double time, const std::string& path);
   render::Rgb8Image renderImage(const std::vector<render::SurfaceMesh>& meshes);
   const render::RenderSettings& settings() const { return settings_; }

@@ -16,6 +16,7 @@
 #include "app/render_overrides.hpp"
 #include "app/run_guard.hpp"
 #include "app/run_log.hpp"
+#include "app/stage_profile.hpp"
 #include "app/scene.hpp"
 #include "app/world_builder.hpp"
 #include "sim/error.hpp"
@@ -112,18 +113,6 @@ void useCheckpointRendering(render::RenderSettings& s, const CheckpointRun& r, c
   s.backend = static_cast<render::Backend>(r.backend);
 }
 
-void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements) {
-  std::fprintf(stderr, "\n%-20s %10s %8s %12s\n", "stage", "seconds", "share", "us/step");
-  double sum = 0;
-  for (const auto& [name, s] : times.seconds()) sum += s;
-  for (const auto& [name, s] : times.seconds())
-    std::fprintf(stderr, "%-20s %10.3f %7.1f%% %12.2f\n", name.c_str(), s, 100 * s / wall,
-                 steps ? 1e6 * s / steps : 0.0);
-  std::fprintf(stderr, "%-20s %10.3f %7.1f%%\n", "other", wall - sum, 100 * (wall - sum) / wall);
-  std::fprintf(stderr, "%-20s %10.3f   (%lld steps, %.3g element-steps/s in the force pass)\n", "total", wall, steps,
-               times.seconds().count("forces") ? double(elements) * steps / times.seconds().at("forces") : 0.0);
-}
-
 }  // namespace
 
 int runCommand(const RunOptions& o) {
@@ -195,6 +184,7 @@ int runCommand(const RunOptions& o) {
                 << " s, step " << world.steps << ")\n";
   }
 
+  StagePartRecorder parts(world);
   auto writeFrame = [&](int frame) {
     std::vector<BodySurface> surfaces;
     {
@@ -205,16 +195,21 @@ int runCommand(const RunOptions& o) {
       sim::ScopedStage t(world.times, "ply");
       writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
     }
-    if (renderer)
-      world.times.add("render", renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
-                                                      framePath(scene.output, "frame", frame, "png")));
+    if (renderer) {
+      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
+                                               framePath(scene.output, "frame", frame, "png"));
+      world.times.add("render", spent.render);
+      world.times.add("png", spent.png);
+    }
     RunLog::Extra extra;
     for (const auto& b : world.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
     if (fracture) {
       const sim::FractureFrame f = fracture->takeFrame();
       extra.nodesSplit = f.statistics.nodesSplit;
       extra.fractureChecked = true;
+      parts.addFracture(world, f.statistics);
     }
+    parts.addContact(world);
     if (o.checkMesh) {
       for (std::size_t b = 0; b < world.bodies.size(); ++b) {
         const auto bad = sim::checkMeshInvariants(world.bodies[b].mesh, reference[b]);
@@ -296,7 +291,7 @@ int runCommand(const RunOptions& o) {
     std::size_t elements = 0;
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
     printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements);
+                 world.steps, elements, fracture ? &fracture->total() : nullptr);
   }
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";

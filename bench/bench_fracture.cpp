@@ -6,9 +6,11 @@
 
 #include <random>
 
+#include "collide/contact_bounds.hpp"
 #include "sim/fracture.hpp"
 #include "sim/remesh.hpp"
 #include "sim/separation_tensor.hpp"
+#include "sim/time_step.hpp"
 #include "../tests/sim/test_fracture_meshes.hpp"
 
 namespace {
@@ -118,6 +120,50 @@ void BM_BuildIncidence(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildIncidence)->Unit(benchmark::kMicrosecond);
+
+// The parts of a split that do not scale with the patch: each bisected element's exact
+// frequency bound (a 12x12 eigen-solve), the step search a mesh change triggers, and the
+// force kernel's block layout.
+void BM_ElementFrequencyBound(benchmark::State& state) {
+  const Body body = makeBody(1.0);
+  std::size_t e = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(elementOmegaSqBound(body.mesh.beta[e], body.mesh.volume[e], body.material));
+    e = (e + 1) % body.mesh.elementCount();
+  }
+}
+BENCHMARK(BM_ElementFrequencyBound)->Unit(benchmark::kMicrosecond);
+
+void BM_SystemStableStep(benchmark::State& state) {
+  const Body body = makeBody(1.0);
+  const double omega = std::sqrt(*std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end()));
+  // Arg 1: a new omega every call (the search); 0: the same one (a remembered answer).
+  const bool fresh = state.range(0) != 0;
+  double w = omega;
+  for (auto _ : state) {
+    if (fresh) w *= 1 + 1e-12;
+    benchmark::DoNotOptimize(systemStableStep(Integrator::SymplecticEuler, w, body.material.dampingTime()));
+  }
+}
+BENCHMARK(BM_SystemStableStep)->Arg(0)->Arg(1)->ArgName("new_omega")->Unit(benchmark::kMicrosecond);
+
+void BM_ElementBlocksBuild(benchmark::State& state) {
+  const Body body = makeBody(1.0);
+  ElementBlocks blocks;
+  for (auto _ : state) {
+    blocks.build(body.mesh);
+    benchmark::DoNotOptimize(blocks.grad.data());
+  }
+}
+BENCHMARK(BM_ElementBlocksBuild)->Unit(benchmark::kMicrosecond);
+
+// What each contact force's step bound costs after a remesh (ground and body contact
+// each call it): per-node sums of element section areas over the lumped masses.
+void BM_MaxSectionPerNodeMass(benchmark::State& state) {
+  const Body body = makeBody(1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(fracture::collide::maxSectionPerNodeMass(body.mesh));
+}
+BENCHMARK(BM_MaxSectionPerNodeMass)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,5 +1,8 @@
 #include "collide/contact_bounds.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 
@@ -30,16 +33,35 @@ double maxSectionPerNodeVolume(const sim::TetMesh& m) {
 }
 
 double maxSectionPerNodeMass(const sim::TetMesh& m) {
-  std::vector<double> section(m.nodeCount(), 0.0);
-  for (std::size_t e = 0; e < m.elementCount(); ++e) {
-    const auto x = materialCorners(m, e);
-    double area = 0;
-    for (const auto& f : sim::kTetFaces)
-      area = std::max(area, 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm());
-    for (int32_t n : m.elements[e]) section[n] += 1.5 * area;
+  // Every remesh asks for this again (each contact force, for its stiffness and its
+  // damping bound), so it runs in parallel: element sections first, then each node's
+  // sum in incidence order, which is element order, the order of the sequential sum.
+  const std::size_t ne = m.elementCount(), nn = m.nodeCount();
+  std::vector<double> area(ne);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const auto x = materialCorners(m, e);
+      double a = 0;
+      for (const auto& f : sim::kTetFaces) a = std::max(a, 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm());
+      area[e] = 1.5 * a;
+    }
+  });
+  std::vector<double> section(nn, 0.0);
+  const bool incidence = m.incidenceStart.size() == nn + 1 && m.incidence.size() == 4 * ne;
+  if (incidence) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t n = r.begin(); n < r.end(); ++n) {
+        double sum = 0.0;
+        for (int32_t k = m.incidenceStart[n]; k < m.incidenceStart[n + 1]; ++k) sum += area[m.incidence[k] / 4];
+        section[n] = sum;
+      }
+    });
+  } else {  // a mesh without incidence (never initialized): the plain sum
+    for (std::size_t e = 0; e < ne; ++e)
+      for (int32_t n : m.elements[e]) section[n] += area[e];
   }
   double best = 0;
-  for (std::size_t n = 0; n < m.nodeCount(); ++n)
+  for (std::size_t n = 0; n < nn; ++n)
     if (!m.fixed[n] && m.mass[n] > 0) best = std::max(best, section[n] / m.mass[n]);
   return best;
 }

@@ -22,6 +22,9 @@ struct ElementBlocks {
   // Padding lanes point at node 0 with zero gradients and volume: zero force.
   void build(const TetMesh& mesh);
   bool current(const TetMesh& mesh) const { return version == mesh.version && elements == mesh.elementCount(); }
+  // Brings the blocks up to date: only the elements in the mesh's change log since
+  // `version` when the log reaches back that far (a local remesh), else build().
+  void refresh(const TetMesh& mesh);
 };
 
 }  // namespace fracture::sim

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 namespace fracture::sim {
@@ -21,6 +22,7 @@ void accumulate(FractureStatistics& into, const FractureStatistics& add) {
   into.elementsAdded += add.elementsAdded;
   into.nodesAdded += add.nodesAdded;
   into.peakSeparationRatio = std::max(into.peakSeparationRatio, add.peakSeparationRatio);
+  into.remeshSeconds += add.remeshSeconds;
 }
 
 struct Candidate {
@@ -40,7 +42,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   // Only nodes whose cheap bound exceeds tau can fail; only their elements are decomposed.
   stats.elementsScreened += static_cast<long long>(mesh.elementCount());
   stats.elementsChecked +=
-      static_cast<long long>(screenedSeparationTensors(mesh, mat, tau, s.separation, s.zeta, s.computed));
+      static_cast<long long>(screenedSeparationTensors(mesh, mat, tau, s.separation, body.scratch.blocks, s.zeta, s.computed));
 
   // Largest eigenvalue per node. The Gershgorin bound skips the eigen-solve at nodes that
   // cannot fail; the others get the full solver (its eigenvector is the plane normal).
@@ -89,7 +91,9 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     }
     ++stats.nodesFailed;
     const std::size_t elementsBefore = mesh.elementCount();
+    const auto remeshStart = std::chrono::steady_clock::now();
     const NodeSplit split = splitNode(mesh, mat, c.node, p.direction, settings.remesh);
+    stats.remeshSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - remeshStart).count();
     if (!split.split) {
       ++stats.splitsRejected;
       continue;

@@ -56,6 +56,9 @@ struct FractureStatistics {
   // Largest v+ / tau over the nodes whose zeta was computed (those the bound could not
   // clear); nodes screened out have v+ / tau <= 1 but are not counted here.
   double peakSeparationRatio = 0;
+  // Wall time in splitNode (the remeshing part of the stage), s: a measurement for the
+  // run's profile, not state.
+  double remeshSeconds = 0;
 };
 
 // What happened between two takeFrame() calls.

@@ -76,7 +76,7 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
-  if (!s.blocks.current(mesh)) s.blocks.build(mesh);
+  s.blocks.refresh(mesh);
   const bool viscous = m.phi != 0 || m.psi != 0;
   // 32 blocks of 8 elements per task: large enough to amortize scheduling.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {

@@ -263,6 +263,10 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
     if (usedPlus && usedMinus) twin[k] = pushNode(mesh.material[p], mesh.world[p], mesh.velocity[p], mesh.fixed[p]);
   }
 
+  std::vector<int32_t> oldNodes;  // the parents' nodes before the rewrite, for updateIncidence
+  for (int32_t e : parents_)
+    for (int32_t v : mesh.elements[e]) oldNodes.push_back(v);
+
   int32_t lastParent = -1;
   for (const PatchTet& pt : tets_) {
     Tet t = pt.nodes;
@@ -288,12 +292,13 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
     // An element only handed to a side keeps its corners' material positions (n- and the
     // twins copy them), so its cached beta, volume and bound stay exact: skip the
     // 12x12 eigen-solve of updateElement() for it.
-    if (pt.bisected) mesh.updateElement(e, m);
+    if (pt.bisected)
+      mesh.updateElementCheaply(e, m);  // exact bounds only where they set the step, below
+    else
+      mesh.noteElementChanged(e);
     out.touchedElements.push_back(e);
     out.parentElements.push_back(pt.parent);
   }
-  mesh.buildIncidence();
-
   // Sort touched elements (and their parents alongside).
   std::vector<std::size_t> order(out.touchedElements.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -306,6 +311,8 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
   }
   out.touchedElements = std::move(te);
   out.parentElements = std::move(pe);
+  mesh.updateIncidence(out.touchedElements, oldNodes);
+  mesh.settleOmegaSqBounds(m);
 
   for (int32_t e : out.touchedElements)
     for (int32_t v : mesh.elements[e]) out.touchedNodes.push_back(v);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim/internal_force.hpp"
+#include "sim/separation_bound.hpp"
 
 namespace fracture::sim {
 
@@ -102,6 +103,12 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
                                       SeparationScratch& scratch, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed) {
+  return screenedSeparationTensors(mesh, m, threshold, scratch, scratch.blocks, zeta, computed);
+}
+
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+                                      SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
+                                      std::vector<uint8_t>& computed) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
   scratch.corner.resize(ne * 4);
@@ -109,12 +116,15 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
   scratch.elementNeeded.resize(ne);
   zeta.resize(nn);
   computed.resize(nn);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 512), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) {
-      const Mat3 F = deformationGradient(mesh, e);
-      const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m);
-      const double b = 0.5 * mesh.volume[e] * F.norm() * sigma.norm();
-      for (int c = 0; c < 4; ++c) scratch.cornerBound[e * 4 + c] = b * mesh.beta[e].row(c).norm();
+  blocks.refresh(mesh);
+  const bool viscous = m.phi != 0 || m.psi != 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t b = r.begin(); b < r.end(); ++b) {
+      if (viscous)
+        blockedSeparationBound<true>(blocks, b, mesh.world.data(), mesh.velocity.data(), m, scratch.cornerBound.data());
+      else
+        blockedSeparationBound<false>(blocks, b, mesh.world.data(), mesh.velocity.data(), m,
+                                      scratch.cornerBound.data());
     }
   });
   // A relative margin far above rounding keeps the screen conservative.

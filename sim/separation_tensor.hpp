@@ -13,6 +13,7 @@
 // frame (forces are world vectors), in newtons.
 #include <vector>
 
+#include "sim/element_blocks.hpp"
 #include "sim/material.hpp"
 #include "sim/tet_mesh.hpp"
 
@@ -52,6 +53,7 @@ struct SeparationScratch {
   std::vector<CornerSeparation> corner;  // #E*4
   std::vector<double> cornerBound;       // #E*4, N (screened pass)
   std::vector<uint8_t> elementNeeded;    // #E (screened pass)
+  ElementBlocks blocks;                  // for callers without a force pass's blocks
 };
 
 // The separation tensor of every node (#N, N), computed in parallel per element and
@@ -61,12 +63,17 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 
 // The same, screened: a node's zeta is computed only when a cheap bound on its largest
 // eigenvalue exceeds `threshold`, and only elements touching such nodes are decomposed.
-// The bound follows from lambda_max(zeta) <= 1/2 (sum |f+| + sum |f-|) and
-// |f+-_i| <= (vol/2) |F|_F |sigma|_F |beta_i|, so per element corner
-//   b_i = (vol/2) |F|_F |sigma|_F |beta_i|,  and  lambda_max(zeta_n) <= sum b_i.
+// The bound (separation_bound.hpp) is lambda_max(zeta_n) <= sum over the node's corners of
+//   b_i = (vol/4) |F|_2 (|sigma+|_2 + |sigma-|_2) |beta_i|,
+// with the spectral norms bounded without an eigen-solve, evaluated blocked and vectorized.
 // computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
 // elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
-// Returns the number of elements decomposed.
+// `blocks` is the body's blocked element data (rebuilt here if stale; the force pass
+// keeps the same one current). Returns the number of elements decomposed.
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+                                      SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
+                                      std::vector<uint8_t>& computed);
+// The same with blocks of its own (scratch.blocks).
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
                                       SeparationScratch& scratch, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed);

@@ -10,6 +10,8 @@ namespace fracture::sim {
 class StageTimes {
 public:
   void add(const std::string& stage, double seconds) { seconds_[stage] += seconds; }
+  // For a part of a stage measured by the stage itself ("fracture/remesh"): its total so far.
+  void set(const std::string& stage, double seconds) { seconds_[stage] = seconds; }
   const std::map<std::string, double>& seconds() const { return seconds_; }
   void clear() { seconds_.clear(); }
 

@@ -54,7 +54,45 @@ void TetMesh::updateElement(std::size_t e, const Material& m) {
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
   omegaSqBound[e] = elementOmegaSqBound(beta[e], volume[e], m);
+  noteElementChanged(e);
+}
+
+void TetMesh::updateElementCheaply(std::size_t e, const Material& m) {
+  const Tet& t = elements[e];
+  const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
+  volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
+  beta[e] = shapeGradients(corners);
+  omegaSqBound[e] = elementOmegaSqCheapBound(beta[e], volume[e], m);
+  noteElementChanged(e);
+}
+
+int TetMesh::settleOmegaSqBounds(const Material& m) {
+  int computed = 0;
+  while (!omegaSqBound.empty()) {
+    const std::size_t e = static_cast<std::size_t>(
+        std::max_element(omegaSqBound.begin(), omegaSqBound.end()) - omegaSqBound.begin());
+    const double exact = elementOmegaSqBound(beta[e], volume[e], m);
+    ++computed;
+    // Equal bits: it was exact already (the same arithmetic on the same data). A NaN
+    // bound (a degenerate element) ends it too: the monitor reports those.
+    if (exact == omegaSqBound[e] || !(exact == exact)) {
+      omegaSqBound[e] = exact;
+      break;
+    }
+    omegaSqBound[e] = exact;
+  }
+  return computed;
+}
+
+void TetMesh::noteElementChanged(std::size_t e) {
+  const bool continuous = changeLogEnd == version;
   ++version;
+  if (!continuous || changeLog.size() > elements.size() + 64) {  // caches behind it rebuild once
+    changeLog.clear();
+    changeLogStart = version - 1;
+  }
+  changeLog.emplace_back(version, static_cast<int32_t>(e));
+  changeLogEnd = version;
 }
 
 void TetMesh::initialize(const Material& m) {
@@ -76,7 +114,10 @@ void TetMesh::recomputeMasses(double density) {
 }
 
 void TetMesh::buildIncidence() {
+  // Callers may have edited elements directly: caches must rebuild, not update.
   ++version;
+  changeLog.clear();
+  changeLogStart = changeLogEnd = version;
   const std::size_t nn = material.size();
   incidenceStart.assign(nn + 1, 0);
   for (const Tet& t : elements)
@@ -86,6 +127,68 @@ void TetMesh::buildIncidence() {
   std::vector<int32_t> fill(incidenceStart.begin(), incidenceStart.end() - 1);
   for (std::size_t e = 0; e < elements.size(); ++e)
     for (int c = 0; c < 4; ++c) incidence[fill[elements[e][c]]++] = static_cast<int32_t>(e * 4 + c);
+}
+
+void TetMesh::updateIncidence(const std::vector<int32_t>& changed, const std::vector<int32_t>& oldNodes) {
+  // Elements are what the log tracks; the incidence itself changes no cached element data.
+  if (changeLogEnd == version) ++changeLogEnd;
+  ++version;
+  const std::size_t nn = material.size();
+  const std::size_t oldNodeCount = incidenceStart.empty() ? 0 : incidenceStart.size() - 1;
+  // Nodes whose lists change: those the changed elements had or have, and new nodes.
+  std::vector<int32_t> nodes(oldNodes);
+  for (int32_t e : changed)
+    for (int32_t v : elements[e]) nodes.push_back(v);
+  for (std::size_t v = oldNodeCount; v < nn; ++v) nodes.push_back(static_cast<int32_t>(v));
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+
+  // Their new lists: the old entries of unchanged elements, merged with the changed
+  // elements' corners (both sorted by element, so the merge keeps incidence order).
+  std::vector<int32_t> lists, listStart{0};
+  lists.reserve(nodes.size() * 24);
+  auto isChanged = [&](int32_t e) { return std::binary_search(changed.begin(), changed.end(), e); };
+  std::vector<int32_t> fresh;
+  for (int32_t v : nodes) {
+    fresh.clear();
+    for (int32_t e : changed)
+      for (int c = 0; c < 4; ++c)
+        if (elements[e][c] == v) fresh.push_back(e * 4 + c);
+    std::size_t f = 0;
+    if (static_cast<std::size_t>(v) < oldNodeCount)
+      for (int32_t k = incidenceStart[v]; k < incidenceStart[v + 1]; ++k) {
+        const int32_t entry = incidence[k];
+        if (isChanged(entry / 4)) continue;
+        while (f < fresh.size() && fresh[f] < entry) lists.push_back(fresh[f++]);
+        lists.push_back(entry);
+      }
+    while (f < fresh.size()) lists.push_back(fresh[f++]);
+    listStart.push_back(static_cast<int32_t>(lists.size()));
+  }
+
+  // Lay out the new arrays: unchanged nodes' runs copied whole between the changed ones.
+  std::vector<int32_t> start(nn + 1);
+  std::vector<int32_t> out;
+  out.reserve(incidence.size() + lists.size());
+  std::size_t next = 0;  // index into nodes
+  for (std::size_t v = 0; v < nn;) {
+    if (next < nodes.size() && static_cast<std::size_t>(nodes[next]) == v) {
+      start[v] = static_cast<int32_t>(out.size());
+      out.insert(out.end(), lists.begin() + listStart[next], lists.begin() + listStart[next + 1]);
+      ++next;
+      ++v;
+      continue;
+    }
+    // A run of unchanged old nodes [v, end): their entries are contiguous in the old array.
+    const std::size_t end = next < nodes.size() ? static_cast<std::size_t>(nodes[next]) : nn;
+    const int32_t shift = static_cast<int32_t>(out.size()) - incidenceStart[v];
+    for (std::size_t u = v; u < end; ++u) start[u] = incidenceStart[u] + shift;
+    out.insert(out.end(), incidence.begin() + incidenceStart[v], incidence.begin() + incidenceStart[end]);
+    v = end;
+  }
+  start[nn] = static_cast<int32_t>(out.size());
+  incidenceStart.swap(start);
+  incidence.swap(out);
 }
 
 void TetMesh::markBoundaryAsOriginal() {

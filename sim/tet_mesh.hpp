@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fracture::sim {
@@ -45,6 +46,18 @@ struct TetMesh {
   // Bumped by every change to elements or their cached data (updateElement,
   // buildIncidence), so caches derived from them know when to rebuild.
   std::uint64_t version = 0;
+  // Elements rewritten between versions changeLogStart and changeLogEnd, each with the
+  // version its change made, in ascending order: a cache built at a version in that range
+  // updates just those (ElementBlocks::refresh) instead of rebuilding. Derived state, valid
+  // only while changeLogEnd == version: anything that sets `version` from outside (a
+  // copy, a loaded checkpoint) without the log makes caches rebuild. buildIncidence()
+  // empties it, and so does its growing past the element count, which keeps it short.
+  std::vector<std::pair<std::uint64_t, int32_t>> changeLog;
+  std::uint64_t changeLogStart = 0, changeLogEnd = 0;
+  // True when the log holds every element change from version `since` to now.
+  bool changeLogCovers(std::uint64_t since) const {
+    return changeLogEnd == version && changeLogStart <= since && since <= version;
+  }
 
   std::size_t nodeCount() const { return material.size(); }
   std::size_t elementCount() const { return elements.size(); }
@@ -55,11 +68,27 @@ struct TetMesh {
   // Recomputes beta, volume and the frequency bound of element e (after its nodes
   // or material positions changed). Does not touch masses.
   void updateElement(std::size_t e, const Material& m);
+  // Records that element e was rewritten (its nodes, or what updateElement caches).
+  void noteElementChanged(std::size_t e);
+  // As updateElement, but with the cheap frequency bound (time_step.hpp), which skips
+  // the 12x12 eigen-solve; settleOmegaSqBounds() must follow before the step is taken.
+  void updateElementCheaply(std::size_t e, const Material& m);
+  // Replaces the largest stored frequency bounds by exact ones until the largest is
+  // exact. Every stored bound is at least its exact value, so max(omegaSqBound), which
+  // sets the time step, is then the same number as if every bound were exact.
+  // Returns the number of exact bounds computed.
+  int settleOmegaSqBounds(const Material& m);
   // Everything cached, from scratch: beta, volumes, bounds, masses, incidence,
   // and originalFaces from the current boundary.
   void initialize(const Material& m);
   void recomputeMasses(double density);
   void buildIncidence();
+  // The same result as buildIncidence() after the elements in `changed` (sorted,
+  // unique: every element whose nodes differ from the last incidence build, including
+  // appended ones) were rewritten and nodes appended, at O(#changed nodes' degrees) work
+  // plus a copy of the unchanged runs: a local remesh no longer pays a full rebuild.
+  // `oldNodes` lists the nodes those elements had before (appended elements had none).
+  void updateIncidence(const std::vector<int32_t>& changed, const std::vector<int32_t>& oldNodes);
   // Marks every boundary face (a face no other element shares) as original surface.
   void markBoundaryAsOriginal();
 

@@ -26,6 +26,19 @@ double elementOmegaSqBound(const ShapeGradients& g, double volume, const Materia
   return lambdaMax / (m.density * volume / 4.0);
 }
 
+double elementOmegaSqCheapBound(const ShapeGradients& g, double volume, const Material& m) {
+  const Mat3 M = g.transpose() * g;
+  const double tr = M.trace();
+  const double p = tr / 3;
+  const double d0 = M(0, 0) - p, d1 = M(1, 1) - p, d2 = M(2, 2) - p;
+  const double dev2 = d0 * d0 + d1 * d1 + d2 * d2 + 2 * (M(0, 1) * M(0, 1) + M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
+  const double mMax = std::min(tr, p + std::sqrt((2.0 / 3.0) * dev2));
+  const double perVolume = 2 * m.mu * mMax + std::max(m.lambda, 0.0) * tr;
+  // 1e-9 relative covers this and the eigen-solver's rounding, so the bound stays above
+  // elementOmegaSqBound's value, not just above the exact eigenvalue.
+  return (1 + 1e-9) * perVolume / (m.density / 4.0);
+}
+
 namespace {
 
 using Mat2 = Eigen::Matrix2d;
@@ -81,7 +94,35 @@ double oscillatorStableStep(Integrator integrator, double omega, double zeta, do
   return lo;
 }
 
+namespace {
+double searchSystemStableStep(Integrator integrator, double omegaMax, double dampingTime);
+}  // namespace
+
 double systemStableStep(Integrator integrator, double omegaMax, double dampingTime) {
+  // The search below takes about a millisecond (61 bisections of 2x2 eigenvalue
+  // problems), and every step that remeshes asks again, almost always with the same
+  // omegaMax (new elements are seldom the stiffest): remember the last few answers. A
+  // pure function of its arguments, so a hit returns the same bits.
+  struct Entry {
+    Integrator integrator;
+    double omega, dampingTime, step;
+  };
+  constexpr int kEntries = 4;
+  thread_local Entry cache[kEntries];
+  thread_local int filled = 0, next = 0;
+  for (int i = 0; i < filled; ++i)
+    if (cache[i].integrator == integrator && cache[i].omega == omegaMax && cache[i].dampingTime == dampingTime)
+      return cache[i].step;
+  const double step = searchSystemStableStep(integrator, omegaMax, dampingTime);
+  cache[next] = {integrator, omegaMax, dampingTime, step};
+  next = (next + 1) % kEntries;
+  filled = std::min(filled + 1, kEntries);
+  return step;
+}
+
+namespace {
+
+double searchSystemStableStep(Integrator integrator, double omegaMax, double dampingTime) {
   if (omegaMax <= 0) return std::numeric_limits<double>::infinity();
   double best = std::numeric_limits<double>::infinity();
   // Modes from omega_max down six decades: below that the binding constraint of
@@ -97,5 +138,7 @@ double systemStableStep(Integrator integrator, double omegaMax, double dampingTi
   }
   return best;
 }
+
+}  // namespace
 
 }  // namespace fracture::sim

@@ -18,6 +18,16 @@ struct Material;
 // Upper bound on w^2 (1/s^2) of the modes of one element with lumped mass.
 double elementOmegaSqBound(const ShapeGradients& beta, double volume, const Material& m);
 
+// A cheaper, looser upper bound on the same (no 12x12 eigen-solve), >= the value above.
+// With H = U^T beta the displacement gradient of a nodal displacement U (4x3),
+// U^T K U / vol = lambda tr(H)^2 + 2 mu |sym H|^2; on the modes that move the element
+// (U = beta X) this reduces, in the eigenbasis of M = beta^T beta (eigenvalues m_a), to
+// mu (m_a + m_b) on the shear pairs and to 2 mu diag(m) + lambda s s^T (s_a = sqrt(m_a))
+// on the stretches, so lambda_max(K) / vol <= 2 mu m_max + max(lambda, 0) tr M, with
+// m_max bounded by tr M / 3 + sqrt(2/3 |dev M|^2). Equal to the exact value for an
+// isotropic M (a regular element), and within (2 mu + 3 lambda) / (2 mu + lambda) of it.
+double elementOmegaSqCheapBound(const ShapeGradients& beta, double volume, const Material& m);
+
 // Largest step h for which the integrator is stable on the damped oscillator
 // x'' = -w^2 x - 2 zeta w x', found by bisection on the spectral radius of its 2x2
 // amplification matrix. Returns 0 when no positive step is stable (forward Euler and

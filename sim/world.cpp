@@ -85,7 +85,7 @@ void World::refreshStep() {
          "Use integrator.method: symplectic_euler, add damping, or set integrator.time_step explicitly";
     throw Error(ErrorKind::Unstable, s.str());
   }
-  dt_ = automaticStep();
+  dt_ = (safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor) * bound.step;  // = automaticStep()
 }
 
 void World::computeForces(NodeForces& force) {
@@ -187,6 +187,7 @@ void World::stepBy(double h) {
     changed = stage->afterStep(bodies, time) || changed;
   }
   if (changed) {
+    ScopedStage t(times, "step_bound");  // the new step after a remesh
     resizeLike(bodies, force_);
     refreshStep();
     checkBudget();

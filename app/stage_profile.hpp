@@ -1,0 +1,35 @@
+#pragma once
+// The run's wall time per stage, for the --profile table and run.jsonl's stage_seconds.
+// sim::World times its own stages (forces, contact:<name>, integrate, monitor, fracture,
+// step_bound); the run adds surface, ply, render and png. Parts that a stage measures
+// inside itself are recorded as "stage/part" once per frame: fracture/test and
+// fracture/remesh, contact:tet_contact/broad and contact:tet_contact/narrow (broad and
+// narrow phase). A part is included in its stage's time, never added to the total twice.
+#include <cstddef>
+
+#include "sim/fracture.hpp"
+#include "sim/world.hpp"
+
+namespace fracture::app {
+
+class StagePartRecorder {
+public:
+  // Takes the contact statistics as they are now (after a resume's restore), so only
+  // time spent from here on is added.
+  explicit StagePartRecorder(const sim::World& world);
+  // The fracture stage's frame statistics (FractureStage::takeFrame) of this frame.
+  void addFracture(sim::World& world, const sim::FractureStatistics& frame);
+  // Broad and narrow phase of body-body contact since the last call.
+  void addContact(sim::World& world);
+
+private:
+  double broad_ = 0, narrow_ = 0;
+};
+
+// The table, in pipeline order with parts indented under their stage; `elements` is
+// the element count at the end, for the force pass's element-steps per second.
+// `fracture`, if given, adds how much of the fracture test the screen skipped.
+void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements,
+                  const sim::FractureStatistics* fracture = nullptr);
+
+}  // namespace fracture::app

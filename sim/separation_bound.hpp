@@ -1,0 +1,29 @@
+#pragma once
+// A cheap upper bound on each element corner's share of its node's separation-tensor
+// eigenvalue (eq. 32), so the fracture check decomposes stress only where a node could
+// reach its toughness. Blocked like the force kernel (element_blocks.hpp), so it
+// vectorizes.
+//
+// Why it bounds: -m(F+) and -sum m(f-) in eq. 32 are negative semidefinite and
+// lambda_max(m(a)) = |a|, so lambda_max(zeta) <= 1/2 (sum |f+| + |F-|)
+// <= 1/2 sum (|f+_i| + |f-_i|) over the node's corners. With f+-_i = -(vol/2) F sigma+- beta_i,
+//   |f+-_i| <= (vol/2) |F|_2 |sigma+-|_2 |beta_i|,
+// where |sigma+|_2 = max(0, v_max(sigma)) and |sigma-|_2 = max(0, -v_min(sigma)). The
+// eigenvalues of a symmetric 3x3 A lie within p +- sqrt(2/3) |dev A|_F (p = tr A / 3; the
+// extreme is two equal deviations against one) and within its Gershgorin discs; both
+// bounds are taken, the tighter wins. |F|_2^2 = v_max(F^T F) = 1 + 2 v_max(E) likewise.
+// So per corner
+//   b_i = (vol/4) |F|_2 (|sigma+|_2 + |sigma-|_2) |beta_i|,   lambda_max(zeta_n) <= sum b_i.
+// Exact for a uniaxial stress state (v_max), within sqrt(3) of the old Frobenius bound
+// otherwise, and about 2-6x tighter than it.
+#include "sim/element_blocks.hpp"
+#include "sim/material.hpp"
+
+namespace fracture::sim {
+
+// Writes cornerBound[e * 4 + c] (N) for the real elements of block b.
+template <bool Viscous>
+void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v, const Material& m,
+                            double* cornerBound);
+
+}  // namespace fracture::sim
