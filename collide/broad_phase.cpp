@@ -74,6 +74,12 @@ bool collect(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
   if (b < a) std::swap(a, b);
   if (a.body == b.body && excludedSelfPair(c->bodies[a.body].mesh, *c->input, a.body, a.element, b.element))
     return false;
+  // Only elements that take part now: the trees may still hold one that stopped (after a
+  // patch), and the list must not depend on that history.
+  const auto& ea = c->input->elements[a.body];
+  const auto& eb = c->input->elements[b.body];
+  if (!std::binary_search(ea.begin(), ea.end(), a.element) || !std::binary_search(eb.begin(), eb.end(), b.element))
+    return false;
   c->pairs->push_back({a, b});
   return false;  // never stop early
 }
@@ -126,26 +132,13 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
   Trees& t = *trees_;
   const std::size_t nb = input.elements.size();
   if (!t.registered || t.objects.size() != nb) {
-    reset();
-    Trees& fresh = *trees_;
-    fresh.objects.resize(nb);
-    fresh.byElement.resize(nb);
-    fresh.managers.resize(nb);
+    std::vector<std::vector<sim::Tet>> elements(nb);
+    std::vector<std::vector<Vec3>> positions(nb);
     for (std::size_t b = 0; b < nb; ++b) {
-      std::vector<fcl::CollisionObjectd*> raw;
-      for (int32_t e : input.elements[b]) {
-        auto o = std::make_unique<ElementObject>(fresh.placeholder, ElementRef{int32_t(b), e});
-        o->setBox(elementBox(bodies[b].mesh, e, margin));
-        raw.push_back(o.get());
-        if (fresh.byElement[b].size() <= std::size_t(e)) fresh.byElement[b].resize(e + 1, nullptr);
-        fresh.byElement[b][e] = o.get();
-        fresh.objects[b].push_back(std::move(o));
-      }
-      fresh.managers[b] = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-      fresh.managers[b]->registerObjects(raw);
-      fresh.managers[b]->setup();
+      elements[b] = bodies[b].mesh.elements;
+      positions[b] = bodies[b].mesh.world;
     }
-    fresh.registered = true;
+    build(input, margin, elements, positions);
   } else {
     for (std::size_t b = 0; b < nb; ++b) {
       for (auto& o : t.objects[b]) o->setBox(elementBox(bodies[b].mesh, o->ref.element, margin));
@@ -167,6 +160,32 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
 }
 
 bool FclBroadPhase::built() const { return trees_->registered; }
+
+void FclBroadPhase::build(const BroadPhaseInput& input, double margin,
+                          const std::vector<std::vector<sim::Tet>>& elements,
+                          const std::vector<std::vector<Vec3>>& positions) {
+  reset();
+  Trees& fresh = *trees_;
+  const std::size_t nb = input.elements.size();
+  fresh.objects.resize(nb);
+  fresh.byElement.resize(nb);
+  fresh.managers.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    std::vector<fcl::CollisionObjectd*> raw;
+    fresh.byElement[b].assign(elements[b].size(), nullptr);
+    for (int32_t e : input.elements[b]) {
+      auto o = std::make_unique<ElementObject>(fresh.placeholder, ElementRef{int32_t(b), e});
+      o->setBox(elementBox(elements[b][e], positions[b], margin));
+      raw.push_back(o.get());
+      fresh.byElement[b][e] = o.get();
+      fresh.objects[b].push_back(std::move(o));
+    }
+    fresh.managers[b] = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+    fresh.managers[b]->registerObjects(raw);
+    fresh.managers[b]->setup();
+  }
+  fresh.registered = true;
+}
 
 std::vector<CandidatePair> FclBroadPhase::pairsOfChanged(std::span<const sim::Body> bodies,
                                                          const BroadPhaseInput& input, double margin,

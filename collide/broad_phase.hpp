@@ -82,6 +82,10 @@ public:
                                             double margin, const std::vector<std::vector<int32_t>>& changed,
                                             const std::vector<std::vector<sim::Vec3>>& reference);
   bool built() const;
+  /// Trees afresh holding input.elements, with boxes from `elements` and `positions`
+  /// ([body]; a checkpoint's element lists and reference positions), inflated by margin.
+  void build(const BroadPhaseInput& input, double margin, const std::vector<std::vector<sim::Tet>>& elements,
+             const std::vector<std::vector<sim::Vec3>>& positions);
 
 private:
   struct Trees;

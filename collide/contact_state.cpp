@@ -144,6 +144,12 @@ void TetContact::saveState(StateWriter& out, std::span<const Body> bodies) const
   out.array(pairs_);
   out.value<std::uint64_t>(reference_.size());
   for (const auto& r : reference_) out.array(r);
+  // What patchAfterMeshChange compares the meshes with, and which elements the trees
+  // hold: with them the resumed run patches its list exactly as the uninterrupted one.
+  out.value<std::uint64_t>(elementsSeen_.size());
+  for (const auto& e : elementsSeen_) out.array(e);
+  out.value<std::uint64_t>(input_.elements.size());
+  for (const auto& e : input_.elements) out.array(e);
 }
 
 void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
@@ -163,6 +169,14 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   in.expect(references <= bodies.size(), "more reference position sets than bodies");
   std::vector<std::vector<Vec3>> reference(references);
   for (auto& r : reference) in.array(r);
+  const std::uint64_t seenCount = in.value<std::uint64_t>();
+  in.expect(seenCount <= bodies.size(), "more element lists than bodies");
+  std::vector<std::vector<sim::Tet>> seen(seenCount);
+  for (auto& e : seen) in.array(e);
+  const std::uint64_t partCount = in.value<std::uint64_t>();
+  in.expect(partCount <= bodies.size(), "more contact element lists than bodies");
+  std::vector<std::vector<int32_t>> taking(partCount);
+  for (auto& e : taking) in.array(e);
 
   in.expect(elements.size() == nodes.size() && (elements.empty() || elements.size() == bodies.size()),
             "tet contact counts do not match the bodies");
@@ -187,9 +201,28 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
                     std::size_t(p.b.element) < bodies[p.b.body].mesh.elementCount(),
                 "a tet contact pair names an element that does not exist");
   }
+  const bool restorable = valid && !elementCount_.empty() && reference.size() == bodies.size() &&
+                          seen.size() == bodies.size() && taking.size() == bodies.size();
+  if (valid && !elementCount_.empty()) {
+    in.expect(restorable, "tet contact element lists do not match the bodies");
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      in.expect(seen[b].size() == elementCount_[b] && reference[b].size() == nodeCount_[b],
+                "tet contact element lists do not match their counts");
+      for (const sim::Tet& t : seen[b])
+        for (int32_t n : t) in.expect(n >= 0 && std::size_t(n) < reference[b].size(), "a tet contact element names a node that does not exist");
+      for (int32_t e : taking[b]) in.expect(e >= 0 && std::size_t(e) < seen[b].size(), "a tet contact element id does not exist");
+    }
+  }
   pairs_ = std::move(pairs);
   reference_ = std::move(reference);
   pairsValid_ = valid;
+  if (restorable) {
+    // The trees as the uninterrupted run has them: the elements taking part, boxed about
+    // their reference positions.
+    elementsSeen_ = std::move(seen);
+    input_.elements = std::move(taking);
+    broad_.build(input_, margin_, elementsSeen_, reference_);
+  }
   nodeCandidates_.clear();
   if (valid && current && settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
   stats_ = TetContactStatistics{};
