@@ -25,11 +25,6 @@ void accumulate(FractureStatistics& into, const FractureStatistics& add) {
   into.remeshSeconds += add.remeshSeconds;
 }
 
-struct Candidate {
-  int32_t node;
-  double value;
-};
-
 }  // namespace
 
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
@@ -66,21 +61,22 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
       }
     }
   });
-  std::vector<Candidate> candidates;
+  std::vector<FractureCandidate>& candidates = s.candidates;  // kept between steps: no allocation
+  candidates.clear();
   for (std::size_t n = 0; n < nn; ++n) {
     stats.peakSeparationRatio = std::max(stats.peakSeparationRatio, peak[n] / tau);
     if (s.principal[n].value > tau) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
   }
   if (candidates.empty()) return false;
   // Deterministic order: largest eigenvalue first, node id breaking ties (ALGORITHM.md sec. 6).
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+  std::sort(candidates.begin(), candidates.end(), [](const FractureCandidate& a, const FractureCandidate& b) {
     return a.value != b.value ? a.value > b.value : a.node < b.node;
   });
 
   s.dirty.assign(nn, 0);
   bool changed = false;
   int splits = 0;
-  for (const Candidate& c : candidates) {
+  for (const FractureCandidate& c : candidates) {
     if (settings.maxSplitsPerStep > 0 && splits >= settings.maxSplitsPerStep) break;
     PrincipalValue p = s.principal[c.node];
     if (s.dirty[c.node]) {  // its elements changed: recompute zeta before testing it

@@ -69,6 +69,10 @@ struct FractureFrame {
 
 // Runs the check and the splits on one body; appends to `stats` and `events`.
 // Returns true when the mesh changed. Scratch buffers are reused between calls.
+struct FractureCandidate {
+  int32_t node;
+  double value;  // v+, N
+};
 struct FractureScratch {
   SeparationScratch separation;
   std::vector<Mat3> zeta;              // #N, N
@@ -76,6 +80,7 @@ struct FractureScratch {
   std::vector<double> peak;
   std::vector<uint8_t> computed;       // #N: 1 where zeta was computed (bound above tau)
   std::vector<uint8_t> dirty;
+  std::vector<FractureCandidate> candidates;  // nodes with v+ > tau this step
 };
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
                   FractureScratch& scratch, FractureStatistics& stats, std::vector<FractureEvent>& events);

@@ -56,6 +56,7 @@ void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* 
   alignas(64) double out[4][L];
   for (int l = 0; l < L; ++l) {
     double f00 = 0, f01 = 0, f02 = 0, f10 = 0, f11 = 0, f12 = 0, f20 = 0, f21 = 0, f22 = 0;
+#pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
       const double x0 = px[c][0][l], x1 = px[c][1][l], x2 = px[c][2][l];
@@ -75,7 +76,8 @@ void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* 
     [[maybe_unused]] double rate2 = 0;  // |Fdot|_F^2
     if constexpr (Viscous) {
       double d00 = 0, d01 = 0, d02 = 0, d10 = 0, d11 = 0, d12 = 0, d20 = 0, d21 = 0, d22 = 0;
-      for (int c = 0; c < 4; ++c) {
+#pragma GCC unroll 4
+    for (int c = 0; c < 4; ++c) {
         const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
         const double v0 = pv[c][0][l], v1 = pv[c][1][l], v2 = pv[c][2][l];
         d00 += v0 * g0, d01 += v0 * g1, d02 += v0 * g2;
@@ -112,11 +114,22 @@ void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* 
     sHi += 1e-12 * slack;
     sLo -= 1e-12 * slack;
     const double normF = std::sqrt(normF2);  // |F|_2
-    const double split = std::max(0.0, sHi) + std::max(0.0, -sLo);
-    const double w = 0.25 * vol[l] * normF * split;
+    const double tPlus = std::max(0.0, sHi), tMinus = std::max(0.0, -sLo);
+    const double w = 0.25 * vol[l] * normF;
+    const double p00 = 2 * s00, p11 = 2 * s11, p22 = 2 * s22, p01 = 2 * s01, p02 = 2 * s02, p12 = 2 * s12;
+#pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
-      out[c][l] = w * std::sqrt(g0 * g0 + g1 * g1 + g2 * g2);
+      const double nb2 = g0 * g0 + g1 * g1 + g2 * g2;
+      // q = beta^T sigma beta. With 0 <= sigma+ <= sigma + t- I (Loewner order),
+      // |sigma+ b|^2 <= t+ b^T sigma+ b <= t+ (q + t- |b|^2), and likewise
+      // |sigma- b|^2 <= t- (t+ |b|^2 - q).
+      const double q = g0 * (p00 * g0 + p01 * g1 + p02 * g2) + g1 * (p01 * g0 + p11 * g1 + p12 * g2) +
+                       g2 * (p02 * g0 + p12 * g1 + p22 * g2);
+      const double qSlack = 1e-12 * (tPlus + tMinus) * nb2;  // rounding of q, far above it
+      const double plus2 = std::min(tPlus * tPlus * nb2, tPlus * std::max(0.0, q + tMinus * nb2 + qSlack));
+      const double minus2 = std::min(tMinus * tMinus * nb2, tMinus * std::max(0.0, tPlus * nb2 - q + qSlack));
+      out[c][l] = w * (std::sqrt(plus2) + std::sqrt(minus2));
     }
   }
 

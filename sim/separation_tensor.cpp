@@ -13,19 +13,48 @@ namespace fracture::sim {
 
 namespace {
 
-// The four corner contributions of element e (the one kernel both passes share).
-void elementCornerSeparation(const TetMesh& mesh, const Material& m, std::size_t e, CornerSeparation* out) {
-  const ElementForceSplit split = elementForceSplit(mesh, m, e);
-  for (int c = 0; c < 4; ++c) {
-    out[c].tensile = split.tensile.col(c);
-    out[c].compressive = split.compressive.col(c);
-    out[c].outerDifference = outerOverNorm(out[c].tensile) - outerOverNorm(out[c].compressive);
+constexpr int kRow[6] = {0, 1, 2, 0, 0, 1}, kCol[6] = {0, 1, 2, 1, 2, 2};
+
+// m(t) - m(c) entry by entry, the same operations as outerOverNorm(t) - outerOverNorm(c).
+void outerDifference(const Vec3& t, const Vec3& c, double* out) {
+  const double nt = t.norm(), nc = c.norm();
+  for (int k = 0; k < 6; ++k) {
+    const int i = kRow[k], j = kCol[k];
+    const double a = nt > 0 ? (t[i] * t[j]) / nt : 0.0;
+    const double b = nc > 0 ? (c[i] * c[j]) / nc : 0.0;
+    out[k] = a - b;
   }
 }
 
-// eq. 32 from the gathered sums; one function so both passes round alike.
-Mat3 finishSeparation(const Vec3& tensileSum, const Vec3& compressiveSum, const Mat3& outerSum) {
-  return 0.5 * (outerSum - outerOverNorm(tensileSum) + outerOverNorm(compressiveSum));
+// The corner contributions of element e (the one kernel every pass shares); only the
+// corners whose node is wanted (all when `wanted` is null).
+void elementCornerSeparation(const TetMesh& mesh, const Material& m, std::size_t e, CornerSeparation* out,
+                             const uint8_t* wanted = nullptr) {
+  const ElementForceSplit split = elementForceSplit(mesh, m, e);
+  for (int c = 0; c < 4; ++c) {
+    if (wanted && !wanted[mesh.elements[e][c]]) continue;
+    out[c].tensile = split.tensile.col(c);
+    out[c].compressive = split.compressive.col(c);
+    outerDifference(out[c].tensile, out[c].compressive, out[c].outerDifference);
+  }
+}
+
+// Per-node sums of the corner contributions, in incidence order.
+struct NodeSums {
+  Vec3 tensile = Vec3::Zero(), compressive = Vec3::Zero();
+  double outer[6] = {0, 0, 0, 0, 0, 0};
+  void add(const CornerSeparation& c) {
+    tensile += c.tensile;
+    compressive += c.compressive;
+    for (int k = 0; k < 6; ++k) outer[k] += c.outerDifference[k];
+  }
+};
+
+// eq. 32 from the gathered sums; one function so every pass rounds alike.
+Mat3 finishSeparation(const NodeSums& s) {
+  Mat3 outerSum;
+  for (int k = 0; k < 6; ++k) outerSum(kRow[k], kCol[k]) = outerSum(kCol[k], kRow[k]) = s.outer[k];
+  return 0.5 * (outerSum - outerOverNorm(s.tensile) + outerOverNorm(s.compressive));
 }
 
 }  // namespace
@@ -61,16 +90,33 @@ StressSplit splitStress(const Mat3& sigma) {
   return out;
 }
 
+namespace {
+// splitStress(sigma).tensile by the same operations, without the compressive part that
+// elementForceSplit does not use (it takes f- = f - f+).
+Mat3 tensileStress(const Mat3& sigma) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(sigma);
+  const Vec3 v = es.eigenvalues();
+  const Mat3& n = es.eigenvectors();
+  Mat3 tensile = Mat3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const Mat3 nn = n.col(i) * n.col(i).transpose();
+    if (v[i] > 0) tensile += v[i] * nn;
+  }
+  return tensile;
+}
+}  // namespace
+
 ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e) {
   const Mat3 F = deformationGradient(mesh, e);
   const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m);
-  const StressSplit split = splitStress(sigma);
+  const Mat3 tensile = tensileStress(sigma);
   const ShapeGradients& beta = mesh.beta[e];
   const double halfVol = 0.5 * mesh.volume[e];
   // eq. 27: f_i = -(vol/2) F sigma beta_i, and with sigma+ for the tensile part.
   const Eigen::Matrix<double, 3, 4> total = -halfVol * (F * sigma) * beta.transpose();
   ElementForceSplit out;
-  out.tensile = -halfVol * (F * split.tensile) * beta.transpose();
+  out.tensile = -halfVol * (F * tensile) * beta.transpose();
   out.compressive = total - out.tensile;
   return out;
 }
@@ -87,15 +133,10 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
   // Gather in incidence order (sorted by element): the same sums for any thread count.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
-      Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
-      Mat3 outerSum = Mat3::Zero();
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-        const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
-        tensileSum += c.tensile;
-        compressiveSum += c.compressive;
-        outerSum += c.outerDifference;
-      }
-      zeta[n] = finishSeparation(tensileSum, compressiveSum, outerSum);
+      NodeSums sums;
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
+        sums.add(scratch.corner[mesh.incidence[k]]);
+      zeta[n] = finishSeparation(sums);
     }
   });
 }
@@ -149,7 +190,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e)
-      if (scratch.elementNeeded[e]) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4]);
+      if (scratch.elementNeeded[e]) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4], computed.data());
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
@@ -157,33 +198,24 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
         zeta[n] = Mat3::Zero();
         continue;
       }
-      Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
-      Mat3 outerSum = Mat3::Zero();
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-        const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
-        tensileSum += c.tensile;
-        compressiveSum += c.compressive;
-        outerSum += c.outerDifference;
-      }
-      zeta[n] = finishSeparation(tensileSum, compressiveSum, outerSum);
+      NodeSums sums;
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
+        sums.add(scratch.corner[mesh.incidence[k]]);
+      zeta[n] = finishSeparation(sums);
     }
   });
   return decomposed;
 }
 
 Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node) {
-  Vec3 tensileSum = Vec3::Zero(), compressiveSum = Vec3::Zero();
-  Mat3 outerSum = Mat3::Zero();
+  NodeSums sums;
   CornerSeparation corners[4];
   for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {
     const int32_t ec = mesh.incidence[k];
     elementCornerSeparation(mesh, m, ec / 4, corners);
-    const CornerSeparation& c = corners[ec % 4];
-    tensileSum += c.tensile;
-    compressiveSum += c.compressive;
-    outerSum += c.outerDifference;
+    sums.add(corners[ec % 4]);
   }
-  return finishSeparation(tensileSum, compressiveSum, outerSum);
+  return finishSeparation(sums);
 }
 
 PrincipalValue largestEigenpair(const Mat3& zeta) {

@@ -41,11 +41,13 @@ struct ElementForceSplit {
 ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e);
 
 // What one element corner contributes to its node's separation tensor: f+, f-, and
-// m(f+) - m(f-) (its share of eq. 32's sums).
+// m(f+) - m(f-) (its share of eq. 32's sums), symmetric, so kept as its six entries
+// xx yy zz xy xz yz (entry (i, j) and (j, i) are the same product a_i a_j / |a|, bit for
+// bit, so nothing is lost).
 struct CornerSeparation {
   Vec3 tensile;
   Vec3 compressive;
-  Mat3 outerDifference;
+  double outerDifference[6];
 };
 
 // Per-corner contributions of the last pass, kept between steps so no step allocates.
@@ -64,8 +66,8 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 // The same, screened: a node's zeta is computed only when a cheap bound on its largest
 // eigenvalue exceeds `threshold`, and only elements touching such nodes are decomposed.
 // The bound (separation_bound.hpp) is lambda_max(zeta_n) <= sum over the node's corners of
-//   b_i = (vol/4) |F|_2 (|sigma+|_2 + |sigma-|_2) |beta_i|,
-// with the spectral norms bounded without an eigen-solve, evaluated blocked and vectorized.
+//   b_i = (vol/4) |F|_2 (|sigma+ beta_i| + |sigma- beta_i|),
+// each factor bounded without an eigen-solve, evaluated blocked and vectorized.
 // computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
 // elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
 // `blocks` is the body's blocked element data (rebuilt here if stale; the force pass

@@ -77,7 +77,7 @@ TEST(SeparationBound, NeverBelowTheExactLargestEigenvalue) {
       }
       if (std::string(c.name) == "uniaxial stretch" && damping == 0) {
         // Tight where it matters most (a plain stretch): within 3x of the peak (measured
-        // 2.4x), and tighter than the Frobenius-norm bound it replaced (measured 9.5x).
+        // 1.8x), and tighter than the Frobenius-norm bound it replaced (measured 9.5x).
         const double top = *std::max_element(bound.begin(), bound.end());
         // The Frobenius-norm bound this one replaced: (vol/2) |F|_F |sigma|_F |beta_i|.
         std::vector<double> old(mesh.nodeCount(), 0.0);
