@@ -5,6 +5,7 @@
 #include "collide/rigid_contact.hpp"
 #include "collide/tet_contact.hpp"
 #include "sim/fracture.hpp"
+#include "sim/mesh_order.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -19,6 +20,8 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   world.maxNodes = scene.maxNodes;
   for (const BodySpec& spec : scene.bodies) {
     RawTetMesh raw = meshShape(spec.shape, spec.meshSize);
+    // Once, before anything is cached: neighbours in space become neighbours in memory.
+    sim::reorderForLocality(raw.nodes, raw.elements);
     sim::Body body;
     body.name = spec.name;
     body.material = scene.materials.at(spec.material);
