@@ -34,6 +34,25 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # a*b+c into FMA that would differ between code paths.
 add_compile_options(-ffp-contract=off)
 
+# Sanitizer build (CI runs one; the `asan` preset in CMakePresets.json sets it):
+# -DFRACTURE_SANITIZE=address,undefined. No recovery, so a finding fails the test that
+# hit it; -g1 gives the reports file:line at little build cost.
+set(FRACTURE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+if(FRACTURE_SANITIZE)
+  add_compile_options(-fsanitize=${FRACTURE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
+  add_link_options(-fsanitize=${FRACTURE_SANITIZE})
+endif()
+# libFuzzer targets for the loaders (tests/fuzz, run by tests/fuzz/run_fuzzers.sh):
+# clang only; everything is built with coverage, AddressSanitizer and UBSan.
+option(FRACTURE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(FRACTURE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FRACTURE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++); libFuzzer ships with it")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -59,6 +78,9 @@ if(FRACTURE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(FRACTURE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FRACTURE_BUILD_BENCH)
   find_package(benchmark REQUIRED)

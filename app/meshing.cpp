@@ -183,6 +183,10 @@ void validateTetMesh(RawTetMesh& m, const std::string& source) {
     double edge = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) edge = std::max(edge, (m.nodes[t[i]] - m.nodes[t[j]]).norm());
+    // Finite coordinates can still overflow here (a file's 0.1 m at scale: 1e300).
+    if (!std::isfinite(vol[e]) || !std::isfinite(edge))
+      throw inputError(source + ": element " + std::to_string(e + 1) +
+                       " is too large to compute with (its volume or edge length overflows; check the scale)");
     // A regular tet has V = L^3 / (6 sqrt 2) ~ 0.118 L^3; below 1e-6 of that it is a
     // sliver whose beta (eq. 16) is too ill-conditioned to simulate.
     if (!(std::abs(vol[e]) > 1e-6 * 0.118 * edge * edge * edge))

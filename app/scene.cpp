@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 #include "app/probe_loader.hpp"
 #include "app/yaml_reader.hpp"
@@ -38,7 +40,20 @@ Placement readPlacement(MapReader& r) {
   return p;
 }
 
-Shape readShape(const std::string& file, const YAML::Node& node, const std::string& path) {
+// YAML aliases let a few lines name a CSG tree of 2^40 shapes, or one that contains
+// itself (`&s {shapes: [*s, *s]}`); these bounds stop both long before memory or the
+// stack runs out, and lie far beyond any tree gmsh could mesh in useful time.
+constexpr int kMaxShapeDepth = 32;
+constexpr std::size_t kMaxShapes = 10000;  // in the whole scene
+
+Shape readShape(const std::string& file, const YAML::Node& node, const std::string& path, int depth,
+                std::size_t& shapes) {
+  if (depth > kMaxShapeDepth)
+    failAt(file, node, path + ": shapes nest deeper than " + std::to_string(kMaxShapeDepth) +
+                           " levels (does a YAML alias refer to the shape that contains it?)");
+  if (++shapes > kMaxShapes)
+    failAt(file, node, path + ": the scene has more than " + std::to_string(kMaxShapes) +
+                           " shapes (YAML aliases can multiply them)");
   MapReader r(file, node, path);
   Shape s;
   s.where = r.where();
@@ -65,7 +80,8 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
     const auto items = r.sequence("shapes");
     if (items.size() < 2) r.fail("shapes", "must list at least two shapes, got " + std::to_string(items.size()));
     for (std::size_t i = 0; i < items.size(); ++i)
-      s.children.push_back(readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]"));
+      s.children.push_back(
+          readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]", depth + 1, shapes));
   } else if (type == "mesh") {
     const std::string rel = r.string("path");
     s.scale = r.positive("scale", 1.0);
@@ -127,11 +143,17 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
 int Scene::frameCount() const { return static_cast<int>(std::llround(duration * frameRate)); }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw inputError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+Scene parseScene(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
@@ -142,7 +164,8 @@ Scene loadScene(const std::string& path) {
   s.name = r.string("name", fs::path(path).stem().string());
   s.duration = r.positive("duration", 1.0);
   s.frameRate = r.positive("frame_rate", 30.0);
-  if (s.frameCount() > 1000000) r.fail("duration", "times frame_rate gives more than a million frames");
+  // Compared as doubles: 1e300 x 1e300 overflows the integer frameCount().
+  if (!(s.duration * s.frameRate <= 1000000)) r.fail("duration", "times frame_rate gives more than a million frames");
   s.output = r.string("output", (fs::path("out") / s.name).string());
   s.gravity = r.vec3("gravity", s.gravity);
 
@@ -172,14 +195,15 @@ Scene loadScene(const std::string& path) {
 
   const auto bodies = r.sequence("bodies");
   if (bodies.empty()) r.fail("bodies", "must list at least one body");
+  std::size_t shapes = 0;
+  std::set<std::string> bodyNames;  // a set: a list of many aliased bodies must not cost n^2
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     MapReader br(path, bodies[i], "bodies[" + std::to_string(i) + "]");
     BodySpec b;
     b.where = br.where();
     b.name = br.string("name", "body" + std::to_string(i));
-    for (const BodySpec& other : s.bodies)
-      if (other.name == b.name) br.fail("name", "repeats the name of another body: '" + b.name + "'");
-    b.shape = readShape(path, br.get("shape"), br.keyPath("shape"));
+    if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
+    b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
     b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
     b.material = br.string("material");
     if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
@@ -227,9 +251,7 @@ Scene loadScene(const std::string& path) {
   }
   r.allow("render");
   for (const auto& [name, material] : s.render.bodyMaterials) {
-    bool found = false;
-    for (const BodySpec& b : s.bodies) found = found || b.name == name;
-    if (!found) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
+    if (!bodyNames.count(name)) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
   }
   if (r.has("limits")) {
     MapReader lr = r.map("limits");

@@ -75,5 +75,8 @@ struct Scene {
 
 // Parses and validates a scene file; throws Error(Input) with file:line:column.
 Scene loadScene(const std::string& path);
+// The same from the file's text; `path` names it in messages and anchors relative
+// mesh paths (tests/fuzz/fuzz_scene.cpp parses from memory through this).
+Scene parseScene(const std::string& text, const std::string& path);
 
 }  // namespace fracture::app

@@ -1,5 +1,6 @@
 #include "app/tet_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,33 +13,53 @@ namespace fracture::app {
 
 namespace {
 
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw inputError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
 // Whitespace-separated tokens with the line each came from; '#' starts a comment
-// when `comments` is set (TetGen).
+// when `comments` is set (TetGen). Tokens are views into `text`, which must outlive
+// them: a file of one-character tokens costs 24 bytes a token, not a string each.
 class Tokens {
 public:
-  Tokens(const std::string& path, bool comments) : path_(path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw inputError(path + ": cannot open the file");
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-      ++lineNo;
-      if (comments) line = line.substr(0, line.find('#'));
-      std::istringstream ls(line);
-      std::string t;
-      while (ls >> t) tokens_.push_back({t, lineNo});
+  Tokens(std::string_view text, const std::string& path, bool comments) : path_(path) {
+    int lineNo = 1;
+    bool inComment = false;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      const char c = text[i];
+      if (c == '\n') {
+        ++lineNo;
+        inComment = false;
+        ++i;
+      } else if (inComment || isSpace(c)) {
+        ++i;
+      } else if (comments && c == '#') {
+        inComment = true;
+        ++i;
+      } else {
+        const std::size_t start = i;
+        while (i < text.size() && !isSpace(text[i]) && !(comments && text[i] == '#')) ++i;
+        tokens_.push_back({text.substr(start, i - start), lineNo});
+      }
     }
     lastLine_ = lineNo;
   }
   bool done() const { return pos_ >= tokens_.size(); }
   std::size_t remaining() const { return tokens_.size() - pos_; }
-  const std::string& peek() {
+  std::string_view peek() {
     if (done()) fail("unexpected end of file");
     return tokens_[pos_].text;
   }
   std::string word() {
     peek();
-    return tokens_[pos_++].text;
+    return std::string(tokens_[pos_++].text);
   }
   double number(const char* what) {
     const std::string t = word();
@@ -46,11 +67,18 @@ public:
     if (!parseScalarNumber(t, v, false)) failBack(std::string("expected ") + what + " (a finite number), got '" + t + "'");
     return v;
   }
+  // A coordinate times the scene's scale, which must stay finite (1e300 x 1e10 does not).
+  double coordinate(const char* what, double scale) {
+    const double v = number(what) * scale;
+    if (!std::isfinite(v)) failBack(std::string(what) + " times the scale " + std::to_string(scale) + " is not finite");
+    return v;
+  }
   long long integer(const char* what, long long min, long long max) {
     const double v = number(what);
-    if (v != static_cast<double>(static_cast<long long>(v)) || v < static_cast<double>(min) || v > static_cast<double>(max))
+    // Range first: casting a double outside long long's range (1e300) is undefined.
+    if (!(v >= static_cast<double>(min) && v <= static_cast<double>(max)) || v != std::floor(v))
       failBack(std::string("expected ") + what + " (a whole number from " + std::to_string(min) + " to " +
-               std::to_string(max) + "), got '" + tokens_[pos_ - 1].text + "'");
+               std::to_string(max) + "), got '" + std::string(tokens_[pos_ - 1].text) + "'");
     return static_cast<long long>(v);
   }
   // A count of items that each take at least `tokensEach` tokens: bounded by the file.
@@ -71,7 +99,7 @@ public:
 
 private:
   struct Token {
-    std::string text;
+    std::string_view text;
     int line;
   };
   std::string path_;
@@ -83,7 +111,11 @@ private:
 }  // namespace
 
 RawTetMesh readGmshMsh4(const std::string& path, double scale) {
-  Tokens in(path, false);
+  return parseGmshMsh4(readWholeFile(path), path, scale);
+}
+
+RawTetMesh parseGmshMsh4(std::string_view text, const std::string& path, double scale) {
+  Tokens in(text, path, false);
   RawTetMesh m;
   std::map<long long, int32_t> nodeIndex;  // gmsh node tag -> index
   std::vector<std::array<long long, 4>> tets;
@@ -115,7 +147,7 @@ RawTetMesh readGmshMsh4(const std::string& path, double scale) {
         }
         for (long long t : tags) {
           Vec3 x;
-          for (int k = 0; k < 3; ++k) x[k] = in.number("a node coordinate") * scale;
+          for (int k = 0; k < 3; ++k) x[k] = in.coordinate("a node coordinate", scale);
           if (parametric) in.failBack("parametric node coordinates are not supported");
           nodeIndex[t] = static_cast<int32_t>(m.nodes.size());
           m.nodes.push_back(x);
@@ -175,8 +207,15 @@ RawTetMesh readTetGen(const std::string& path, double scale) {
   fs::path nodePath = path, elePath = path;
   nodePath.replace_extension(".node");
   elePath.replace_extension(".ele");
+  const std::string nodeText = readWholeFile(nodePath.string());
+  const std::string eleText = readWholeFile(elePath.string());
+  return parseTetGen(nodeText, nodePath.string(), eleText, elePath.string(), scale);
+}
+
+RawTetMesh parseTetGen(std::string_view nodeText, const std::string& nodePath, std::string_view eleText,
+                       const std::string& elePath, double scale) {
   RawTetMesh m;
-  Tokens nodes(nodePath.string(), true);
+  Tokens nodes(nodeText, nodePath, true);
   const std::size_t count = nodes.count("the number of points", 4);
   if (nodes.integer("the dimension", 3, 3) != 3) nodes.failBack("the dimension must be 3");
   const long long attributes = nodes.integer("the number of attributes", 0, 1000);
@@ -189,11 +228,11 @@ RawTetMesh readTetGen(const std::string& path, double scale) {
       nodes.failBack("point indices must run consecutively from " + std::to_string(first) + "; expected " +
                      std::to_string(first + static_cast<long long>(i)));
     Vec3 x;
-    for (int k = 0; k < 3; ++k) x[k] = nodes.number("a point coordinate") * scale;
+    for (int k = 0; k < 3; ++k) x[k] = nodes.coordinate("a point coordinate", scale);
     for (long long a = 0; a < attributes + markers; ++a) nodes.number("a point attribute or marker");
     m.nodes.push_back(x);
   }
-  Tokens ele(elePath.string(), true);
+  Tokens ele(eleText, elePath, true);
   const std::size_t tets = ele.count("the number of tetrahedra", 5);
   const long long perTet = ele.integer("the nodes per tetrahedron", 4, 10);
   if (perTet != 4 && perTet != 10) ele.failBack("nodes per tetrahedron must be 4 or 10");
@@ -205,7 +244,7 @@ RawTetMesh readTetGen(const std::string& path, double scale) {
       const long long n = ele.integer("a point index", -(1ll << 53), 1ll << 53) - first;
       if (n < 0 || n >= static_cast<long long>(count))
         ele.failBack("tetrahedron " + std::to_string(e + 1) + " refers to point " + std::to_string(n + first) +
-                     ", outside the " + std::to_string(count) + " points of " + nodePath.string());
+                     ", outside the " + std::to_string(count) + " points of " + nodePath);
       if (k < 4) t[k] = static_cast<int32_t>(n);
     }
     for (long long a = 0; a < eattr; ++a) ele.number("a region attribute");

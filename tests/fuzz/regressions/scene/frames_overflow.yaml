@@ -1,0 +1,8 @@
+duration: 1e300
+frame_rate: 1e300
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+bodies:
+  - shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m

@@ -1,0 +1,4 @@
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+b: &b {shape: {type: box, size: [0.1, 0.1, 0.1]}, mesh_size: 0.05, material: m}
+bodies: [*b, *b, *b, *b]

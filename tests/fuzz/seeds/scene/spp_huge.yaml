@@ -1,0 +1,7 @@
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+bodies:
+  - shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m
+render: {spp: 1e19, resolution: [1e300, 1e300]}

@@ -1,0 +1,5 @@
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+bodies:
+  - shape: {type: mesh, path: stability/sliver.node, scale: 1e300}
+    material: m
