@@ -20,6 +20,9 @@ bool shareNode(const sim::TetMesh& mesh, int32_t e, int32_t f) {
 
 bool excludedSelfPair(const sim::TetMesh& mesh, const BroadPhaseInput& input, int32_t b, int32_t e, int32_t f) {
   if (e == f) return true;
+  if (static_cast<std::size_t>(b) < input.fragment.size() && !input.fragment[b].empty() &&
+      input.fragment[b][e] == input.fragment[b][f])
+    return true;
   if (static_cast<std::size_t>(b) < input.neighbours.size() && !input.neighbours[b].empty())
     return nearInMesh(input.neighbours[b], mesh, e, f);
   return shareNode(mesh, e, f);

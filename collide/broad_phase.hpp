@@ -44,6 +44,9 @@ struct BroadPhaseInput {
   /// [body] node neighbours: same-body pairs nearInMesh are left out. A body without them
   /// (or a shorter vector) leaves out only the pairs sharing a node.
   std::vector<NodeNeighbours> neighbours;
+  /// [body][element] fragment index: when given, same-body pairs of one fragment are left
+  /// out too (contact between fragments only, not across a crack that has not run through).
+  std::vector<std::vector<int32_t>> fragment;
 };
 
 /// Whether the broad phase leaves out the same-body pair (e, f) of body b.

@@ -150,6 +150,7 @@ void TetContact::saveState(StateWriter& out, std::span<const Body> bodies) const
   for (const auto& e : elementsSeen_) out.array(e);
   out.value<std::uint64_t>(input_.elements.size());
   for (const auto& e : input_.elements) out.array(e);
+  out.array(fragmentCount_);
 }
 
 void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
@@ -177,6 +178,8 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   in.expect(partCount <= bodies.size(), "more contact element lists than bodies");
   std::vector<std::vector<int32_t>> taking(partCount);
   for (auto& e : taking) in.array(e);
+  std::vector<std::size_t> fragmentCount;
+  in.array(fragmentCount);
 
   in.expect(elements.size() == nodes.size() && (elements.empty() || elements.size() == bodies.size()),
             "tet contact counts do not match the bodies");
@@ -202,7 +205,8 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
                 "a tet contact pair names an element that does not exist");
   }
   const bool restorable = valid && !elementCount_.empty() && reference.size() == bodies.size() &&
-                          seen.size() == bodies.size() && taking.size() == bodies.size();
+                          seen.size() == bodies.size() && taking.size() == bodies.size() &&
+                          fragmentCount.size() == bodies.size();
   if (valid && !elementCount_.empty()) {
     in.expect(restorable, "tet contact element lists do not match the bodies");
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -221,6 +225,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
     // their reference positions.
     elementsSeen_ = std::move(seen);
     input_.elements = std::move(taking);
+    fragmentCount_ = std::move(fragmentCount);
     broad_.build(input_, margin_, elementsSeen_, reference_);
   }
   nodeCandidates_.clear();

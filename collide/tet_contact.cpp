@@ -10,6 +10,7 @@
 #include "collide/friction.hpp"
 #include "collide/overlap_volume.hpp"
 #include "collide/penalty_distribution.hpp"
+#include "sim/fragments.hpp"
 
 namespace fracture::collide {
 
@@ -48,6 +49,15 @@ double TetContact::stiffnessOf(const Body& body) const {
   return stiffness_[&body] = automaticStiffness(body);
 }
 
+std::size_t TetContact::findFragments(std::span<const Body> bodies, std::size_t b) {
+  input_.fragment.resize(bodies.size());
+  if (!input_.selfContact[b] || settings_.self != TetContactSettings::Self::Breakable) {
+    input_.fragment[b].clear();
+    return 0;
+  }
+  return sim::fragments(bodies[b].mesh, &input_.fragment[b]).size();
+}
+
 void TetContact::refreshBoundaries(std::span<const Body> bodies) {
   const auto t0 = Clock::now();
   boundary_.resize(bodies.size());
@@ -64,6 +74,8 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
     input_.elements[b] = boundary_[b].elements;
     input_.selfContact[b] = selfContact(bodies[b]);
     input_.neighbours[b] = input_.selfContact[b] ? nodeNeighbours(m) : NodeNeighbours{};
+    fragmentCount_.resize(bodies.size());
+    fragmentCount_[b] = findFragments(bodies, b);
     elementsSeen_.resize(bodies.size());
     elementsSeen_[b] = m.elements;
   }
@@ -111,6 +123,11 @@ bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
     elements += m.elementCount();
   }
   if (4 * total > elements) return false;  // not local: a rebuild is cheaper
+  // A crack that has just run through joins pairs of the two new fragments far from any
+  // change: search afresh then (rare: once per new fragment).
+  if (fragmentCount_.size() != nb) return false;
+  for (std::size_t b = 0; b < nb; ++b)
+    if (findFragments(bodies, b) != fragmentCount_[b]) return false;
 
   // The elements whose candidate pairs may differ: the modified ones, every element
   // around a node of their old or new version (a node split removes edges, so pairs of

@@ -50,8 +50,14 @@ struct TetContactSettings {
   double frictionVelocity = 1e-3;  ///< m/s, see FrictionSettings
   /// Box inflation, m. 0: automatic, 0.2 x the smallest mean element altitude of the bodies.
   double margin = 0;
-  /// Which bodies collide with themselves: Breakable (the default: fragments of a body that
-  /// can break), All, or None. Distinct bodies always collide.
+  /// Which bodies collide with themselves: Breakable (the default: the fragments of a body
+  /// that can break collide with each other, not the faces of a crack that has not run
+  /// through), All (every body, any two of its parts not one edge apart, across partial
+  /// cracks too), or None. Distinct bodies always collide.
+  /// Why Breakable leaves partial cracks out: penalty contact across the faces of a
+  /// crack still held at its front pumped energy into a bowl dropped on the floor (17
+  /// splits, runaway at 0.024 s even at a third of the step), while elasticity at the
+  /// front already keeps such faces from passing far through each other.
   enum class Self { Breakable, All, None } self = Self::Breakable;
   /// The criterion (ALGORITHM.md sec. 4): OverlapVolume (the default, robust) or
   /// NodePenetration, the paper's cheaper alternative (tet_node_contact.cpp): each surface
@@ -104,6 +110,8 @@ public:
 
 private:
   bool selfContact(const sim::Body& body) const;
+  /// Fills input_.fragment[b] (Breakable self contact) and returns the fragment count.
+  std::size_t findFragments(std::span<const sim::Body> bodies, std::size_t b);
   void refreshBoundaries(std::span<const sim::Body> bodies);
   bool patchAfterMeshChange(std::span<const sim::Body> bodies);
   bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
@@ -118,6 +126,7 @@ private:
   std::vector<MeshBoundary> boundary_;        // [body]
   std::vector<std::size_t> elementCount_, nodeCount_;  // [body], as when boundary_ was built
   std::vector<std::vector<sim::Tet>> elementsSeen_;     // [body] element list then
+  std::vector<std::size_t> fragmentCount_;              // [body] then, for Breakable self contact
   mutable std::map<const sim::Body*, double> stiffness_;  // automatic, fixed at first sight
   std::vector<std::vector<sim::Vec3>> reference_;  // [body][node] positions at the last rebuild
   BroadPhaseInput input_;

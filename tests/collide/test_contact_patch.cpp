@@ -11,6 +11,7 @@
 #include "collide/contact_scenes.hpp"
 #include "collide/mesh_proximity.hpp"
 #include "collide/tet_contact.hpp"
+#include "sim/fragments.hpp"
 
 namespace fracture::collide {
 namespace {
@@ -143,40 +144,90 @@ TEST(MeshProximity, SelfPairsAcrossACutAreKeptAndNeighboursLeftOut) {
   EXPECT_GE(across, 12u);
 }
 
-// After a cut the candidate list is patched, not rebuilt, and equals a fresh search.
-TEST(TetContact, PatchedCandidatesEqualAFreshSearchAfterACut) {
-  const sim::Material mat = breakableMaterial();
+// Two blocks touching, the first cut in two steps: a crack across two thirds of it, then
+// run through.
+struct CutScene {
+  sim::Material mat = breakableMaterial();
   std::vector<sim::Body> bodies;
-  bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
-  bodies.push_back(blockBody("other", 2, 2, 2, Vec3(kSize, kSize, kSize), mat, Vec3(0.01, 0.02, 0.0895)));
+  CutScene() {
+    bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
+    bodies.push_back(blockBody("other", 2, 2, 2, Vec3(kSize, kSize, kSize), mat, Vec3(0.01, 0.02, 0.0895)));
+  }
+  void partialCut() { cut(bodies[0].mesh, mat, kSize / 3, -1.0, 2 * kSize / 3); }
+  void throughCut() { cut(bodies[0].mesh, mat, kSize / 3, 2 * kSize / 3, 1.0); }
+  // A fresh brute-force search as the contact's settings define it.
+  std::vector<CandidatePair> fresh(TetContactSettings::Self self, double margin) const {
+    BroadPhaseInput input;
+    for (const sim::Body& b : bodies) {
+      input.elements.push_back(meshBoundary(b.mesh).elements);
+      input.selfContact.push_back(b.material.breakable());
+      input.neighbours.push_back(nodeNeighbours(b.mesh));
+      input.fragment.emplace_back();
+      if (self == TetContactSettings::Self::Breakable) sim::fragments(b.mesh, &input.fragment.back());
+    }
+    return bruteForcePairs(bodies, input, margin);
+  }
+};
+
+bool anyPairWithin(const std::vector<CandidatePair>& pairs, int32_t body) {
+  return std::any_of(pairs.begin(), pairs.end(), [&](const CandidatePair& p) { return p.a.body == body && p.b.body == body; });
+}
+
+// After a cut the candidate list is patched, not rebuilt, and equals a fresh search
+// (self contact across partial cracks on, so the first cut has pairs to patch in).
+TEST(TetContact, PatchedCandidatesEqualAFreshSearchAfterACut) {
+  CutScene scene;
+  std::vector<sim::Body>& bodies = scene.bodies;
+  TetContactSettings settings;
+  settings.self = TetContactSettings::Self::All;
+  TetContact contact(settings);
+  sim::NodeForces f(2);
+  const auto step = [&] {
+    for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+    contact.addForces(bodies, 0, f);
+  };
+  const auto fresh = [&] { return scene.fresh(settings.self, contact.margin()); };
+  step();
+  EXPECT_EQ(contact.candidates(), fresh());
+  scene.partialCut();
+  step();
+  EXPECT_EQ(contact.statistics().meshChanges, 1);
+  EXPECT_EQ(contact.statistics().patches, 1);
+  EXPECT_EQ(contact.statistics().rebuilds, 1);
+  EXPECT_EQ(contact.candidates(), fresh());
+  EXPECT_TRUE(anyPairWithin(contact.candidates(), 0)) << "pairs across the partial crack";
+  // And again, the crack run through the block.
+  scene.throughCut();
+  step();
+  EXPECT_EQ(contact.statistics().patches, 2);
+  EXPECT_EQ(contact.candidates(), fresh());
+}
+
+// By default only fragments collide: nothing across the partial crack, and once the
+// crack runs through, a fresh search (a new fragment is not a local change) finds the
+// pairs between the two pieces.
+TEST(TetContact, DefaultSelfContactIsBetweenFragmentsOnly) {
+  CutScene scene;
+  std::vector<sim::Body>& bodies = scene.bodies;
   TetContact contact;
   sim::NodeForces f(2);
   const auto step = [&] {
     for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
     contact.addForces(bodies, 0, f);
   };
-  const auto fresh = [&] {
-    BroadPhaseInput input;
-    for (const sim::Body& b : bodies) {
-      input.elements.push_back(meshBoundary(b.mesh).elements);
-      input.selfContact.push_back(b.material.breakable());
-      input.neighbours.push_back(nodeNeighbours(b.mesh));
-    }
-    return bruteForcePairs(bodies, input, contact.margin());
-  };
+  const auto fresh = [&] { return scene.fresh(TetContactSettings::Self::Breakable, contact.margin()); };
   step();
-  EXPECT_EQ(contact.candidates(), fresh());
-  cut(bodies[0].mesh, mat, kSize / 3, -1.0, 2 * kSize / 3);
+  scene.partialCut();
   step();
-  EXPECT_EQ(contact.statistics().meshChanges, 1);
   EXPECT_EQ(contact.statistics().patches, 1);
-  EXPECT_EQ(contact.statistics().rebuilds, 1);
   EXPECT_EQ(contact.candidates(), fresh());
-  // And again, the crack run through the block.
-  cut(bodies[0].mesh, mat, kSize / 3, 2 * kSize / 3, 1.0);
+  EXPECT_FALSE(anyPairWithin(contact.candidates(), 0)) << "no pairs across a crack that has not run through";
+  scene.throughCut();
   step();
-  EXPECT_EQ(contact.statistics().patches, 2);
+  EXPECT_EQ(contact.statistics().patches, 1);
+  EXPECT_EQ(contact.statistics().rebuilds, 2);
   EXPECT_EQ(contact.candidates(), fresh());
+  EXPECT_TRUE(anyPairWithin(contact.candidates(), 0)) << "the two fragments see each other";
 }
 
 }  // namespace
