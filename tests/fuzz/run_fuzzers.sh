@@ -23,9 +23,10 @@ build=${FUZZ_BUILD_DIR:-$src/build-fuzz}
 if ! command -v clang++ >/dev/null; then
   apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends clang libclang-rt-14-dev
 fi
+mkdir -p "$build"
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DFRACTURE_FUZZ=ON \
-  -DFRACTURE_BUILD_TESTS=OFF -DFRACTURE_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
+  -DFRACTURE_BUILD_TESTS=OFF -DFRACTURE_BUILD_BENCH=OFF >"$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j2 --target $(printf 'fuzz_%s ' "${targets[@]}")
 
 # Seeds: the repository's own files plus the hostile cases in seeds/ and regressions/.
