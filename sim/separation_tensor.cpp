@@ -28,14 +28,15 @@ void outerDifference(const Vec3& t, const Vec3& c, double* out) {
 
 // The corner contributions of element e (the one kernel every pass shares); only the
 // corners whose node is wanted (all when `wanted` is null).
+// `outer` false leaves outerDifference for the node pass to compute where needed.
 void elementCornerSeparation(const TetMesh& mesh, const Material& m, std::size_t e, CornerSeparation* out,
-                             const uint8_t* wanted = nullptr) {
+                             const uint8_t* wanted = nullptr, bool outer = true) {
   const ElementForceSplit split = elementForceSplit(mesh, m, e);
   for (int c = 0; c < 4; ++c) {
     if (wanted && !wanted[mesh.elements[e][c]]) continue;
     out[c].tensile = split.tensile.col(c);
     out[c].compressive = split.compressive.col(c);
-    outerDifference(out[c].tensile, out[c].compressive, out[c].outerDifference);
+    if (outer) outerDifference(out[c].tensile, out[c].compressive, out[c].outerDifference);
   }
 }
 
@@ -190,17 +191,34 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e)
-      if (scratch.elementNeeded[e]) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4], computed.data());
+      if (scratch.elementNeeded[e])
+        elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4], computed.data(), /*outer=*/false);
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      if (computed[n]) {
+        // A second screen with the exact forces: lambda_max(zeta) <= 1/2 (sum |f+| + |F-|)
+        // (eq. 32 without its negative semidefinite terms). Only nodes it cannot clear get
+        // the outer products and their sums.
+        double tensileNorms = 0;
+        Vec3 compressiveSum = Vec3::Zero();
+        for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+          const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
+          tensileNorms += c.tensile.norm();
+          compressiveSum += c.compressive;
+        }
+        if (!(0.5 * (tensileNorms + compressiveSum.norm()) > screen)) computed[n] = 0;
+      }
       if (!computed[n]) {
         zeta[n] = Mat3::Zero();
         continue;
       }
       NodeSums sums;
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
-        sums.add(scratch.corner[mesh.incidence[k]]);
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+        CornerSeparation& c = scratch.corner[mesh.incidence[k]];
+        outerDifference(c.tensile, c.compressive, c.outerDifference);  // this corner's one node
+        sums.add(c);
+      }
       zeta[n] = finishSeparation(sums);
     }
   });

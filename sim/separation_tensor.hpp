@@ -67,7 +67,9 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 // eigenvalue exceeds `threshold`, and only elements touching such nodes are decomposed.
 // The bound (separation_bound.hpp) is lambda_max(zeta_n) <= sum over the node's corners of
 //   b_i = (vol/4) |F|_2 (|sigma+ beta_i| + |sigma- beta_i|),
-// each factor bounded without an eigen-solve, evaluated blocked and vectorized.
+// each factor bounded without an eigen-solve, evaluated blocked and vectorized. At the
+// nodes it keeps, a second screen with the decomposed forces, 1/2 (sum |f+| + |F-|),
+// decides whether the outer products and zeta are formed.
 // computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
 // elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
 // `blocks` is the body's blocked element data (rebuilt here if stale; the force pass
