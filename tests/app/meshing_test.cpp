@@ -94,6 +94,7 @@ TEST(TetFile, HugeCountIsRejectedBeforeAllocating) {
   const auto dir = std::filesystem::temp_directory_path() / ("fracture_tetfile_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "huge.node") << "4000000000000 3 0 0\n1 0 0 0\n";
+  std::ofstream(dir / "huge.ele") << "1 4 0\n1 1 1 1 1\n";  // both files are read before either is parsed
   try {
     app::readTetFile((dir / "huge.node").string(), 1.0);
     FAIL() << "a count larger than the file must be rejected";
