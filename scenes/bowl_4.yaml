@@ -6,9 +6,9 @@
 #
 # STATUS (draft, measured 2026-12-14 on the loaded 2-core machine, --no-render):
 #  - bowl_1 (52.9): bounces without a crack in 0.06 s (15 s of computation).
-#  - bowl_4 (13.2): ~1,500 node splits in the first 25 ms, elements 1,916 -> 3,419, but
-#    still one fragment at 0.055 s: the cracks do not run through, the step falls from
-#    2.95e-6 to 2.9e-7 s (slivers from remeshing), several minutes of computation.
+#  - bowl_4 (13.2): 1,009 node splits, most in the first 15 ms, elements 1,916 -> 3,419, but
+#    still one fragment at 0.06 s: the cracks do not run through; the step falls from
+#    2.95e-6 to 2.9e-7 s (slivers from remeshing): 193,655 steps, 11 min wall (4.6 min CPU, load 8).
 #  - bowl_2, bowl_3: not run yet. With toughness 40, 17 splits and one fragment.
 #  So the paper's effect (the weakest in many pieces, the toughest in few) is NOT
 #  reproduced yet with these values; see issue 6's note.
