@@ -9,8 +9,10 @@
 #  - bowl_4 (13.2): 1,009 node splits, most in the first 15 ms, elements 1,916 -> 3,419, but
 #    still one fragment at 0.06 s: the cracks do not run through; the step falls from
 #    2.95e-6 to 2.9e-7 s (slivers from remeshing): 193,655 steps, 11 min wall (4.6 min CPU, load 8).
-#  - bowl_2, bowl_3: not run yet. With toughness 40, 17 splits and one fragment.
-#  So the paper's effect (the weakest in many pieces, the toughest in few) is NOT
+#  - bowl_2 (39.6): 29 splits, one fragment at 0.06 s (36,317 steps, 33 s wall).
+#  - bowl_3 (33.1): 69 splits, one fragment at 0.06 s (37,572 steps, 48 s wall).
+#  Splits rise as toughness falls (0, 29, 69, 1,009), but the paper's effect (the
+#  weakest in many pieces, the toughest in few) is NOT
 #  reproduced yet with these values; see issue 6's note.
 name: bowl_1
 duration: 0.06
