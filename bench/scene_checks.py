@@ -1,0 +1,296 @@
+#!/usr/bin/env python3
+"""Checks on finished runs of the paper's scenes (issue 6, "Checks").
+
+Reads out/<name>/run.jsonl (and, where a check needs fragment positions, the last
+frame's PLY) of runs made with `fracture run scenes/<name>.yaml`, prints PASS / FAIL
+per check and exits 1 if any check fails (2 if nothing could be checked).
+
+    python3 bench/scene_checks.py [--out out] [--scenes scenes] [NAME ...]
+
+Without names it checks every scene in CHECKS whose run folder exists. Python 3
+standard library only.
+
+Fragment positions: run.jsonl gives fragment counts and volumes but not where the
+pieces are, so fragments are recomputed from the last frame's PLY: connected
+components of the boundary faces (faces joined by a shared vertex: the PLY's vertices
+are the mesh's surface nodes, and a crack duplicates nodes, so pieces share none),
+with each component's volume and centroid from the divergence theorem over its closed
+surface. The number of components is compared with run.jsonl's `fragments`.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import struct
+import sys
+
+
+# ---------------------------------------------------------------- reading runs
+
+class Run:
+    def __init__(self, name, folder, scene_file):
+        self.name = name
+        self.folder = folder
+        self.header = None
+        self.frames = []
+        self.stop = None
+        self.non_finite = []     # (line number, what) of values that are not finite
+        self.duration = None
+        path = os.path.join(folder, "run.jsonl")
+        with open(path) as f:
+            for lineno, line in enumerate(f, 1):
+                line = line.strip()
+                if not line:
+                    continue
+                bad = []
+                obj = json.loads(line, parse_constant=lambda c, bad=bad: bad.append(c) or float("nan"))
+                for key, value in walk(obj):
+                    if isinstance(value, float) and not math.isfinite(value):
+                        bad.append(key)
+                if bad:
+                    self.non_finite.append((lineno, bad))
+                if "frame" in obj:
+                    self.frames.append(obj)
+                elif "stopped" in obj:
+                    self.stop = obj
+                elif self.header is None:
+                    self.header = obj
+        if scene_file and os.path.exists(scene_file):
+            with open(scene_file) as f:
+                m = re.search(r"^duration:\s*([-+0-9.eE]+)", f.read(), re.M)
+                if m:
+                    self.duration = float(m.group(1))
+
+    @property
+    def last(self):
+        return self.frames[-1] if self.frames else None
+
+    def last_ply(self):
+        if not self.frames:
+            return None
+        p = os.path.join(self.folder, "frame_%05d.ply" % self.last["frame"])
+        return p if os.path.exists(p) else None
+
+
+def walk(obj, prefix=""):
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            yield from walk(v, prefix + "." + k if prefix else k)
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            yield from walk(v, "%s[%d]" % (prefix, i))
+    else:
+        yield prefix, obj
+
+
+# ---------------------------------------------------------------- PLY fragments
+
+def read_ply(path):
+    """Vertices [(x, y, z)] and faces [(a, b, c, body, fracture)] of the writer's binary PLY."""
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode("ascii")
+    nv = int(re.search(r"element vertex (\d+)", header).group(1))
+    nf = int(re.search(r"element face (\d+)", header).group(1))
+    if "property list uchar int vertex_indices\nproperty int body\nproperty uchar fracture" not in header:
+        raise ValueError("%s: unexpected PLY face layout" % path)
+    verts = list(struct.iter_unpack("<3f", data[end:end + 12 * nv]))
+    faces = []
+    off = end + 12 * nv
+    for i in range(nf):
+        n, a, b, c, body, _frac = struct.unpack_from("<B3iiB", data, off + 18 * i)
+        if n != 3:
+            raise ValueError("%s: face %d is not a triangle" % (path, i))
+        faces.append((a, b, c, body, _frac))
+    return verts, faces
+
+
+def ply_fragments(path):
+    """Per connected surface component: dict(volume, centroid, body, faces)."""
+    verts, faces = read_ply(path)
+    parent = list(range(len(verts)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for a, b, c, _, _ in faces:
+        ra, rb, rc = find(a), find(b), find(c)
+        parent[rb] = ra
+        parent[find(rc)] = ra
+    comps = {}
+    for a, b, c, body, _ in faces:
+        r = find(a)
+        d = comps.setdefault(r, {"v6": 0.0, "m": [0.0, 0.0, 0.0], "body": body, "faces": 0})
+        pa, pb, pc = verts[a], verts[b], verts[c]
+        # Signed volume of the tetrahedron (origin, a, b, c), times 6.
+        v6 = (pa[0] * (pb[1] * pc[2] - pb[2] * pc[1]) - pa[1] * (pb[0] * pc[2] - pb[2] * pc[0])
+              + pa[2] * (pb[0] * pc[1] - pb[1] * pc[0]))
+        d["v6"] += v6
+        for k in range(3):
+            d["m"][k] += v6 * (pa[k] + pb[k] + pc[k]) / 4.0
+        d["faces"] += 1
+    out = []
+    for d in comps.values():
+        vol = d["v6"] / 6.0
+        cen = [m / d["v6"] for m in d["m"]] if d["v6"] != 0 else [float("nan")] * 3
+        out.append({"volume": abs(vol), "centroid": cen, "body": d["body"], "faces": d["faces"]})
+    return out
+
+
+def crack_area(path):
+    """Total area of the faces flagged as fracture surface (both sides of a crack)."""
+    verts, faces = read_ply(path)
+    total = 0.0
+    for a, b, c, _, frac in faces:
+        if frac:
+            pa, pb, pc = verts[a], verts[b], verts[c]
+            u = [pb[k] - pa[k] for k in range(3)]
+            v = [pc[k] - pa[k] for k in range(3)]
+            n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+            total += 0.5 * math.sqrt(n[0] ** 2 + n[1] ** 2 + n[2] ** 2)
+    return total
+
+
+# ---------------------------------------------------------------- checks
+
+def check_ran_to_end(runs, name):
+    """The run has no stop line, reached the scene's duration, and every value is finite."""
+    r = runs[name]
+    if r.stop is not None:
+        return False, "stopped: %s" % str(r.stop.get("stopped"))[:160]
+    if r.non_finite:
+        lineno, what = r.non_finite[0]
+        return False, "non-finite value on run.jsonl line %d: %s" % (lineno, ", ".join(what[:4]))
+    if not r.frames:
+        return False, "no frames"
+    t = r.last["time"]
+    if r.duration is not None and t < r.duration * (1 - 1e-6):
+        return False, "last frame at t = %g s, scene duration %g s (run still going or killed?)" % (t, r.duration)
+    return True, "%d frames to t = %g s, %d steps, elements %d -> %d, %d fragments" % (
+        len(r.frames), t, r.last["steps"], r.frames[0]["elements"], r.last["elements"], r.last["fragments"])
+
+
+def check_more_fragments(more, fewer):
+    def check(runs, _name):
+        a, b = runs[more].last["fragments"], runs[fewer].last["fragments"]
+        return a > b, "%s ends in %d fragments, %s in %d" % (more, a, fewer, b)
+    check.needs = [more, fewer]
+    check.__doc__ = "%s ends in more fragments than %s" % (more, fewer)
+    return check
+
+
+def check_more_crack_area(more, fewer):
+    def check(runs, _name):
+        pa, pb = runs[more].last_ply(), runs[fewer].last_ply()
+        if pa is None or pb is None:
+            return False, "no PLY for the last frame of %s" % (more if pa is None else fewer)
+        a, b = crack_area(pa), crack_area(pb)
+        return a > b, "crack surface at the end: %s %.3g m^2, %s %.3g m^2" % (more, a, fewer, b)
+    check.needs = [more, fewer]
+    check.__doc__ = "%s ends with more crack surface than %s" % (more, fewer)
+    return check
+
+
+def check_small_near_impact(impact_xy, near_radius, body=0):
+    """Fragments whose centroid lies within near_radius (horizontally) of the impact point
+    are smaller on average than those farther out (fragments from the last frame's PLY)."""
+    def check(runs, name):
+        r = runs[name]
+        ply = r.last_ply()
+        if ply is None:
+            return False, "no PLY for the last frame"
+        frags = [f for f in ply_fragments(ply) if f["body"] == body]
+        note = ""
+        if len(frags) != r.last["fragments"]:
+            note = " (PLY components %d, run.jsonl fragments %d)" % (len(frags), r.last["fragments"])
+        near, far = [], []
+        for f in frags:
+            dx = f["centroid"][0] - impact_xy[0]
+            dy = f["centroid"][1] - impact_xy[1]
+            (near if math.hypot(dx, dy) < near_radius else far).append(f["volume"])
+        if not near or not far:
+            return False, "%d fragments near (< %g m), %d far: need both%s" % (len(near), near_radius, len(far), note)
+        mn, mf = sum(near) / len(near), sum(far) / len(far)
+        return mn < mf, "%d fragments within %g m of the impact, mean volume %.3g m^3; %d farther, mean %.3g m^3%s" % (
+            len(near), near_radius, mn, len(far), mf, note)
+    check.__doc__ = check_small_near_impact.__doc__
+    return check
+
+
+def check_rising_fragments(names):
+    """Fragment counts rise along names (e.g. bowls in order of falling toughness)."""
+    def check(runs, _name):
+        counts = [runs[n].last["fragments"] for n in names]
+        ok = all(a < b for a, b in zip(counts, counts[1:]))
+        return ok, ", ".join("%s %d" % (n, c) for n, c in zip(names, counts))
+    check.needs = list(names)
+    check.__doc__ = "fragment counts rise strictly along " + ", ".join(names)
+    return check
+
+
+# Checks per scene, run when that scene's run folder exists. Every scene gets
+# check_ran_to_end; a check with `needs` runs only if all the scenes it names have runs.
+# The bowls (bowl_1..4: toughness 52.9, 39.6, 33.1, 13.2) go in as, e.g.,
+#   "bowl_4": [("bowl fragments rise as toughness falls",
+#               check_rising_fragments(["bowl_1", "bowl_2", "bowl_3", "bowl_4"]))],
+CHECKS = {
+    "glass_slab": [
+        ("fragments near the impact smaller than far ones",
+         check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1)),
+    ],
+    "wall": [],
+    "wall_heavy": [
+        ("wall_heavy ends in more fragments than wall", check_more_fragments("wall_heavy", "wall")),
+        # Not in the issue; says whether the heavier ball broke more even where the
+        # pieces still hang together at a node (fragments count them as one).
+        ("wall_heavy ends with more crack surface than wall", check_more_crack_area("wall_heavy", "wall")),
+    ],
+}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("names", nargs="*", help="scenes to check (default: every scene in CHECKS with a run)")
+    ap.add_argument("--out", default="out", help="folder holding the run folders (default out)")
+    ap.add_argument("--scenes", default="scenes", help="folder holding the scene files (default scenes)")
+    args = ap.parse_args()
+    names = args.names or sorted(CHECKS)
+    runs = {}
+    for n in set(names) | {x for n in names for _, c in CHECKS.get(n, []) for x in getattr(c, "needs", [])}:
+        folder = os.path.join(args.out, n)
+        if os.path.exists(os.path.join(folder, "run.jsonl")):
+            runs[n] = Run(n, folder, os.path.join(args.scenes, n + ".yaml"))
+    failures = checked = 0
+    for n in names:
+        if n not in runs:
+            print("SKIP  %s: no %s" % (n, os.path.join(args.out, n, "run.jsonl")))
+            if args.names:
+                failures += 1
+            continue
+        for title, check in [("ran to its end, all values finite", check_ran_to_end)] + CHECKS.get(n, []):
+            missing = [x for x in getattr(check, "needs", []) if x not in runs]
+            if missing:
+                print("FAIL  %s: %s: no run of %s" % (n, title, ", ".join(missing)))
+                failures += 1
+                continue
+            try:
+                ok, detail = check(runs, n)
+            except Exception as e:  # a malformed file is a failure, not a crash
+                ok, detail = False, "%s: %s" % (type(e).__name__, e)
+            checked += 1
+            failures += not ok
+            print("%s  %s: %s: %s" % ("PASS" if ok else "FAIL", n, title, detail))
+    if checked == 0:
+        print("nothing checked")
+        return 2
+    print("%d checks, %d failed" % (checked, failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

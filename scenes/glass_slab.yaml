@@ -1,0 +1,71 @@
+# Paper Fig. 1: a slab of glass on two supports, shattered by a heavy weight dropped
+# onto it (a 10.1 kg sphere, density 19300, a dynamic rigid body arriving at 8 m/s
+# just off the centre): many small pieces near the impact, radial cracks farther out.
+# Material: Table 1's glass elasticity and density (lambda = mu = 1.04e8, phi 0,
+# rho 2588), but:
+# - toughness 200 N instead of Table 1's 10140: with 3 cm elements 10140 N (a 4 kg ball at 5 m/s)
+#   and 1500 N (10 kg at 5 m/s) gave no crack or 15 node splits in 10 ms; toughness is a force, so
+#   mesh-size dependent; 120 N (with max_splits_per_step 10) and 80 N stopped with an
+#   inverted element at 6.7 ms and 1.3 ms at this step;
+# - psi 676 instead of 6760: the paper's viscosity makes the damping-limited step
+#   3.5e-7 s (fracture check), 3.6x below the elastic one, 1.25e-6 s;
+# - the step is fixed at 5e-7 s: the automatic one follows the smallest element the
+#   remeshing makes and fell to 1.7e-7 s within 6 ms (at toughness 300);
+# - snapping scaled to the mesh (snap_distance 8 mm, paper 5 mm; snap_angle 0.3 rad,
+#   paper 0.1; min_volume_fraction 0.3), fragment-fragment contact off (self: never).
+# Not yet the paper's look: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
+# glass) the slab sags like a stiff sheet before the weight punches through, and the
+# cracked pieces stay joined at nodes (5 fragments at the end: chips under the weight).
+name: glass_slab
+duration: 0.025
+frame_rate: 800
+integrator:
+  method: symplectic_euler
+  time_step: 5.0e-7
+materials:
+  glass:
+    lambda: 1.04e8
+    mu: 1.04e8
+    phi: 0
+    psi: 676
+    density: 2588
+    toughness: 200
+fracture:
+  snap_distance: 0.008
+  snap_angle: 0.3
+  min_volume_fraction: 0.3
+contact: {self: never}
+bodies:
+  - name: slab
+    shape: {type: box, size: [0.4, 0.4, 0.03]}
+    mesh_size: 0.03
+    material: glass
+    position: [0, 0, 0.115]
+obstacles:
+  - type: plane
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+    friction: 0.5
+  - type: box
+    name: support_left
+    size: [0.06, 0.5, 0.1]
+    position: [-0.17, 0, 0.05]
+    friction: 0.5
+  - type: box
+    name: support_right
+    size: [0.06, 0.5, 0.1]
+    position: [0.17, 0, 0.05]
+    friction: 0.5
+  - type: sphere
+    name: weight
+    radius: 0.05
+    motion: dynamic
+    density: 19300
+    position: [0.01, 0.02, 0.182]
+    velocity: [0, 0, -8]
+render:
+  resolution: [640, 360]
+  spp: 4
+  camera: {position: [0.45, -0.6, 0.55], look_at: [0, 0, 0.1], up: [0, 0, 1], fov_deg: 40}
+  bodies:
+    slab: {color: [0.55, 0.75, 0.8], roughness: 0.2}

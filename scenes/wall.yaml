@@ -1,0 +1,56 @@
+# Paper Fig. 9a: an adobe wall fixed to the ground, struck by a wrecking ball (a
+# 511 kg steel sphere, a dynamic rigid body thrown at 6 m/s): it develops a network of
+# cracks. The mesh starts near the paper's size (paper: 338 nodes, 1109 elements;
+# here mesh_size 0.15 gives 422 nodes, 1253 elements).
+# Material: Table 1's wall #1 values unchanged (lambda 6.03e8, mu 1.21e8, phi 3015,
+# psi 6030, rho 2309, tau 6030); with 0.15 m elements tau = 6030 N is a stress of about
+# 6030 / 0.15^2 = 270 kPa, an adobe-like tensile strength.
+# Departures: the automatic step follows the smallest element the remeshing makes and
+# fell from 4.3e-6 s to 1.7e-7 s within 0.03 s (too slow for this machine), so the
+# step is fixed at 1.2e-6 s (0.28 of the initial bound; a 0.05 s test ran stably);
+# snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
+# 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers; fragment-fragment
+# contact is off (self: never), as with it the energy ran away at t = 9.4 ms.
+name: wall
+duration: 0.1
+frame_rate: 150
+integrator:
+  method: symplectic_euler
+  time_step: 1.2e-6
+materials:
+  adobe:
+    lambda: 6.03e8
+    mu: 1.21e8
+    phi: 3015
+    psi: 6030
+    density: 2309
+    toughness: 6030
+fracture:
+  snap_distance: 0.05
+  snap_angle: 0.3
+  min_volume_fraction: 0.3
+contact: {self: never}
+bodies:
+  - name: wall
+    shape: {type: box, size: [2.0, 0.25, 1.2]}
+    mesh_size: 0.15
+    material: adobe
+    position: [0, 0, 0.6]
+    fixed:
+      - below: {normal: [0, 0, 1], offset: 0.01}
+obstacles:
+  - type: plane
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+    friction: 0.5
+  - type: sphere
+    name: ball
+    radius: 0.25
+    motion: dynamic
+    density: 7800          # 511 kg
+    position: [0.2, -0.4, 0.75]
+    velocity: [0, 6, 0]
+render:
+  resolution: [640, 360]
+  spp: 4
+  camera: {position: [2.2, -3.4, 1.6], look_at: [0, 0, 0.55], up: [0, 0, 1], fov_deg: 40}

@@ -1,0 +1,55 @@
+# Paper Fig. 9b: the wall of wall.yaml struck by a wrecking ball 50 times heavier
+# (density 390000 instead of 7800: 25.5 t at 6 m/s): the wall shatters. Same mesh
+# (mesh_size 0.15: 422 nodes, 1253 elements; paper 338 / 1109).
+# Material: Table 1's wall #2 values unchanged (lambda 0, mu 1.81e8, phi 0, psi 18090,
+# rho 2309, tau 6030).
+# Departures, as in wall.yaml: the step is fixed at 1.2e-6 s (the automatic one
+# follows the remeshing's smallest element down 25x), snapping scaled to the coarse
+# mesh (snap_distance 0.05 m, paper 5 mm; snap_angle 0.3 rad, paper 0.1;
+# min_volume_fraction 0.3), fragment-fragment contact off (self: never).
+# The fixed step is marginal here: the same scene at duration 0.12 s, 125 frames/s
+# (frame ends cut steps short, so the steps differ) stopped at t = 16.5 ms with an
+# inverted element; this one runs to its end.
+name: wall_heavy
+duration: 0.1
+frame_rate: 150
+integrator:
+  method: symplectic_euler
+  time_step: 1.2e-6
+materials:
+  adobe:
+    lambda: 0
+    mu: 1.81e8
+    phi: 0
+    psi: 18090
+    density: 2309
+    toughness: 6030
+fracture:
+  snap_distance: 0.05
+  snap_angle: 0.3
+  min_volume_fraction: 0.3
+contact: {self: never}
+bodies:
+  - name: wall
+    shape: {type: box, size: [2.0, 0.25, 1.2]}
+    mesh_size: 0.15
+    material: adobe
+    position: [0, 0, 0.6]
+    fixed:
+      - below: {normal: [0, 0, 1], offset: 0.01}
+obstacles:
+  - type: plane
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+    friction: 0.5
+  - type: sphere
+    name: ball
+    radius: 0.25
+    motion: dynamic
+    density: 390000        # 25.5 t: 50 x wall.yaml's 511 kg
+    position: [0.2, -0.4, 0.75]
+    velocity: [0, 6, 0]
+render:
+  resolution: [640, 360]
+  spp: 4
+  camera: {position: [3.4, -1.4, 1.5], look_at: [0, 0.15, 0.55], up: [0, 0, 1], fov_deg: 40}   # from the side: the ball's path
