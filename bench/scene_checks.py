@@ -107,10 +107,16 @@ def read_ply(path):
     return verts, faces
 
 
-def ply_fragments(path):
-    """Per connected surface component: dict(volume, centroid, body, faces)."""
+def ply_fragments(path, join="vertex"):
+    """Per connected surface component: dict(volume, centroid, body, faces).
+
+    join="vertex": faces sharing a vertex are one piece, as the simulator's fragments
+    (elements sharing a node). join="edge": only faces sharing an edge, so pieces that
+    a crack has cut apart except at single nodes (crack fronts pinched to a point) count
+    separately; each such piece is still a closed surface, so its volume holds."""
     verts, faces = read_ply(path)
-    parent = list(range(len(verts)))
+    n = len(verts) if join == "vertex" else len(faces)
+    parent = list(range(n))
 
     def find(i):
         while parent[i] != i:
@@ -118,13 +124,24 @@ def ply_fragments(path):
             i = parent[i]
         return i
 
-    for a, b, c, _, _ in faces:
-        ra, rb, rc = find(a), find(b), find(c)
-        parent[rb] = ra
-        parent[find(rc)] = ra
+    if join == "vertex":
+        for a, b, c, _, _ in faces:
+            ra = find(a)
+            parent[find(b)] = ra
+            parent[find(c)] = ra
+        root = [find(a) for a, _, _, _, _ in faces]
+    else:
+        first = {}
+        for i, (a, b, c, _, _) in enumerate(faces):
+            for e in ((a, b), (b, c), (c, a)):
+                k = (min(e), max(e))
+                if k in first:
+                    parent[find(i)] = find(first[k])
+                else:
+                    first[k] = i
+        root = [find(i) for i in range(len(faces))]
     comps = {}
-    for a, b, c, body, _ in faces:
-        r = find(a)
+    for (a, b, c, body, _), r in zip(faces, root):
         d = comps.setdefault(r, {"v6": 0.0, "m": [0.0, 0.0, 0.0], "body": body, "faces": 0})
         pa, pb, pc = verts[a], verts[b], verts[c]
         # Signed volume of the tetrahedron (origin, a, b, c), times 6.
@@ -196,7 +213,7 @@ def check_more_crack_area(more, fewer):
     return check
 
 
-def check_small_near_impact(impact_xy, near_radius, body=0):
+def check_small_near_impact(impact_xy, near_radius, body=0, join="vertex"):
     """Fragments whose centroid lies within near_radius (horizontally) of the impact point
     are smaller on average than those farther out (fragments from the last frame's PLY)."""
     def check(runs, name):
@@ -204,9 +221,9 @@ def check_small_near_impact(impact_xy, near_radius, body=0):
         ply = r.last_ply()
         if ply is None:
             return False, "no PLY for the last frame"
-        frags = [f for f in ply_fragments(ply) if f["body"] == body]
+        frags = [f for f in ply_fragments(ply, join) if f["body"] == body]
         note = ""
-        if len(frags) != r.last["fragments"]:
+        if join == "vertex" and len(frags) != r.last["fragments"]:
             note = " (PLY components %d, run.jsonl fragments %d)" % (len(frags), r.last["fragments"])
         near, far = [], []
         for f in frags:
@@ -219,6 +236,17 @@ def check_small_near_impact(impact_xy, near_radius, body=0):
         return mn < mf, "%d fragments within %g m of the impact, mean volume %.3g m^3; %d farther, mean %.3g m^3%s" % (
             len(near), near_radius, mn, len(far), mf, note)
     check.__doc__ = check_small_near_impact.__doc__
+    return check
+
+
+def check_more_pieces(more, fewer):
+    def check(runs, _name):
+        pa, pb = runs[more].last_ply(), runs[fewer].last_ply()
+        if pa is None or pb is None:
+            return False, "no PLY for the last frame of %s" % (more if pa is None else fewer)
+        a, b = len(ply_fragments(pa, "edge")), len(ply_fragments(pb, "edge"))
+        return a > b, "pieces joined at most at single nodes, last frame: %s %d, %s %d" % (more, a, fewer, b)
+    check.needs = [more, fewer]
     return check
 
 
@@ -242,6 +270,10 @@ CHECKS = {
     "glass_slab": [
         ("fragments near the impact smaller than far ones",
          check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1)),
+        # Not in the issue: the same with pieces that hang together only at single
+        # nodes counted apart (fragments count them as one).
+        ("pieces (apart but for single nodes) near the impact smaller than far ones",
+         check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1, join="edge")),
     ],
     "wall": [],
     "wall_heavy": [
@@ -249,6 +281,7 @@ CHECKS = {
         # Not in the issue; says whether the heavier ball broke more even where the
         # pieces still hang together at a node (fragments count them as one).
         ("wall_heavy ends with more crack surface than wall", check_more_crack_area("wall_heavy", "wall")),
+        ("wall_heavy ends in more pieces (apart but for single nodes) than wall", check_more_pieces("wall_heavy", "wall")),
     ],
 }
 
