@@ -16,6 +16,9 @@
 # Not yet the paper's look: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
 # glass) the slab sags like a stiff sheet before the weight punches through, and the
 # cracked pieces stay joined at nodes (5 fragments at the end: chips under the weight).
+# Measured (this machine, 2 loaded cores): 1620 -> 4699 elements, 574 -> 4394 nodes,
+# 50,000 steps, 5 fragments (140 pieces apart but for single nodes, smaller near the
+# impact); 129 s with --no-render, 128 s rendered.
 name: glass_slab
 duration: 0.025
 frame_rate: 800

@@ -11,6 +11,9 @@
 # snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
 # 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers; fragment-fragment
 # contact is off (self: never), as with it the energy ran away at t = 9.4 ms.
+# Measured (this machine, 2 loaded cores): 1253 -> 3372 elements, 422 -> 2709 nodes,
+# 83,340 steps, 2 fragments (one a chip; 52 pieces apart but for single nodes);
+# 124 s with --no-render, 137 s rendered (640x360, 4 spp).
 name: wall
 duration: 0.1
 frame_rate: 150

@@ -10,6 +10,9 @@
 # The fixed step is marginal here: the same scene at duration 0.12 s, 125 frames/s
 # (frame ends cut steps short, so the steps differ) stopped at t = 16.5 ms with an
 # inverted element; this one runs to its end.
+# Measured (this machine, 2 loaded cores): 1253 -> 4586 elements, 422 -> 4928 nodes,
+# 83,340 steps, 1 fragment: the shards hang together at single nodes (257 pieces apart
+# but for single nodes, bench/scene_checks.py); 177 s with --no-render, 196 s rendered.
 name: wall_heavy
 duration: 0.1
 frame_rate: 150
