@@ -40,8 +40,12 @@ double minimumAltitude(const std::array<Vec3, 4>& m) {
 }
 
 int32_t TetMesh::addNode(const Vec3& materialPosition) {
-  material.push_back(materialPosition);
-  world.push_back(materialPosition);
+  // A copy first: the argument may be an element of `material` (the collide tests cut a
+  // mesh with addNode(m.material[n])), which the first push_back can reallocate; reading it again
+  // for `world` was a use after free (AddressSanitizer, test_contact_patch).
+  const Vec3 u = materialPosition;
+  material.push_back(u);
+  world.push_back(u);
   velocity.push_back(Vec3::Zero());
   mass.push_back(0.0);
   fixed.push_back(0);
