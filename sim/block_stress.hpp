@@ -1,0 +1,122 @@
+#pragma once
+// What every blocked element pass starts from: a block's corner positions and
+// velocities gathered into [corner][axis][lane] arrays, and per lane the deformation
+// gradient F, the Green strain E and the second Piola stress S + Sv (eqs. 17-26,
+// internal_force.hpp). The force kernel (blocked_force_kernel.cpp) and the separation
+// screen (separation_bound.cpp) both use this one copy, so they round alike; it is
+// inline so each lane loop still vectorizes as a whole.
+#include <algorithm>
+
+#include "sim/element_blocks.hpp"
+#include "sim/material.hpp"
+
+namespace fracture::sim {
+
+// A block's corner data, lanes contiguous. `v` is filled only for viscous materials.
+struct BlockCorners {
+  alignas(64) double x[4][3][kBlock];
+  alignas(64) double v[4][3][kBlock];
+};
+
+// The only indirect accesses of a blocked pass, kept out of the arithmetic loops.
+template <bool Viscous>
+inline void gatherBlockCorners(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
+                               BlockCorners& out) {
+  constexpr int L = kBlock;
+  const int32_t* node = &eb.node[b * 4 * L];
+  for (int c = 0; c < 4; ++c)
+    for (int l = 0; l < L; ++l) {
+      const Vec3& p = x[node[c * L + l]];
+      out.x[c][0][l] = p[0];
+      out.x[c][1][l] = p[1];
+      out.x[c][2][l] = p[2];
+      if constexpr (Viscous) {
+        const Vec3& q = v[node[c * L + l]];
+        out.v[c][0][l] = q[0];
+        out.v[c][1][l] = q[1];
+        out.v[c][2][l] = q[2];
+      }
+    }
+}
+
+// The material's constants in the form the lane math uses.
+struct StressModuli {
+  double lam, twoMu, phi, twoPsi;
+  explicit StressModuli(const Material& m) : lam(m.lambda), twoMu(2 * m.mu), phi(m.phi), twoPsi(2 * m.psi) {}
+};
+
+// One lane's kinematics and stress. Symmetric tensors keep their six entries.
+struct LaneStress {
+  double f00, f01, f02, f10, f11, f12, f20, f21, f22;  // F
+  double e00, e11, e22, e01, e02, e12;                 // E = (F^T F - I) / 2
+  double s00, s11, s22, s01, s02, s12;                 // S + Sv
+  double rate2;                                        // |Fdot|_F^2 (0 without viscosity)
+};
+
+// g: the block's shape gradients, g[(c * 3 + axis) * kBlock + lane].
+template <bool Viscous>
+[[gnu::always_inline]] inline LaneStress laneStress(const double* g, const BlockCorners& p, int l,
+                                                    const StressModuli& k) {
+  constexpr int L = kBlock;
+  LaneStress o;
+  // F = sum_c x_c g_c^T (eqs. 17-23), written out so the caller's lane loop vectorizes.
+  double f00 = 0, f01 = 0, f02 = 0, f10 = 0, f11 = 0, f12 = 0, f20 = 0, f21 = 0, f22 = 0;
+#pragma GCC unroll 4
+  for (int c = 0; c < 4; ++c) {
+    const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
+    const double x0 = p.x[c][0][l], x1 = p.x[c][1][l], x2 = p.x[c][2][l];
+    f00 += x0 * g0, f01 += x0 * g1, f02 += x0 * g2;
+    f10 += x1 * g0, f11 += x1 * g1, f12 += x1 * g2;
+    f20 += x2 * g0, f21 += x2 * g1, f22 += x2 * g2;
+  }
+  // Green strain, symmetric.
+  const double e00 = 0.5 * (f00 * f00 + f10 * f10 + f20 * f20 - 1);
+  const double e11 = 0.5 * (f01 * f01 + f11 * f11 + f21 * f21 - 1);
+  const double e22 = 0.5 * (f02 * f02 + f12 * f12 + f22 * f22 - 1);
+  const double e01 = 0.5 * (f00 * f01 + f10 * f11 + f20 * f21);
+  const double e02 = 0.5 * (f00 * f02 + f10 * f12 + f20 * f22);
+  const double e12 = 0.5 * (f01 * f02 + f11 * f12 + f21 * f22);
+  const double trE = e00 + e11 + e22;
+  double s00 = k.lam * trE + k.twoMu * e00, s11 = k.lam * trE + k.twoMu * e11, s22 = k.lam * trE + k.twoMu * e22;
+  double s01 = k.twoMu * e01, s02 = k.twoMu * e02, s12 = k.twoMu * e12;
+  double rate2 = 0;
+  if constexpr (Viscous) {
+    // Fdot = sum_c v_c g_c^T; Edot = sym(F^T Fdot).
+    double d00 = 0, d01 = 0, d02 = 0, d10 = 0, d11 = 0, d12 = 0, d20 = 0, d21 = 0, d22 = 0;
+#pragma GCC unroll 4
+    for (int c = 0; c < 4; ++c) {
+      const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
+      const double v0 = p.v[c][0][l], v1 = p.v[c][1][l], v2 = p.v[c][2][l];
+      d00 += v0 * g0, d01 += v0 * g1, d02 += v0 * g2;
+      d10 += v1 * g0, d11 += v1 * g1, d12 += v1 * g2;
+      d20 += v2 * g0, d21 += v2 * g1, d22 += v2 * g2;
+    }
+    rate2 = d00 * d00 + d01 * d01 + d02 * d02 + d10 * d10 + d11 * d11 + d12 * d12 + d20 * d20 + d21 * d21 +
+            d22 * d22;
+    const double r00 = f00 * d00 + f10 * d10 + f20 * d20;
+    const double r11 = f01 * d01 + f11 * d11 + f21 * d21;
+    const double r22 = f02 * d02 + f12 * d12 + f22 * d22;
+    const double r01 = f00 * d01 + f10 * d11 + f20 * d21, r10 = f01 * d00 + f11 * d10 + f21 * d20;
+    const double r02 = f00 * d02 + f10 * d12 + f20 * d22, r20 = f02 * d00 + f12 * d10 + f22 * d20;
+    const double r12 = f01 * d02 + f11 * d12 + f21 * d22, r21 = f02 * d01 + f12 * d11 + f22 * d21;
+    const double trR = r00 + r11 + r22;
+    s00 += k.phi * trR + k.twoPsi * r00;
+    s11 += k.phi * trR + k.twoPsi * r11;
+    s22 += k.phi * trR + k.twoPsi * r22;
+    s01 += k.twoPsi * 0.5 * (r01 + r10);
+    s02 += k.twoPsi * 0.5 * (r02 + r20);
+    s12 += k.twoPsi * 0.5 * (r12 + r21);
+  }
+  o.f00 = f00, o.f01 = f01, o.f02 = f02, o.f10 = f10, o.f11 = f11, o.f12 = f12, o.f20 = f20, o.f21 = f21, o.f22 = f22;
+  o.e00 = e00, o.e11 = e11, o.e22 = e22, o.e01 = e01, o.e02 = e02, o.e12 = e12;
+  o.s00 = s00, o.s11 = s11, o.s22 = s22, o.s01 = s01, o.s02 = s02, o.s12 = s12;
+  o.rate2 = rate2;
+  return o;
+}
+
+// The number of real (not padding) elements in block b.
+inline int realLanes(const ElementBlocks& eb, std::size_t b) {
+  return static_cast<int>(std::min<std::size_t>(kBlock, eb.elements - b * kBlock));
+}
+
+}  // namespace fracture::sim
