@@ -206,6 +206,7 @@ int runCommand(const RunOptions& o) {
     if (fracture) {
       const sim::FractureFrame f = fracture->takeFrame();
       extra.nodesSplit = f.statistics.nodesSplit;
+      extra.pinchesSeparated = f.statistics.pinchesSeparated;
       extra.fractureChecked = true;
       parts.addFracture(world, f.statistics);
     }

@@ -64,7 +64,9 @@ void RunLog::frame(int frame, const sim::World& world, const Extra& extra) {
       volumes += (count++ ? "," : "") + jsonNumber(f.volume);
     }
   std::string fragments = "\"fragments\":" + std::to_string(count) + ",\"fragment_volumes\":[" + volumes + "]";
-  if (extra.fractureChecked) fragments += ",\"nodes_split\":" + std::to_string(extra.nodesSplit);
+  if (extra.fractureChecked)
+    fragments += ",\"nodes_split\":" + std::to_string(extra.nodesSplit) +
+                 ",\"pinches_separated\":" + std::to_string(extra.pinchesSeparated);
   if (!extra.state.empty()) fragments += ",\"state\":" + jsonString(extra.state);
   text_ += "{\"frame\":" + std::to_string(frame) + ",\"time\":" + jsonNumber(world.time) +
            ",\"steps\":" + std::to_string(world.steps) + ",\"dt\":" + jsonNumber(world.timeStep()) +

@@ -16,6 +16,7 @@ public:
   struct Extra {
     std::vector<std::vector<sim::Fragment>> fragments;  // per body
     long long nodesSplit = 0;      // fracture splits since the previous frame
+    long long pinchesSeparated = 0;  // pinched nodes separated since the previous frame
     bool fractureChecked = false;  // a fracture stage ran (some body can break)
     std::string state;             // hex state hash (app/checkpoint.hpp), empty: none
   };

@@ -268,6 +268,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     s.fracture.remesh.minVolumeFraction = fr.nonNegative("min_volume_fraction", s.fracture.remesh.minVolumeFraction);
     if (s.fracture.remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
     s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
+    s.fracture.separatePinched = fr.boolean("separate_pinched", s.fracture.separatePinched);
     fr.finish();
   } else {
     r.allow("fracture");

@@ -100,9 +100,10 @@ void printProfile(const sim::StageTimes& times, double wall, long long steps, st
   if (fracture && fracture->elementsScreened > 0)
     std::fprintf(stderr,
                  "fracture test: %.1f%% of element-steps decomposed (the rest cleared by the bound), %lld nodes "
-                 "failed, %lld split, %lld declined; largest v+/tau seen %.3g\n",
+                 "failed, %lld split, %lld declined, %lld pinched nodes separated; largest v+/tau seen %.3g\n",
                  100.0 * double(fracture->elementsChecked) / double(fracture->elementsScreened), fracture->nodesFailed,
-                 fracture->nodesSplit, fracture->splitsRejected, fracture->peakSeparationRatio);
+                 fracture->nodesSplit, fracture->splitsRejected, fracture->pinchesSeparated,
+                 fracture->peakSeparationRatio);
 }
 
 }  // namespace fracture::app

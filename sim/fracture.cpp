@@ -1,5 +1,7 @@
 #include "sim/fracture.hpp"
 
+#include "sim/pinched_nodes.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -21,6 +23,7 @@ void accumulate(FractureStatistics& into, const FractureStatistics& add) {
   into.splitsRejected += add.splitsRejected;
   into.elementsAdded += add.elementsAdded;
   into.nodesAdded += add.nodesAdded;
+  into.pinchesSeparated += add.pinchesSeparated;
   into.peakSeparationRatio = std::max(into.peakSeparationRatio, add.peakSeparationRatio);
   into.remeshSeconds += add.remeshSeconds;
 }
@@ -74,6 +77,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   });
 
   s.dirty.assign(nn, 0);
+  s.pinchCandidates.clear();
   bool changed = false;
   int splits = 0;
   for (const FractureCandidate& c : candidates) {
@@ -98,12 +102,21 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     ++splits;
     s.dirty.resize(mesh.nodeCount(), 0);
     for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
+    if (settings.separatePinched)
+      s.pinchCandidates.insert(s.pinchCandidates.end(), split.touchedNodes.begin(), split.touchedNodes.end());
     const int added = static_cast<int>(mesh.elementCount() - elementsBefore);
     ++stats.nodesSplit;
     stats.elementsAdded += added;
     stats.nodesAdded += static_cast<long long>(split.newNodes.size());
     events.push_back({bodyIndex, time, c.node, split.nodeMinus, p.value, p.direction, mesh.world[c.node],
                       split.bisections, added});
+  }
+  if (changed && settings.separatePinched) {
+    const auto start = std::chrono::steady_clock::now();
+    const PinchSeparation pinches = separatePinchedNodes(mesh, mat, s.pinchCandidates);
+    stats.remeshSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.pinchesSeparated += pinches.separatedNodes;
+    stats.nodesAdded += static_cast<long long>(pinches.newNodes.size());
   }
   return changed;
 }

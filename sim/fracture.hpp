@@ -29,6 +29,9 @@ namespace fracture::sim {
 struct FractureSettings {
   RemeshSettings remesh;     // snapping thresholds (paper: 5 mm, 0.1 rad) and sliver guard
   int maxSplitsPerStep = 0;  // per body; 0: no limit (a safety valve for runaway scenes)
+  // After the splits of a step, give every pinched node near them one copy per
+  // face-connected group of its elements (pinched_nodes.hpp; not in the paper).
+  bool separatePinched = true;
 };
 
 // One node split.
@@ -53,6 +56,7 @@ struct FractureStatistics {
   long long splitsRejected = 0;   // failures the remesher declined (see NodeSplit::reason)
   long long elementsAdded = 0;
   long long nodesAdded = 0;
+  long long pinchesSeparated = 0; // pinched nodes given copies (pinched_nodes.hpp)
   // Largest v+ / tau over the nodes whose zeta was computed (those the bound could not
   // clear); nodes screened out have v+ / tau <= 1 but are not counted here.
   double peakSeparationRatio = 0;
@@ -78,6 +82,7 @@ struct FractureScratch {
   std::vector<Mat3> zeta;              // #N, N
   std::vector<PrincipalValue> principal;
   std::vector<double> peak;
+  std::vector<int32_t> pinchCandidates;  // nodes of the elements this step's splits touched
   std::vector<uint8_t> computed;       // #N: 1 where zeta was computed (bound above tau)
   std::vector<uint8_t> dirty;
   std::vector<FractureCandidate> candidates;  // nodes with v+ > tau this step

@@ -91,6 +91,7 @@ void saveStatistics(const FractureStatistics& s, StateWriter& out) {
   out.value(s.splitsRejected);
   out.value(s.elementsAdded);
   out.value(s.nodesAdded);
+  out.value(s.pinchesSeparated);
   out.value(s.peakSeparationRatio);
 }
 
@@ -103,6 +104,7 @@ void loadStatistics(FractureStatistics& s, StateReader& in) {
   in.value(s.splitsRejected);
   in.value(s.elementsAdded);
   in.value(s.nodesAdded);
+  in.value(s.pinchesSeparated);
   in.value(s.peakSeparationRatio);
 }
 
