@@ -20,7 +20,7 @@ struct BlockCorners {
 
 // The only indirect accesses of a blocked pass, kept out of the arithmetic loops.
 template <bool Viscous>
-inline void gatherBlockCorners(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
+[[gnu::always_inline]] inline void gatherBlockCorners(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
                                BlockCorners& out) {
   constexpr int L = kBlock;
   const int32_t* node = &eb.node[b * 4 * L];

@@ -1,12 +1,15 @@
 #include "sim/blocked_force_kernel.hpp"
 
 #include "sim/block_stress.hpp"
+#include "sim/wide_vector_clones.hpp"
 
 namespace fracture::sim {
 
+namespace {
+
 template <bool Viscous>
-void blockedElementForces(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v, const Material& m,
-                          Vec3* cornerForce, double* jacobian) {
+[[gnu::always_inline]] inline void blockForces(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
+                                               const Material& m, Vec3* cornerForce, double* jacobian) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -43,9 +46,24 @@ void blockedElementForces(const ElementBlocks& eb, std::size_t b, const Vec3* x,
   }
 }
 
-template void blockedElementForces<true>(const ElementBlocks&, std::size_t, const Vec3*, const Vec3*, const Material&,
-                                         Vec3*, double*);
-template void blockedElementForces<false>(const ElementBlocks&, std::size_t, const Vec3*, const Vec3*, const Material&,
-                                          Vec3*, double*);
+// One clone choice per range of blocks, not per block.
+FRACTURE_WIDE_CLONES void viscousForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                        const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
+  for (std::size_t b = begin; b < end; ++b) blockForces<true>(eb, b, x, v, m, cornerForce, jacobian);
+}
+FRACTURE_WIDE_CLONES void elasticForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                        const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
+  for (std::size_t b = begin; b < end; ++b) blockForces<false>(eb, b, x, v, m, cornerForce, jacobian);
+}
+
+}  // namespace
+
+void blockedElementForces(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                          const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
+  if (viscous)
+    viscousForces(eb, begin, end, x, v, m, cornerForce, jacobian);
+  else
+    elasticForces(eb, begin, end, x, v, m, cornerForce, jacobian);
+}
 
 }  // namespace fracture::sim

@@ -8,9 +8,9 @@
 
 namespace fracture::sim {
 
-// Writes cornerForce[(e * 4 + c)] for the block's real elements and their det F.
-template <bool Viscous>
-void blockedElementForces(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v, const Material& m,
-                          Vec3* cornerForce, double* jacobian);
+// Writes cornerForce[(e * 4 + c)] and jacobian[e] (det F) for the real elements of
+// blocks [begin, end). `viscous` false skips the viscous terms (phi = psi = 0).
+void blockedElementForces(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                          const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian);
 
 }  // namespace fracture::sim

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/block_stress.hpp"
+#include "sim/wide_vector_clones.hpp"
 
 namespace fracture::sim {
 
@@ -12,8 +13,8 @@ namespace {
 // Upper bound on the largest and lower bound on the smallest eigenvalue of the symmetric
 // matrix [[a00 a01 a02] [. a11 a12] [. . a22]]: the tighter of the deviatoric bound and
 // Gershgorin's discs. Branch-free so the lane loop vectorizes.
-inline void eigenvalueRange(double a00, double a11, double a22, double a01, double a02, double a12, double& hi,
-                            double& lo) {
+[[gnu::always_inline]] inline void eigenvalueRange(double a00, double a11, double a22, double a01, double a02,
+                                                   double a12, double& hi, double& lo) {
   const double p = (a00 + a11 + a22) * (1.0 / 3.0);
   const double d0 = a00 - p, d1 = a11 - p, d2 = a22 - p;
   const double dev2 = d0 * d0 + d1 * d1 + d2 * d2 + 2 * (a01 * a01 + a02 * a02 + a12 * a12);
@@ -26,11 +27,9 @@ inline void eigenvalueRange(double a00, double a11, double a22, double a01, doub
   lo = std::max(p - r, gLo);
 }
 
-}  // namespace
-
 template <bool Viscous>
-void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v, const Material& m,
-                            double* cornerBound) {
+[[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
+                                              const Material& m, double* cornerBound) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -86,9 +85,24 @@ void blockedSeparationBound(const ElementBlocks& eb, std::size_t b, const Vec3* 
     for (int c = 0; c < 4; ++c) cornerBound[(first + l) * 4 + c] = out[c][l];
 }
 
-template void blockedSeparationBound<true>(const ElementBlocks&, std::size_t, const Vec3*, const Vec3*,
-                                           const Material&, double*);
-template void blockedSeparationBound<false>(const ElementBlocks&, std::size_t, const Vec3*, const Vec3*,
-                                            const Material&, double*);
+// One clone choice per range of blocks, not per block.
+FRACTURE_WIDE_CLONES void viscousBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                       const Vec3* v, const Material& m, double* cornerBound) {
+  for (std::size_t b = begin; b < end; ++b) blockBound<true>(eb, b, x, v, m, cornerBound);
+}
+FRACTURE_WIDE_CLONES void elasticBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                       const Vec3* v, const Material& m, double* cornerBound) {
+  for (std::size_t b = begin; b < end; ++b) blockBound<false>(eb, b, x, v, m, cornerBound);
+}
+
+}  // namespace
+
+void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                            const Vec3* v, const Material& m, double* cornerBound) {
+  if (viscous)
+    viscousBound(eb, begin, end, x, v, m, cornerBound);
+  else
+    elasticBound(eb, begin, end, x, v, m, cornerBound);
+}
 
 }  // namespace fracture::sim

@@ -2,9 +2,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <Eigen/Eigenvalues>
+#include <atomic>
 #include <cmath>
+#include <functional>
 
 #include "sim/internal_force.hpp"
 #include "sim/separation_bound.hpp"
@@ -161,34 +164,39 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
   blocks.refresh(mesh);
   const bool viscous = m.phi != 0 || m.psi != 0;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t b = r.begin(); b < r.end(); ++b) {
-      if (viscous)
-        blockedSeparationBound<true>(blocks, b, mesh.world.data(), mesh.velocity.data(), m, scratch.cornerBound.data());
-      else
-        blockedSeparationBound<false>(blocks, b, mesh.world.data(), mesh.velocity.data(), m,
-                                      scratch.cornerBound.data());
-    }
+    blockedSeparationBound(viscous, blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
+                           scratch.cornerBound.data());
   });
   // A relative margin far above rounding keeps the screen conservative.
   const double screen = threshold * (1 - 1e-9);
+  // Zeta is zeroed here at every node the screen clears (in parallel, so a quiet body
+  // pays no serial pass); and whether any node is kept (an OR: the same for any threads).
+  std::atomic<bool> anyKept{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    bool kept = false;
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       double bound = 0;
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
         bound += scratch.cornerBound[mesh.incidence[k]];
       computed[n] = bound > screen;
+      kept = kept || computed[n];
+      if (!computed[n]) zeta[n] = Mat3::Zero();
     }
+    if (kept) anyKept.store(true, std::memory_order_relaxed);
   });
-  std::size_t decomposed = 0;
-  for (std::size_t e = 0; e < ne; ++e) {
-    const Tet& t = mesh.elements[e];
-    scratch.elementNeeded[e] = computed[t[0]] | computed[t[1]] | computed[t[2]] | computed[t[3]];
-    decomposed += scratch.elementNeeded[e];
-  }
-  if (decomposed == 0) {
-    std::fill(zeta.begin(), zeta.end(), Mat3::Zero());
-    return 0;
-  }
+  if (!anyKept.load()) return 0;
+  // An integer sum: exact in any order.
+  const std::size_t decomposed = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, ne, 2048), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t count) {
+        for (std::size_t e = r.begin(); e < r.end(); ++e) {
+          const Tet& t = mesh.elements[e];
+          scratch.elementNeeded[e] = computed[t[0]] | computed[t[1]] | computed[t[2]] | computed[t[3]];
+          count += scratch.elementNeeded[e];
+        }
+        return count;
+      },
+      std::plus<std::size_t>());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e)
       if (scratch.elementNeeded[e])
