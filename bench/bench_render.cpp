@@ -1,5 +1,7 @@
 // Render cost per frame at 1280x720 for ~100k triangles (five icospheres of 20,480
-// faces, every 7th face tagged Fracture), per backend, at 1 and 16 samples per pixel.
+// faces, every 7th face tagged Fracture), per backend, at 1 and 16 samples per pixel;
+// and the target case, Embree at 4 samples per pixel with sun shadows and sky
+// occlusion on (the default settings), which should take at most 1 s.
 // Counters: rays_per_s (Embree: camera + shadow + occlusion rays), build_ms (BVH or
 // vertex upload), triangles.
 //
@@ -41,8 +43,12 @@ void BM_RenderFrame(benchmark::State& state) {
     return;
   }
   const auto meshes = hundredThousandTriangles();
-  fr::RenderSettings settings;  // defaults: 1280x720, 2 occlusion rays per sample
+  fr::RenderSettings settings;  // defaults: 1280x720, soft sun shadows, 2 occlusion rays per sample
   settings.samplesPerPixel = int(state.range(1));
+  if (settings.width != 1280 || settings.height != 720 || !settings.sky.ambientOcclusion) {
+    state.SkipWithError("defaults changed: not the 1280x720 shadow + occlusion frame this measures");
+    return;
+  }
   auto renderer = fr::makeRenderer(backend);
   double rays = 0.0, buildSeconds = 0.0;
   for (auto _ : state) {
@@ -62,6 +68,7 @@ void BM_RenderFrame(benchmark::State& state) {
 BENCHMARK(BM_RenderFrame)
     ->ArgsProduct({{0, 1}, {1, 16}, {0}})
     ->Args({0, 16, 1})
+    ->Args({0, 4, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
