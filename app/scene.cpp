@@ -178,6 +178,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
       ir.string("time_step");
     else
       s.timeStep = ir.positive("time_step", 0.0);
+    if (s.timeStep > 0 && !(s.duration / s.timeStep <= kMaxSteps))
+      ir.fail("time_step", "gives more than a billion steps for the duration " + std::to_string(s.duration) +
+                               " s, got " + ir.node()["time_step"].Scalar());
     s.safety = ir.positive("safety", 0.0);
     if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
     ir.finish();

@@ -73,6 +73,11 @@ struct Scene {
   int frameCount() const;  // frames after frame 0
 };
 
+// More steps than any run could finish (a billion: days at the measured rates). A
+// time step that gives more (time_step: 1e-300, or a mesh at scale 1e-100 whose
+// stable step is 1e-103 s) is an input error, not a run that never ends.
+inline constexpr double kMaxSteps = 1e9;
+
 // Parses and validates a scene file; throws Error(Input) with file:line:column.
 Scene loadScene(const std::string& path);
 // The same from the file's text; `path` names it in messages and anchors relative

@@ -1,5 +1,7 @@
 #include "app/world_builder.hpp"
 
+#include <sstream>
+
 #include "app/meshing.hpp"
 #include "collide/ground_contact.hpp"
 #include "collide/rigid_contact.hpp"
@@ -62,6 +64,16 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   if (world.bodies.size() > 1 || breakable || selfAlways)
     world.externalForces.push_back(std::make_unique<collide::TetContact>(scene.contact.settings));
   world.initialize();
+  // The automatic step comes from the meshes, so it is bounded here (kMaxSteps).
+  const double steps = scene.duration / world.timeStep();
+  if (scene.timeStep == 0 && !(steps <= kMaxSteps)) {
+    const BodySpec& spec = scene.bodies[world.stableStepBound().body];
+    std::ostringstream m;
+    m << spec.where << ": bodies." << spec.name << " needs a time step of " << world.timeStep()
+      << " s, which gives more than a billion steps for the duration " << scene.duration
+      << " s (is its mesh or scale far too small?)";
+    throw inputError(m.str());
+  }
   return world;
 }
 

@@ -62,6 +62,8 @@ TEST(BadScene, EachMalformedInputNamesItsCauseAndExitsTwo) {
                          "0 0 0\n1 0 0\n0 1 0\n2 0 0\n$EndNodes\n$Elements\n1 1 1 1\n3 1 4 1\n1 1 2 3 4\n$EndElements\n");
   write(dir / "range.node", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
   write(dir / "range.ele", "1 4 0\n1 1 2 3 9\n");
+  write(dir / "cube.node", "8 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 1 1 0\n4 0 0 1\n5 1 0 1\n6 0 1 1\n7 1 1 1\n");
+  write(dir / "cube.ele", "5 4 0\n0 0 1 2 4\n1 3 1 7 2\n2 5 1 4 7\n3 6 2 7 4\n4 1 2 4 7\n");
   write(dir / "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n");
   const std::string tetBody = std::string(kGood).substr(0, std::string(kGood).find("bodies:")) +
                               "bodies:\n  - shape: {type: mesh, path: PATH}\n    material: m\n";
@@ -80,6 +82,11 @@ TEST(BadScene, EachMalformedInputNamesItsCauseAndExitsTwo) {
       {"bad shape type", replace(kGood, "type: box", "type: teapot"), "bodies[0].shape.type must be one of"},
       {"huge number", replace(kGood, "duration: 0.01", "duration: 1e400"), "duration must be a finite number"},
       {"NaN", replace(kGood, "duration: 0.01", "duration: .nan"), "duration must be a finite number"},
+      // A run of 1e100 steps never ends: the step count is bounded (kMaxSteps, 1e9).
+      {"time step too small", replace(kGood, "duration: 0.01", "duration: 0.01\nintegrator: {time_step: 1e-300}"),
+       "integrator.time_step gives more than a billion steps"},
+      {"mesh scaled too small", replace(tetBody, "PATH}", "cube.node, scale: 1e-100}"),
+       "needs a time step of 7.9"},
       {"thin bowl wall", replace(kGood, "type: box, size: [0.1, 0.1, 0.1]", "type: bowl, radius: 0.1, thickness: 0.2"),
        "thickness must be less than the radius"},
   };

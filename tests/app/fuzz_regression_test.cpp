@@ -30,6 +30,7 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/csg_self_alias.yaml", "shapes nest deeper than 32 levels"},
     {"regressions/scene/csg_billion_laughs.yaml", "the scene has more than 10000 shapes"},
     {"regressions/scene/frames_overflow.yaml", "times frame_rate gives more than a million frames"},
+    {"regressions/scene/time_step_tiny.yaml", "integrator.time_step gives more than a billion steps"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},
@@ -49,6 +50,8 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/scene/scalar_root.yaml", "the scene must be a mapping of keys to values, got 'just a string'"},
     {"seeds/scene/empty.yaml", "the scene must be a mapping of keys to values, got nothing"},
     {"seeds/scene/garbage.bin", "YAML syntax error"},
+    {"seeds/scene/truncated.yaml", "YAML syntax error"},
+    {"seeds/scene/truncated_body.yaml", "bodies[0] must be a mapping of keys to values, got nothing"},
     {"seeds/msh/version2.msh", "only gmsh format 4 is read, got version 2.2"},
     {"seeds/msh/binary_flag.msh", "only ASCII .msh files are read"},
     {"seeds/msh/nan_coordinate.msh", "fuzz.msh:26: expected a node coordinate (a finite number), got 'nan'"},
@@ -59,6 +62,7 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/msh/unknown_node_tag.msh", "element 5 refers to node tag 80, which the $Nodes section does not define"},
     {"seeds/msh/unterminated_section.msh", "fuzz.msh:6: unexpected end of file"},
     {"seeds/msh/garbage.bin", "fuzz.msh:1: expected a section such as $MeshFormat"},
+    {"seeds/msh/count_1e400.msh", "fuzz.msh:9: expected the number of node blocks (a finite number), got '1e400'"},
     {"seeds/tetgen/truncated.tet", "expected the number of tetrahedra (a whole number from 0 to 3), got '5'"},
     {"seeds/tetgen/no_ele.tet", "fuzz.ele:1: unexpected end of file"},
     {"seeds/tetgen/huge_count.tet", "expected the number of points (a whole number from 0 to 9), got '99999999999999'"},
@@ -68,6 +72,7 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/tetgen/ten_node.tet", "fuzz.ele:7: unexpected end of file"},
     {"seeds/tetgen/out_of_range.tet", "tetrahedron 1 refers to point -900000000000, outside the 8 points"},
     {"seeds/tetgen/garbage.bin", "fuzz.node:1: expected the number of points (a finite number)"},
+    {"seeds/tetgen/count_nan.tet", "fuzz.node:2: expected the number of points (a finite number), got 'nan'"},
 };
 
 std::string slurp(const fs::path& p) {
@@ -169,5 +174,53 @@ TEST(FuzzRegression, HostileScenesExitTwoFromTheCli) {
       ++checked;
     }
   EXPECT_GE(checked, 3);
+  fs::remove_all(dir);
+}
+
+// The mesh readers' hostile inputs through the CLI too: each becomes the mesh of a
+// one-body scene (a TetGen input split back into its .node and .ele files), and
+// `fracture check` must exit 2 with the message the reader gives, naming the real file.
+TEST(FuzzRegression, HostileMeshesExitTwoFromTheCli) {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_fuzz_meshes_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto replace = [](std::string s, const std::string& from, const std::string& to) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+      s.replace(at, from.size(), to);
+    return s;
+  };
+  int checked = 0;
+  for (const char* folder : {"regressions", "seeds"})
+    for (const auto& [target, file] : inputs(folder)) {
+      const auto it = kExpected.find(key(file));
+      if (target == "scene" || it == kExpected.end()) continue;
+      const std::string stem = std::string(folder) + "_" + file.stem().string();
+      std::string expected = it->second, mesh;
+      const std::string text = slurp(file);
+      if (target == "msh") {
+        mesh = (dir / (stem + ".msh")).string();
+        std::ofstream(mesh, std::ios::binary) << text;
+        expected = replace(expected, "fuzz.msh", mesh);
+      } else {
+        const std::size_t at = text.find(fracture::fuzz::kEleMarker);
+        mesh = (dir / (stem + ".node")).string();
+        const std::string ele = (dir / (stem + ".ele")).string();
+        std::ofstream(mesh, std::ios::binary) << text.substr(0, at);
+        std::ofstream(ele, std::ios::binary)
+            << (at == std::string::npos ? std::string() : text.substr(at + fracture::fuzz::kEleMarker.size()));
+        expected = replace(replace(expected, "fuzz.node", mesh), "fuzz.ele", ele);
+      }
+      const fs::path scene = dir / (stem + ".yaml");
+      std::ofstream(scene) << "materials:\n  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}\n"
+                           << "bodies:\n  - shape: {type: mesh, path: " << fs::path(mesh).filename().string()
+                           << "}\n    material: m\n";
+      const auto r = fracture::test::runFracture("check " + scene.string());
+      EXPECT_EQ(r.exitCode, 2) << key(file) << ": " << r.output;
+      EXPECT_NE(r.output.find("fracture: "), std::string::npos) << key(file) << ": " << r.output;
+      EXPECT_NE(r.output.find(expected), std::string::npos) << key(file) << ": expected '" << expected
+                                                            << "' in: " << r.output;
+      ++checked;
+    }
+  EXPECT_GE(checked, 20);
   fs::remove_all(dir);
 }

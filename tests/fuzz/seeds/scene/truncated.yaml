@@ -1,0 +1,2 @@
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e
