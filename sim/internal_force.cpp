@@ -3,7 +3,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "sim/blocked_force_kernel.hpp"
@@ -71,32 +70,6 @@ ForcePassSummary summarize(const std::vector<double>& jacobian, std::size_t ne) 
   return sum;
 }
 
-// Block b's smallest det F, as summarize() would meet it: the first of equal ones.
-ForceScratch::BlockMinimum blockMinimum(const std::vector<double>& jacobian, std::size_t b, std::size_t ne) {
-  const std::size_t first = b * kBlock, end = std::min(ne, first + kBlock);
-  ForceScratch::BlockMinimum out{jacobian[first], first};
-  for (std::size_t e = first; e < end; ++e) {
-    if (std::isnan(jacobian[e])) return {jacobian[e], e};
-    if (jacobian[e] < out.jacobian) out = {jacobian[e], e};
-  }
-  return out;
-}
-
-// summarize() from the blocks' minima, the same result: without a NaN, summarize()
-// keeps the first element of smallest det F below 1, which is the first block minimum
-// of smallest value below 1. A NaN makes summarize() order-dependent: rescan then.
-ForcePassSummary summarizeBlocks(const ForceScratch& s, std::size_t ne) {
-  ForcePassSummary sum;
-  for (const ForceScratch::BlockMinimum& m : s.blockMinimum) {
-    if (std::isnan(m.jacobian)) return summarize(s.jacobian, ne);
-    if (m.jacobian < sum.minJacobian) {
-      sum.minJacobian = m.jacobian;
-      sum.minJacobianElement = m.element;
-    }
-  }
-  if (!std::isfinite(sum.minJacobian)) sum.finite = false;
-  return sum;
-}
 }  // namespace
 
 ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& s,
@@ -105,16 +78,14 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
   s.blocks.refresh(mesh);
-  s.blockMinimum.resize(s.blocks.blocks);
   const bool viscous = m.phi != 0 || m.psi != 0;
   // 32 blocks of 8 elements per task: large enough to amortize scheduling.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
                          s.cornerForce.data(), s.jacobian.data());
-    for (std::size_t b = r.begin(); b < r.end(); ++b) s.blockMinimum[b] = blockMinimum(s.jacobian, b, ne);
   });
   gatherCorners(mesh, s.cornerForce, force);
-  return summarizeBlocks(s, ne);
+  return summarize(s.jacobian, ne);
 }
 
 ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& s,

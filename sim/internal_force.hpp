@@ -19,13 +19,6 @@ namespace fracture::sim {
 struct ForceScratch {
   std::vector<Vec3> cornerForce;  // #E*4: force of element e on its local node c
   std::vector<double> jacobian;   // #E det F (volume ratio)
-  // Per block: its smallest det F and that element (the first if tied), or NaN if the
-  // block has one; the pass's minimum is then found over blocks, not elements.
-  struct BlockMinimum {
-    double jacobian;
-    std::size_t element;
-  };
-  std::vector<BlockMinimum> blockMinimum;  // #blocks
   ElementBlocks blocks;           // the mesh regrouped for the vectorized kernel
 };
 
