@@ -142,6 +142,7 @@ void TetContact::saveState(StateWriter& out, std::span<const Body> bodies) const
   out.array(nodeCount_);
   out.value<std::uint8_t>(pairsValid_);
   out.array(pairs_);
+  out.array(allowance_);
   out.value<std::uint64_t>(reference_.size());
   for (const auto& r : reference_) out.array(r);
   // What patchAfterMeshChange compares the meshes with, and which elements the trees
@@ -166,6 +167,10 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   const bool valid = in.value<std::uint8_t>() != 0;
   std::vector<CandidatePair> pairs;
   in.array(pairs);
+  std::vector<double> allowance;
+  in.array(allowance);
+  in.expect(allowance.size() == pairs.size() || allowance.empty(), "tet contact allowances do not match the pairs");
+  for (double v : allowance) in.expect(std::isfinite(v) && v >= 0, "a tet contact allowance is not a volume");
   const std::uint64_t references = in.value<std::uint64_t>();
   in.expect(references <= bodies.size(), "more reference position sets than bodies");
   std::vector<std::vector<Vec3>> reference(references);
@@ -218,6 +223,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
     }
   }
   pairs_ = std::move(pairs);
+  allowance_ = std::move(allowance);
   reference_ = std::move(reference);
   pairsValid_ = valid;
   if (restorable) {

@@ -207,11 +207,25 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
   bool changed = boundary_.size() != bodies.size();
   for (std::size_t b = 0; !changed && b < bodies.size(); ++b)
     changed = bodies[b].mesh.elementCount() != elementCount_[b] || bodies[b].mesh.nodeCount() != nodeCount_[b];
+  std::vector<CandidatePair> previous;
+  std::vector<double> previousAllowance;
+  bool listChanged = false;
+  auto snapshot = [&] {
+    if (listChanged) return;
+    listChanged = true;
+    previous = pairs_;
+    previousAllowance = allowance_;
+  };
   if (changed) {
+    snapshot();
     if (!boundary_.empty()) ++stats_.meshChanges;
     if (boundary_.size() != bodies.size() || !patchAfterMeshChange(bodies)) refreshBoundaries(bodies);
   }
-  if (!pairsValid_ || movedBeyondMargin(bodies)) rebuildPairs(bodies);
+  if (!pairsValid_ || movedBeyondMargin(bodies)) {
+    snapshot();
+    rebuildPairs(bodies);
+  }
+  if (listChanged || allowance_.size() != pairs_.size()) carryAllowances(bodies, previous, previousAllowance);
 
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
   if (settings_.method == TetContactSettings::Method::NodePenetration)
@@ -220,10 +234,33 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
     overlapForces(bodies, force);
 }
 
+void TetContact::carryAllowances(std::span<const Body> bodies, const std::vector<CandidatePair>& previous,
+                                 const std::vector<double>& previousAllowance) {
+  std::vector<double> next(pairs_.size(), 0.0);
+  tbb::parallel_for(std::size_t(0), pairs_.size(), [&](std::size_t i) {
+    const CandidatePair& p = pairs_[i];
+    const auto it = std::lower_bound(previous.begin(), previous.end(), p);
+    if (it != previous.end() && *it == p) {
+      const std::size_t j = static_cast<std::size_t>(it - previous.begin());
+      next[i] = j < previousAllowance.size() ? previousAllowance[j] : 0.0;
+      return;
+    }
+    if (p.a.body != p.b.body) return;  // distinct bodies: every overlap is penalised
+    const Tet a = worldCorners(bodies[p.a.body].mesh, p.a.element);
+    const Tet b = worldCorners(bodies[p.b.body].mesh, p.b.element);
+    const TetIntersection inter = intersectTets(a, b);
+    if (inter.relation == TetRelation::Separated) return;
+    const double v = overlapMoments(inter, a, b).volume;
+    if (v > 0) next[i] = v;
+  });
+  allowance_.swap(next);
+}
+
 void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(chunks);
+  std::vector<double> measured(pairs_.size(), 0.0);  // overlap volume per pair, for the allowances
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
@@ -239,6 +276,9 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       if (inter.relation == TetRelation::Separated) continue;
       const TetOverlap o = overlapMoments(inter, a, b);
       if (!(o.volume > 0)) continue;
+      measured[i] = o.volume;
+      const double volume = o.volume - allowance_[i];  // penalised overlap
+      if (!(volume > 0)) continue;
       // The normal from the two bodies' surfaces; failing that (no surface face inside
       // the other tet, or opposite faces cancelling), from all faces.
       Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
@@ -266,13 +306,16 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
         if (!mb.fixed[tb[j]]) inverseMass += wb[j] * wb[j] / mb.mass[tb[j]];
       }
       const double vn = vrel.dot(n);
-      const double fn = std::max(0.0, k * o.volume - z * area * vn);
+      const double fn = std::max(0.0, k * volume - z * area * vn);
       Vec3 f = fn * n;
       if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * n, inverseMass, lastStep_);
-      const double energy = area > 0 ? k * o.volume * o.volume / (2 * area) : 0.0;
+      const double energy = area > 0 ? k * volume * volume / (2 * area) : 0.0;
       found[c].push_back({i, f, o.centroid, energy});
     }
   });
+
+  // Allowances shrink to the least overlap seen (0 once the pair is apart).
+  for (std::size_t i = 0; i < pairs_.size(); ++i) allowance_[i] = std::min(allowance_[i], measured[i]);
 
   // The gather, in pair order.
   bodyForce_.assign(bodies.size(), Vec3::Zero());

@@ -26,6 +26,13 @@
 //    each split over its element's nodes by barycentric weights at c (net force and
 //    moment exact: momentum conserved). k V and z A both integrate over the contact patch,
 //    so the force does not depend on the tessellation.
+//  - Overlap a pair already had when it became a candidate within one body (the faces
+//    of a crack that has just run through, or a pinched node separated, were left out
+//    while they were one piece, and may have passed into each other by then) is an
+//    allowance V0: the penalty acts on max(0, V - V0), and V0 only shrinks, to the least
+//    overlap seen since (gone once the pair has come apart). Without it the penalty's
+//    stored energy k V^2 / 2A appeared at once: bowl_4 with pinch separation gained 6 J
+//    on 4.8 J in 0.5 ms (7 ms in) and stopped for runaway energy.
 //  - Gathered in the sorted pair order: bit-identical results for any thread count.
 #include <algorithm>
 #include <map>
@@ -120,6 +127,10 @@ private:
   void overlapForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void nodePenetrationForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void buildNodeCandidates(std::span<const sim::Body> bodies);
+  /// After the candidate list changed from `previous`: allowances of the pairs kept, the
+  /// current overlap volume as the allowance of same-body pairs that are new.
+  void carryAllowances(std::span<const sim::Body> bodies, const std::vector<CandidatePair>& previous,
+                       const std::vector<double>& previousAllowance);
 
   TetContactSettings settings_;
   TetContactStatistics stats_;
@@ -132,6 +143,7 @@ private:
   BroadPhaseInput input_;
   FclBroadPhase broad_;
   std::vector<CandidatePair> pairs_;
+  std::vector<double> allowance_;  // [pair] overlap volume V0 not penalised, m^3 (see above)
   // NodePenetration: (surface node, element of the other side) candidates from pairs_.
   struct NodeCandidate {
     int32_t nodeBody, node, tetBody, tet;

@@ -23,7 +23,7 @@ namespace {
 
 // Recorded from this build's own run (Release, x86-64-v3, -ffp-contract=off).
 constexpr int kFragments = 24;
-constexpr const char* kStateHash = "be54019fd8dd597f";
+constexpr const char* kStateHash = "b11e9237a8e84697";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";
