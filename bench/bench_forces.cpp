@@ -35,6 +35,8 @@ static void BM_InternalForces(benchmark::State& state) {
   state.counters["element_steps_per_s"] =
       benchmark::Counter(double(mesh.elementCount()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["elements"] = double(mesh.elementCount());
+  // The parallelism the passes ran with: shows the thread limit took effect.
+  state.counters["threads"] = double(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
 }
 // Blocked (the real pass) and the scalar per-element reference, side by side.
 BENCHMARK(BM_InternalForces<false>)->Name("InternalForces/blocked")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
@@ -77,6 +79,7 @@ static void BM_ForcesWithFractureCheck(benchmark::State& state) {
       benchmark::Counter(double(body.mesh.elementCount()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["decomposed_fraction"] = double(stats.elementsChecked) / double(stats.elementsScreened);
   state.counters["splits"] = double(stats.nodesSplit);
+  state.counters["threads"] = double(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
 }
 BENCHMARK(BM_ForcesWithFractureCheck)
     ->ArgsProduct({{1, 2}, {0, 1}})
