@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Scene benchmark: runs scenes through `fracture run` and prints Markdown tables.
 
-    bench/scene_benchmark.py [SCENE.yaml ...] [--fracture BIN] [--frames N] [--threads N]
+    bench/scene_benchmark.py [SCENE.yaml ...] [--fracture BIN] [--frames N] [--threads N] [--keep DIR]
     bench/scene_benchmark.py --scaling SCENE.yaml [--factors 1.4 1 0.7] [--frames N]
 
 Default scenes: every scenes/*.yaml. Each scene runs twice, with --no-render (simulation
@@ -181,8 +181,12 @@ def benchmark(args, fracture):
         for scene in scenes:
             name = scene_name(scene)
             sim = run_scene(fracture, scene, os.path.join(tmp, name + "_sim"), False, args.frames, args.threads)
-            full = None if args.no_render else run_scene(
-                fracture, scene, os.path.join(tmp, name + "_render"), True, args.frames, args.threads)
+            rendered = os.path.join(args.keep, name) if args.keep else os.path.join(tmp, name + "_render")
+            full = None if args.no_render else run_scene(fracture, scene, rendered, True, args.frames, args.threads)
+            if args.keep and full and full["exit"] == 0:
+                # The contact sheet the README shows, from the frames just rendered.
+                subprocess.run([fracture, "contact-sheet", rendered, "-n", "8", "--columns", "4", "--downscale", "3",
+                                ], capture_output=True)
             per = lambda r: r["wall"] / 60.0 / r["time"] if r and r["time"] > 0 else None
             example = analogue(name)
             paper = "%d / %d / %d" % TABLE1[example] if example else "-"
@@ -258,6 +262,8 @@ def main():
     ap.add_argument("--frames", type=int, help="run only this many frames of each scene")
     ap.add_argument("--threads", type=int, help="pass --threads N to fracture")
     ap.add_argument("--no-render", action="store_true", help="skip the runs with rendering")
+    ap.add_argument("--keep", metavar="DIR", help="write the rendered runs to DIR/<scene> (not a scratch folder) "
+                    "and make each one's contact sheet there (contact_sheet.png)")
     ap.add_argument("--scaling", metavar="SCENE", help="scaling mode: one scene at three mesh sizes")
     ap.add_argument("--factors", type=float, nargs="+", default=[1.4, 1.0, 0.7],
                     help="mesh_size multipliers for --scaling (default 1.4 1 0.7)")

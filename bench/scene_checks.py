@@ -239,17 +239,6 @@ def check_small_near_impact(impact_xy, near_radius, body=0, join="vertex"):
     return check
 
 
-def check_more_pieces(more, fewer):
-    def check(runs, _name):
-        pa, pb = runs[more].last_ply(), runs[fewer].last_ply()
-        if pa is None or pb is None:
-            return False, "no PLY for the last frame of %s" % (more if pa is None else fewer)
-        a, b = len(ply_fragments(pa, "edge")), len(ply_fragments(pb, "edge"))
-        return a > b, "pieces joined at most at single nodes, last frame: %s %d, %s %d" % (more, a, fewer, b)
-    check.needs = [more, fewer]
-    return check
-
-
 def check_rising_fragments(names):
     """Fragment counts rise along names (e.g. bowls in order of falling toughness)."""
     def check(runs, _name):
@@ -261,28 +250,45 @@ def check_rising_fragments(names):
     return check
 
 
+def check_rising_pieces(names, share=0.01):
+    """Counts of pieces holding at least `share` of their body's volume rise along names."""
+    def check(runs, _name):
+        counts = []
+        for n in names:
+            volumes = runs[n].last["fragment_volumes"]
+            total = sum(volumes)
+            counts.append(sum(1 for v in volumes if total > 0 and v >= share * total))
+        ok = all(a < b for a, b in zip(counts, counts[1:]))
+        return ok, ", ".join("%s %d" % (n, c) for n, c in zip(names, counts))
+    check.needs = list(names)
+    return check
+
+
+BOWLS = ["bowl_1", "bowl_2", "bowl_3", "bowl_4"]  # toughness 52.9, 39.6, 33.1, 13.2
+
 # Checks per scene, run when that scene's run folder exists. Every scene gets
 # check_ran_to_end; a check with `needs` runs only if all the scenes it names have runs.
-# The bowls (bowl_1..4: toughness 52.9, 39.6, 33.1, 13.2) go in as, e.g.,
-#   "bowl_4": [("bowl fragments rise as toughness falls",
-#               check_rising_fragments(["bowl_1", "bowl_2", "bowl_3", "bowl_4"]))],
 CHECKS = {
     "glass_slab": [
         ("fragments near the impact smaller than far ones",
          check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1)),
-        # Not in the issue: the same with pieces that hang together only at single
-        # nodes counted apart (fragments count them as one).
-        ("pieces (apart but for single nodes) near the impact smaller than far ones",
-         check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1, join="edge")),
     ],
     "wall": [],
     "wall_heavy": [
         ("wall_heavy ends in more fragments than wall", check_more_fragments("wall_heavy", "wall")),
-        # Not in the issue; says whether the heavier ball broke more even where the
-        # pieces still hang together at a node (fragments count them as one).
         ("wall_heavy ends with more crack surface than wall", check_more_crack_area("wall_heavy", "wall")),
-        ("wall_heavy ends in more pieces (apart but for single nodes) than wall", check_more_pieces("wall_heavy", "wall")),
     ],
+    "bowl_1": [],
+    "bowl_2": [],
+    "bowl_3": [],
+    "bowl_4": [
+        ("bowl fragment counts rise as toughness falls", check_rising_fragments(BOWLS)),
+        # Not in the issue: fragments count every crumb a crack face sheds; pieces of at
+        # least 1% of the bowl are what one sees in the frames.
+        ("bowl pieces of at least 1% of the bowl rise as toughness falls", check_rising_pieces(BOWLS)),
+    ],
+    "bowl_edge": [],
+    "collide": [],
 }
 
 

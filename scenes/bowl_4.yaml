@@ -1,22 +1,17 @@
 # Paper Fig. 11, bowl #4 of four: identical bowls dropped from the same height onto a
 # hard floor, differing only in toughness (Table 1: 52.9, 39.6, 33.1, 13.2; this one 13.2).
 # The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
-# Elasticity and density are Table 1's; viscosity is 100x less than Table 1's
-# (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box.
-#
-# STATUS (draft, measured 2026-12-14 on the loaded 2-core machine, --no-render):
-#  - bowl_1 (52.9): bounces without a crack in 0.06 s (15 s of computation).
-#  - bowl_4 (13.2): 1,009 node splits, most in the first 15 ms, elements 1,916 -> 3,419, but
-#    still one fragment at 0.06 s: the cracks do not run through; the step falls from
-#    2.95e-6 to 2.9e-7 s (slivers from remeshing): 193,655 steps, 11 min wall (4.6 min CPU, load 8).
-#  - bowl_2 (39.6): 29 splits, one fragment at 0.06 s (36,317 steps, 33 s wall).
-#  - bowl_3 (33.1): 69 splits, one fragment at 0.06 s (37,572 steps, 48 s wall).
-#  Splits rise as toughness falls (0, 29, 69, 1,009), but the paper's effect (the
-#  weakest in many pieces, the toughest in few) is NOT
-#  reproduced yet with these values; see issue 6's note.
+# Elasticity, density and toughness are Table 1's; viscosity is 100x less than Table 1's
+# (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box; snapping
+# angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
+# Measured (fracture run --no-render, 2 cores at load 4 to 7, 2026-12-15): it shatters:
+# 74 fragments, 29 of them over 1% of the bowl (the largest 9.5%); 1916 -> 2606
+# elements; 160,220 steps (9.2e-7 s after the first splits), 203 s.
+# Across the four (bench/scene_checks.py): fragments 1, 3, 4, 74 and pieces over 1%
+# of the bowl 1, 2, 3, 29: the weakest breaks into many pieces, the toughest into few.
 name: bowl_4
-duration: 0.06
-frame_rate: 200
+duration: 0.15
+frame_rate: 100
 integrator:
   method: symplectic_euler
   time_step: auto
