@@ -1,0 +1,65 @@
+# Paper Fig. 13: a clay bowl falling about 1 m onto its edge. Paper: it fails first along
+# the leading edge, then develops vertical cracks, then breaks into several large pieces.
+# The bowl is bowl_*.yaml's (same mesh: 665 nodes, 1916 elements), turned 105 degrees
+# about x so the mouth faces sideways and a little down: the outer corner of the rim is
+# the lowest point and strikes first, the rim plane 75 degrees from the floor. (Below 90
+# degrees the spherical wall, not the rim, touches first: at 75 degrees the contact is
+# 15 degrees of arc, 2.6 cm, short of the rim.) It starts 3 mm above the floor at
+# 4.43 m/s, the speed of a 1 m fall (sqrt(2 g h)).
+# Material: the bowls' (Table 1 bowl elasticity and density, toughness 33.1 = Table 1's
+# bowl #3), viscosity 100x less than Table 1's as in bowl_*.yaml (phi 264, psi 397 limit
+# the explicit step to ~1e-7 s). Table 1's own Fig. 13 row (comparison bowl: lambda 0,
+# mu 5.29e7, phi 0, psi 198, tau 106) is not used: with it `fracture check` gives a
+# 3.2e-7 s step (309,186 steps for this duration, 9x this scene's at the start), and
+# this scene is meant to sit beside the four Fig. 11 bowls.
+# snap_angle 0.25 and min_volume_fraction 0.25 as in bowl_*.yaml (fewer slivers).
+# Measured (2026-12-15, the shared 2-core machine, load average 4.3-5.2):
+#   fracture run scenes/bowl_edge.yaml --no-render --profile
+#  - elements 1916 -> 2132, nodes 665 -> 1129; 82,188 steps (automatic step 2.95e-6 s,
+#    1.16e-6 s after the first splits); 134 node splits, 35 declined, 198 pinched nodes
+#    separated.
+#  - sequence: no split by 5 ms; at 10 ms a crack runs along the struck rim (frame 2);
+#    by 15 ms the leading edge is in chunks (7 fragments); by 25 ms cracks have run up
+#    the wall from it and split it along meridians (12 fragments); 19 fragments at
+#    50 ms, unchanged to the end, the pieces sliding and spreading over the floor.
+#  - end (0.1 s): 19 fragments, 8 over 1% of the volume (22.4, 17.6, 15.8, 15.4, 10.3,
+#    5.7, 4.1, 3.7%): five large pieces and a few chips.
+#  - total energy 8.91 -> 2.84 J; it rose once, by 0.33 J (kinetic +0.44 J), between
+#    40 and 45 ms while fragments separated (14 -> 15), then fell again; no stability stop.
+#  - wall time 48 s with --no-render, 44 s rendered (20 frames, 640x360, 4 spp).
+name: bowl_edge
+duration: 0.1
+frame_rate: 200
+integrator:
+  method: symplectic_euler
+  time_step: auto
+materials:
+  clay:
+    lambda: 2.65e6
+    mu: 3.97e6
+    phi: 2.64               # Table 1: 264
+    psi: 3.97               # Table 1: 397
+    density: 1013
+    toughness: 33.1         # Table 1 bowl #3; Fig. 13's row: 106 with mu 5.29e7
+fracture:
+  snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
+  min_volume_fraction: 0.25
+bodies:
+  - name: bowl
+    shape: {type: bowl, radius: 0.1, thickness: 0.015}
+    mesh_size: 0.015
+    material: clay
+    position: [0, 0, 0.1]   # rim corner 3 mm above the floor
+    orientation: {axis: [1, 0, 0], angle_deg: 105}
+    velocity: [0, 0, -4.43] # a 1 m fall
+obstacles:
+  - type: plane
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+    friction: 0.4
+render:
+  resolution: [640, 360]
+  spp: 4
+  camera: {position: [0.5, -0.35, 0.25], look_at: [0, 0.02, 0.07], fov_deg: 40}
+  bodies:
+    bowl: {color: [0.62, 0.30, 0.16], roughness: 0.5}

@@ -1,0 +1,77 @@
+# Paper Fig. 14 in spirit ("The End": breakable objects that fracture on each other):
+# two clay bowls flung at each other in mid-air collide rim to rim and both break before
+# either touches the floor (4-5 cm below them); the pieces fly apart and fall.
+# bowl_a (orange) moves at +4 m/s, tipped 20 degrees about x; bowl_b (grey) at -3.5 m/s,
+# tipped -30 degrees about x, 1.5 cm aside in y and 1 cm higher, so the rims meet
+# off-centre and at an angle (not a mirror image). Same bowl and material as bowl_edge.yaml
+# and bowl_3.yaml (Table 1 bowl elasticity and density, toughness 33.1 = bowl #3,
+# viscosity 100x less than Table 1's). Table 1's Fig. 14 row (lambda 0, mu 9.21e8,
+# psi 9.2, rho 705, tau 73.6) is for the paper's stiff letters, not used.
+# Tried first: a clay block (6 cm cube, edge first) against the bowl at 4 m/s each: the
+# bowl's rim broke, the block bounced off intact; a bowl's rim against the other's
+# outer wall (tipped 60 degrees about y): only the rim-struck bowl broke.
+# Departures, as in wall.yaml and glass_slab.yaml:
+#  - contact self: never (fragments of one bowl do not collide with each other; the two
+#    bowls still do). With self: auto the second try above stopped at t = 0.01193 s
+#    (step 8950, automatic dt 2.78e-7 s): "runaway energy: total 328.5 J against
+#    13.24 J at the start (scale 11.53 J)"; with self: never it ran to the end.
+#  - the step is fixed at 1e-6 s (0.3 of the initial bound, 3.28e-6 s): the automatic
+#    one followed the slivers of remeshing down to 3.45e-7 s (318,337 steps, 3 min 20 s
+#    for 0.12 s); at 1e-6 s the energy falls at every frame.
+# Measured (2026-12-15, the shared 2-core machine, load average 3.8-3.9):
+#   fracture run scenes/collide.yaml --no-render --profile
+#  - elements 3832 -> 4144, nodes 1330 -> 1950; 150,000 steps; 193 node splits, 538
+#    declined, 260 pinched nodes separated.
+#  - sequence: the rims meet within 5 ms (kinetic energy 11.53 -> 8.88 J); first splits
+#    between 5 and 10 ms; 5 fragments at 15 ms, 14 at 25 ms, 17 at 30 ms; the pieces
+#    fly apart and reach the floor from about 0.125 s.
+#  - end (0.15 s): 19 fragments, 11 over 1% of the two bowls' volume. bowl_a: 13 pieces,
+#    9 over 1% of its volume (39.8, 34.4, 6.3, 5.6, 4.0, 3.4, 3.4, 1.6, 1.0%); bowl_b:
+#    6 pieces, 4 large (50.3, 18.2, 16.0, 15.5%).
+#  - total energy 13.18 -> 5.09 J, falling at every frame; no stability stop.
+#  - wall time 115 s with --no-render, 120 s rendered (30 frames, 640x360, 4 spp).
+name: collide
+duration: 0.15
+frame_rate: 200
+integrator:
+  method: symplectic_euler
+  time_step: 1.0e-6        # fixed: see the header
+materials:
+  clay:
+    lambda: 2.65e6
+    mu: 3.97e6
+    phi: 2.64               # Table 1: 264
+    psi: 3.97               # Table 1: 397
+    density: 1013
+    toughness: 33.1
+fracture:
+  snap_angle: 0.25
+  min_volume_fraction: 0.25
+bodies:
+  - name: bowl_a
+    shape: {type: bowl, radius: 0.1, thickness: 0.015}
+    mesh_size: 0.015
+    material: clay
+    position: [-0.1, 0, 0.14]
+    orientation: {axis: [1, 0, 0], angle_deg: 20}
+    velocity: [4, 0, 0]
+  - name: bowl_b
+    shape: {type: bowl, radius: 0.1, thickness: 0.015}
+    mesh_size: 0.015
+    material: clay
+    position: [0.112, 0.015, 0.15]
+    orientation: {axis: [1, 0, 0], angle_deg: -30}
+    velocity: [-3.5, 0, 0]
+contact: {self: never}    # see the header
+obstacles:
+  - type: plane
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+    friction: 0.4
+render:
+  resolution: [640, 360]
+  spp: 4
+  camera: {position: [0.15, -0.6, 0.3], look_at: [0, 0, 0.1], fov_deg: 40}
+  bodies:
+    bowl_a: {color: [0.62, 0.30, 0.16], roughness: 0.5}
+    bowl_b: {color: [0.45, 0.47, 0.5], roughness: 0.6}
