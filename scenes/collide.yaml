@@ -10,26 +10,28 @@
 # Tried first: a clay block (6 cm cube, edge first) against the bowl at 4 m/s each: the
 # bowl's rim broke, the block bounced off intact; a bowl's rim against the other's
 # outer wall (tipped 60 degrees about y): only the rim-struck bowl broke.
-# Departures, as in wall.yaml and glass_slab.yaml:
-#  - contact self: never (fragments of one bowl do not collide with each other; the two
-#    bowls still do). With self: auto the second try above stopped at t = 0.01193 s
-#    (step 8950, automatic dt 2.78e-7 s): "runaway energy: total 328.5 J against
-#    13.24 J at the start (scale 11.53 J)"; with self: never it ran to the end.
-#  - the step is fixed at 1e-6 s (0.3 of the initial bound, 3.28e-6 s): the automatic
-#    one followed the slivers of remeshing down to 3.45e-7 s (318,337 steps, 3 min 20 s
-#    for 0.12 s); at 1e-6 s the energy falls at every frame.
-# Measured (2026-12-15, the shared 2-core machine, load average 3.8-3.9):
-#   fracture run scenes/collide.yaml --no-render --profile
-#  - elements 3832 -> 4144, nodes 1330 -> 1950; 150,000 steps; 193 node splits, 538
-#    declined, 260 pinched nodes separated.
+# Departures:
+#  - the step is fixed at 1e-6 s (0.3 of the initial bound, 3.28e-6 s). With the
+#    automatic step the second try above (self contact on, as here) stopped at
+#    t = 0.01193 s (step 8950, dt 2.78e-7 s): "runaway energy: total 328.5 J against
+#    13.24 J at the start (scale 11.53 J)"; with self: never it ran to 0.12 s, but the
+#    step followed the slivers of remeshing down to 3.45e-7 s (318,337 steps, 3 min 20 s).
+#    At 1e-6 s this scene runs to the end with the energy falling at every frame, with
+#    self contact on (kept: fragments of one bowl do not pass through each other) or off
+#    (19 fragments, 115 s).
+# Measured (2026-12-15, the shared 2-core machine, load average 3.9-4.3):
+#   fracture run scenes/collide.yaml --no-render
+#  - elements 3832 -> 4176, nodes 1330 -> 2030; 150,000 steps; 203 node splits, 306
+#    pinched nodes separated.
 #  - sequence: the rims meet within 5 ms (kinetic energy 11.53 -> 8.88 J); first splits
-#    between 5 and 10 ms; 5 fragments at 15 ms, 14 at 25 ms, 17 at 30 ms; the pieces
+#    between 5 and 10 ms; 6 fragments at 15 ms, 11 at 25 ms, 14 at 30 ms; the pieces
 #    fly apart and reach the floor from about 0.125 s.
-#  - end (0.15 s): 19 fragments, 11 over 1% of the two bowls' volume. bowl_a: 13 pieces,
-#    9 over 1% of its volume (39.8, 34.4, 6.3, 5.6, 4.0, 3.4, 3.4, 1.6, 1.0%); bowl_b:
-#    6 pieces, 4 large (50.3, 18.2, 16.0, 15.5%).
-#  - total energy 13.18 -> 5.09 J, falling at every frame; no stability stop.
-#  - wall time 115 s with --no-render, 120 s rendered (30 frames, 640x360, 4 spp).
+#  - end (0.15 s): 19 fragments, 13 over 1% of the two bowls' volume. bowl_a: 12 pieces,
+#    9 over 1% of its volume (34.1, 26.6, 14.9, 6.3, 4.4, 3.7, 3.4, 3.3, 2.6%); bowl_b:
+#    7 pieces, 4 large (53.8, 16.2, 15.1, 13.4%) and a 1.4% chip.
+#  - total energy 13.18 -> 5.56 J, falling at every frame; no stability stop.
+#  - wall time 134 s with --no-render, 149 s rendered (30 frames, 640x360, 4 spp); the
+#    two runs end in the same state hash.
 name: collide
 duration: 0.15
 frame_rate: 200
@@ -62,7 +64,7 @@ bodies:
     position: [0.112, 0.015, 0.15]
     orientation: {axis: [1, 0, 0], angle_deg: -30}
     velocity: [-3.5, 0, 0]
-contact: {self: never}    # see the header
+contact: {self: auto}     # fragments collide with each other (the default); see the header
 obstacles:
   - type: plane
     point: [0, 0, 0]
