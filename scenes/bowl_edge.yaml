@@ -27,6 +27,13 @@
 #  - total energy 8.91 -> 2.84 J; it rose once, by 0.33 J (kinetic +0.44 J), between
 #    40 and 45 ms while fragments separated (14 -> 15), then fell again; no stability stop.
 #  - wall time 48 s with --no-render, 44 s rendered (20 frames, 640x360, 4 spp).
+# Fragment-fragment contact (contact.self: auto, the default) is the likely source of the
+# 0.33 J rise, and is fragile here: with the step fixed at 5e-7 s (less than half this
+# run's) the run stops at t = 0.01035 s, just after the first 49 splits: "runaway energy:
+# total 33.84 J against 8.907 J at the start (scale 8.01 J)"; at that step with self:
+# never it runs stably (checked to 0.03 s), and at the automatic step with self: never the
+# energy falls at every frame (15 fragments, 7 over 1%). Kept self: auto, so the pieces
+# collide with each other; the fault is in collide/, reported, not fixed in the scene.
 name: bowl_edge
 duration: 0.1
 frame_rate: 200
