@@ -55,8 +55,9 @@ ANALOGUES = [
     (r"bowl.*4", "Bowl #4"),
     (r"bowl.*3", "Bowl #3"),
     (r"bowl.*2", "Bowl #2"),
+    (r"bowl_edge", "Comparison bowl"),
     (r"bowl", "Bowl #1"),
-    (r"wall.*2", "Wall #2"),
+    (r"wall.*(2|heavy)", "Wall #2"),
     (r"wall", "Wall #1"),
     (r"glass", "Glass slab"),
     (r"the_?end", '"The End"'),
@@ -123,7 +124,9 @@ def run_scene(fracture, scene, out, render, frames, threads):
     cmd = [fracture]
     if threads:
         cmd += ["--threads", str(threads)]
-    cmd += ["run", scene, "-o", out, "-q"]
+    # --check-mesh: the mesh invariants are checked after every frame (cheap beside the
+    # steps of a frame), so a table row is also a run that kept them.
+    cmd += ["run", scene, "-o", out, "-q", "--check-mesh"]
     if not render:
         cmd.append("--no-render")
     if frames is not None:

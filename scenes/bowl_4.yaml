@@ -4,6 +4,9 @@
 # Elasticity, density and toughness are Table 1's; viscosity is 100x less than Table 1's
 # (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box; snapping
 # angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
+# With a hundredth of the viscosity the clay is springy: the bowl and its pieces bounce
+# about 0.2 m (a floor damping of 1.0 instead of 0.5 bounced bowl_3 about as high and
+# still broke it in 3 pieces over 1%), so the camera is wide.
 # Measured (fracture run --no-render, 2 cores at load 4 to 7, 2026-12-15): it shatters:
 # 74 fragments, 29 of them over 1% of the bowl (the largest 9.5%); 1916 -> 2606
 # elements; 160,220 steps (9.2e-7 s after the first splits), 203 s.
@@ -42,6 +45,6 @@ obstacles:
 render:
   resolution: [640, 360]
   spp: 4
-  camera: {position: [0.35, -0.45, 0.3], look_at: [0, 0, 0.04], fov_deg: 40}
+  camera: {position: [0.6, -0.8, 0.45], look_at: [0, 0, 0.08], fov_deg: 40}  # wide: the pieces bounce
   bodies:
     bowl: {color: [0.62, 0.30, 0.16], roughness: 0.5}

@@ -12,15 +12,16 @@
 # - the step is fixed at 5e-7 s: the automatic one follows the smallest element the
 #   remeshing makes and fell to 1.7e-7 s within 6 ms (at toughness 300);
 # - snapping scaled to the mesh (snap_distance 8 mm, paper 5 mm; snap_angle 0.3 rad,
-#   paper 0.1; min_volume_fraction 0.3), fragment-fragment contact off (self: never).
-# Not yet the paper's look: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
-# glass) the slab sags like a stiff sheet before the weight punches through, and the
-# cracked pieces stay joined at nodes (5 fragments at the end: chips under the weight).
-# Measured (this machine, 2 loaded cores): 1620 -> 4699 elements, 574 -> 4394 nodes,
-# 50,000 steps, 5 fragments (140 pieces apart but for single nodes, smaller near the
-# impact); 129 s with --no-render, 128 s rendered.
+#   paper 0.1; min_volume_fraction 0.3), fragment-fragment contact off (self: never):
+#   with it the run stopped for runaway energy at 0.9 ms, at this step and at 3.9e-7 s.
+# Not the paper's stiffness: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
+# glass) the slab bends visibly before the weight punches through.
+# Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1620 -> 2433
+# elements, 574 -> 1995 nodes, 80,000 steps; crushed under the weight, radial cracks
+# across the rest: 150 fragments, 6 over 1% of the slab (the largest 41%), smaller near
+# the impact (bench/scene_checks.py); 39 s with --no-render, 49 s rendered.
 name: glass_slab
-duration: 0.025
+duration: 0.04
 frame_rate: 800
 integrator:
   method: symplectic_euler

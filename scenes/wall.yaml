@@ -9,11 +9,12 @@
 # fell from 4.3e-6 s to 1.7e-7 s within 0.03 s (too slow for this machine), so the
 # step is fixed at 1.2e-6 s (0.28 of the initial bound; a 0.05 s test ran stably);
 # snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
-# 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers; fragment-fragment
-# contact is off (self: never), as with it the energy ran away at t = 9.4 ms.
-# Measured (this machine, 2 loaded cores): 1253 -> 3372 elements, 422 -> 2709 nodes,
-# 83,340 steps, 2 fragments (one a chip; 52 pieces apart but for single nodes);
-# 124 s with --no-render, 137 s rendered (640x360, 4 spp).
+# 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Fragment contact is on
+# (an earlier build, before contact allowances, ran away at 9.4 ms with it).
+# Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 1838
+# elements, 422 -> 1426 nodes, 83,340 steps; the wall stands with a network of cracks
+# around the ball and a broken-out patch: 70 fragments, 13 over 1% of the wall (largest
+# 30%); 124 s with --no-render (71% of it fragment contact), 128 s rendered (640x360).
 name: wall
 duration: 0.1
 frame_rate: 150
@@ -32,7 +33,6 @@ fracture:
   snap_distance: 0.05
   snap_angle: 0.3
   min_volume_fraction: 0.3
-contact: {self: never}
 bodies:
   - name: wall
     shape: {type: box, size: [2.0, 0.25, 1.2]}

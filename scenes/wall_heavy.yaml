@@ -6,13 +6,14 @@
 # Departures, as in wall.yaml: the step is fixed at 1.2e-6 s (the automatic one
 # follows the remeshing's smallest element down 25x), snapping scaled to the coarse
 # mesh (snap_distance 0.05 m, paper 5 mm; snap_angle 0.3 rad, paper 0.1;
-# min_volume_fraction 0.3), fragment-fragment contact off (self: never).
+# min_volume_fraction 0.3); fragment contact on, as in wall.yaml.
 # The fixed step is marginal here: the same scene at duration 0.12 s, 125 frames/s
 # (frame ends cut steps short, so the steps differ) stopped at t = 16.5 ms with an
-# inverted element; this one runs to its end.
-# Measured (this machine, 2 loaded cores): 1253 -> 4586 elements, 422 -> 4928 nodes,
-# 83,340 steps, 1 fragment: the shards hang together at single nodes (257 pieces apart
-# but for single nodes, bench/scene_checks.py); 177 s with --no-render, 196 s rendered.
+# inverted element (an earlier build); this one runs to its end.
+# Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
+# elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
+# 1% of the wall (largest 19%); 169 s with --no-render (81% of it fragment contact),
+# 188 s rendered.
 name: wall_heavy
 duration: 0.1
 frame_rate: 150
@@ -31,7 +32,6 @@ fracture:
   snap_distance: 0.05
   snap_angle: 0.3
   min_volume_fraction: 0.3
-contact: {self: never}
 bodies:
   - name: wall
     shape: {type: box, size: [2.0, 0.25, 1.2]}
