@@ -357,8 +357,10 @@ TEST(Checkpoint, WhateverSigkillLeavesIsCompleteOrTemporaryAndResumes) {
     const pid_t pid = spawn({"run", "-q", "--resolution", "48x32", "--spp", "1", "--checkpoint-every", "1", scene,
                              "-o", out.string()},
                             dir / "err.txt");
+    // Up to 30 s for the file: under AddressSanitizer on a loaded machine the first
+    // checkpoint took over 3 s (the earlier limit), and the kill came before it.
     if (*points[i].waitFor)
-      for (int t = 0; t < 3000 && !fs::exists(out / points[i].waitFor); ++t) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      for (int t = 0; t < 30000 && !fs::exists(out / points[i].waitFor); ++t) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(points[i].delayMs));
     kill(pid, SIGKILL);
     waitExit(pid);
