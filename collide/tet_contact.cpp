@@ -260,7 +260,6 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   const auto t0 = Clock::now();
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(chunks);
-  std::vector<double> measured(pairs_.size(), 0.0);  // overlap volume per pair, for the allowances
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
@@ -272,12 +271,16 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const sim::TetMesh& mb = bb.mesh;
       const Tet a = worldCorners(ma, p.a.element);
       const Tet b = worldCorners(mb, p.b.element);
+      // The allowance shrinks to the overlap now (0 when apart); each pair is its own
+      // slot, so the parallel writes do not meet.
+      const double allowed = allowance_[i];
+      allowance_[i] = 0;
       const TetIntersection inter = intersectTets(a, b);
       if (inter.relation == TetRelation::Separated) continue;
       const TetOverlap o = overlapMoments(inter, a, b);
       if (!(o.volume > 0)) continue;
-      measured[i] = o.volume;
-      const double volume = o.volume - allowance_[i];  // penalised overlap
+      allowance_[i] = std::min(allowed, o.volume);
+      const double volume = o.volume - allowed;  // penalised overlap
       if (!(volume > 0)) continue;
       // The normal from the two bodies' surfaces; failing that (no surface face inside
       // the other tet, or opposite faces cancelling), from all faces.
@@ -313,9 +316,6 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       found[c].push_back({i, f, o.centroid, energy});
     }
   });
-
-  // Allowances shrink to the least overlap seen (0 once the pair is apart).
-  for (std::size_t i = 0; i < pairs_.size(); ++i) allowance_[i] = std::min(allowance_[i], measured[i]);
 
   // The gather, in pair order.
   bodyForce_.assign(bodies.size(), Vec3::Zero());

@@ -3,19 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "sim/union_find.hpp"
+
 namespace fracture::sim {
-
-namespace {
-
-int32_t findRoot(std::vector<int32_t>& parent, int32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];  // path halving
-    x = parent[x];
-  }
-  return x;
-}
-
-}  // namespace
 
 std::vector<Fragment> fragments(const TetMesh& mesh, std::vector<int32_t>* componentOf) {
   const std::size_t ne = mesh.elementCount(), nn = mesh.nodeCount();
@@ -23,10 +13,7 @@ std::vector<Fragment> fragments(const TetMesh& mesh, std::vector<int32_t>* compo
   std::vector<int32_t> parent(nn);
   std::iota(parent.begin(), parent.end(), 0);
   for (const Tet& t : mesh.elements)
-    for (int c = 1; c < 4; ++c) {
-      const int32_t a = findRoot(parent, t[0]), b = findRoot(parent, t[c]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+    for (int c = 1; c < 4; ++c) unite(parent, t[0], t[c]);
   // Number components in order of first appearance over elements.
   std::vector<int32_t> label(nn, -1);
   std::vector<Fragment> out;

@@ -4,17 +4,11 @@
 #include <numeric>
 #include <queue>
 
+#include "sim/union_find.hpp"
+
 namespace fracture::sim {
 
 namespace {
-
-int32_t findRoot(std::vector<int32_t>& parent, int32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 // The node's elements (ascending) and a group label per element, groups numbered in
 // order of their lowest element. Returns the number of groups.
@@ -31,9 +25,7 @@ int labelStar(const TetMesh& mesh, int32_t node, std::vector<int32_t>& star, std
       const Tet& b = mesh.elements[star[j]];
       int shared = 0;
       for (int32_t u : a) shared += std::count(b.begin(), b.end(), u) > 0;
-      if (shared < 3) continue;  // a face is three shared nodes, the node among them
-      const int32_t ra = findRoot(parent, i), rb = findRoot(parent, j);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      if (shared >= 3) unite(parent, i, j);  // a face: three shared nodes, the node among them
     }
   label.assign(d, -1);
   std::vector<int32_t> groupOfRoot(d, -1);
@@ -103,12 +95,8 @@ PinchSeparation separatePinchedNodes(TetMesh& mesh, const Material& material, st
       out.touchedElements.push_back(e);
     }
     mesh.updateIncidence(changed, oldNodes);  // `changed` is ascending: star is
-    // Lumped masses (eq. 25) of the node and its copies, in incidence order.
-    for (int32_t v : massNodes) {
-      double sum = 0.0;
-      for (int32_t k = mesh.incidenceStart[v]; k < mesh.incidenceStart[v + 1]; ++k)
-        sum += material.density * mesh.volume[mesh.incidence[k] / 4] / 4.0;
-      mesh.mass[v] = sum;
+    for (int32_t v : massNodes) {  // the node and its copies
+      mesh.mass[v] = mesh.lumpedMass(v, material.density);
       out.touchedNodes.push_back(v);
     }
     // A neighbour that shared only an edge through this node with another group is

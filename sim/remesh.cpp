@@ -318,13 +318,7 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
     for (int32_t v : mesh.elements[e]) out.touchedNodes.push_back(v);
   std::sort(out.touchedNodes.begin(), out.touchedNodes.end());
   out.touchedNodes.erase(std::unique(out.touchedNodes.begin(), out.touchedNodes.end()), out.touchedNodes.end());
-  // Lumped masses (eq. 25), summed in incidence (element) order like recomputeMasses().
-  for (int32_t v : out.touchedNodes) {
-    double sum = 0.0;
-    for (int32_t k = mesh.incidenceStart[v]; k < mesh.incidenceStart[v + 1]; ++k)
-      sum += m.density * mesh.volume[mesh.incidence[k] / 4] / 4.0;
-    mesh.mass[v] = sum;
-  }
+  for (int32_t v : out.touchedNodes) mesh.mass[v] = mesh.lumpedMass(v, m.density);
   out.nodePlus = node_;
   out.nodeMinus = minus;
 }

@@ -117,6 +117,13 @@ void TetMesh::recomputeMasses(double density) {
     for (int32_t n : elements[e]) mass[n] += density * volume[e] / 4.0;
 }
 
+double TetMesh::lumpedMass(int32_t node, double density) const {
+  double sum = 0.0;
+  for (int32_t k = incidenceStart[node]; k < incidenceStart[node + 1]; ++k)
+    sum += density * volume[incidence[k] / 4] / 4.0;
+  return sum;
+}
+
 void TetMesh::buildIncidence() {
   // Callers may have edited elements directly: caches must rebuild, not update.
   ++version;

@@ -82,6 +82,9 @@ struct TetMesh {
   // and originalFaces from the current boundary.
   void initialize(const Material& m);
   void recomputeMasses(double density);
+  // One node's lumped mass (eq. 25: rho vol / 4 from each of its elements), summed in
+  // incidence (element) order like recomputeMasses(), for nodes a local change touched.
+  double lumpedMass(int32_t node, double density) const;
   void buildIncidence();
   // The same result as buildIncidence() after the elements in `changed` (sorted,
   // unique: every element whose nodes differ from the last incidence build, including

@@ -282,10 +282,11 @@ TEST(TetContact, OverlapPresentWhenFragmentsFormIsAllowedAndShrinks) {
   step();
   const double full = pushOnRight();
   // Flat faces: the overlap grows linearly with depth, so 1 mm past the allowance and
-  // 1 mm in from contact give the same penalty (2%: the pairs' patches and normals at
-  // the block's edges differ a little between the two states).
+  // 1 mm in from contact give the same penalty (0.07% apart observed, 514 N: the
+  // pairs' patches and normals at the block's edges differ a little between the two
+  // states; 0.5% allows for that, far below the 100% an unallowed overlap adds).
   EXPECT_GT(full, 0.0);
-  EXPECT_NEAR(full, pressed, 0.02 * full);
+  EXPECT_NEAR(full, pressed, 0.005 * full);
 }
 
 }  // namespace

@@ -15,6 +15,14 @@ namespace {
 
 Material pinchMaterial() { return testing::testMaterial(1e7, 0.25, 1000, 1.0); }
 
+testing::GridSpec jitteredCube(int n, double jitter, unsigned seed) {
+  testing::GridSpec g;
+  g.nx = g.ny = g.nz = n;
+  g.jitter = jitter;
+  g.seed = seed;
+  return g;
+}
+
 // Two unit tets on opposite sides of the origin sharing their first `shared` corners
 // (the origin, then the x and y axis points): they touch at a vertex (1), along an
 // edge (2) or across a face (3).
@@ -37,11 +45,7 @@ TetMesh twoTets(int shared, const Material& m) {
 
 TEST(PinchedNodes, EveryNodeOfAMeshedBlockHasOneFaceConnectedStar) {
   const Material m = pinchMaterial();
-  testing::GridSpec g;
-  g.nx = g.ny = g.nz = 4;
-  g.jitter = 0.2;
-  g.seed = 3;
-  const TetMesh mesh = testing::buildGridMesh(g, m);
+  const TetMesh mesh = testing::buildGridMesh(jitteredCube(4, 0.2, 3), m);
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) ASSERT_EQ(starGroups(mesh, int32_t(n)), 1) << "node " << n;
 }
 
@@ -79,10 +83,7 @@ TEST(PinchedNodes, TetsMeetingAtAVertexOrAnEdgeSeparateAndAFaceDoesNot) {
 // (48 fragments) and the invariants.
 TEST(PinchedNodes, SeparationAfterACutLeavesNoPinchedNodeAndKeepsTheInvariants) {
   const Material m = pinchMaterial();
-  testing::GridSpec g;
-  g.nx = g.ny = g.nz = 5;
-  g.jitter = 0.25;
-  g.seed = 11;
+  const testing::GridSpec g = jitteredCube(5, 0.25, 11);
   TetMesh mesh = testing::buildGridMesh(g, m);
   const MeshReference ref = referenceOf(mesh, m.density);
   double zMid = 0;
