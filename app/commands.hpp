@@ -19,6 +19,7 @@ struct RunOptions {
   int spp = 0;
   std::string backend;
   bool video = false;      // encode frames to an MP4 with ffmpeg when it is installed
+  double videoFps = 30;    // frames per second of video (the simulation's own rate gives real time)
   bool profile = false;    // print the per-stage time table at the end
   int checkpointEvery = 0; // write DIR/checkpoint.bin every this many frames (0: only on interrupt)
   std::string resume;      // a run's output folder: go on from its checkpoint

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
   runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
   runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
+  runCmd->add_option("--video-fps", run.videoFps,
+                     "frames per second of video (default 30; the scene's frame_rate plays in real time)")
+      ->check(CLI::Range(0.01, 1000.0));
   runCmd->add_option("--checkpoint-every", run.checkpointEvery,
                      "write the whole state to <output>/checkpoint.bin every N frames (and on SIGINT/SIGTERM)")
       ->check(CLI::PositiveNumber);

@@ -17,6 +17,7 @@
 #include "app/run_guard.hpp"
 #include "app/run_log.hpp"
 #include "app/stage_profile.hpp"
+#include "app/subprocess.hpp"
 #include "app/scene.hpp"
 #include "app/world_builder.hpp"
 #include "sim/error.hpp"
@@ -40,18 +41,35 @@ sim::FractureStage* fractureStage(sim::World& w) {
   return nullptr;
 }
 
-void encodeVideo(const std::string& dir, double frameRate, bool quiet) {
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+// The frames as an H.264 video at `videoRate` frames per second of video (ffmpeg run
+// from an argument list: any path works, none can inject a command). A simulation at
+// more frames per second than that plays in slow motion; the factor is printed.
+void encodeVideo(const std::string& dir, double frameRate, double videoRate, bool quiet) {
+  if (!findProgram("ffmpeg")) {
     std::cerr << "fracture: --video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in " << dir
               << "\n";
     return;
   }
   const std::string out = (std::filesystem::path(dir) / "video.mp4").string();
-  const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(frameRate) + " -i '" + dir +
-                          "/frame_%05d.png' -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" +
-                          out + "'";
-  if (std::system(cmd.c_str()) != 0) throw Error(ErrorKind::Output, out + ": ffmpeg failed to encode the frames");
-  if (!quiet) std::cerr << "wrote " << out << "\n";
+  // ffmpeg reads `%` in an image-sequence pattern as a format: a folder name holding
+  // one is escaped as `%%`.
+  std::string pattern;
+  for (char c : (std::filesystem::path(dir) / "frame_").string()) pattern += c == '%' ? std::string("%%") : std::string(1, c);
+  pattern += "%05d.png";
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.9g", videoRate);
+  const ProgramResult r = runProgram({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", pattern,
+                                      "-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                      "-f", "mp4", out},
+                                     true);
+  if (r.exitCode != 0)
+    throw Error(ErrorKind::Output, out + ": ffmpeg failed to encode the frames" +
+                                       (r.output.empty() ? std::string() : ": " + r.output.substr(0, 400)));
+  if (!quiet) {
+    std::cerr << "wrote " << out << " at " << videoRate << " frames/s";
+    if (frameRate > videoRate * 1.0000001) std::cerr << " (slow motion: " << frameRate / videoRate << "x)";
+    std::cerr << "\n";
+  }
 }
 
 // A new run replaces the last one in its folder: stale frames past this run's end
@@ -294,7 +312,7 @@ int runCommand(const RunOptions& o) {
     printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
                  world.steps, elements, fracture ? &fracture->total() : nullptr);
   }
-  if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
+  if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.videoFps, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/scene.hpp"
 #include "app/study.hpp"
+#include "app/subprocess.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -86,14 +87,22 @@ std::string markdownOf(const Study& study, const std::vector<StableStep>& stable
   return s.str();
 }
 
+// A gnuplot single-quoted string: inside one, a quote is written twice and nothing
+// else is special, so any path or name (spaces, `%`, `"`, non-ASCII) goes in as it is.
+std::string gnuplotQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
 // A gnuplot script plotting error against seconds, one series per integrator and
 // quantity; data blocks are inlined so the script stands alone.
 std::string plotScript(const Study& study, const std::string& png) {
   std::ostringstream s;
   // noenhanced: names like symplectic_euler are text, not subscripts.
-  s << "set terminal pngcairo size 960,640 noenhanced\nset output '" << png << "'\nset logscale xy\n"
+  s << "set terminal pngcairo size 960,640 noenhanced\nset output " << gnuplotQuoted(png) << "\nset logscale xy\n"
     << "set xlabel 'wall-clock time of the stepping loop (s)'\nset ylabel 'relative error'\n"
-    << "set title 'fracture study: " << study.scene << "'\nset key outside bottom center\nset grid\n";
+    << "set title " << gnuplotQuoted("fracture study: " + study.scene) << "\nset key outside bottom center\nset grid\n";
   std::vector<std::pair<std::string, std::string>> series;  // title, data
   for (const StudyRun& r : study.runs)
     for (std::size_t q = 0; q < r.result.quantities.size(); ++q) {
@@ -106,7 +115,7 @@ std::string plotScript(const Study& study, const std::string& png) {
   for (std::size_t i = 0; i < series.size(); ++i) s << "$d" << i << " << EOD\n" << series[i].second << "EOD\n";
   s << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i)
-    s << (i ? ", " : "") << "$d" << i << " with points pointsize 1.5 title '" << series[i].first << "'";
+    s << (i ? ", " : "") << "$d" << i << " with points pointsize 1.5 title " << gnuplotQuoted(series[i].first);
   if (series.empty()) s << "1 title 'no finite errors'";
   s << "\n";
   return s.str();
@@ -144,15 +153,16 @@ int studyCommand(const StudyOptions& o) {
   writeFileAtomically(csv, csvOf(study));
   writeFileAtomically(md, markdownOf(study, stable));
   std::cout << markdownOf(study, stable);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!findProgram("gnuplot")) {
     std::cerr << "fracture study: gnuplot is not installed (apt-get install gnuplot-nox): wrote " << csv << " and "
               << md << " but no plot\n";
     return 0;
   }
   const std::string png = (fs::path(dir) / "study.png").string(), gp = (fs::path(dir) / "study.gp").string();
   writeFileAtomically(gp, plotScript(study, png));
-  if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) != 0)
-    throw Error(ErrorKind::Output, png + ": gnuplot failed on " + gp);
+  if (const ProgramResult r = runProgram({"gnuplot", gp}, true); r.exitCode != 0)
+    throw Error(ErrorKind::Output, png + ": gnuplot failed on " + gp +
+                                       (r.output.empty() ? std::string() : ": " + r.output.substr(0, 400)));
   if (!o.quiet) std::cerr << "wrote " << csv << ", " << md << " and " << png << "\n";
   return 0;
 }

@@ -207,7 +207,11 @@ TEST(Checkpoint, SigintWritesACheckpointMidFrameAndItsResumeCommandMatches) {
   EXPECT_NE(slurp(dir / "cut" / "run.jsonl").find("\"exit_code\":6"), std::string::npos);
   // The printed command, two frames further than the checkpoint; the reference run stops there too.
   const int until = last + 2;
-  ASSERT_EQ(0, std::system((command + " -q --frames " + std::to_string(until)).c_str()));
+  // Run as printed, word by word (the test's paths hold no spaces), without a shell.
+  std::vector<std::string> words;
+  std::istringstream printed(command + " -q --frames " + std::to_string(until));
+  for (std::string w; printed >> w;) words.push_back(w);
+  ASSERT_EQ(0, fracture::app::runProgram(words).exitCode);
   ASSERT_EQ(0, runFracture("run -q --no-render " + scene + " --frames " + std::to_string(until) + " -o " +
                            (dir / "ref").string())
                    .exitCode);

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/run_fracture.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,7 +33,7 @@ obstacles:
   - type: plane
 )";
 
-int run(const std::string& args) { return std::system((std::string(FRACTURE_BINARY) + " " + args).c_str()); }
+int run(const std::string& args) { return fracture::test::runFracture(args).exitCode; }
 
 }  // namespace
 
@@ -58,8 +60,8 @@ TEST(RunCommand, WritesEveryFrameAndIsIdenticalForOneAndTwoThreads) {
   EXPECT_FALSE(fs::exists(dir / "t1" / "frame_00003.ply"));
   // The frames of the two runs compare equal with `fracture diff` (exit 0), a contact
   // sheet of them is written, and a two-view turntable of the scene.
-  EXPECT_EQ(0, run("diff " + (dir / "t1").string() + " " + (dir / "t2").string() + " > /dev/null"));
-  EXPECT_EQ(0, run("contact-sheet " + (dir / "t1").string() + " -n 3 2> /dev/null"));
+  EXPECT_EQ(0, run("diff " + (dir / "t1").string() + " " + (dir / "t2").string()));
+  EXPECT_EQ(0, run("contact-sheet " + (dir / "t1").string() + " -n 3"));
   EXPECT_TRUE(fs::exists(dir / "t1" / "contact_sheet.png"));
   EXPECT_EQ(0, run("turntable -q --views 2 --resolution 64x48 --spp 1 " + (dir / "drop.yaml").string() + " -o " +
                    (dir / "tt").string()));

@@ -9,7 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/run_fracture.hpp"
 
@@ -19,18 +21,21 @@ namespace {
 
 using fracture::test::CommandResult;
 
-// A /bin/sh command line; its exit code and everything it printed.
-CommandResult shell(const std::string& cmd) {
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+// `sh -c SCRIPT` with `args` as its positional parameters ($0, $1, ...): the script
+// is a fixed text that sets up limits, and every path reaches it as an argument, so
+// nothing is spliced into a command line.
+CommandResult shell(const std::string& script, std::vector<std::string> args) {
+  args.insert(args.begin(), {"sh", "-c", script});
+  const fracture::app::ProgramResult r = fracture::app::runProgram(args, true);
+  return {r.exitCode, r.output};
 }
-// The executable with `args`, after `prefix` (shell commands that set up limits).
+// The executable with `args` (split at spaces: the test's paths hold none), after
+// `prefix` (shell commands that set up limits, ending in `exec`).
 CommandResult runFracture(const std::string& args, const std::string& prefix = "") {
-  return shell(prefix + FRACTURE_BINARY + " " + args + " 2>&1");
+  std::vector<std::string> words{FRACTURE_BINARY};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) words.push_back(w);
+  return shell(prefix + " \"$0\" \"$@\"", words);
 }
 
 // A small box that renders nothing: PLY frames and run.jsonl are the outputs.
@@ -97,7 +102,7 @@ TEST(UnwritableOutput, WriteFailingMidRunIsReportedAndLeavesNoPartialFile) {
   // frames of this mesh are larger than that (the folder is listed on failure).
   const fs::path d = scratch("fsize");
   const auto r = runFracture("run -q --no-render " + (d / "scene.yaml").string() + " -o " + (d / "out").string(),
-                             "trap '' XFSZ; ulimit -f 16; exec ");
+                             "trap '' XFSZ; ulimit -f 16; exec");
   EXPECT_EQ(r.exitCode, 4) << r.output;
   EXPECT_TRUE(contains(r.output, "cannot write the file: File too large")) << r.output;
   EXPECT_EQ(temporaries(d / "out"), "");
@@ -107,13 +112,15 @@ TEST(UnwritableOutput, WriteFailingMidRunIsReportedAndLeavesNoPartialFile) {
 TEST(UnwritableOutput, FullDiskIsReportedAndLeavesNoPartialFile) {
   // A 16 KB tmpfs, mounted in a private mount namespace so it vanishes with the
   // shell; the shell lists the folder after the run, since nothing outside sees it.
-  if (std::system("unshare -m sh -c 'mount -t tmpfs -o size=16k tmpfs /mnt' 2>/dev/null") != 0)
+  if (fracture::app::runProgram({"unshare", "-m", "sh", "-c", "mount -t tmpfs -o size=16k tmpfs /mnt"}).exitCode != 0)
     GTEST_SKIP() << "cannot mount a tmpfs here (needs root with CAP_SYS_ADMIN)";
   const fs::path d = scratch("full");
-  const std::string cmd = "unshare -m sh -c 'mount -t tmpfs -o size=16k tmpfs /mnt && " + std::string(FRACTURE_BINARY) +
-                          " run -q --no-render " + (d / "scene.yaml").string() +
-                          " -o /mnt/out; rc=$?; echo; echo listing:; ls -a /mnt/out; exit $rc' 2>&1";
-  const CommandResult r = shell(cmd);
+  const fracture::app::ProgramResult r = fracture::app::runProgram(
+      {"unshare", "-m", "sh", "-c",
+       "mount -t tmpfs -o size=16k tmpfs /mnt && \"$0\" run -q --no-render \"$1\" -o /mnt/out; rc=$?; echo; "
+       "echo listing:; ls -a /mnt/out; exit $rc",
+       FRACTURE_BINARY, (d / "scene.yaml").string()},
+      true);
   EXPECT_EQ(r.exitCode, 4) << r.output;
   EXPECT_TRUE(contains(r.output, "No space left on device")) << r.output;
   const std::string listing = r.output.substr(r.output.find("listing:"));

@@ -1,11 +1,12 @@
 #pragma once
-// Runs the real `fracture` executable with arguments; returns its exit code and
-// everything it printed (stdout and stderr together).
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+// Runs the real `fracture` executable with arguments, through no shell (an argument
+// list, app/subprocess); returns its exit code and everything it printed (stdout and
+// stderr together).
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "app/subprocess.hpp"
 
 namespace fracture::test {
 
@@ -14,14 +15,18 @@ struct CommandResult {
   std::string output;
 };
 
+inline CommandResult runFracture(std::vector<std::string> args) {
+  args.insert(args.begin(), FRACTURE_BINARY);
+  const app::ProgramResult r = app::runProgram(args, true);
+  return {r.exitCode, r.output};
+}
+
+// `args` split at spaces: for the tests' own temporary paths, which hold none.
 inline CommandResult runFracture(const std::string& args) {
-  const std::string cmd = std::string(FRACTURE_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  std::vector<std::string> words;
+  std::istringstream in(args);
+  for (std::string w; in >> w;) words.push_back(w);
+  return runFracture(std::move(words));
 }
 
 }  // namespace fracture::test
