@@ -73,6 +73,11 @@ add_subdirectory(collide)
 add_subdirectory(render)
 add_subdirectory(app)
 
+# `cmake --install build [--prefix DIR]`: the executable and the project's documents.
+include(GNUInstallDirs)
+install(TARGETS fracture RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(FRACTURE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -2,8 +2,11 @@
 #include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/render_overrides.hpp"
@@ -23,6 +26,47 @@ void addResolution(CLI::App* cmd, int& width, int& height) {
          "image size, e.g. 1280x720 (default: the scene's)");
 }
 
+// The edit distance between two words (insertions, deletions, substitutions).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// A first word that names no command gets a message saying so (with the nearest
+// command), not CLI11's "A subcommand is required". Empty when the word is a command
+// or there is none (CLI11 then reports as usual).
+std::string unknownCommandMessage(CLI::App& cli, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--threads") {
+      ++i;  // its value
+      continue;
+    }
+    if (word.empty() || word[0] == '-') continue;
+    std::string names, nearest;
+    std::size_t best = std::string::npos;
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) {
+      if (sub->check_name(word)) return "";
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      if (const std::size_t d = editDistance(word, sub->get_name()); d < best) best = d, nearest = sub->get_name();
+    }
+    std::string message = "unknown command '" + word + "'";
+    if (best <= 2) message += " (did you mean '" + nearest + "'?)";
+    return message + "; the commands are " + names + " (fracture --help)";
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,6 +74,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"fracture: brittle fracture after O'Brien and Hodgins (1999), from a scene file to frames"};
   cli.set_version_flag("--version", FRACTURE_VERSION);
   cli.require_subcommand(1);
+  cli.fallthrough();  // inherited by the subcommands: --threads may also follow the command
   int threads = 0;
   cli.add_option("--threads", threads, "worker threads (default: all cores); results are identical for any count")
       ->check(CLI::NonNegativeNumber);
@@ -108,6 +153,10 @@ int main(int argc, char** argv) {
   studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
   studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
 
+  if (const std::string unknown = unknownCommandMessage(cli, argc, argv); !unknown.empty()) {
+    std::cerr << "fracture: " << unknown << "\n";
+    return 2;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,8 +1,12 @@
 #include "app/progress.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <string>
 
 namespace fracture::app {
 
@@ -29,10 +33,18 @@ void Progress::update(int frame, double time, long long steps) {
   const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
   const double rate = elapsed > 0 ? steps / elapsed : 0;
   if (terminal_) {
-    const int width = 30, filled = int(fraction * width);
-    std::fprintf(stderr, "\r[%.*s%*s] frame %d/%d  t = %.4f/%.4g s  %.0f steps/s  ETA %s   ", filled,
-                 "##############################", width - filled, "", frame, totalFrames_, time, duration_, rate,
-                 formatSeconds(eta).c_str());
+    // The line fits the terminal's width as it is now (a resized window too), and is
+    // cleared before it is drawn, so it never wraps or leaves a longer line's tail.
+    winsize size{};
+    const int columns = ::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0 ? size.ws_col : 80;
+    char status[160];
+    std::snprintf(status, sizeof status, " frame %d/%d  t = %.4f/%.4g s  %.0f steps/s  ETA %s", frame, totalFrames_,
+                  time, duration_, rate, formatSeconds(eta).c_str());
+    const int room = columns - 1 - int(std::strlen(status));  // the last column stays empty: no wrap
+    const int width = std::clamp(room - 2, 0, 30), filled = int(fraction * width);
+    std::string line = width >= 5 ? "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "]" : "";
+    line = (line + status).substr(0, std::size_t(std::max(columns - 1, 0)));
+    std::fprintf(stderr, "\r\033[K%s", line.c_str());
     std::fflush(stderr);
     return;
   }

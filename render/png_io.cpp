@@ -92,7 +92,10 @@ bool decodePng(FILE* file, std::vector<uint8_t>& pixels, std::vector<png_bytep>&
     int count = 0;
     png_get_text(png, i, &texts, &count);
     for (int k = 0; k < count; ++k)
-      text.emplace_back(texts[k].key, std::string(texts[k].text ? texts[k].text : "", texts[k].text_length));
+      text.emplace_back(texts[k].key,
+                        std::string(texts[k].text ? texts[k].text : "",
+                                    texts[k].compression >= PNG_ITXT_COMPRESSION_NONE ? texts[k].itxt_length
+                                                                                        : texts[k].text_length));
   }
   png_destroy_read_struct(&png, &info, &endInfo);
   return true;
@@ -123,10 +126,17 @@ void writePng(const std::string& path, const Rgb8Image& image, const PngText& te
     const std::string& key = text[i].first;
     if (key.empty() || key.size() > 79) writeError(path, "text key '" + key + "' must have 1-79 characters");
     texts[i] = {};
-    texts[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    // tEXt holds Latin-1 only; text with any byte above 0x7f (the caller's strings are
+    // UTF-8) goes into an iTXt chunk, which is UTF-8 by definition (PNG spec 11.3.4.5).
+    const std::string& value = text[i].second;
+    const bool ascii = std::all_of(value.begin(), value.end(), [](char c) { return (unsigned char)c < 0x80; });
+    texts[i].compression = ascii ? PNG_TEXT_COMPRESSION_NONE : PNG_ITXT_COMPRESSION_NONE;
     texts[i].key = const_cast<char*>(key.c_str());
-    texts[i].text = const_cast<char*>(text[i].second.c_str());
-    texts[i].text_length = text[i].second.size();
+    texts[i].text = const_cast<char*>(value.c_str());
+    if (ascii)
+      texts[i].text_length = value.size();
+    else
+      texts[i].itxt_length = value.size();
   }
 
   const std::filesystem::path target(path);

@@ -18,3 +18,11 @@ fracture_test_folder(sim fracture_sim)
 fracture_test_folder(collide fracture_collide)
 fracture_test_folder(render fracture_render)
 fracture_test_folder(app fracture_app)
+
+# `cmake --install` puts a working executable in PREFIX/bin (into a folder of the build).
+add_test(NAME Install.PutsTheExecutableInBin
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${PROJECT_BINARY_DIR}/install-test)
+set_tests_properties(Install.PutsTheExecutableInBin PROPERTIES FIXTURES_SETUP installed)
+add_test(NAME Install.InstalledExecutableRuns COMMAND ${PROJECT_BINARY_DIR}/install-test/bin/fracture --version)
+set_tests_properties(Install.InstalledExecutableRuns PROPERTIES FIXTURES_REQUIRED installed
+  PASS_REGULAR_EXPRESSION "${PROJECT_VERSION}")

@@ -34,6 +34,22 @@ TEST(PngIo, RoundTripKeepsPixelsAndText) {
   EXPECT_EQ(back.text, text);
 }
 
+TEST(PngIo, NonAsciiTextGoesIntoUtf8ITxtChunks) {
+  const auto dir = testing::freshTempDir("png_itxt");
+  const std::string path = (dir / "f.png").string();
+  const std::string name = "Br\xC3\xBC" "che \xE7\xA0\xB4\xE8\xA3\x82";  // "Brüche 破裂" in UTF-8
+  writePng(path, gradient(4, 4), {{"Scene", name}, {"Frame", "0"}});
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One iTXt chunk (the UTF-8 name), one tEXt (the ASCII frame number), and the text
+  // comes back byte for byte.
+  EXPECT_NE(bytes.find("iTXtScene"), std::string::npos);
+  EXPECT_EQ(bytes.find("tEXtScene"), std::string::npos);
+  EXPECT_NE(bytes.find("tEXtFrame"), std::string::npos);
+  const PngText expected = {{"Scene", name}, {"Frame", "0"}};
+  EXPECT_EQ(readPng(path).text, expected);
+}
+
 TEST(PngIo, AtomicWriteLeavesNoTemporary) {
   const auto dir = testing::freshTempDir("png_atomic");
   const std::string path = (dir / "frame.png").string();
