@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(fracture VERSION 0.1.0 LANGUAGES CXX)
 
 # One build for the whole pipeline: sim (physics), collide (contact), render
-# (pictures), app (the `fracture` executable). See ../shared/DESIGN.md.
+# (pictures), app (the `fracture` executable). See docs/design.md.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

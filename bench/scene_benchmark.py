@@ -36,7 +36,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
-# ALGORITHM.md section 7 (Table 1): minutes per simulated second, min / max / average.
+# docs/method.md section 7 (Table 1): minutes per simulated second, min / max / average.
 TABLE1 = {
     "Glass slab": (75, 667, 273),
     "Wall #1": (75, 562, 399),

@@ -51,8 +51,8 @@ bool overlap(const Box& x, const Box& y) {
   return (x.lo.array() <= y.hi.array()).all() && (y.lo.array() <= x.hi.array()).all();
 }
 
-// A leaf of the FCL tree whose world box is set directly (STACK.md: the fast path; the
-// geometry is a placeholder FCL never looks at in a broad-phase-only query).
+// A leaf of the FCL tree whose world box is set directly (the fast path, docs/design.md,
+// Libraries; the geometry is a placeholder FCL never looks at in a broad-phase-only query).
 class ElementObject : public fcl::CollisionObjectd {
 public:
   ElementObject(const std::shared_ptr<fcl::CollisionGeometryd>& g, ElementRef ref)

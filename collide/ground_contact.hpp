@@ -1,6 +1,6 @@
 #pragma once
 // Contact with a rigid half-space (the ground) by the overlap-volume penalty of
-// ALGORITHM.md section 4, specialised to a plane: every element pushes out with
+// docs/method.md section 4, specialised to a plane: every element pushes out with
 // force k V along the plane normal, V the volume of the element below the plane,
 // applied at the centroid of that volume. Summed over a body this is k times the
 // body's volume below the plane, so it does not depend on the tessellation.

@@ -1,6 +1,6 @@
 #pragma once
 // The node-penetration penalty, the paper's cheaper alternative to overlap volumes
-// (O'Brien & Hodgins 1999, sec. 3.3; ALGORITHM.md sec. 4): a node inside another body's
+// (O'Brien & Hodgins 1999, sec. 3.3; docs/method.md sec. 4): a node inside another body's
 // tet is pushed out through the nearest face, and the reaction is spread over that tet's
 // nodes so that net force and moment are the negation of the node's.
 #include "collide/tet_geometry.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Overlap volume of two tetrahedra and the moments the penalty force needs
-// (O'Brien & Hodgins 1999, sec. 3.3; ALGORITHM.md sec. 4).
+// (O'Brien & Hodgins 1999, sec. 3.3; docs/method.md sec. 4).
 #include "collide/tet_intersection.hpp"
 
 namespace fracture::collide {

@@ -1,7 +1,7 @@
 #pragma once
 // Contact between the tetrahedra of deformable bodies, and between the fragments of one
 // body after fracture: the overlap-volume penalty of O'Brien & Hodgins 1999 sec. 3.3
-// (ALGORITHM.md sec. 4), with FCL pruning the pairs.
+// (docs/method.md sec. 4), with FCL pruning the pairs.
 //
 // Per step:
 //  - Only elements that reach the surface (original or crack) take part, those with a
@@ -66,7 +66,7 @@ struct TetContactSettings {
   /// splits, runaway at 0.024 s even at a third of the step), while elasticity at the
   /// front already keeps such faces from passing far through each other.
   enum class Self { Breakable, All, None } self = Self::Breakable;
-  /// The criterion (ALGORITHM.md sec. 4): OverlapVolume (the default, robust) or
+  /// The criterion (docs/method.md sec. 4): OverlapVolume (the default, robust) or
   /// NodePenetration, the paper's cheaper alternative (tet_node_contact.cpp): each surface
   /// node inside an element of the other side is pushed out through that element's
   /// nearest surface face with the pressure (k / 2) d over the node's area facing it

@@ -1,6 +1,6 @@
 #pragma once
 // Exact intersection of two tetrahedra by clipping (O'Brien & Hodgins 1999, sec. 3.3;
-// ALGORITHM.md sec. 4). Tet A, held as a polyhedron (vertex graph, every vertex of degree
+// docs/method.md sec. 4). Tet A, held as a polyhedron (vertex graph, every vertex of degree
 // three, as in Powell & Abel's r3d, J. Comput. Phys. 2015), is clipped by B's four
 // half-spaces. Each clip cuts A's faces Sutherland-Hodgman style and closes the hole
 // with a cap on B's plane: the caps are exactly B's faces clipped against A, and the cut

@@ -20,7 +20,7 @@ if(FRACTURE_WITH_EMBREE)
 endif()
 if(FRACTURE_WITH_OSMESA)
   # OSMesa exports the gl* entry points itself: never link libGL (glGetString would
-  # return NULL and nothing would render, see STACK.md).
+  # return NULL and nothing would render, see docs/design.md, Libraries).
   target_link_libraries(fracture_render PRIVATE PkgConfig::OSMESA)
   target_compile_definitions(fracture_render PUBLIC FRACTURE_HAVE_OSMESA)
 endif()

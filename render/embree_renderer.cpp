@@ -1,7 +1,7 @@
 // Embree 3 path tracer-lite: primary rays, soft sun shadows, sky occlusion, stratified
 // antialiasing. Rays travel in packets of 8 horizontally adjacent pixels (rtcIntersect8
-// / rtcOccluded8, about 3x faster than single rays here, see STACK.md); each packet
-// lane keeps its own per-pixel random numbers, so the image does not depend on tiling
+// / rtcOccluded8, about 3x faster than single rays here, docs/design.md, Libraries);
+// each packet lane keeps its own per-pixel random numbers, so the image does not depend on tiling
 // or thread count.
 //
 // Cost per frame: the BVH is rebuilt from scratch every call (the topology changes as

@@ -21,7 +21,7 @@ struct PngFile {
 
 struct PngWriteOptions {
   // zlib level 0-9. 3 is ~2x faster than the default 6 on 720p frames for ~10% more
-  // bytes (libpng at level 6 costs ~24 ms per 1280x720 frame, see STACK.md).
+  // bytes (libpng at level 6 costs ~24 ms per 1280x720 frame, see docs/design.md, Libraries).
   int compressionLevel = 3;
 };
 

@@ -1,4 +1,4 @@
-# sim: the physics. Depends on Eigen and TBB only (DESIGN.md).
+# sim: the physics. Depends on Eigen and TBB only (docs/design.md, Dependency rules).
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fracture_sim STATIC ${SIM_SOURCES})
 target_include_directories(fracture_sim PUBLIC ${PROJECT_SOURCE_DIR})

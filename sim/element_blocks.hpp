@@ -1,7 +1,7 @@
 #pragma once
 // The force pass's element data regrouped in blocks of kBlock elements, structure of
 // arrays within each block ([corner][axis][lane]), so the per-element math runs on
-// contiguous lanes and the compiler vectorizes it (ALGORITHM.md sec. 2; the
+// contiguous lanes and the compiler vectorizes it (docs/method.md sec. 2; the
 // performance issue's blocked form). Rebuilt when TetMesh::version changes.
 #include <cstdint>
 #include <vector>

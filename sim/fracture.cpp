@@ -71,7 +71,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     if (s.principal[n].value > tau) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
   }
   if (candidates.empty()) return false;
-  // Deterministic order: largest eigenvalue first, node id breaking ties (ALGORITHM.md sec. 6).
+  // Deterministic order: largest eigenvalue first, node id breaking ties (docs/method.md sec. 6).
   std::sort(candidates.begin(), candidates.end(), [](const FractureCandidate& a, const FractureCandidate& b) {
     return a.value != b.value ? a.value > b.value : a.node < b.node;
   });

@@ -1,5 +1,5 @@
 #pragma once
-// The fracture stage run after every step (ALGORITHM.md section 5, paper sec. 4):
+// The fracture stage run after every step (docs/method.md section 5, paper sec. 4):
 // separation tensors of every node of every breakable body, the failure test
 // v+ > toughness, and a local remesh (remesh.hpp) at each failing node.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The explicit time integrators of ALGORITHM.md section 3.
+// The explicit time integrators of docs/method.md section 3.
 #include <string>
 #include <string_view>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic and viscous node forces of ALGORITHM.md section 2 (eqs. 24-27).
+// Elastic and viscous node forces of docs/method.md section 2 (eqs. 24-27).
 //
 // With Green strain E = (F^T F - I)/2, S = lambda tr(E) I + 2 mu E, strain rate
 // Edot = sym(F^T Fdot) and Sv = phi tr(Edot) I + 2 psi Edot, eq. 27 reads

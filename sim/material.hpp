@@ -1,5 +1,5 @@
 #pragma once
-// Isotropic material of ALGORITHM.md section 2 with Table 1's parameter names.
+// Isotropic material of docs/method.md section 2 with Table 1's parameter names.
 #include <limits>
 #include <string>
 

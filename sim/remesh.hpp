@@ -1,5 +1,5 @@
 #pragma once
-// Local remeshing at a failing node (ALGORITHM.md section 6, paper sec. 4.3), by edge
+// Local remeshing at a failing node (docs/method.md section 6, paper sec. 4.3), by edge
 // bisection then reassignment ("A way to implement it"):
 //  1. classify every vertex of the node's elements by signed distance to the fracture
 //     plane (world positions), snapping to the plane those closer than snapDistance, or

@@ -70,7 +70,7 @@ Mat3 outerOverNorm(const Vec3& a) {
 }
 
 Mat3 paperStress(const TetMesh& mesh, const Material& m, std::size_t e) {
-  // sigma = 2 (S + Sv): the paper's strain has no 1/2 (ALGORITHM.md sec. 2).
+  // sigma = 2 (S + Sv): the paper's strain has no 1/2 (docs/method.md sec. 2).
   return 2.0 * secondPiolaStress(deformationGradient(mesh, e), deformationRate(mesh, e), m);
 }
 

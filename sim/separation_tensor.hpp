@@ -1,5 +1,5 @@
 #pragma once
-// The separation tensor of ALGORITHM.md section 5 (paper sec. 4.1-4.2, eqs. 28-32).
+// The separation tensor of docs/method.md section 5 (paper sec. 4.1-4.2, eqs. 28-32).
 //
 // Per element, the paper's stress sigma = 2 (S + Sv) (doubled-strain convention, see
 // internal_force.hpp) is split by its eigen-decomposition into a tensile part

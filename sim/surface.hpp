@@ -1,6 +1,6 @@
 #pragma once
 // The boundary surface of a tetrahedral mesh: faces no other element shares, each
-// tagged as original surface or fracture surface (ALGORITHM.md sec. 6).
+// tagged as original surface or fracture surface (docs/method.md sec. 6).
 #include <array>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Linear tetrahedral mesh of one body as structure of arrays (ALGORITHM.md sec. 1).
+// Linear tetrahedral mesh of one body as structure of arrays (docs/method.md sec. 1).
 #include <Eigen/Dense>
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // The automatic time step: a CFL-type bound from the stiffest element mode, with
-// damping taken into account, for each integrator (ALGORITHM.md section 3).
+// damping taken into account, for each integrator (docs/method.md section 3).
 //
 // omega_max^2 <= max over elements of lambda_max(K_e) / (rho vol_e / 4), where K_e is
 // the element's linearized (rest) stiffness and rho vol/4 its lumped nodal mass: the

@@ -123,7 +123,7 @@ void World::advanceTo(double t) {
 void World::stepBy(double h) {
   computeForces(force_);
   if (integrator == Integrator::Taylor2) {
-    // Jerk j = M^-1 (df/dx . v + df/dv . a) (ALGORITHM.md sec. 3).
+    // Jerk j = M^-1 (df/dx . v + df/dv . a) (docs/method.md sec. 3).
     ScopedStage t(times, "jerk");
     resizeLike(bodies, accel_);
     resizeLike(bodies, jerkForce_);

@@ -1,6 +1,6 @@
 #pragma once
 // The simulated world: bodies, gravity, external forces and post-step stages, and the
-// explicit step of ALGORITHM.md section 3.
+// explicit step of docs/method.md section 3.
 #include <atomic>
 #include <memory>
 #include <vector>

@@ -1,4 +1,4 @@
-// Elastic and viscous forces (ALGORITHM.md sec. 2): gradient of the energy, rigid-motion
+// Elastic and viscous forces (docs/method.md sec. 2): gradient of the energy, rigid-motion
 // invariance, zero net force and moment.
 #include <gtest/gtest.h>
 

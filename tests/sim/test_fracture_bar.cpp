@@ -1,5 +1,5 @@
 // The fracture stage in a running World: bars and a notched plate pulled or pushed at
-// their ends (ALGORITHM.md sec. 5), on irregular meshes in arbitrary orientations.
+// their ends (docs/method.md sec. 5), on irregular meshes in arbitrary orientations.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 

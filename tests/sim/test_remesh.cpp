@@ -1,4 +1,4 @@
-// Local remeshing at a failing node (ALGORITHM.md sec. 6): locality, exactness of the
+// Local remeshing at a failing node (docs/method.md sec. 6): locality, exactness of the
 // bisection, snapping and the sliver guard, and the mesh invariants after many cuts.
 #include <gtest/gtest.h>
 

@@ -14,7 +14,7 @@ TEST(TimeStep, SymplecticEulerUndampedBoundIsTwoOverOmega) {
 }
 
 TEST(TimeStep, SymplecticEulerDampedBoundMatchesClosedForm) {
-  const double w = 1000, z = 0.7;  // 2 (sqrt(1 + z^2) - z) / w (ALGORITHM.md sec. 3)
+  const double w = 1000, z = 0.7;  // 2 (sqrt(1 + z^2) - z) / w (docs/method.md sec. 3)
   EXPECT_NEAR(sim::oscillatorStableStep(sim::Integrator::SymplecticEuler, w, z),
               2 * (std::sqrt(1 + z * z) - z) / w, 1e-12);
 }
@@ -39,7 +39,7 @@ TEST(TimeStep, ForwardEulerWithStiffnessDampingStepsAtTheDampingTime) {
 
 TEST(TimeStep, ElementBoundExceedsCourantEstimate) {
   // The element eigenvalue bound must be at least as strict as the classic estimate
-  // c / h_alt for a regular-ish element: w_max >= 2 c / h_alt (ALGORITHM.md's single
+  // c / h_alt for a regular-ish element: w_max >= 2 c / h_alt (docs/method.md's single
   // element bound 0.51..0.87 h/c corresponds to w_max h / c in 2.3..3.9).
   const sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
   const sim::TetMesh m = test::boxMesh(1, 1, 1, sim::Vec3(0.1, 0.1, 0.1), mat);
