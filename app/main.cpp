@@ -26,6 +26,57 @@ void addResolution(CLI::App* cmd, int& width, int& height) {
          "image size, e.g. 1280x720 (default: the scene's)");
 }
 
+// idiff's single-dash long options (-fail 0.01) as this command line spells them
+// (--fail 0.01), so a script written for idiff runs `fracture diff` unchanged.
+// The index of the command word in argv (the first word that is neither an option
+// nor --threads' value), or argc when there is none.
+int commandIndex(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--threads")
+      ++i;  // its value
+    else if (!word.empty() && word[0] != '-')
+      return i;
+  }
+  return argc;
+}
+
+std::vector<std::string> idiffSpellings(int argc, char** argv) {
+  static const char* const kLong[] = {"-fail",     "-failpercent", "-hardfail", "-allowfailures",
+                                      "-warn",     "-warnpercent", "-hardwarn", "-scale"};
+  std::vector<std::string> args(argv, argv + argc);
+  const int command = commandIndex(argc, argv);
+  if (command == argc || args[command] != "diff") return args;
+  for (std::size_t i = command + 1; i < args.size(); ++i)
+    for (const char* name : kLong)
+      if (args[i] == name) args[i] = std::string("-") + name;
+  return args;
+}
+
+// A threshold: a number >= 0 (inf allowed); NaN and negatives are refused.
+const CLI::Validator kThreshold(
+    [](std::string& text) {
+      double v = 0;
+      try {
+        v = std::stod(text);
+      } catch (const std::exception&) {
+        return "must be a number, got '" + text + "'";
+      }
+      return v >= 0 ? std::string() : "must be a number >= 0, got '" + text + "'";
+    },
+    "NUMBER >= 0");
+// A percentage in [0, 100]; NaN is refused (CLI::Range lets it through).
+const CLI::Validator kPercent(
+    [](std::string& text) {
+      double v = -1;
+      try {
+        v = std::stod(text);
+      } catch (const std::exception&) {
+      }
+      return v >= 0 && v <= 100 ? std::string() : "must be a percentage from 0 to 100, got '" + text + "'";
+    },
+    "PERCENT");
+
 // The edit distance between two words (insertions, deletions, substitutions).
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -46,13 +97,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 // command), not CLI11's "A subcommand is required". Empty when the word is a command
 // or there is none (CLI11 then reports as usual).
 std::string unknownCommandMessage(CLI::App& cli, int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
+  if (const int i = commandIndex(argc, argv); i < argc) {
     const std::string word = argv[i];
-    if (word == "--threads") {
-      ++i;  // its value
-      continue;
-    }
-    if (word.empty() || word[0] == '-') continue;
     std::string names, nearest;
     std::size_t best = std::string::npos;
     for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) {
@@ -134,13 +180,26 @@ int main(int argc, char** argv) {
   CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
   diffCmd->add_option("a", diffA, "reference image or folder")->required();
   diffCmd->add_option("b", diffB, "image or folder to compare")->required();
-  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)");
-  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)");
-  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image");
-  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn");
-  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed");
-  diffCmd->add_option("--diff-folder", diff.diffFolder, "where amplified difference pictures go (default diff/)");
-  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (0: normalize)");
+  // Thresholds as idiff spells them (-fail, -failpercent, ...: see idiffSpellings) or
+  // with two dashes; a negative, NaN or over-100 value is refused (exit 2).
+  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)")
+      ->check(kThreshold);
+  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)")
+      ->check(kPercent);
+  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image")
+      ->check(kThreshold);
+  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn (default 1e-6)")
+      ->check(kThreshold);
+  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed (default 0)")
+      ->check(kPercent);
+  diffCmd->add_option("--hardwarn", diff.thresholds.hardWarn, "any channel error above this warns")
+      ->check(kThreshold);
+  diffCmd->add_option("--allowfailures", diff.thresholds.allowFailures, "this many pixels may fail by any amount");
+  diffCmd->add_option("-o,--diff-folder", diff.diffOutput,
+                      "write amplified difference pictures: the picture's path for two files, a folder for two "
+                      "folders (default: none)");
+  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (default 0: normalize)")
+      ->check(kThreshold);
 
   app::StudyOptions study;
   CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
@@ -157,8 +216,11 @@ int main(int argc, char** argv) {
     std::cerr << "fracture: " << unknown << "\n";
     return 2;
   }
+  std::vector<std::string> args = idiffSpellings(argc, argv);
+  std::vector<char*> argPointers;
+  for (std::string& a : args) argPointers.push_back(a.data());
   try {
-    cli.parse(argc, argv);
+    cli.parse(int(argPointers.size()), argPointers.data());
   } catch (const CLI::ParseError& e) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;

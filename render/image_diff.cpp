@@ -22,7 +22,8 @@ ImageDiffResult badInput(const std::string& a, const std::string& b, const std::
   return r;
 }
 
-void compareFiles(const std::string& a, const std::string& b, const std::string& diffName, const DiffOptions& options,
+// `picture`: where the amplified difference goes when the pair differs (empty: nowhere).
+void compareFiles(const std::string& a, const std::string& b, const std::string& picture, const DiffOptions& options,
                   DiffReport& report) {
   Rgb8Image imageA, imageB;
   try {
@@ -35,11 +36,12 @@ void compareFiles(const std::string& a, const std::string& b, const std::string&
   ImageDiffResult r = diffImages(imageA, imageB, options.thresholds);
   r.nameA = a;
   r.nameB = b;
-  const bool differs = r.status != ImageDiffResult::Status::Equal && r.status != ImageDiffResult::Status::BadInput;
-  if (differs && !options.diffFolder.empty()) {
+  using S = ImageDiffResult::Status;
+  const bool differs = r.status == S::Pass || r.status == S::Warn || r.status == S::Fail;
+  if (differs && !picture.empty()) {
     try {
-      fs::create_directories(options.diffFolder);
-      r.diffImagePath = (fs::path(options.diffFolder) / (diffName + "_diff.png")).string();
+      if (fs::path(picture).has_parent_path()) fs::create_directories(fs::path(picture).parent_path());
+      r.diffImagePath = picture;
       writePng(r.diffImagePath, diffPicture(imageA, imageB, options.diffScale),
                {{"Comment", "amplified |A - B|"}, {"A", a}, {"B", b}});
     } catch (const std::exception& e) {
@@ -72,41 +74,53 @@ const char* statusName(ImageDiffResult::Status status) {
 }
 
 ImageDiffResult diffImages(const Rgb8Image& a, const Rgb8Image& b, const DiffThresholds& t) {
+  ImageDiffResult r;  // names stay empty: diffPaths() fills in the file paths
+  // Images of different sizes are compared as idiff 2.4 compares them: over the union
+  // of the two, a pixel one of them lacks counting as black; the percentages are of
+  // A's pixel count.
+  r.width = std::max(a.width, b.width);
+  r.height = std::max(a.height, b.height);
   if (a.width != b.width || a.height != b.height) {
-    std::string why = "size mismatch: ";  // appended: GCC 12 -Wrestrict false positive on "lit" + string&&
+    std::string why = "sizes differ: ";  // appended: GCC 12 -Wrestrict false positive on "lit" + string&&
     why.append(std::to_string(a.width)).append("x").append(std::to_string(a.height)).append(" vs ");
     why.append(std::to_string(b.width)).append("x").append(std::to_string(b.height));
-    return badInput("A", "B", why);
+    r.error = why.append(", compared over both with missing pixels black (as idiff)");
   }
-  ImageDiffResult r;  // names stay empty: diffPaths() fills in the file paths
-  r.width = a.width;
-  r.height = a.height;
+  auto value = [](const Rgb8Image& image, int x, int y, int c) {
+    return x < image.width && y < image.height ? double(image.pixel(x, y)[c]) : 0.0;
+  };
   double sumSquares = 0.0;
-  const size_t pixels = size_t(a.width) * size_t(a.height);
-  for (size_t p = 0; p < pixels; ++p) {
-    double pixelMax = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const double e = std::abs(double(a.rgb[3 * p + c]) - double(b.rgb[3 * p + c])) / 255.0;
-      sumSquares += e * e;
-      pixelMax = std::max(pixelMax, e);
-      if (e > r.maxError) {
-        r.maxError = e;
-        r.maxX = int(p % size_t(a.width));
-        r.maxY = int(p / size_t(a.width));
-        r.maxChannel = c;
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      double pixelMax = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::abs(value(a, x, y, c) - value(b, x, y, c)) / 255.0;
+        sumSquares += e * e;
+        pixelMax = std::max(pixelMax, e);
+        if (e > r.maxError) {
+          r.maxError = e;
+          r.maxX = x;
+          r.maxY = y;
+          r.maxChannel = c;
+        }
       }
+      if (pixelMax > t.fail) ++r.pixelsOverFail;
+      if (pixelMax > t.warn) ++r.pixelsOverWarn;
     }
-    if (pixelMax > t.fail) ++r.pixelsOverFail;
-    if (pixelMax > t.warn) ++r.pixelsOverWarn;
-  }
-  r.rmse = pixels ? std::sqrt(sumSquares / double(3 * pixels)) : 0.0;
+  const size_t pixels = size_t(a.width) * size_t(a.height), compared = size_t(r.width) * size_t(r.height);
+  r.rmse = compared ? std::sqrt(sumSquares / double(3 * compared)) : 0.0;
   r.psnr = r.rmse > 0.0 ? 20.0 * std::log10(1.0 / r.rmse) : std::numeric_limits<double>::infinity();
   r.percentOverFail = pixels ? 100.0 * double(r.pixelsOverFail) / double(pixels) : 0.0;
   r.percentOverWarn = pixels ? 100.0 * double(r.pixelsOverWarn) / double(pixels) : 0.0;
   using S = ImageDiffResult::Status;
+  // idiff 2.4's decision, in its order and with its comparisons (counts against a
+  // percentage of the pixel count): within allowFailures passes outright, warnings
+  // included; then fail; then warn.
+  const double n = double(pixels);
   if (r.maxError == 0.0) r.status = S::Equal;
-  else if (r.percentOverFail > t.failPercent || r.maxError > t.hardFail) r.status = S::Fail;
-  else if (r.percentOverWarn > t.warnPercent) r.status = S::Warn;
+  else if (r.pixelsOverFail <= t.allowFailures) r.status = S::Pass;
+  else if (double(r.pixelsOverFail) > t.failPercent / 100.0 * n || r.maxError > t.hardFail) r.status = S::Fail;
+  else if (double(r.pixelsOverWarn) > t.warnPercent / 100.0 * n || r.maxError > t.hardWarn) r.status = S::Warn;
   else r.status = S::Pass;
   return r;
 }
@@ -137,7 +151,7 @@ DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const D
     return report;
   }
   if (!dirA) {
-    compareFiles(pathA, pathB, fs::path(pathB).stem().string(), options, report);
+    compareFiles(pathA, pathB, options.diffOutput, options, report);
     return report;
   }
   const std::set<std::string> namesA = pngNames(pathA), namesB = pngNames(pathB);
@@ -153,17 +167,29 @@ DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const D
       report.images.push_back(badInput(a, b, why));
     }
     else
-      compareFiles(a, b, fs::path(name).stem().string(), options, report);
+      compareFiles(a, b,
+                   options.diffOutput.empty()
+                       ? std::string()
+                       : (fs::path(options.diffOutput) / (fs::path(name).stem().string() + "_diff.png")).string(),
+                   options, report);
   }
   return report;
 }
 
+int diffExitCode(const ImageDiffResult& result) {
+  switch (result.status) {
+    case ImageDiffResult::Status::Equal:
+    case ImageDiffResult::Status::Pass: return 0;
+    case ImageDiffResult::Status::Warn: return 1;
+    case ImageDiffResult::Status::Fail: return 2;
+    case ImageDiffResult::Status::BadInput: return 4;
+  }
+  return 4;
+}
+
 int diffExitCode(const DiffReport& report) {
   int code = 0;
-  for (const auto& r : report.images) {
-    if (r.status == ImageDiffResult::Status::BadInput) return 2;
-    if (r.status == ImageDiffResult::Status::Fail) code = 1;
-  }
+  for (const auto& r : report.images) code = std::max(code, diffExitCode(r));
   return code;
 }
 

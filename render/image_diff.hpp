@@ -2,9 +2,15 @@
 // Image and frame-sequence comparison with the semantics of OpenImageIO's idiff:
 //   a pixel "fails" when any channel differs by more than `fail` (in [0,1] units),
 //   an image fails when more than `failPercent` % of its pixels fail, or when any
-//   channel differs by more than `hardFail`; the same for warn / warnPercent.
-// Exit codes (diffExitCode / printDiffReport): 0 equal or within thresholds (warnings
-// included), 1 any image failed, 2 bad input (missing file, unreadable, size mismatch).
+//   channel differs by more than `hardFail`; it warns likewise with warn, warnPercent
+//   and hardWarn. Identical images always pass, and so does an image with no more
+//   than `allowFailures` failing pixels (warnings then are not counted: idiff 2.4).
+//   Images of different sizes are compared over their union, missing pixels black,
+//   as idiff 2.4 does (so they fail or warn; idiff's code 3 is for channel counts,
+//   and every image here is RGB).
+// Exit codes (diffExitCode / printDiffReport) are idiff's: 0 pass, 1 warning,
+// 2 failure, 4 file error (missing, unreadable, a frame on one side only); for
+// folders, the largest over the frames.
 
 #include "render/image.hpp"
 
@@ -21,13 +27,16 @@ struct DiffThresholds {
   double hardFail = std::numeric_limits<double>::infinity();  // any channel above this fails the image
   double warn = 1e-6;         // per-channel error for a pixel to warn
   double warnPercent = 0.0;
+  double hardWarn = std::numeric_limits<double>::infinity();  // any channel above this warns
+  size_t allowFailures = 0;   // this many failing pixels pass, by any amount
 };
 
 struct DiffOptions {
   DiffThresholds thresholds;
-  // Folder for amplified difference pictures (<name>_diff.png) of every pair that
-  // differs; created when needed. Empty: no pictures.
-  std::string diffFolder = "diff";
+  // Where amplified difference pictures go, of every pair that differs: for two files
+  // the picture's own path, for two folders a folder (<frame>_diff.png in it, created
+  // when needed). Empty (the default): no pictures.
+  std::string diffOutput;
   // Multiplier on |A - B| for the picture; 0 = scale so the largest error is white.
   double diffScale = 0.0;
 };
@@ -51,7 +60,7 @@ struct DiffReport {
   std::vector<ImageDiffResult> images;
 };
 
-// Compare two in-memory images (a size mismatch gives Status::BadInput).
+// Compare two in-memory images.
 ImageDiffResult diffImages(const Rgb8Image& a, const Rgb8Image& b, const DiffThresholds& thresholds);
 
 // Amplified |A - B| as a picture (scale 0 = normalize to the largest error).
@@ -61,7 +70,8 @@ Rgb8Image diffPicture(const Rgb8Image& a, const Rgb8Image& b, double scale);
 // present on one side only is BadInput). Writes diff pictures per options.
 DiffReport diffPaths(const std::string& pathA, const std::string& pathB, const DiffOptions& options = {});
 
-// 0, 1 or 2 as described at the top of this file.
+// idiff's exit code for one result, and the largest over a report (above).
+int diffExitCode(const ImageDiffResult& result);
 int diffExitCode(const DiffReport& report);
 
 // Human-readable lines per image and a summary; returns diffExitCode(report).

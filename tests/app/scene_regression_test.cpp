@@ -87,5 +87,6 @@ TEST(SceneRegression, TearSmallMatchesItsRecordedStateAndLastFrame) {
   const auto diff = fracture::render::diffImages(actual, expected, t);
   EXPECT_NE(diff.status, fracture::render::ImageDiffResult::Status::Fail) << "last frame differs from " << golden;
   EXPECT_NE(diff.status, fracture::render::ImageDiffResult::Status::BadInput);
+  EXPECT_TRUE(actual.width == expected.width && actual.height == expected.height) << "size differs from " << golden;
   fs::remove_all(dir);
 }

@@ -54,7 +54,7 @@ void checkGolden(Backend backend) {
   }
   const Rgb8Image expected = readPng(testing::goldenPath(name)).image;
   const ImageDiffResult result = diffImages(actual, expected, goldenThresholds());
-  if (result.status == ImageDiffResult::Status::Fail || result.status == ImageDiffResult::Status::BadInput) {
+  if (diffExitCode(result) >= 2) {  // a failure or bad input
     const auto out = std::filesystem::temp_directory_path() / ("actual_" + name);
     writePng(out.string(), actual);
     std::cerr << "golden mismatch; actual frame written to " << out << "\n";
@@ -62,6 +62,8 @@ void checkGolden(Backend backend) {
   EXPECT_NE(result.status, ImageDiffResult::Status::Fail)
       << "max error " << result.maxError << ", " << result.percentOverFail << "% of pixels over 0.02";
   EXPECT_NE(result.status, ImageDiffResult::Status::BadInput) << result.error;
+  EXPECT_EQ(result.width, expected.width) << "size differs from the golden image";
+  EXPECT_EQ(result.height, expected.height);
 }
 
 TEST(GoldenEmbree, BoxOnFloorMatchesReference) { checkGolden(Backend::Embree); }
@@ -84,11 +86,12 @@ TEST(GoldenEmbree, OnePixelChangeIsCaught) {
                                 std::abs(255 - 2 * int(reference.pixel(48, 36)[2]))});
   ASSERT_GT(largest / 255.0, 0.3) << "test pixel is too close to mid-grey to invert visibly";
   EXPECT_EQ(diffImages(changed, reference, goldenThresholds()).status, ImageDiffResult::Status::Fail);
-  // And a 1-code change of one pixel is reported as a warning, not silently equal.
+  // And a 1-code change of one pixel, under the fail threshold, passes (idiff 2.4: no
+  // failing pixel, no warning counted) but is reported as a difference, not as equal.
   Rgb8Image nudged = reference;
   nudged.pixel(10, 10)[1] = uint8_t(nudged.pixel(10, 10)[1] < 255 ? nudged.pixel(10, 10)[1] + 1 : 254);
   const ImageDiffResult nudge = diffImages(nudged, reference, goldenThresholds());
-  EXPECT_EQ(nudge.status, ImageDiffResult::Status::Warn);
+  EXPECT_EQ(nudge.status, ImageDiffResult::Status::Pass);
   EXPECT_NEAR(nudge.maxError, 1.0 / 255.0, 1e-12);  // exactly one code, [0,1] units
 }
 
