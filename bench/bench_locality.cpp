@@ -9,7 +9,7 @@
 #include <numeric>
 #include <random>
 
-#include "app/meshing.hpp"
+#include "app/mesh_io/meshing.hpp"
 #include "sim/internal_force.hpp"
 #include "sim/mesh_order.hpp"
 #include "support/box_mesh.hpp"

@@ -3,7 +3,7 @@
 // Morton (Z-order) curve of their positions, elements along the same curve of their
 // centroids, so elements that share nodes sit close in memory: the force pass's gathers
 // of node positions and the per-node gathers of element corners then mostly hit cache.
-// Applied once, before TetMesh::initialize (app/world_builder.cpp). The order is a pure
+// Applied once, before TetMesh::initialize (app/run/world_builder.cpp). The order is a pure
 // function of the positions and the input order (ties keep it), so runs stay
 // deterministic for any thread count; it changes the summation order relative to the
 // mesher's numbering, hence the last bits of results.

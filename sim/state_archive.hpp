@@ -1,5 +1,5 @@
 #pragma once
-// A flat binary archive of simulation state for checkpoints (app/checkpoint.hpp): what a
+// A flat binary archive of simulation state for checkpoints (app/run/checkpoint.hpp): what a
 // class writes with StateWriter it reads back in the same order with StateReader. Plain
 // bytes in this machine's layout: a checkpoint is only ever read by the build that wrote
 // it (the checkpoint header carries the build's identity), so no byte order or padding

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "app/probe_run.hpp"
-#include "app/scene.hpp"
-#include "app/study.hpp"
+#include "app/study/probe_run.hpp"
+#include "app/scene/scene.hpp"
+#include "app/study/study.hpp"
 
 using namespace fracture;
 

@@ -17,9 +17,9 @@
 #include <sstream>
 #include <thread>
 
-#include "app/checkpoint.hpp"
-#include "app/scene.hpp"
-#include "app/world_builder.hpp"
+#include "app/run/checkpoint.hpp"
+#include "app/scene/scene.hpp"
+#include "app/run/world_builder.hpp"
 #include "render/png_io.hpp"
 #include "sim/state_archive.hpp"
 #include "support/run_fracture.hpp"

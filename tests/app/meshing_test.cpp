@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/meshing.hpp"
-#include "app/tet_file.hpp"
+#include "app/mesh_io/meshing.hpp"
+#include "app/mesh_io/tet_file.hpp"
 #include "sim/error.hpp"
 
 using namespace fracture;

@@ -1,15 +1,15 @@
-// The scene's obstacles list and contact section (app/obstacle_loader.hpp): every key
+// The scene's obstacles list and contact section (app/scene/obstacle_loader.hpp): every key
 // lands in the typed spec, and mistakes are reported with file:line:column, the key,
 // what was expected and what was found.
-#include "app/obstacle_loader.hpp"
+#include "app/scene/obstacle_loader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "app/scene.hpp"
-#include "app/world_builder.hpp"
+#include "app/scene/scene.hpp"
+#include "app/run/world_builder.hpp"
 #include "sim/error.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "app/scene.hpp"
+#include "app/scene/scene.hpp"
 #include "sim/error.hpp"
 
 namespace fs = std::filesystem;

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/scene.hpp"
-#include "app/world_builder.hpp"
+#include "app/scene/scene.hpp"
+#include "app/run/world_builder.hpp"
 #include "sim/error.hpp"
 
 using namespace fracture;

@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "app/meshing.hpp"
-#include "app/scene.hpp"
-#include "app/tet_file.hpp"
+#include "app/mesh_io/meshing.hpp"
+#include "app/scene/scene.hpp"
+#include "app/mesh_io/tet_file.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::fuzz {

@@ -1,0 +1,39 @@
+#include <cmath>
+
+#include "app/cli/commands.hpp"
+#include "app/scene/scene.hpp"
+#include "app/run/world_builder.hpp"
+#include "sim/time_step.hpp"
+
+namespace fracture::app {
+
+int checkCommand(const std::string& path, std::ostream& out) {
+  const Scene scene = loadScene(path);
+  BuildReport report;
+  const sim::World world = buildWorld(scene, &report);
+  out << "scene " << scene.name << " (" << path << "): ok\n";
+  out << "  duration " << scene.duration << " s at " << scene.frameRate << " frames/s: " << scene.frameCount()
+      << " frames to " << scene.output << "\n";
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+    const auto& body = world.bodies[b];
+    const auto& m = body.material;
+    out << "  body " << body.name << ": " << body.mesh.nodeCount() << " nodes, " << body.mesh.elementCount()
+        << " elements, volume " << body.mesh.totalVolume() << " m^3, mass " << body.mesh.totalMass() << " kg, "
+        << report.fixedNodes[b] << " fixed nodes\n";
+    out << "    material " << m.name << ": E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
+        << ", c = " << m.dilatationalWaveSpeed() << " m/s, toughness "
+        << (m.breakable() ? std::to_string(m.toughness) : std::string("infinite (unbreakable)")) << "\n";
+  }
+  const sim::StepBound bound = world.stableStepBound();
+  const double dt = world.timeStep();
+  out << "  integrator " << sim::integratorName(world.integrator) << ": stable step bound " << bound.step
+      << " s (omega_max " << bound.omegaMax << " 1/s), step " << dt << " s"
+      << (scene.timeStep > 0 ? " (requested)" : " (automatic)") << "\n";
+  if (scene.timeStep > 0 && dt > bound.step)
+    out << "  warning: the requested step exceeds the stable bound; the run will likely stop as unstable\n";
+  out << "  about " << std::llround(scene.duration / dt) << " steps\n";
+  for (const auto& ext : world.externalForces) out << "  external force: " << ext->name() << "\n";
+  return 0;
+}
+
+}  // namespace fracture::app

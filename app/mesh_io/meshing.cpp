@@ -1,0 +1,220 @@
+#include "app/mesh_io/meshing.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "app/mesh_io/surface_file.hpp"
+#include "app/mesh_io/tet_file.hpp"
+#include "sim/error.hpp"
+
+namespace fracture::app {
+
+namespace {
+
+using DimTags = std::vector<std::pair<int, int>>;
+
+// gmsh is a process-wide singleton: initialize once, silence its terminal output.
+void ensureGmsh() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.NumThreads", 1);  // deterministic meshes
+  });
+}
+
+std::string gmshError(const std::string& what) {
+  std::string err;
+  gmsh::logger::getLastError(err);
+  return what + (err.empty() ? std::string() : ": " + err);
+}
+
+void place(const DimTags& dt, const Placement& p) {
+  const Eigen::AngleAxisd aa(p.orientation);
+  if (aa.angle() != 0)
+    gmsh::model::occ::rotate(dt, 0, 0, 0, aa.axis().x(), aa.axis().y(), aa.axis().z(), aa.angle());
+  if (p.position.norm() != 0) gmsh::model::occ::translate(dt, p.position.x(), p.position.y(), p.position.z());
+}
+
+DimTags buildOcc(const Shape& s) {
+  namespace occ = gmsh::model::occ;
+  DimTags out;
+  switch (s.type) {
+    case Shape::Type::Box:
+      out = {{3, occ::addBox(-s.size.x() / 2, -s.size.y() / 2, -s.size.z() / 2, s.size.x(), s.size.y(), s.size.z())}};
+      break;
+    case Shape::Type::Sphere: out = {{3, occ::addSphere(0, 0, 0, s.radius)}}; break;
+    case Shape::Type::Cylinder: out = {{3, occ::addCylinder(0, 0, -s.height / 2, 0, 0, s.height, s.radius)}}; break;
+    case Shape::Type::Bowl: {
+      // A hollow hemisphere opening upward: rim in the plane z = 0, bottom at z = -radius.
+      const int outer = occ::addSphere(0, 0, 0, s.radius);
+      const int inner = occ::addSphere(0, 0, 0, s.radius - s.thickness);
+      const double r = 2 * s.radius;
+      const int lid = occ::addBox(-r, -r, 0, 2 * r, 2 * r, r);
+      std::vector<std::vector<std::pair<int, int>>> map;
+      DimTags shell;
+      occ::cut({{3, outer}}, {{3, inner}, {3, lid}}, shell, map);
+      out = shell;
+      break;
+    }
+    case Shape::Type::Union:
+    case Shape::Type::Difference:
+    case Shape::Type::Intersection: {
+      DimTags base = buildOcc(s.children[0]), tools;
+      for (std::size_t i = 1; i < s.children.size(); ++i) {
+        const DimTags t = buildOcc(s.children[i]);
+        tools.insert(tools.end(), t.begin(), t.end());
+      }
+      std::vector<DimTags> map;
+      if (s.type == Shape::Type::Union) occ::fuse(base, tools, out, map);
+      if (s.type == Shape::Type::Difference) occ::cut(base, tools, out, map);
+      if (s.type == Shape::Type::Intersection) occ::intersect(base, tools, out, map);
+      break;
+    }
+    default: throw inputError(s.where + ": a mesh file cannot be a CSG operand (not there yet)");
+  }
+  place(out, s.placement);
+  return out;
+}
+
+// Surface triangles as a discrete gmsh surface, reclassified into a volume.
+void buildFromSurface(const Shape& s) {
+  const TriangleSurface surf = readSurfaceFile(s.path, s.scale);
+  requireClosedSurface(surf, s.path);
+  const int tag = gmsh::model::addDiscreteEntity(2);
+  std::vector<std::size_t> nodeTags(surf.vertices.size());
+  std::vector<double> coords;
+  for (std::size_t i = 0; i < surf.vertices.size(); ++i) {
+    const Vec3 v = s.placement.orientation * surf.vertices[i] + s.placement.position;
+    nodeTags[i] = i + 1;
+    coords.insert(coords.end(), {v.x(), v.y(), v.z()});
+  }
+  gmsh::model::mesh::addNodes(2, tag, nodeTags, coords);
+  std::vector<std::size_t> tri;
+  for (const auto& t : surf.triangles)
+    for (int k = 0; k < 3; ++k) tri.push_back(static_cast<std::size_t>(t[k]) + 1);
+  gmsh::model::mesh::addElementsByType(tag, 2, {}, tri);
+  // Split the surface into patches at sharp edges (40 degrees) so gmsh can remesh it.
+  gmsh::model::mesh::classifySurfaces(40 * M_PI / 180, true, false, M_PI);
+  gmsh::model::mesh::createGeometry();
+  DimTags surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  std::vector<int> tags;
+  for (const auto& d : surfaces) tags.push_back(d.second);
+  const int loop = gmsh::model::geo::addSurfaceLoop(tags);
+  gmsh::model::geo::addVolume({loop});
+  gmsh::model::geo::synchronize();
+}
+
+}  // namespace
+
+RawTetMesh meshShape(const Shape& shape, double meshSize) {
+  if (shape.type == Shape::Type::TetFile) {
+    RawTetMesh m = readTetFile(shape.path, shape.scale);
+    for (Vec3& x : m.nodes) x = shape.placement.orientation * x + shape.placement.position;
+    validateTetMesh(m, shape.path);
+    return m;
+  }
+  static std::mutex gmshMutex;
+  std::lock_guard<std::mutex> lock(gmshMutex);
+  ensureGmsh();
+  gmsh::clear();
+  gmsh::model::add("body");
+  RawTetMesh out;
+  try {
+    if (shape.type == Shape::Type::SurfaceFile) {
+      buildFromSurface(shape);
+    } else {
+      buildOcc(shape);
+      gmsh::model::occ::synchronize();
+    }
+    gmsh::option::setNumber("Mesh.MeshSizeMax", meshSize);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.2 * meshSize);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+    gmsh::model::mesh::generate(3);
+  } catch (const Error&) {
+    throw;
+  } catch (...) {
+    throw inputError(shape.where + ": " + gmshError("gmsh could not mesh this shape (a self-intersecting or open "
+                                                    "surface, or a CSG result with no volume)"));
+  }
+  std::vector<std::size_t> elementTags, nodeTags;
+  gmsh::model::mesh::getElementsByType(4, elementTags, nodeTags);
+  if (elementTags.empty())
+    throw inputError(shape.where + ": " + gmshError("gmsh produced no tetrahedra for this shape (is it closed and "
+                                                    "larger than mesh_size?)"));
+  std::vector<std::size_t> allTags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(allTags, coords, param, -1, -1, true, false);
+  std::map<std::size_t, Vec3> position;
+  for (std::size_t i = 0; i < allTags.size(); ++i)
+    position[allTags[i]] = Vec3(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
+  std::map<std::size_t, int32_t> index;
+  for (std::size_t t : nodeTags) index.emplace(t, 0);
+  for (auto& [tag, i] : index) {
+    i = static_cast<int32_t>(out.nodes.size());
+    out.nodes.push_back(position.at(tag));
+  }
+  for (std::size_t e = 0; e < elementTags.size(); ++e)
+    out.elements.push_back({index[nodeTags[4 * e]], index[nodeTags[4 * e + 1]], index[nodeTags[4 * e + 2]],
+                            index[nodeTags[4 * e + 3]]});
+  gmsh::clear();
+  validateTetMesh(out, shape.where);
+  return out;
+}
+
+void validateTetMesh(RawTetMesh& m, const std::string& source) {
+  const std::size_t nn = m.nodes.size();
+  for (std::size_t e = 0; e < m.elements.size(); ++e)
+    for (int32_t n : m.elements[e])
+      if (n < 0 || static_cast<std::size_t>(n) >= nn)
+        throw inputError(source + ": element " + std::to_string(e + 1) + " refers to node " + std::to_string(n + 1) +
+                         ", but the mesh has " + std::to_string(nn) + " nodes");
+  std::size_t negative = 0;
+  std::vector<double> vol(m.elements.size());
+  for (std::size_t e = 0; e < m.elements.size(); ++e) {
+    const auto& t = m.elements[e];
+    const Vec3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]], &d = m.nodes[t[3]];
+    vol[e] = sim::signedVolume(a, b, c, d);
+    double edge = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) edge = std::max(edge, (m.nodes[t[i]] - m.nodes[t[j]]).norm());
+    // Finite coordinates can still overflow here (a file's 0.1 m at scale: 1e300).
+    if (!std::isfinite(vol[e]) || !std::isfinite(edge))
+      throw inputError(source + ": element " + std::to_string(e + 1) +
+                       " is too large to compute with (its volume or edge length overflows; check the scale)");
+    // A regular tet has V = L^3 / (6 sqrt 2) ~ 0.118 L^3; below 1e-6 of that it is a
+    // sliver whose beta (eq. 16) is too ill-conditioned to simulate.
+    if (!(std::abs(vol[e]) > 1e-6 * 0.118 * edge * edge * edge))
+      throw inputError(source + ": element " + std::to_string(e + 1) + " is degenerate (volume " +
+                       std::to_string(vol[e]) + " m^3 for longest edge " + std::to_string(edge) + " m)");
+    if (vol[e] < 0) ++negative;
+  }
+  if (negative == m.elements.size()) {
+    for (auto& t : m.elements) std::swap(t[2], t[3]);
+  } else if (negative > 0) {
+    for (std::size_t e = 0; e < m.elements.size(); ++e)
+      if (vol[e] < 0)
+        throw inputError(source + ": element " + std::to_string(e + 1) +
+                         " is inverted (negative volume where the rest of the mesh is positive)");
+  }
+  // Drop nodes no element uses (mesh files often carry geometry points).
+  std::vector<int32_t> remap(nn, -1);
+  std::vector<Vec3> kept;
+  for (auto& t : m.elements)
+    for (int32_t& n : t) {
+      if (remap[n] < 0) {
+        remap[n] = static_cast<int32_t>(kept.size());
+        kept.push_back(m.nodes[n]);
+      }
+      n = remap[n];
+    }
+  m.nodes = std::move(kept);
+  if (m.elements.empty()) throw inputError(source + ": the mesh has no tetrahedra");
+}
+
+}  // namespace fracture::app

@@ -1,0 +1,90 @@
+#include "app/run/frame_renderer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "render/png_io.hpp"
+#include "sim/error.hpp"
+
+namespace fracture::app {
+
+std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces) {
+  std::vector<render::SurfaceMesh> out;
+  for (std::size_t b = 0; b < surfaces.size(); ++b) {
+    render::SurfaceMesh m;
+    m.positions = surfaces[b].vertices;
+    m.triangles = surfaces[b].triangles;
+    m.tags.reserve(m.triangles.size());
+    for (uint8_t f : surfaces[b].fracture) m.tags.push_back(f ? render::SurfaceTag::Fracture : render::SurfaceTag::Outer);
+    m.material = static_cast<int>(b);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+FrameRenderer::FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto)
+    : sceneName_(scene.name), settings_(std::move(settings)), cameraAuto_(cameraAuto) {
+  // Body materials in body order: a scene override, else the default outer look.
+  settings_.bodyMaterials.clear();
+  for (const BodySpec& b : scene.bodies) {
+    const auto it = scene.render.bodyMaterials.find(b.name);
+    settings_.bodyMaterials.push_back(it != scene.render.bodyMaterials.end() ? it->second : settings_.tagMaterials[0]);
+  }
+  // The floor is drawn at the first upward-facing ground plane; none, no floor.
+  settings_.ground.enabled = false;
+  for (const ObstacleSpec& o : scene.obstacles)
+    if (o.type == ObstacleSpec::Type::Plane && o.ground.normal.z() > 0.999) {
+      settings_.ground.enabled = scene.render.settings.ground.enabled;
+      settings_.ground.height = static_cast<float>(o.ground.offset / o.ground.normal.z());
+      break;
+    }
+  try {
+    renderer_ = render::makeRenderer(settings_.backend);
+  } catch (const std::exception& e) {
+    throw Error(ErrorKind::Input, std::string("cannot start the renderer: ") + e.what());
+  }
+}
+
+void FrameRenderer::frameCamera(const std::vector<render::SurfaceMesh>& meshes) {
+  render::Bounds bounds = render::computeBounds(meshes);
+  if (bounds.empty()) return;
+  if (settings_.ground.enabled) {
+    // Include the floor under the bodies so the landing is in view.
+    bounds.extend(Eigen::Vector3f(bounds.min.x(), bounds.min.y(), settings_.ground.height));
+    bounds.extend(Eigen::Vector3f(bounds.max.x(), bounds.max.y(), settings_.ground.height));
+  }
+  settings_.camera = render::defaultCamera(bounds, settings_.width, settings_.height, settings_.camera.verticalFovDegrees);
+  settings_.camera.mode = render::CameraSettings::Mode::Manual;
+  cameraFixed_ = true;
+}
+
+render::Rgb8Image FrameRenderer::renderImage(const std::vector<render::SurfaceMesh>& meshes) {
+  if (cameraAuto_ && !cameraFixed_) frameCamera(meshes);
+  try {
+    return render::toSrgb8(renderer_->render(meshes, settings_));
+  } catch (const std::exception& e) {
+    throw Error(ErrorKind::Output, std::string("rendering failed: ") + e.what());
+  }
+}
+
+FrameRenderer::Seconds FrameRenderer::renderFrame(const std::vector<BodySurface>& surfaces,
+                                  const std::vector<render::SurfaceMesh>& obstacles, int frame, double time,
+                                  const std::string& path) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
+  meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
+  const render::Rgb8Image image = renderImage(meshes);
+  const auto rendered = std::chrono::steady_clock::now();
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6f", time);
+  try {
+    render::writePng(path, image, {{"Scene", sceneName_}, {"Frame", std::to_string(frame)}, {"Time", t}});
+  } catch (const std::exception& e) {
+    throw Error(ErrorKind::Output, e.what());
+  }
+  return {std::chrono::duration<double>(rendered - start).count(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - rendered).count()};
+}
+
+}  // namespace fracture::app

@@ -1,0 +1,42 @@
+#pragma once
+// Renders the world's surfaces to PNG frames in the run's process: one renderer made
+// once and reused, the camera fixed from the first frame (so the view does not chase
+// flying debris), the ground drawn where the scene's ground plane is.
+#include <memory>
+#include <string>
+
+#include "app/run/frame_surface.hpp"
+#include "app/scene/scene.hpp"
+#include "render/camera.hpp"
+#include "render/renderer.hpp"
+
+namespace fracture::app {
+
+// The run's surfaces as the renderer's meshes: crack faces tagged Fracture, each body
+// its own material slot.
+std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces);
+
+class FrameRenderer {
+public:
+  FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto);
+  // Renders and writes `path` atomically with scene, frame and time in text chunks.
+  // Returns the seconds spent rendering (with the surface conversion) and writing the PNG.
+  // `obstacles` are drawn as they are (tagged Obstacle).
+  struct Seconds {
+    double render = 0, png = 0;
+  };
+  Seconds renderFrame(const std::vector<BodySurface>& surfaces, const std::vector<render::SurfaceMesh>& obstacles,
+                     int frame, double time, const std::string& path);
+  render::Rgb8Image renderImage(const std::vector<render::SurfaceMesh>& meshes);
+  const render::RenderSettings& settings() const { return settings_; }
+  // Frames the camera on these meshes (and the ground beneath them).
+  void frameCamera(const std::vector<render::SurfaceMesh>& meshes);
+
+private:
+  std::string sceneName_;
+  render::RenderSettings settings_;
+  bool cameraAuto_, cameraFixed_ = false;
+  std::unique_ptr<render::Renderer> renderer_;
+};
+
+}  // namespace fracture::app

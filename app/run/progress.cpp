@@ -1,0 +1,52 @@
+#include "app/run/progress.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace fracture::app {
+
+std::string formatSeconds(double s) {
+  char b[32];
+  if (s < 60)
+    std::snprintf(b, sizeof b, "%.0fs", s);
+  else if (s < 3600)
+    std::snprintf(b, sizeof b, "%dm%02ds", int(s / 60), int(s) % 60);
+  else
+    std::snprintf(b, sizeof b, "%dh%02dm", int(s / 3600), int(s / 60) % 60);
+  return b;
+}
+
+Progress::Progress(int totalFrames, double duration, bool quiet)
+    : totalFrames_(totalFrames), duration_(duration), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()), lastPrint_(start_) {}
+
+void Progress::update(int frame, double time, long long steps) {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double fraction = totalFrames_ > 0 ? double(frame) / totalFrames_ : 1.0;
+  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+  const double rate = elapsed > 0 ? steps / elapsed : 0;
+  if (terminal_) {
+    const int width = 30, filled = int(fraction * width);
+    std::fprintf(stderr, "\r[%.*s%*s] frame %d/%d  t = %.4f/%.4g s  %.0f steps/s  ETA %s   ", filled,
+                 "##############################", width - filled, "", frame, totalFrames_, time, duration_, rate,
+                 formatSeconds(eta).c_str());
+    std::fflush(stderr);
+    return;
+  }
+  const int decile = int(fraction * 10);
+  if (decile > lastDecile_ || std::chrono::duration<double>(now - lastPrint_).count() >= 10 || frame == totalFrames_) {
+    std::fprintf(stderr, "frame %d/%d  t = %.4f s  %lld steps  %.0f steps/s  elapsed %s  ETA %s\n", frame,
+                 totalFrames_, time, steps, rate, formatSeconds(elapsed).c_str(), formatSeconds(eta).c_str());
+    lastDecile_ = decile;
+    lastPrint_ = now;
+  }
+}
+
+void Progress::finish() {
+  if (!quiet_ && terminal_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace fracture::app

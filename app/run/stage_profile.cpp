@@ -1,0 +1,109 @@
+#include "app/run/stage_profile.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "collide/tet_contact.hpp"
+
+namespace fracture::app {
+
+namespace {
+
+const collide::TetContact* tetContact(const sim::World& world) {
+  for (const auto& f : world.externalForces)
+    if (const auto* c = dynamic_cast<const collide::TetContact*>(f.get())) return c;
+  return nullptr;
+}
+
+struct Row {
+  const char* key;
+  const char* label;
+};
+// Pipeline order; names the issue asks the profile for (forces, fracture test,
+// remeshing, broad phase, narrow phase, integration, surface extraction, rendering, PNG).
+constexpr Row kRows[] = {
+    {"forces", "forces (elastic + viscous + gravity)"},
+    {"jerk", "jerk (Taylor scheme)"},
+    {"contact:ground", "ground contact"},
+    {"contact:tet_contact", "body-body contact"},
+    {"contact:tet_contact/broad", "broad phase"},
+    {"contact:tet_contact/narrow", "narrow phase"},
+    {"integrate", "integration"},
+    {"monitor", "stability monitor"},
+    {"fracture", "fracture"},
+    {"fracture/test", "fracture test"},
+    {"fracture/remesh", "remeshing"},
+    {"step_bound", "step bound after remesh"},
+    {"surface", "surface extraction"},
+    {"ply", "PLY writing"},
+    {"render", "rendering"},
+    {"png", "PNG writing"},
+    {"checkpoint", "checkpoint writing"},
+};
+
+}  // namespace
+
+StagePartRecorder::StagePartRecorder(const sim::World& world) {
+  if (const auto* c = tetContact(world)) {
+    broad_ = c->statistics().broadSeconds;
+    narrow_ = c->statistics().narrowSeconds;
+  }
+}
+
+void StagePartRecorder::addFracture(sim::World& world, const sim::FractureStatistics& frame) {
+  world.times.add("fracture/remesh", frame.remeshSeconds);
+  const auto& s = world.times.seconds();
+  const auto total = s.find("fracture");
+  world.times.set("fracture/test", (total == s.end() ? 0.0 : total->second) - s.at("fracture/remesh"));
+}
+
+void StagePartRecorder::addContact(sim::World& world) {
+  const auto* c = tetContact(world);
+  if (!c) return;
+  world.times.add("contact:tet_contact/broad", c->statistics().broadSeconds - broad_);
+  world.times.add("contact:tet_contact/narrow", c->statistics().narrowSeconds - narrow_);
+  broad_ = c->statistics().broadSeconds;
+  narrow_ = c->statistics().narrowSeconds;
+}
+
+void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements,
+                  const sim::FractureStatistics* fracture) {
+  const auto& s = times.seconds();
+  std::fprintf(stderr, "\n%-38s %10s %8s %12s\n", "stage", "seconds", "share", "us/step");
+  auto line = [&](const std::string& label, double sec) {
+    std::fprintf(stderr, "%-38s %10.3f %7.1f%% %12.2f\n", label.c_str(), sec, 100 * sec / wall,
+                 steps ? 1e6 * sec / double(steps) : 0.0);
+  };
+  std::vector<std::string> shown;
+  double sum = 0;
+  for (const Row& r : kRows) {
+    const auto it = s.find(r.key);
+    if (it == s.end()) continue;
+    const bool part = std::string(r.key).find('/') != std::string::npos;
+    line(std::string(part ? "  " : "") + r.label, it->second);
+    if (!part) sum += it->second;
+    shown.push_back(r.key);
+  }
+  for (const auto& [name, sec] : s) {  // stages this table does not know by name
+    bool known = false;
+    for (const auto& k : shown) known = known || k == name;
+    if (known) continue;
+    const bool part = name.find('/') != std::string::npos;
+    line((part ? "  " : "") + name, sec);
+    if (!part) sum += sec;
+  }
+  std::fprintf(stderr, "%-38s %10.3f %7.1f%%\n", "other (setup, meshing, logs)", wall - sum, 100 * (wall - sum) / wall);
+  const auto forces = s.find("forces");
+  std::fprintf(stderr, "%-38s %10.3f   (%lld steps, %.3g element-steps/s in the force pass)\n", "total", wall, steps,
+               forces != s.end() && forces->second > 0 ? double(elements) * double(steps) / forces->second : 0.0);
+  if (fracture && fracture->elementsScreened > 0)
+    std::fprintf(stderr,
+                 "fracture test: %.1f%% of element-steps decomposed (the rest cleared by the bound), %lld nodes "
+                 "failed, %lld split, %lld declined, %lld pinched nodes separated; largest v+/tau seen %.3g\n",
+                 100.0 * double(fracture->elementsChecked) / double(fracture->elementsScreened), fracture->nodesFailed,
+                 fracture->nodesSplit, fracture->splitsRejected, fracture->pinchesSeparated,
+                 fracture->peakSeparationRatio);
+}
+
+}  // namespace fracture::app

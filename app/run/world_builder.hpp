@@ -1,0 +1,15 @@
+#pragma once
+// Scene -> sim::World: meshes every body, places it, sets its initial velocity field,
+// pins its fixed nodes and wires the obstacles in as external forces.
+#include "app/scene/scene.hpp"
+#include "sim/world.hpp"
+
+namespace fracture::app {
+
+struct BuildReport {
+  std::vector<std::size_t> fixedNodes;  // per body
+};
+
+sim::World buildWorld(const Scene& scene, BuildReport* report = nullptr);
+
+}  // namespace fracture::app

@@ -1,0 +1,202 @@
+#include "app/scene/obstacle_loader.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "app/mesh_io/surface_file.hpp"
+
+namespace fracture::app {
+
+namespace {
+
+using sim::Vec3;
+using collide::RigidMotion;
+using collide::RigidShape;
+
+// `key: auto` or a positive number (0 means automatic).
+double autoOrPositive(MapReader& r, const std::string& key) {
+  if (r.has(key) && r.node()[key].IsScalar() && r.node()[key].Scalar() == "auto") {
+    r.string(key);
+    return 0.0;
+  }
+  return r.positive(key, 0.0);
+}
+
+Eigen::Quaterniond readOrientation(MapReader& parent) {
+  if (!parent.has("orientation")) {
+    parent.allow("orientation");
+    return Eigen::Quaterniond::Identity();
+  }
+  MapReader r = parent.map("orientation");
+  const Vec3 axis = r.vec3("axis");
+  if (axis.norm() == 0) r.fail("axis", "must not be the zero vector");
+  const double angle = r.has("angle_deg") ? r.number("angle_deg") * M_PI / 180 : r.number("angle", 0.0);
+  r.allow("angle_deg");
+  r.finish();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+}
+
+void readPenalty(MapReader& r, double& stiffness, double& damping, double& friction) {
+  stiffness = autoOrPositive(r, "stiffness");
+  damping = r.nonNegative("damping", damping);
+  friction = r.nonNegative("friction", friction);
+}
+
+ObstacleSpec readPlane(MapReader& r) {
+  ObstacleSpec o;
+  o.type = ObstacleSpec::Type::Plane;
+  const Vec3 point = r.vec3("point", Vec3::Zero());
+  Vec3 normal = r.vec3("normal", Vec3::UnitZ());
+  if (normal.norm() == 0) r.fail("normal", "must not be the zero vector");
+  normal.normalize();
+  o.ground.normal = normal;
+  o.ground.offset = normal.dot(point);
+  readPenalty(r, o.ground.stiffness, o.ground.damping, o.ground.friction);
+  return o;
+}
+
+void readMotion(MapReader& r, collide::RigidObstacleSettings& s) {
+  RigidMotion& m = s.motion;
+  const std::string motion = r.string("motion", "static");
+  m.initial.orientation = readOrientation(r);
+  if (motion == "pendulum") {
+    m.type = RigidMotion::Type::Pendulum;
+    if (r.has("position"))
+      r.fail("position", "is set by pivot, length and angle for motion: pendulum; remove it");
+    m.pivot = r.vec3("pivot");
+    m.length = r.positive("length");
+    if (r.has("angle_deg") && r.has("angle")) r.fail("angle", "cannot be given together with angle_deg");
+    m.angle = r.has("angle_deg") ? r.number("angle_deg") * M_PI / 180 : r.number("angle");
+    r.allow("angle_deg");
+    if (!(std::abs(m.angle) < M_PI)) r.fail(r.has("angle_deg") ? "angle_deg" : "angle", "must be below 180 degrees in magnitude");
+    m.swingDirection = r.vec3("swing_direction", Vec3::UnitX());
+    const Vec3 g = s.gravity.norm() > 0 ? Vec3(s.gravity.normalized()) : Vec3(-Vec3::UnitZ());
+    if ((m.swingDirection - m.swingDirection.dot(g) * g).norm() < 1e-9 * m.swingDirection.norm() ||
+        m.swingDirection.norm() == 0)
+      r.fail("swing_direction", "must have a horizontal part (perpendicular to gravity)");
+    if (!(s.gravity.norm() > 0)) r.fail("motion", "pendulum needs a nonzero scene gravity (it sets the swing's rate)");
+    return;
+  }
+  m.initial.position = r.vec3("position");
+  if (motion == "static") {
+    m.type = RigidMotion::Type::Static;
+  } else if (motion == "linear") {
+    m.type = RigidMotion::Type::Linear;
+    m.initial.velocity = r.vec3("velocity");
+    m.initial.angularVelocity = r.vec3("angular_velocity", Vec3::Zero());
+  } else if (motion == "dynamic") {
+    m.type = RigidMotion::Type::Dynamic;
+    m.initial.velocity = r.vec3("velocity", Vec3::Zero());
+    m.initial.angularVelocity = r.vec3("angular_velocity", Vec3::Zero());
+    if (r.has("mass") == r.has("density"))
+      r.fail(r.has("mass") ? "density" : "mass", "a dynamic obstacle needs exactly one of mass (kg) or density (kg/m^3)");
+    m.mass = r.has("mass") ? r.positive("mass") : r.positive("density") * s.shape.volume();
+    r.allow("mass");
+    r.allow("density");
+  } else {
+    r.fail("motion", "must be static, linear, pendulum or dynamic, got '" + motion + "'");
+  }
+}
+
+ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravity) {
+  ObstacleSpec o;
+  collide::RigidObstacleSettings& s = o.rigid;
+  s.gravity = gravity;
+  if (type == "box") {
+    o.type = ObstacleSpec::Type::Box;
+    s.shape.type = RigidShape::Type::Box;
+    const Vec3 size = r.vec3("size");
+    if ((size.array() <= 0).any()) r.fail("size", "must have three positive edge lengths");
+    s.shape.halfExtents = 0.5 * size;
+  } else if (type == "sphere") {
+    o.type = ObstacleSpec::Type::Sphere;
+    s.shape.type = RigidShape::Type::Sphere;
+    s.shape.radius = r.positive("radius");
+  } else {
+    o.type = ObstacleSpec::Type::Mesh;
+    s.shape.type = RigidShape::Type::Mesh;
+    const std::string rel = r.string("path");
+    const double scale = r.positive("scale", 1.0);
+    namespace fs = std::filesystem;
+    const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(r.file()).parent_path() / rel;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) r.fail("path", "names a file that does not exist: " + p.string());
+    const std::string ext = p.extension().string();
+    if (ext != ".stl" && ext != ".STL" && ext != ".obj" && ext != ".OBJ")
+      r.fail("path", "must name a closed .stl or .obj surface, got '" + rel + "'");
+    TriangleSurface surface = readSurfaceFile(p.string(), scale);
+    requireClosedSurface(surface, p.string());
+    auto shape = std::make_shared<collide::TriangleSurfaceShape>();
+    shape->vertices = std::move(surface.vertices);
+    shape->triangles = std::move(surface.triangles);
+    for (const Vec3& v : shape->vertices) s.shape.radius = std::max(s.shape.radius, v.norm());
+    s.shape.surface = std::move(shape);
+  }
+  readMotion(r, s);
+  if (o.type == ObstacleSpec::Type::Mesh && s.motion.type == RigidMotion::Type::Dynamic)
+    r.fail("motion", "dynamic needs a box or a sphere (a mesh obstacle can be static, linear or pendulum)");
+  readPenalty(r, s.stiffness, s.damping, s.friction);
+  return o;
+}
+
+void readContact(MapReader& r, ContactSpec& c) {
+  c.where = r.where();
+  collide::TetContactSettings& s = c.settings;
+  readPenalty(r, s.stiffness, s.damping, s.friction);
+  s.margin = autoOrPositive(r, "margin");
+  const std::string method = r.string("method", "overlap_volume");
+  if (method == "overlap_volume")
+    s.method = collide::TetContactSettings::Method::OverlapVolume;
+  else if (method == "node_penetration")
+    s.method = collide::TetContactSettings::Method::NodePenetration;
+  else
+    r.fail("method", "must be overlap_volume or node_penetration, got '" + method + "'");
+  const std::string self = r.string("self", "auto");
+  if (self == "auto")
+    s.self = collide::TetContactSettings::Self::Breakable;
+  else if (self == "always")
+    s.self = collide::TetContactSettings::Self::All;
+  else if (self == "never")
+    s.self = collide::TetContactSettings::Self::None;
+  else
+    r.fail("self", "must be auto (bodies that can break), always or never, got '" + self + "'");
+  r.finish();
+}
+
+}  // namespace
+
+void loadObstacles(MapReader& root, const Vec3& gravity, std::vector<ObstacleSpec>& obstacles,
+                   ContactSpec& contact) {
+  if (root.has("obstacles")) {
+    const auto items = root.sequence("obstacles");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      MapReader r(root.file(), items[i], "obstacles[" + std::to_string(i) + "]");
+      const std::string type = r.string("type");
+      const std::string name = r.string("name", "obstacle" + std::to_string(i));
+      for (const ObstacleSpec& other : obstacles)
+        if (other.type != ObstacleSpec::Type::Plane && other.rigid.name == name)
+          r.fail("name", "repeats the name of another obstacle: '" + name + "'");
+      ObstacleSpec o;
+      if (type == "plane")
+        o = readPlane(r);
+      else if (type == "box" || type == "sphere" || type == "mesh")
+        o = readRigid(r, type, gravity);
+      else
+        r.fail("type", "must be plane, box, sphere or mesh, got '" + type + "'");
+      o.rigid.name = name;
+      o.where = r.where();
+      r.finish();
+      obstacles.push_back(std::move(o));
+    }
+  } else {
+    root.allow("obstacles");
+  }
+  if (root.has("contact")) {
+    MapReader c = root.map("contact");
+    readContact(c, contact);
+  } else {
+    root.allow("contact");
+  }
+}
+
+}  // namespace fracture::app

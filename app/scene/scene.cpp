@@ -1,0 +1,284 @@
+#include "app/scene/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "app/scene/probe_loader.hpp"
+#include "app/scene/yaml_reader.hpp"
+#include "sim/error.hpp"
+
+namespace fracture::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Eigen::Quaterniond readOrientation(MapReader& parent, const std::string& key) {
+  if (!parent.has(key)) {
+    parent.allow(key);
+    return Eigen::Quaterniond::Identity();
+  }
+  MapReader r = parent.map(key);
+  const Vec3 axis = r.vec3("axis");
+  if (axis.norm() == 0) r.fail("axis", "must not be the zero vector");
+  const bool deg = r.has("angle_deg");
+  const double angle = deg ? r.number("angle_deg") * M_PI / 180 : r.number("angle", 0.0);
+  r.allow("angle_deg");
+  r.finish();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+}
+
+Placement readPlacement(MapReader& r) {
+  Placement p;
+  p.position = r.vec3("position", Vec3::Zero());
+  p.orientation = readOrientation(r, "orientation");
+  return p;
+}
+
+// YAML aliases let a few lines name a CSG tree of 2^40 shapes, or one that contains
+// itself (`&s {shapes: [*s, *s]}`); these bounds stop both long before memory or the
+// stack runs out, and lie far beyond any tree gmsh could mesh in useful time.
+constexpr int kMaxShapeDepth = 32;
+constexpr std::size_t kMaxShapes = 10000;  // in the whole scene
+
+Shape readShape(const std::string& file, const YAML::Node& node, const std::string& path, int depth,
+                std::size_t& shapes) {
+  if (depth > kMaxShapeDepth)
+    failAt(file, node, path + ": shapes nest deeper than " + std::to_string(kMaxShapeDepth) +
+                           " levels (does a YAML alias refer to the shape that contains it?)");
+  if (++shapes > kMaxShapes)
+    failAt(file, node, path + ": the scene has more than " + std::to_string(kMaxShapes) +
+                           " shapes (YAML aliases can multiply them)");
+  MapReader r(file, node, path);
+  Shape s;
+  s.where = r.where();
+  const std::string type = r.string("type");
+  if (type == "box") {
+    s.type = Shape::Type::Box;
+    s.size = r.vec3("size");
+    if ((s.size.array() <= 0).any()) r.fail("size", "must have three positive edge lengths");
+  } else if (type == "sphere") {
+    s.type = Shape::Type::Sphere;
+    s.radius = r.positive("radius");
+  } else if (type == "cylinder") {
+    s.type = Shape::Type::Cylinder;
+    s.radius = r.positive("radius");
+    s.height = r.positive("height");
+  } else if (type == "bowl") {
+    s.type = Shape::Type::Bowl;
+    s.radius = r.positive("radius");
+    s.thickness = r.positive("thickness");
+    if (s.thickness >= s.radius) r.fail("thickness", "must be less than the radius " + std::to_string(s.radius));
+  } else if (type == "union" || type == "difference" || type == "intersection") {
+    s.type = type == "union" ? Shape::Type::Union : type == "difference" ? Shape::Type::Difference
+                                                                         : Shape::Type::Intersection;
+    const auto items = r.sequence("shapes");
+    if (items.size() < 2) r.fail("shapes", "must list at least two shapes, got " + std::to_string(items.size()));
+    for (std::size_t i = 0; i < items.size(); ++i)
+      s.children.push_back(
+          readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]", depth + 1, shapes));
+  } else if (type == "mesh") {
+    const std::string rel = r.string("path");
+    s.scale = r.positive("scale", 1.0);
+    fs::path p = fs::path(file).parent_path() / rel;
+    if (fs::path(rel).is_absolute()) p = rel;
+    const std::string ext = p.extension().string();
+    if (ext == ".stl" || ext == ".STL" || ext == ".obj" || ext == ".OBJ")
+      s.type = Shape::Type::SurfaceFile;
+    else if (ext == ".msh" || ext == ".node" || ext == ".ele")
+      s.type = Shape::Type::TetFile;
+    else
+      r.fail("path", "must name a .stl or .obj surface or a .msh or .node/.ele tetrahedral mesh, got '" + rel + "'");
+    std::error_code ec;
+    if (s.type == Shape::Type::TetFile && ext != ".msh") p.replace_extension(".node");
+    if (!fs::is_regular_file(p, ec)) r.fail("path", "names a file that does not exist: " + p.string());
+    s.path = p.string();
+  } else {
+    r.fail("type", "must be one of box, sphere, cylinder, bowl, union, difference, intersection, mesh; got '" +
+                       type + "'");
+  }
+  s.placement = readPlacement(r);
+  r.finish();
+  return s;
+}
+
+sim::Material readMaterial(MapReader& r, const std::string& name) {
+  sim::Material m;
+  const bool young = r.has("youngs_modulus") || r.has("poisson_ratio");
+  if (young) {
+    const double e = r.positive("youngs_modulus");
+    const double nu = r.number("poisson_ratio");
+    if (!(nu > -1 && nu < 0.5)) r.fail("poisson_ratio", "must lie in (-1, 0.5), got " + std::to_string(nu));
+    m = sim::Material::fromYoungPoisson(e, nu);
+    r.allow("lambda");
+    r.allow("mu");
+    if (r.has("lambda") || r.has("mu")) r.fail("lambda", "cannot be given together with youngs_modulus/poisson_ratio");
+  } else {
+    m.lambda = r.number("lambda");
+    m.mu = r.positive("mu");
+    // Positive bulk modulus lambda + 2 mu / 3 keeps the energy positive definite.
+    if (!(m.lambda + 2 * m.mu / 3 > 0))
+      r.fail("lambda", "must exceed -2 mu / 3 = " + std::to_string(-2 * m.mu / 3) + " (positive bulk modulus), got " +
+                           std::to_string(m.lambda));
+  }
+  m.name = name;
+  m.psi = r.nonNegative("psi", 0);
+  m.phi = r.number("phi", 0);
+  if (m.phi + 2 * m.psi / 3 < 0)
+    r.fail("phi", "must be at least -2 psi / 3 (non-negative bulk viscosity), got " + std::to_string(m.phi));
+  m.density = r.positive("density");
+  m.toughness = r.numberOrInfinity("toughness", std::numeric_limits<double>::infinity());
+  if (!(m.toughness > 0)) r.fail("toughness", "must be > 0 (or .inf for unbreakable), got " + std::to_string(m.toughness));
+  r.finish();
+  return m;
+}
+
+}  // namespace
+
+int Scene::frameCount() const { return static_cast<int>(std::llround(duration * frameRate)); }
+
+Scene loadScene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw inputError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+Scene parseScene(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  MapReader r(path, root, "");
+  Scene s;
+  s.file = path;
+  s.name = r.string("name", fs::path(path).stem().string());
+  s.duration = r.positive("duration", 1.0);
+  s.frameRate = r.positive("frame_rate", 30.0);
+  // Compared as doubles: 1e300 x 1e300 overflows the integer frameCount().
+  if (!(s.duration * s.frameRate <= 1000000)) r.fail("duration", "times frame_rate gives more than a million frames");
+  s.output = r.string("output", (fs::path("out") / s.name).string());
+  s.gravity = r.vec3("gravity", s.gravity);
+
+  if (r.has("integrator")) {
+    MapReader ir = r.map("integrator");
+    const std::string method = ir.string("method", "symplectic_euler");
+    if (!sim::parseIntegrator(method, s.integrator))
+      ir.fail("method", "must be symplectic_euler, forward_euler or taylor2, got '" + method + "'");
+    if (ir.has("time_step") && ir.node()["time_step"].IsScalar() && ir.node()["time_step"].Scalar() == "auto")
+      ir.string("time_step");
+    else
+      s.timeStep = ir.positive("time_step", 0.0);
+    if (s.timeStep > 0 && !(s.duration / s.timeStep <= kMaxSteps))
+      ir.fail("time_step", "gives more than a billion steps for the duration " + std::to_string(s.duration) +
+                               " s, got " + ir.node()["time_step"].Scalar());
+    s.safety = ir.positive("safety", 0.0);
+    if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
+    ir.finish();
+  } else {
+    r.allow("integrator");
+  }
+
+  MapReader mats = r.map("materials");
+  for (auto it = mats.node().begin(); it != mats.node().end(); ++it) {
+    const std::string name = it->first.Scalar();
+    MapReader mr = mats.map(name);
+    s.materials[name] = readMaterial(mr, name);
+  }
+  mats.finish();
+
+  const auto bodies = r.sequence("bodies");
+  if (bodies.empty()) r.fail("bodies", "must list at least one body");
+  std::size_t shapes = 0;
+  std::set<std::string> bodyNames;  // a set: a list of many aliased bodies must not cost n^2
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    MapReader br(path, bodies[i], "bodies[" + std::to_string(i) + "]");
+    BodySpec b;
+    b.where = br.where();
+    b.name = br.string("name", "body" + std::to_string(i));
+    if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
+    b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
+    b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
+    b.material = br.string("material");
+    if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
+    b.placement = readPlacement(br);
+    b.velocity = br.vec3("velocity", Vec3::Zero());
+    b.angularVelocity = br.vec3("angular_velocity", Vec3::Zero());
+    if (br.has("fixed")) {
+      const auto regions = br.sequence("fixed");
+      for (std::size_t k = 0; k < regions.size(); ++k) {
+        const std::string rp = br.keyPath("fixed") + "[" + std::to_string(k) + "]";
+        MapReader fr(path, regions[k], rp);
+        sim::FixedRegion f;
+        if (fr.has("box")) {
+          MapReader bx = fr.map("box");
+          f.kind = sim::FixedRegion::Kind::Box;
+          f.boxMin = bx.vec3("min");
+          f.boxMax = bx.vec3("max");
+          if ((f.boxMax.array() < f.boxMin.array()).any()) bx.fail("max", "must be >= min in every coordinate");
+          bx.finish();
+        } else if (fr.has("below")) {
+          MapReader bl = fr.map("below");
+          f.kind = sim::FixedRegion::Kind::BelowPlane;
+          f.planeNormal = bl.vec3("normal", Vec3::UnitZ());
+          if (f.planeNormal.norm() == 0) bl.fail("normal", "must not be the zero vector");
+          f.planeNormal.normalize();
+          f.planeOffset = bl.number("offset");
+          bl.finish();
+        } else {
+          failAt(path, regions[k], rp + " must have a box: {min, max} or a below: {normal, offset} region");
+        }
+        fr.finish();
+        b.fixed.push_back(f);
+      }
+    }
+    br.finish();
+    s.bodies.push_back(std::move(b));
+  }
+
+  loadObstacles(r, s.gravity, s.obstacles, s.contact);
+  if (r.has("render")) {
+    const YAML::Node renderNode = r.get("render");
+    s.render = loadRenderSpec(path, &renderNode);
+  } else {
+    s.render = loadRenderSpec(path, nullptr);
+  }
+  r.allow("render");
+  for (const auto& [name, material] : s.render.bodyMaterials) {
+    if (!bodyNames.count(name)) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
+  }
+  if (r.has("limits")) {
+    MapReader lr = r.map("limits");
+    s.maxElements = static_cast<std::size_t>(lr.integer("max_elements", 0, 0, 2000000000));
+    s.maxNodes = static_cast<std::size_t>(lr.integer("max_nodes", 0, 0, 2000000000));
+    lr.finish();
+  } else {
+    r.allow("limits");
+  }
+  if (r.has("fracture")) {
+    MapReader fr = r.map("fracture");
+    s.fracture.remesh.snapDistance = fr.nonNegative("snap_distance", s.fracture.remesh.snapDistance);
+    s.fracture.remesh.snapAngle = fr.nonNegative("snap_angle", s.fracture.remesh.snapAngle);
+    s.fracture.remesh.minVolumeFraction = fr.nonNegative("min_volume_fraction", s.fracture.remesh.minVolumeFraction);
+    if (s.fracture.remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
+    s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
+    s.fracture.separatePinched = fr.boolean("separate_pinched", s.fracture.separatePinched);
+    fr.finish();
+  } else {
+    r.allow("fracture");
+  }
+  s.measure = loadProbe(r);
+  r.finish();
+  return s;
+}
+
+}  // namespace fracture::app

@@ -1,0 +1,87 @@
+#pragma once
+// The scene file, parsed once into plain validated structs (SI units throughout).
+// Every struct keeps `where` ("file:line:column") for errors found after parsing.
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene/obstacle_loader.hpp"
+#include "app/scene/probe.hpp"
+#include "app/scene/render_settings_loader.hpp"
+#include "collide/ground_contact.hpp"
+#include "sim/fracture.hpp"
+#include "sim/fixed_region.hpp"
+#include "sim/integrator.hpp"
+#include "sim/material.hpp"
+
+namespace fracture::app {
+
+using sim::Vec3;
+
+struct Placement {
+  Vec3 position = Vec3::Zero();                          // m
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+struct Shape {
+  enum class Type { Box, Sphere, Cylinder, Bowl, Union, Difference, Intersection, SurfaceFile, TetFile } type;
+  Vec3 size = Vec3::Zero();   // Box: edge lengths, m (centred on the origin)
+  double radius = 0;          // Sphere, Cylinder; Bowl: outer radius, m
+  double height = 0;          // Cylinder: along z, centred, m
+  double thickness = 0;       // Bowl: wall thickness, m
+  std::string path;           // SurfaceFile (.stl, .obj) or TetFile (.msh, .node/.ele), resolved
+  double scale = 1;           // files: factor applied to coordinates (e.g. 0.001 for mm)
+  std::vector<Shape> children;  // CSG operands, the first one is the base
+  Placement placement;        // relative to the parent (CSG) or to the body
+  std::string where;
+};
+
+struct BodySpec {
+  std::string name;
+  Shape shape;
+  double meshSize = 0;        // target element size, m
+  std::string material;
+  Placement placement;        // world from body
+  Vec3 velocity = Vec3::Zero();         // m/s, of the body's origin
+  Vec3 angularVelocity = Vec3::Zero();  // rad/s, about the body's origin
+  std::vector<sim::FixedRegion> fixed;  // world frame
+  std::string where;
+};
+
+struct Scene {
+  std::string file;        // path of the scene file
+  std::string name;        // defaults to the file's stem
+  double duration = 1;     // s
+  double frameRate = 30;   // frames per simulated second
+  std::string output;      // output folder; default out/<name>
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  sim::Integrator integrator = sim::Integrator::SymplecticEuler;
+  double timeStep = 0;     // s; 0 = automatic
+  double safety = 0;       // 0 = default safety factor
+  std::map<std::string, sim::Material> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_loader.hpp
+  ContactSpec contact;                  // body-body contact settings
+  std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
+  sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
+  RenderSpec render;
+  std::optional<ProbeSpec> measure;  // benchmark scenes: what to measure (app/probe_loader)
+
+  int frameCount() const;  // frames after frame 0
+};
+
+// More steps than any run could finish (a billion: days at the measured rates). A
+// time step that gives more (time_step: 1e-300, or a mesh at scale 1e-100 whose
+// stable step is 1e-103 s) is an input error, not a run that never ends.
+inline constexpr double kMaxSteps = 1e9;
+
+// Parses and validates a scene file; throws Error(Input) with file:line:column.
+Scene loadScene(const std::string& path);
+// The same from the file's text; `path` names it in messages and anchors relative
+// mesh paths (tests/fuzz/fuzz_scene.cpp parses from memory through this).
+Scene parseScene(const std::string& text, const std::string& path);
+
+}  // namespace fracture::app
