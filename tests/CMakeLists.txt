@@ -18,3 +18,7 @@ fracture_test_folder(sim fracture_sim)
 fracture_test_folder(collide fracture_collide)
 fracture_test_folder(render fracture_render)
 fracture_test_folder(app fracture_app)
+
+# The rooms of app/ depend downward only (docs/design.md, Dependency rules).
+add_test(NAME app_room_dependencies
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/room_dependencies.cmake)

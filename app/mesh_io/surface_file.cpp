@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "app/scene/yaml_reader.hpp"
+#include "app/scene/scalar_number.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {

@@ -7,7 +7,7 @@
 
 #include "app/run/atomic_file.hpp"
 #include "app/run/checkpoint.hpp"
-#include "app/cli/commands.hpp"
+#include "app/run/run_command.hpp"
 #include "app/run/frame_renderer.hpp"
 #include "app/run/frame_surface.hpp"
 #include "app/run/obstacle_surface.hpp"

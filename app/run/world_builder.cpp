@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "app/mesh_io/meshing.hpp"
+#include "app/mesh_io/surface_file.hpp"
 #include "collide/ground_contact.hpp"
 #include "collide/rigid_contact.hpp"
 #include "collide/tet_contact.hpp"
@@ -11,6 +12,21 @@
 #include "sim/error.hpp"
 
 namespace fracture::app {
+
+collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& o, const sim::Vec3& gravity) {
+  collide::RigidObstacleSettings rigid = o.rigid;
+  rigid.gravity = gravity;
+  if (o.type == ObstacleSpec::Type::Mesh) {
+    TriangleSurface surface = readSurfaceFile(o.surfacePath, o.surfaceScale);
+    requireClosedSurface(surface, o.surfacePath);
+    auto shape = std::make_shared<collide::TriangleSurfaceShape>();
+    shape->vertices = std::move(surface.vertices);
+    shape->triangles = std::move(surface.triangles);
+    for (const Vec3& v : shape->vertices) rigid.shape.radius = std::max(rigid.shape.radius, v.norm());
+    rigid.shape.surface = std::move(shape);
+  }
+  return rigid;
+}
 
 sim::World buildWorld(const Scene& scene, BuildReport* report) {
   sim::World world;
@@ -52,9 +68,7 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
     if (o.type == ObstacleSpec::Type::Plane) {
       world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
     } else {
-      collide::RigidObstacleSettings rigid = o.rigid;
-      rigid.gravity = scene.gravity;
-      world.externalForces.push_back(std::make_unique<collide::RigidContact>(rigid));
+      world.externalForces.push_back(std::make_unique<collide::RigidContact>(rigidObstacleSettings(o, scene.gravity)));
     }
   }
   // Pay for use: the tet-tet broad phase exists only when two bodies could meet or a

@@ -10,6 +10,10 @@ struct BuildReport {
   std::vector<std::size_t> fixedNodes;  // per body
 };
 
+// A rigid obstacle's contact settings: the scene's gravity, and a mesh obstacle's
+// closed surface read from its file (Error(Input) naming the file if it is not closed).
+collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& obstacle, const sim::Vec3& gravity);
+
 sim::World buildWorld(const Scene& scene, BuildReport* report = nullptr);
 
 }  // namespace fracture::app

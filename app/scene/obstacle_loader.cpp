@@ -3,8 +3,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include "app/mesh_io/surface_file.hpp"
-
 namespace fracture::app {
 
 namespace {
@@ -124,13 +122,9 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
     const std::string ext = p.extension().string();
     if (ext != ".stl" && ext != ".STL" && ext != ".obj" && ext != ".OBJ")
       r.fail("path", "must name a closed .stl or .obj surface, got '" + rel + "'");
-    TriangleSurface surface = readSurfaceFile(p.string(), scale);
-    requireClosedSurface(surface, p.string());
-    auto shape = std::make_shared<collide::TriangleSurfaceShape>();
-    shape->vertices = std::move(surface.vertices);
-    shape->triangles = std::move(surface.triangles);
-    for (const Vec3& v : shape->vertices) s.shape.radius = std::max(s.shape.radius, v.norm());
-    s.shape.surface = std::move(shape);
+    // Read when the world is built (app/run/world_builder.cpp): the scene only names it.
+    o.surfacePath = p.string();
+    o.surfaceScale = scale;
   }
   readMotion(r, s);
   if (o.type == ObstacleSpec::Type::Mesh && s.motion.type == RigidMotion::Type::Dynamic)

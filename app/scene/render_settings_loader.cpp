@@ -1,5 +1,6 @@
 #include "app/scene/render_settings_loader.hpp"
 
+#include "app/scene/scalar_number.hpp"
 #include "app/scene/yaml_reader.hpp"
 #include "sim/error.hpp"
 

@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "app/scene/obstacle_loader.hpp"
 #include "app/scene/probe_loader.hpp"
+#include "app/scene/render_settings_loader.hpp"
 #include "app/scene/yaml_reader.hpp"
 #include "sim/error.hpp"
 

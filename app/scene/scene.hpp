@@ -1,6 +1,7 @@
 #pragma once
 // The scene file, parsed once into plain validated structs (SI units throughout).
 // Every struct keeps `where` ("file:line:column") for errors found after parsing.
+// Free of yaml-cpp: the loaders (scene.cpp, *_loader.hpp) are the only readers of YAML.
 #include <Eigen/Geometry>
 #include <map>
 #include <memory>
@@ -8,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "app/scene/obstacle_loader.hpp"
+#include "app/scene/obstacle_spec.hpp"
 #include "app/scene/probe.hpp"
-#include "app/scene/render_settings_loader.hpp"
+#include "app/scene/render_spec.hpp"
 #include "collide/ground_contact.hpp"
 #include "sim/fracture.hpp"
 #include "sim/fixed_region.hpp"
@@ -63,7 +64,7 @@ struct Scene {
   double safety = 0;       // 0 = default safety factor
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;
-  std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_loader.hpp
+  std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_spec.hpp
   ContactSpec contact;                  // body-body contact settings
   std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "app/scene/scalar_number.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -28,24 +29,6 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Map: return "a mapping";
     default: return "an undefined value";
   }
-}
-
-bool parseScalarNumber(const std::string& text, double& out, bool allowInfinity) {
-  std::string t = text;
-  std::string lower;
-  for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == ".inf" || lower == "inf" || lower == "+.inf" || lower == "infinity") {
-    if (!allowInfinity) return false;
-    out = std::numeric_limits<double>::infinity();
-    return true;
-  }
-  if (t.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  out = v;
-  return true;
 }
 
 MapReader::MapReader(const std::string& file, YAML::Node node, std::string path)

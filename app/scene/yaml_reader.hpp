@@ -60,8 +60,6 @@ private:
   std::set<std::string> read_;
 };
 
-// Parses a scalar as a number; false if it is not one. Accepts .inf/inf, rejects NaN.
-bool parseScalarNumber(const std::string& text, double& out, bool allowInfinity);
 std::string describe(const YAML::Node& n);  // "a mapping", "'abc'", ...
 
 }  // namespace fracture::app

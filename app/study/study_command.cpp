@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "app/run/atomic_file.hpp"
-#include "app/cli/commands.hpp"
+#include "app/study/study_command.hpp"
 #include "app/scene/scene.hpp"
 #include "app/study/study.hpp"
 #include "sim/error.hpp"

@@ -174,9 +174,11 @@ TEST(ObstacleLoader, ReadsATriangleMeshObstacle) {
   ASSERT_EQ(s.obstacles.size(), 1u);
   const auto& o = s.obstacles[0];
   EXPECT_EQ(o.type, app::ObstacleSpec::Type::Mesh);
-  ASSERT_TRUE(o.rigid.shape.surface);
-  EXPECT_EQ(o.rigid.shape.surface->triangles.size(), 12u);
-  EXPECT_NEAR(o.rigid.shape.radius, 2 * std::sqrt(3.0), 1e-12);  // the far corner, scaled
+  EXPECT_EQ(fs::path(o.surfacePath), obj);
+  const collide::RigidObstacleSettings rigid = app::rigidObstacleSettings(o, s.gravity);
+  ASSERT_TRUE(rigid.shape.surface);
+  EXPECT_EQ(rigid.shape.surface->triangles.size(), 12u);
+  EXPECT_NEAR(rigid.shape.radius, 2 * std::sqrt(3.0), 1e-12);  // the far corner, scaled
   const std::string message = errorOf("mesh_dynamic", R"(obstacles:
   - type: mesh
     path: cube.obj

@@ -1,0 +1,18 @@
+#pragma once
+// The scene's `render:` section as a typed spec (read by
+// app/scene/render_settings_loader.hpp).
+#include <map>
+#include <string>
+
+#include "render/render_settings.hpp"
+
+namespace fracture::app {
+
+struct RenderSpec {
+  render::RenderSettings settings;  // backend, size, samples, lights, materials
+  bool cameraAuto = true;           // frame the bodies once, from frame 0 and the ground
+  // Per-body material overrides by body name; resolved against the bodies by the run.
+  std::map<std::string, render::Material> bodyMaterials;
+};
+
+}  // namespace fracture::app

@@ -1,0 +1,12 @@
+#pragma once
+// The one number parser of every input the app reads: scene scalars (yaml_reader.cpp)
+// and the numbers of mesh and surface files (app/mesh_io/), so they accept and refuse
+// the same texts.
+#include <string>
+
+namespace fracture::app {
+
+// Parses a scalar as a number; false if it is not one. Accepts .inf/inf, rejects NaN.
+bool parseScalarNumber(const std::string& text, double& out, bool allowInfinity);
+
+}  // namespace fracture::app
