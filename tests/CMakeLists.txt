@@ -26,3 +26,6 @@ set_tests_properties(Install.PutsTheExecutableInBin PROPERTIES FIXTURES_SETUP in
 add_test(NAME Install.InstalledExecutableRuns COMMAND ${PROJECT_BINARY_DIR}/install-test/bin/fracture --version)
 set_tests_properties(Install.InstalledExecutableRuns PROPERTIES FIXTURES_REQUIRED installed
   PASS_REGULAR_EXPRESSION "${PROJECT_VERSION}")
+# The rooms of app/ depend downward only (docs/design.md, Dependency rules).
+add_test(NAME app_room_dependencies
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/room_dependencies.cmake)

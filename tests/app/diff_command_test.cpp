@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/subprocess.hpp"
+#include "app/run/subprocess.hpp"
 #include "render/png_io.hpp"
 #include "support/run_fracture.hpp"
 

@@ -1,6 +1,6 @@
 // app/subprocess: external programs run from an argument list, never a shell, so a
 // path with spaces, quotes, `%` or non-ASCII text is one argument and cannot inject.
-#include "app/subprocess.hpp"
+#include "app/run/subprocess.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

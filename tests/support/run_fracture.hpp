@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/subprocess.hpp"
+#include "app/run/subprocess.hpp"
 
 namespace fracture::test {
 

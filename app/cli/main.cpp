@@ -1,0 +1,246 @@
+// fracture: scene file in, simulated and rendered brittle fracture out.
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.hpp"
+#include "app/run/render_overrides.hpp"
+#include "render/image_diff.hpp"
+#include "sim/error.hpp"
+
+namespace {
+
+// "--resolution 1280x720" into width and height.
+void addResolution(CLI::App* cmd, int& width, int& height) {
+  cmd->add_option_function<std::string>(
+         "--resolution",
+         [&](const std::string& s) {
+           if (!fracture::app::parseResolution(s, width, height))
+             throw CLI::ValidationError("--resolution", "must be WIDTHxHEIGHT, 16 to 8192 each, got " + s);
+         },
+         "image size, e.g. 1280x720 (default: the scene's)");
+}
+
+// idiff's single-dash long options (-fail 0.01) as this command line spells them
+// (--fail 0.01), so a script written for idiff runs `fracture diff` unchanged.
+// The index of the command word in argv (the first word that is neither an option
+// nor --threads' value), or argc when there is none.
+int commandIndex(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--threads")
+      ++i;  // its value
+    else if (!word.empty() && word[0] != '-')
+      return i;
+  }
+  return argc;
+}
+
+std::vector<std::string> idiffSpellings(int argc, char** argv) {
+  static const char* const kLong[] = {"-fail",     "-failpercent", "-hardfail", "-allowfailures",
+                                      "-warn",     "-warnpercent", "-hardwarn", "-scale"};
+  std::vector<std::string> args(argv, argv + argc);
+  const int command = commandIndex(argc, argv);
+  if (command == argc || args[command] != "diff") return args;
+  for (std::size_t i = command + 1; i < args.size(); ++i)
+    for (const char* name : kLong)
+      if (args[i] == name) args[i] = std::string("-") + name;
+  return args;
+}
+
+// A threshold: a number >= 0 (inf allowed); NaN and negatives are refused.
+const CLI::Validator kThreshold(
+    [](std::string& text) {
+      double v = 0;
+      try {
+        v = std::stod(text);
+      } catch (const std::exception&) {
+        return "must be a number, got '" + text + "'";
+      }
+      return v >= 0 ? std::string() : "must be a number >= 0, got '" + text + "'";
+    },
+    "NUMBER >= 0");
+// A percentage in [0, 100]; NaN is refused (CLI::Range lets it through).
+const CLI::Validator kPercent(
+    [](std::string& text) {
+      double v = -1;
+      try {
+        v = std::stod(text);
+      } catch (const std::exception&) {
+      }
+      return v >= 0 && v <= 100 ? std::string() : "must be a percentage from 0 to 100, got '" + text + "'";
+    },
+    "PERCENT");
+
+// The edit distance between two words (insertions, deletions, substitutions).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// A first word that names no command gets a message saying so (with the nearest
+// command), not CLI11's "A subcommand is required". Empty when the word is a command
+// or there is none (CLI11 then reports as usual).
+std::string unknownCommandMessage(CLI::App& cli, int argc, char** argv) {
+  if (const int i = commandIndex(argc, argv); i < argc) {
+    const std::string word = argv[i];
+    std::string names, nearest;
+    std::size_t best = std::string::npos;
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) {
+      if (sub->check_name(word)) return "";
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      if (const std::size_t d = editDistance(word, sub->get_name()); d < best) best = d, nearest = sub->get_name();
+    }
+    std::string message = "unknown command '" + word + "'";
+    if (best <= 2) message += " (did you mean '" + nearest + "'?)";
+    return message + "; the commands are " + names + " (fracture --help)";
+  }
+  return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fracture;
+  CLI::App cli{"fracture: brittle fracture after O'Brien and Hodgins (1999), from a scene file to frames"};
+  cli.set_version_flag("--version", FRACTURE_VERSION);
+  cli.require_subcommand(1);
+  cli.fallthrough();  // inherited by the subcommands: --threads may also follow the command
+  int threads = 0;
+  cli.add_option("--threads", threads, "worker threads (default: all cores); results are identical for any count")
+      ->check(CLI::NonNegativeNumber);
+
+  app::RunOptions run;
+  CLI::App* runCmd = cli.add_subcommand("run", "simulate a scene and write its frames");
+  runCmd->add_option("scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  runCmd->add_option("--output,-o", run.output, "output folder (default: the scene's, out/<name>)");
+  runCmd->add_option("--frames", run.frames, "simulate this many frames instead of the scene's duration")
+      ->check(CLI::NonNegativeNumber);
+  runCmd->add_flag("--no-render", [&](std::size_t) { run.render = false; }, "skip rendering (no renderer starts)");
+  runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
+  runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
+  runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
+  runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
+  runCmd->add_option("--video-fps", run.videoFps,
+                     "frames per second of video (default 30; the scene's frame_rate plays in real time)")
+      ->check(CLI::Range(0.01, 1000.0));
+  runCmd->add_option("--checkpoint-every", run.checkpointEvery,
+                     "write the whole state to <output>/checkpoint.bin every N frames (and on SIGINT/SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_option("--resume", run.resume,
+                     "go on from the checkpoint in this output folder; the frames come out as if never stopped");
+  run.program = argv[0];
+  addResolution(runCmd, run.width, run.height);
+  runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
+  runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")
+      ->check(CLI::IsMember({"embree", "osmesa"}));
+
+  std::string checkScene;
+  CLI::App* checkCmd = cli.add_subcommand("check", "validate a scene and print what a run would do");
+  checkCmd->add_option("scene", checkScene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+
+  app::TurntableOptions turn;
+  CLI::App* turnCmd = cli.add_subcommand("turntable", "simulate to a time, then render views orbiting the bodies");
+  turnCmd->add_option("scene", turn.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  turnCmd->add_option("--time", turn.time, "simulated time to show, s (default 0)")->check(CLI::NonNegativeNumber);
+  turnCmd->add_option("--views", turn.views, "number of views (default 12)")->check(CLI::Range(1, 360));
+  turnCmd->add_option("--output,-o", turn.output, "output folder (default: the scene's)");
+  addResolution(turnCmd, turn.width, turn.height);
+  turnCmd->add_option("--spp", turn.spp, "samples per pixel")->check(CLI::Range(1, 1024));
+  turnCmd->add_option("--backend", turn.backend, "embree or osmesa")->check(CLI::IsMember({"embree", "osmesa"}));
+  turnCmd->add_flag("--quiet,-q", turn.quiet, "no progress output");
+
+  app::ContactSheetCommandOptions sheet;
+  CLI::App* sheetCmd = cli.add_subcommand("contact-sheet", "a grid of a run's frames in one PNG, labelled with time");
+  sheetCmd->add_option("folder", sheet.folder, "a run's output folder")->required();
+  sheetCmd->add_option("--output,-o", sheet.output, "PNG to write (default <folder>/contact_sheet.png)");
+  sheetCmd->add_option("--count,-n", sheet.count, "frames to pick, evenly spaced (default 12)")->check(CLI::Range(1, 400));
+  sheetCmd->add_option("--frames", sheet.frames, "explicit frame numbers instead of --count");
+  sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
+  sheetCmd->add_option("--downscale", sheet.downscale, "shrink each frame by this factor (default 1)")
+      ->check(CLI::Range(1, 16));
+
+  std::string diffA, diffB;
+  render::DiffOptions diff;
+  CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
+  diffCmd->add_option("a", diffA, "reference image or folder")->required();
+  diffCmd->add_option("b", diffB, "image or folder to compare")->required();
+  // Thresholds as idiff spells them (-fail, -failpercent, ...: see idiffSpellings) or
+  // with two dashes; a negative, NaN or over-100 value is refused (exit 2).
+  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)")
+      ->check(kThreshold);
+  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)")
+      ->check(kPercent);
+  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image")
+      ->check(kThreshold);
+  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn (default 1e-6)")
+      ->check(kThreshold);
+  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed (default 0)")
+      ->check(kPercent);
+  diffCmd->add_option("--hardwarn", diff.thresholds.hardWarn, "any channel error above this warns")
+      ->check(kThreshold);
+  diffCmd->add_option("--allowfailures", diff.thresholds.allowFailures, "this many pixels may fail by any amount");
+  diffCmd->add_option("-o,--diff-folder", diff.diffOutput,
+                      "write amplified difference pictures: the picture's path for two files, a folder for two "
+                      "folders (default: none)");
+  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (default 0: normalize)")
+      ->check(kThreshold);
+
+  app::StudyOptions study;
+  CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
+  studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
+  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 (default: the scene's)");
+  studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");
+  studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
+  studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
+  studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
+
+  if (const std::string unknown = unknownCommandMessage(cli, argc, argv); !unknown.empty()) {
+    std::cerr << "fracture: " << unknown << "\n";
+    return 2;
+  }
+  std::vector<std::string> args = idiffSpellings(argc, argv);
+  std::vector<char*> argPointers;
+  for (std::string& a : args) argPointers.push_back(a.data());
+  try {
+    cli.parse(int(argPointers.size()), argPointers.data());
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  try {
+    if (*runCmd) return app::runCommand(run);
+    if (*checkCmd) return app::checkCommand(checkScene, std::cout);
+    if (*turnCmd) return app::turntableCommand(turn);
+    if (*sheetCmd) return app::contactSheetCommand(sheet);
+    if (*studyCmd) return app::studyCommand(study);
+    if (*diffCmd) return render::printDiffReport(render::diffPaths(diffA, diffB, diff), std::cout);
+  } catch (const Error& e) {
+    std::cerr << "fracture: " << e.what() << "\n";
+    return e.exitCode();
+  } catch (const std::exception& e) {
+    std::cerr << "fracture: internal error: " << e.what() << "\n";
+    return 70;
+  }
+  return 0;
+}
