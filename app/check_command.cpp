@@ -1,11 +1,28 @@
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/scene.hpp"
 #include "app/world_builder.hpp"
+#include "sim/fracture_threshold.hpp"
 #include "sim/time_step.hpp"
 
 namespace fracture::app {
+
+namespace {
+std::string toughnessText(const sim::Material& m) {
+  if (!m.breakable()) return "unbreakable";
+  std::ostringstream s;
+  if (m.strength < std::numeric_limits<double>::infinity())
+    s << "strength " << m.strength << " Pa";
+  else if (m.fractureEnergy < std::numeric_limits<double>::infinity())
+    s << "fracture_energy " << m.fractureEnergy << " J/m^2";
+  else
+    s << "toughness " << m.toughness << " N at every node (the paper's)";
+  return s.str();
+}
+}  // namespace
 
 int checkCommand(const std::string& path, std::ostream& out) {
   const Scene scene = loadScene(path);
@@ -21,8 +38,14 @@ int checkCommand(const std::string& path, std::ostream& out) {
         << " elements, volume " << body.mesh.totalVolume() << " m^3, mass " << body.mesh.totalMass() << " kg, "
         << report.fixedNodes[b] << " fixed nodes\n";
     out << "    material " << m.name << ": E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
-        << ", c = " << m.dilatationalWaveSpeed() << " m/s, toughness "
-        << (m.breakable() ? std::to_string(m.toughness) : std::string("infinite (unbreakable)")) << "\n";
+        << ", c = " << m.dilatationalWaveSpeed() << " m/s, " << toughnessText(m) << "\n";
+    if (m.breakable()) {
+      const sim::ThresholdSummary t = sim::summarizeThresholds(body.mesh, m);
+      out << "    node thresholds tau_n " << t.medianThreshold << " N median (" << t.minThreshold << " to "
+          << t.maxThreshold << "); node cross-section " << t.medianArea << " m^2 and crack length "
+          << t.medianCrackLength << " m median: like strength " << t.equivalentStrength << " Pa, fracture_energy "
+          << t.equivalentFractureEnergy << " J/m^2 (docs/toughness.md)\n";
+    }
   }
   const sim::StepBound bound = world.stableStepBound();
   const double dt = world.timeStep();

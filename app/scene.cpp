@@ -132,8 +132,23 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
   if (m.phi + 2 * m.psi / 3 < 0)
     r.fail("phi", "must be at least -2 psi / 3 (non-negative bulk viscosity), got " + std::to_string(m.phi));
   m.density = r.positive("density");
-  m.toughness = r.numberOrInfinity("toughness", std::numeric_limits<double>::infinity());
-  if (!(m.toughness > 0)) r.fail("toughness", "must be > 0 (or .inf for unbreakable), got " + std::to_string(m.toughness));
+  // At most one of the paper's force, a strength or a fracture energy (docs/toughness.md).
+  const char* kinds[] = {"toughness", "strength", "fracture_energy"};
+  double* values[] = {&m.toughness, &m.strength, &m.fractureEnergy};
+  const char* given = nullptr;
+  for (int k = 0; k < 3; ++k) {
+    if (!r.has(kinds[k])) {
+      r.allow(kinds[k]);
+      continue;
+    }
+    if (given)
+      r.fail(kinds[k], std::string("cannot be given together with ") + given +
+                           ": give one of toughness (N, the paper's), strength (Pa) or fracture_energy (J/m^2)");
+    given = kinds[k];
+    *values[k] = r.numberOrInfinity(kinds[k], std::numeric_limits<double>::infinity());
+    if (!(*values[k] > 0))
+      r.fail(kinds[k], "must be > 0 (or .inf for unbreakable), got " + r.node()[kinds[k]].Scalar());
+  }
   r.finish();
   return m;
 }

@@ -35,12 +35,13 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   TetMesh& mesh = body.mesh;
   const Material& mat = body.material;
   if (!mat.breakable() || mesh.elementCount() == 0) return false;
-  const double tau = mat.toughness;
+  NodeThresholds& tau = s.thresholds;
+  tau.refresh(mesh, mat);
 
-  // Only nodes whose cheap bound exceeds tau can fail; only their elements are decomposed.
+  // Only nodes whose cheap bound exceeds tau_n can fail; only their elements are decomposed.
   stats.elementsScreened += static_cast<long long>(mesh.elementCount());
-  stats.elementsChecked +=
-      static_cast<long long>(screenedSeparationTensors(mesh, mat, tau, s.separation, body.scratch.blocks, s.zeta, s.computed));
+  stats.elementsChecked += static_cast<long long>(screenedSeparationTensors(
+      mesh, mat, tau.perNode(), tau.uniformValue(), s.separation, body.scratch.blocks, s.zeta, s.computed));
 
   // Largest eigenvalue per node. The Gershgorin bound skips the eigen-solve at nodes that
   // cannot fail; the others get the full solver (its eigenvector is the plane normal).
@@ -51,7 +52,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       const double bound = s.computed[n] ? largestEigenvalueBound(s.zeta[n]) : 0.0;
-      if (bound > tau) {
+      if (bound > tau[n]) {
         s.principal[n] = largestEigenpair(s.zeta[n]);
         peak[n] = s.principal[n].value;
       } else {
@@ -67,8 +68,8 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   std::vector<FractureCandidate>& candidates = s.candidates;  // kept between steps: no allocation
   candidates.clear();
   for (std::size_t n = 0; n < nn; ++n) {
-    stats.peakSeparationRatio = std::max(stats.peakSeparationRatio, peak[n] / tau);
-    if (s.principal[n].value > tau) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
+    stats.peakSeparationRatio = std::max(stats.peakSeparationRatio, peak[n] / tau[n]);
+    if (s.principal[n].value > tau[n]) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
   }
   if (candidates.empty()) return false;
   // Deterministic order: largest eigenvalue first, node id breaking ties (ALGORITHM.md sec. 6).
@@ -87,7 +88,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
       const Mat3 zeta = nodeSeparationTensor(mesh, mat, c.node);
       stats.elementsChecked += mesh.incidenceStart[c.node + 1] - mesh.incidenceStart[c.node];
       p = largestEigenpair(zeta);
-      if (!(p.value > tau)) continue;
+      if (!(p.value > tau[c.node])) continue;
     }
     ++stats.nodesFailed;
     const std::size_t elementsBefore = mesh.elementCount();
@@ -102,6 +103,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     ++splits;
     s.dirty.resize(mesh.nodeCount(), 0);
     for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
+    tau.update(mesh, mat, split.touchedNodes);  // their elements changed: so did their share of area
     if (settings.separatePinched)
       s.pinchCandidates.insert(s.pinchCandidates.end(), split.touchedNodes.begin(), split.touchedNodes.end());
     const int added = static_cast<int>(mesh.elementCount() - elementsBefore);
@@ -116,6 +118,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     const PinchSeparation pinches = separatePinchedNodes(mesh, mat, s.pinchCandidates);
     stats.remeshSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.pinchesSeparated += pinches.separatedNodes;
+    tau.update(mesh, mat, pinches.touchedNodes);
     stats.nodesAdded += static_cast<long long>(pinches.newNodes.size());
   }
   return changed;

@@ -1,16 +1,19 @@
 #pragma once
 // The fracture stage run after every step (ALGORITHM.md section 5, paper sec. 4):
 // separation tensors of every node of every breakable body, the failure test
-// v+ > toughness, and a local remesh (remesh.hpp) at each failing node.
+// v+ > tau_n, and a local remesh (remesh.hpp) at each failing node. tau_n is the node's
+// threshold (fracture_threshold.hpp): the paper's toughness at every node, or one that
+// follows from a strength or fracture energy and the node's share of area.
 //
 // Order and scope, per body and step:
 //  - bodies whose material cannot break (infinite toughness) are skipped outright:
 //    no stress decomposition runs for them;
 //  - every node's zeta (eq. 32) is computed at the post-step state, except where a cheap
-//    bound proves its largest eigenvalue <= tau (screenedSeparationTensors); nodes whose
-//    largest eigenvalue exceeds tau are processed largest first, node id breaking ties;
-//  - a node whose elements were changed by an earlier split this step has its zeta
-//    recomputed from its current elements before it is tested;
+//    bound proves its largest eigenvalue <= tau_n (screenedSeparationTensors); nodes whose
+//    largest eigenvalue exceeds tau_n are processed largest first (by v+, N, as the
+//    paper), node id breaking ties;
+//  - a node whose elements were changed by an earlier split this step has its zeta and
+//    its threshold recomputed from its current elements before it is tested;
 //  - each node fractures at most once per step, along the eigenvector of its largest
 //    eigenvalue. A node with a second eigenvalue above tau, and the nodes a split
 //    creates, are tested again at the next step (the paper's "repeat" is spread over
@@ -21,6 +24,7 @@
 
 #include "sim/body.hpp"
 #include "sim/external_force.hpp"
+#include "sim/fracture_threshold.hpp"
 #include "sim/remesh.hpp"
 #include "sim/separation_tensor.hpp"
 
@@ -51,14 +55,14 @@ struct FractureStatistics {
   long long steps = 0;            // afterStep calls
   long long elementsScreened = 0; // elements whose cheap bound was evaluated
   long long elementsChecked = 0;  // element stress decompositions (the cost driver)
-  long long nodesFailed = 0;      // tests with v+ > tau
+  long long nodesFailed = 0;      // tests with v+ > tau_n
   long long nodesSplit = 0;       // fractures performed
   long long splitsRejected = 0;   // failures the remesher declined (see NodeSplit::reason)
   long long elementsAdded = 0;
   long long nodesAdded = 0;
   long long pinchesSeparated = 0; // pinched nodes given copies (pinched_nodes.hpp)
-  // Largest v+ / tau over the nodes whose zeta was computed (those the bound could not
-  // clear); nodes screened out have v+ / tau <= 1 but are not counted here.
+  // Largest v+ / tau_n over the nodes whose zeta was computed (those the bound could not
+  // clear); nodes screened out have v+ / tau_n <= 1 but are not counted here.
   double peakSeparationRatio = 0;
   // Wall time in splitNode (the remeshing part of the stage), s: a measurement for the
   // run's profile, not state.
@@ -85,7 +89,8 @@ struct FractureScratch {
   std::vector<int32_t> pinchCandidates;  // nodes of the elements this step's splits touched
   std::vector<uint8_t> computed;       // #N: 1 where zeta was computed (bound above tau)
   std::vector<uint8_t> dirty;
-  std::vector<FractureCandidate> candidates;  // nodes with v+ > tau this step
+  std::vector<FractureCandidate> candidates;  // nodes with v+ > tau_n this step
+  NodeThresholds thresholds;           // tau_n, a cache kept current with the mesh
 };
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
                   FractureScratch& scratch, FractureStatistics& stats, std::vector<FractureEvent>& events);
@@ -96,7 +101,7 @@ public:
   std::string_view name() const override { return "fracture"; }
   bool afterStep(std::span<Body> bodies, double time) override;
   // The statistics (total and since the last takeFrame, with its events); the scratch
-  // holds nothing that carries over between steps.
+  // holds nothing that carries over between steps but caches derived from the mesh.
   void saveState(StateWriter& out, std::span<const Body> bodies) const override;
   void loadState(StateReader& in, std::span<const Body> bodies) override;
 

@@ -12,11 +12,20 @@ struct Material {
   double phi = 0;        // viscous counterpart of lambda, N s/m^2
   double psi = 0;        // viscous counterpart of mu, N s/m^2
   double density = 0;    // rho, kg/m^3
-  // tau: failure threshold on the separation tensor's largest eigenvalue, N.
-  // Infinite means the material cannot break and pays nothing for fracture.
+  // How hard it is to break: at most one of the three is finite (all infinite: the
+  // material cannot break and pays nothing for fracture). Each node's threshold on the
+  // separation tensor's largest eigenvalue follows from it (sim/fracture_threshold.hpp):
+  // tau, N: the paper's, the same at every node, so a finer mesh is tougher;
   double toughness = std::numeric_limits<double>::infinity();
+  // sigma_c, Pa: a tensile strength, tau_n = sigma_c A_n (mesh-objective);
+  double strength = std::numeric_limits<double>::infinity();
+  // G_c, J/m^2: a fracture energy per crack area, through Griffith's relation.
+  double fractureEnergy = std::numeric_limits<double>::infinity();
 
-  bool breakable() const { return toughness < std::numeric_limits<double>::infinity(); }
+  bool breakable() const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return toughness < inf || strength < inf || fractureEnergy < inf;
+  }
   // Dilatational (P-wave) modulus lambda + 2 mu; c = sqrt(pWaveModulus / rho).
   double pWaveModulus() const { return lambda + 2 * mu; }
   double dilatationalWaveSpeed() const;

@@ -154,6 +154,12 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
                                       SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed) {
+  return screenedSeparationTensors(mesh, m, nullptr, threshold, scratch, blocks, zeta, computed);
+}
+
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, const double* perNodeThreshold,
+                                      double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
+                                      std::vector<Mat3>& zeta, std::vector<uint8_t>& computed) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
   scratch.corner.resize(ne * 4);
@@ -168,7 +174,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
                            scratch.cornerBound.data());
   });
   // A relative margin far above rounding keeps the screen conservative.
-  const double screen = threshold * (1 - 1e-9);
+  auto screen = [&](std::size_t n) { return (perNodeThreshold ? perNodeThreshold[n] : threshold) * (1 - 1e-9); };
   // Zeta is zeroed here at every node the screen clears (in parallel, so a quiet body
   // pays no serial pass); and whether any node is kept (an OR: the same for any threads).
   std::atomic<bool> anyKept{false};
@@ -178,7 +184,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
       double bound = 0;
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
         bound += scratch.cornerBound[mesh.incidence[k]];
-      computed[n] = bound > screen;
+      computed[n] = bound > screen(n);
       kept = kept || computed[n];
       if (!computed[n]) zeta[n] = Mat3::Zero();
     }
@@ -215,7 +221,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, do
           tensileNorms += c.tensile.norm();
           compressiveSum += c.compressive;
         }
-        if (!(0.5 * (tensileNorms + compressiveSum.norm()) > screen)) computed[n] = 0;
+        if (!(0.5 * (tensileNorms + compressiveSum.norm()) > screen(n))) computed[n] = 0;
       }
       if (!computed[n]) {
         zeta[n] = Mat3::Zero();

@@ -77,6 +77,11 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
                                       SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed);
+// The same with a threshold per node (#N, N; sim/fracture_threshold.hpp), or, when
+// `perNodeThreshold` is null, `threshold` at every node.
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, const double* perNodeThreshold,
+                                      double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
+                                      std::vector<Mat3>& zeta, std::vector<uint8_t>& computed);
 // The same with blocks of its own (scratch.blocks).
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
                                       SeparationScratch& scratch, std::vector<Mat3>& zeta,

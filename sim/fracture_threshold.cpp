@@ -1,0 +1,110 @@
+#include "sim/fracture_threshold.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace fracture::sim {
+
+double nodeCrossSection(const TetMesh& mesh, int32_t node) {
+  double sum = 0;
+  for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {
+    const int32_t ec = mesh.incidence[k];
+    sum += mesh.volume[ec / 4] * mesh.beta[ec / 4].row(ec % 4).norm();
+  }
+  return 0.25 * sum;
+}
+
+double nodeVolume(const TetMesh& mesh, int32_t node) {
+  double sum = 0;
+  for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k)
+    sum += mesh.volume[mesh.incidence[k] / 4];
+  return 0.25 * sum;
+}
+
+bool uniformThreshold(const Material& m) {
+  return !(m.strength < std::numeric_limits<double>::infinity()) &&
+         !(m.fractureEnergy < std::numeric_limits<double>::infinity());
+}
+
+double nodeThreshold(const Material& m, double area, double volume) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (uniformThreshold(m)) return m.toughness;
+  if (!(area > 0) || !(volume > 0)) return inf;
+  if (m.strength < inf) return m.strength * area;
+  // Griffith: sigma = sqrt(E G_c / (pi a)) for a crack of half-length a = V_n / A_n.
+  const double a = volume / area;
+  return std::sqrt(m.youngsModulus() * m.fractureEnergy / (std::numbers::pi * a)) * area;
+}
+
+double nodeThreshold(const TetMesh& mesh, const Material& m, int32_t node) {
+  if (uniformThreshold(m)) return m.toughness;
+  return nodeThreshold(m, nodeCrossSection(mesh, node), nodeVolume(mesh, node));
+}
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+}  // namespace
+
+ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m) {
+  std::vector<double> area, length, tau;
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
+    const auto node = static_cast<int32_t>(n);
+    if (mesh.incidenceStart[n + 1] == mesh.incidenceStart[n]) continue;
+    area.push_back(nodeCrossSection(mesh, node));
+    length.push_back(nodeVolume(mesh, node) / area.back());
+    tau.push_back(nodeThreshold(mesh, m, node));
+  }
+  ThresholdSummary s;
+  s.nodes = area.size();
+  if (area.empty()) return s;
+  s.medianArea = median(area);
+  s.medianCrackLength = median(length);
+  s.minThreshold = *std::min_element(tau.begin(), tau.end());
+  s.maxThreshold = *std::max_element(tau.begin(), tau.end());
+  s.medianThreshold = median(tau);
+  s.equivalentStrength = s.medianThreshold / s.medianArea;
+  s.equivalentFractureEnergy =
+      std::numbers::pi * s.medianCrackLength * s.equivalentStrength * s.equivalentStrength / m.youngsModulus();
+  return s;
+}
+
+bool NodeThresholds::current(const TetMesh& mesh, const Material& m) const {
+  if (m.toughness != toughness_ || m.strength != strength_ || m.fractureEnergy != fractureEnergy_) return false;
+  if (uniformThreshold(m)) return true;  // no per-node data to keep up
+  return youngs_ == m.youngsModulus() && version_ == mesh.version && nodes_ == mesh.nodeCount();
+}
+
+void NodeThresholds::refresh(const TetMesh& mesh, const Material& m) {
+  if (current(mesh, m)) return;
+  toughness_ = m.toughness;
+  strength_ = m.strength;
+  fractureEnergy_ = m.fractureEnergy;
+  youngs_ = m.youngsModulus();
+  uniform_ = uniformThreshold(m);
+  uniformValue_ = m.toughness;
+  if (uniform_) {
+    tau_.clear();
+    return;
+  }
+  tau_.resize(mesh.nodeCount());
+  for (std::size_t n = 0; n < tau_.size(); ++n) tau_[n] = nodeThreshold(mesh, m, static_cast<int32_t>(n));
+  version_ = mesh.version;
+  nodes_ = mesh.nodeCount();
+}
+
+void NodeThresholds::update(const TetMesh& mesh, const Material& m, const std::vector<int32_t>& nodes) {
+  if (uniform_) return;
+  tau_.resize(mesh.nodeCount(), std::numeric_limits<double>::infinity());
+  for (int32_t n : nodes) tau_[n] = nodeThreshold(mesh, m, n);
+  version_ = mesh.version;
+  nodes_ = mesh.nodeCount();
+}
+
+}  // namespace fracture::sim
