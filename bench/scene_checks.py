@@ -6,6 +6,7 @@ frame's PLY) of runs made with `fracture run scenes/<name>.yaml`, prints PASS / 
 per check and exits 1 if any check fails (2 if nothing could be checked).
 
     python3 bench/scene_checks.py [--out out] [--scenes scenes] [NAME ...]
+    nice python3 bench/scene_checks.py --convergence scenes/bowl_3.yaml [--frames 4]
 
 Without names it checks every scene in CHECKS whose run folder exists. Python 3
 standard library only.
@@ -23,6 +24,7 @@ import math
 import os
 import re
 import struct
+import subprocess
 import sys
 
 
@@ -292,12 +294,139 @@ CHECKS = {
 }
 
 
+# ---------------------------------------------------------------- mesh convergence
+
+CONVERGENCE_FACTORS = (1.0, 1 / 1.4, 0.5)  # mesh_size h, h / 1.4, h / 2
+
+
+def scene_variant(text, factor, toughness_line):
+    """The scene text with every mesh_size (and a fixed time_step) times factor, the material's toughness line
+    replaced by toughness_line, and no output key (runs go where they are told)."""
+    def scale(m):
+        return "%s%.6g" % (m.group(1), float(m.group(2)) * factor)
+    text, count = re.subn(r"(mesh_size:\s*)([0-9.eE+-]+)", scale, text)
+    if count == 0:
+        raise SystemExit("scene_checks: the scene has no mesh_size to scale")
+    # A fixed explicit step must shrink with the elements (the stable step ~ h).
+    text = re.sub(r"(time_step:\s*)([0-9.]+[eE][-+]?[0-9]+|[0-9]*\.[0-9]+)", scale, text)
+    text, count = re.subn(r"(?m)^(\s*)(toughness|strength|fracture_energy):.*$",
+                          lambda m: m.group(1) + toughness_line, text)
+    if count != 1:
+        raise SystemExit("scene_checks: --convergence needs exactly one toughness, strength or "
+                         "fracture_energy line in the scene, found %d" % count)
+    return re.sub(r"(?m)^output:.*$", "", text)
+
+
+def toughness_kinds(fracture, scene, text):
+    """The scene's toughness as the paper's force and as the strength it means at the
+    scene's own mesh (from `fracture check`: tau / median node cross-section)."""
+    out = subprocess.run([fracture, "check", scene], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit("scene_checks: fracture check %s failed: %s" % (scene, out.stderr.strip()))
+    m = re.search(r"node thresholds tau_n (\S+) N median .* like strength (\S+) Pa", out.stdout)
+    if not m:
+        raise SystemExit("scene_checks: %s has no breakable body" % scene)
+    tau, strength = float(m.group(1)), float(m.group(2))
+    return [("strength", "strength: %.4g" % strength, "strength %.4g Pa" % strength),
+            ("tau", "toughness: %.4g" % tau, "toughness %.4g N" % tau)]
+
+
+def run_outcome(folder):
+    run = Run(os.path.basename(folder), folder, None)
+    if not run.frames:
+        return None
+    last = run.last
+    volumes = last["fragment_volumes"]
+    total = sum(volumes)
+    ply = run.last_ply()
+    return {
+        "time": last["time"], "elements0": run.frames[0]["elements"], "elements": last["elements"],
+        "fragments": last["fragments"],
+        "pieces": sum(1 for v in volumes if total > 0 and v >= 0.01 * total),
+        "crack": crack_area(ply) if ply else float("nan"),
+        "stopped": run.stop.get("stopped") if run.stop else None,
+    }
+
+
+def relative_difference(a, b):
+    return abs(a - b) / max(abs(a), abs(b)) if max(abs(a), abs(b)) > 0 else 0.0
+
+
+def convergence(args):
+    """Runs the scene at mesh sizes h, h / 1.4, h / 2 with the mesh-objective strength and
+    with the paper's tau, and checks that pieces over 1% of the volume and crack area
+    differ by less than 25% between the two finest with the strength."""
+    fracture = args.fracture or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                                             "build", "app", "fracture")
+    scene = args.convergence
+    with open(scene) as f:
+        text = f.read()
+    name = os.path.splitext(os.path.basename(scene))[0]
+    base = os.path.join(args.out, "convergence", name)
+    kinds = toughness_kinds(fracture, scene, text)
+    rows = {}
+    for kind, line, label in kinds:
+        for factor in CONVERGENCE_FACTORS:
+            folder = os.path.join(base, "%s_%.3g" % (kind, factor))
+            if not args.reuse or not os.path.exists(os.path.join(folder, "run.jsonl")):
+                # The copy sits beside the original so relative paths in it still resolve.
+                copy = os.path.join(os.path.dirname(os.path.abspath(scene)), ".convergence_%s_%s_%.3g.yaml" %
+                                    (name, kind, factor))
+                with open(copy, "w") as f:
+                    f.write(scene_variant(text, factor, line))
+                cmd = [fracture, "run", copy, "-o", folder, "-q", "--no-render"]
+                if args.frames is not None:
+                    cmd += ["--frames", str(args.frames)]
+                print("running: %s" % " ".join(cmd), flush=True)
+                try:
+                    subprocess.run(cmd, capture_output=True, text=True)
+                finally:
+                    os.remove(copy)
+            rows[(kind, factor)] = run_outcome(folder)
+    print("\n| toughness | mesh_size factor | elements at start | to t (s) | fragments | pieces over 1% | "
+          "crack area (m^2, both faces) |")
+    print("|---|---|---|---|---|---|---|")
+    for kind, _line, label in kinds:
+        for factor in CONVERGENCE_FACTORS:
+            r = rows[(kind, factor)]
+            if r is None:
+                print("| %s | %.3g | no run | | | | |" % (label, factor))
+                continue
+            print("| %s | %.3g | %d | %.3g | %d | %d | %.4g |%s" % (
+                label, factor, r["elements0"], r["time"], r["fragments"], r["pieces"], r["crack"],
+                " stopped: %s" % str(r["stopped"])[:80] if r["stopped"] else ""))
+    ok = True
+    for kind, _line, label in kinds:
+        a, b = rows[(kind, CONVERGENCE_FACTORS[1])], rows[(kind, CONVERGENCE_FACTORS[2])]
+        if a is None or b is None:
+            print("FAIL  %s: %s: a run is missing" % (name, label))
+            ok = False
+            continue
+        dp, dc = relative_difference(a["pieces"], b["pieces"]), relative_difference(a["crack"], b["crack"])
+        good = dp < 0.25 and dc < 0.25
+        checked = kind == "strength"  # the paper's tau is shown beside it, not held to it
+        if checked:
+            ok = ok and good
+        print("%s  %s: %s: h/1.4 vs h/2: pieces over 1%% %d vs %d (%.0f%%), crack area %.4g vs %.4g m^2 (%.0f%%)" % (
+            ("PASS" if good else "FAIL") if checked else "INFO", name, label, a["pieces"], b["pieces"], 100 * dp,
+            a["crack"], b["crack"], 100 * dc))
+    return 0 if ok else 1
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("names", nargs="*", help="scenes to check (default: every scene in CHECKS with a run)")
     ap.add_argument("--out", default="out", help="folder holding the run folders (default out)")
     ap.add_argument("--scenes", default="scenes", help="folder holding the scene files (default scenes)")
+    ap.add_argument("--convergence", metavar="SCENE",
+                    help="mesh convergence: run SCENE at mesh sizes h, h/1.4, h/2 with the strength its "
+                    "toughness means and with the toughness itself, into OUT/convergence/<name>/")
+    ap.add_argument("--frames", type=int, help="--convergence: run only this many frames")
+    ap.add_argument("--fracture", help="--convergence: the fracture binary (default build/app/fracture)")
+    ap.add_argument("--reuse", action="store_true", help="--convergence: keep runs already in the folder")
     args = ap.parse_args()
+    if args.convergence:
+        return convergence(args)
     names = args.names or sorted(CHECKS)
     runs = {}
     for n in set(names) | {x for n in names for _, c in CHECKS.get(n, []) for x in getattr(c, "needs", [])}:
