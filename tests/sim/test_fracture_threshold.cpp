@@ -106,18 +106,20 @@ TEST(FractureThreshold, CrossSectionIsTheDirectionalOneAveragedOverDirections) {
   }
 }
 
-// Sorted thresholds of the block's interior nodes (a surface node has about half an
-// interior node's cross-section, and a finer block has a smaller share of them).
-std::vector<double> interiorThresholds(const GridSpec& g, const Material& m) {
+// Sorted thresholds of the block's interior nodes for each material (a surface node has
+// about half an interior node's cross-section, and a finer block has a smaller share of
+// them). One mesh for all: the thresholds depend on its geometry and the material only.
+std::vector<std::vector<double>> interiorThresholds(const GridSpec& g, const std::vector<Material>& materials) {
   std::vector<Vec3> grid;
-  const TetMesh mesh = testing::buildGridMesh(g, m, &grid);
-  std::vector<double> t;
+  const TetMesh mesh = testing::buildGridMesh(g, materials.front(), &grid);
+  std::vector<std::vector<double>> t(materials.size());
   const double size = g.nx * g.h;
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
     if ((grid[n].array() < 1e-9).any() || (grid[n].array() > size - 1e-9).any()) continue;
-    t.push_back(nodeThreshold(mesh, m, static_cast<int32_t>(n)));
+    for (std::size_t k = 0; k < materials.size(); ++k)
+      t[k].push_back(nodeThreshold(mesh, materials[k], static_cast<int32_t>(n)));
   }
-  std::sort(t.begin(), t.end());
+  for (auto& v : t) std::sort(v.begin(), v.end());
   return t;
 }
 
@@ -141,15 +143,15 @@ TEST(FractureThreshold, ThresholdsScaleWithTheMeshAsTheModelSays) {
     // (strength, energy);
     // tolerance 3%.
     const double tol = jitter == 0 ? 1e-12 : 0.03;
-    const auto sc = interiorThresholds(coarse, strength), sf = interiorThresholds(fine, strength);
+    const auto c = interiorThresholds(coarse, {strength, energy, paper});
+    const auto f = interiorThresholds(fine, {strength, energy, paper});
+    const auto &sc = c[0], &sf = f[0], &ec = c[1], &ef = f[1], &pc = c[2], &pf = f[2];
     EXPECT_NEAR(median(sf) / median(sc), 0.25, 0.25 * tol) << "jitter " << jitter;
-    const auto ec = interiorThresholds(coarse, energy), ef = interiorThresholds(fine, energy);
     EXPECT_NEAR(median(ef) / median(ec), std::pow(2.0, -1.5), std::pow(2.0, -1.5) * tol) << "jitter " << jitter;
     if (jitter == 0) {
       EXPECT_NEAR(sf.front() / sc.front(), 0.25, 0.25 * tol);
       EXPECT_NEAR(sf.back() / sc.back(), 0.25, 0.25 * tol);
     }
-    const auto pc = interiorThresholds(coarse, paper), pf = interiorThresholds(fine, paper);
     EXPECT_EQ(pc.front(), 33.1);
     EXPECT_EQ(pf.back(), 33.1);
   }
@@ -160,8 +162,8 @@ TEST(FractureThreshold, GriffithNodeThresholdFromAreaAndVolume) {
   Material m = strengthMaterial(std::numeric_limits<double>::infinity());
   m.fractureEnergy = 40;
   const double area = 2e-4, volume = 3e-6, a = volume / area;
-  EXPECT_NEAR(nodeThreshold(m, area, volume), std::sqrt(m.youngsModulus() * 40 / (std::numbers::pi * a)) * area,
-              1e-12 * area * 1e4);
+  const double expected = std::sqrt(m.youngsModulus() * 40 / (std::numbers::pi * a)) * area;
+  EXPECT_NEAR(nodeThreshold(m, area, volume), expected, 1e-12 * expected);  // rounding
   EXPECT_EQ(nodeThreshold(m, 0, 0), std::numeric_limits<double>::infinity());  // a node with no elements
 }
 
