@@ -317,18 +317,23 @@ def scene_variant(text, factor, toughness_line):
     return re.sub(r"(?m)^output:.*$", "", text)
 
 
-def toughness_kinds(fracture, scene, text):
-    """The scene's toughness as the paper's force and as the strength it means at the
-    scene's own mesh (from `fracture check`: tau / median node cross-section)."""
+def toughness_kinds(fracture, scene, with_energy):
+    """The scene's toughness as the paper's force and as the strength (and, if asked, the
+    fracture energy) it means at the scene's own mesh (from `fracture check`: tau / median
+    node cross-section)."""
     out = subprocess.run([fracture, "check", scene], capture_output=True, text=True)
     if out.returncode != 0:
         raise SystemExit("scene_checks: fracture check %s failed: %s" % (scene, out.stderr.strip()))
-    m = re.search(r"node thresholds tau_n (\S+) N median .* like strength (\S+) Pa", out.stdout)
+    m = re.search(r"node thresholds tau_n (\S+) N median .* like strength (\S+) Pa, fracture_energy (\S+) J/m\^2",
+                  out.stdout)
     if not m:
         raise SystemExit("scene_checks: %s has no breakable body" % scene)
-    tau, strength = float(m.group(1)), float(m.group(2))
-    return [("strength", "strength: %.4g" % strength, "strength %.4g Pa" % strength),
-            ("tau", "toughness: %.4g" % tau, "toughness %.4g N" % tau)]
+    tau, strength, energy = float(m.group(1)), float(m.group(2)), float(m.group(3))
+    kinds = [("strength", "strength: %.4g" % strength, "strength %.4g Pa" % strength),
+             ("tau", "toughness: %.4g" % tau, "toughness %.4g N" % tau)]
+    if with_energy:
+        kinds.append(("energy", "fracture_energy: %.4g" % energy, "fracture_energy %.4g J/m^2" % energy))
+    return kinds
 
 
 def run_outcome(folder):
@@ -363,7 +368,7 @@ def convergence(args):
         text = f.read()
     name = os.path.splitext(os.path.basename(scene))[0]
     base = os.path.join(args.out, "convergence", name)
-    kinds = toughness_kinds(fracture, scene, text)
+    kinds = toughness_kinds(fracture, scene, args.energy)
     rows = {}
     for kind, line, label in kinds:
         for factor in CONVERGENCE_FACTORS:
@@ -404,7 +409,7 @@ def convergence(args):
             continue
         dp, dc = relative_difference(a["pieces"], b["pieces"]), relative_difference(a["crack"], b["crack"])
         good = dp < 0.25 and dc < 0.25
-        checked = kind == "strength"  # the paper's tau is shown beside it, not held to it
+        checked = kind == "strength"  # the paper's tau (and the energy) shown beside it, not held to it
         if checked:
             ok = ok and good
         print("%s  %s: %s: h/1.4 vs h/2: pieces over 1%% %d vs %d (%.0f%%), crack area %.4g vs %.4g m^2 (%.0f%%)" % (
@@ -424,6 +429,8 @@ def main():
     ap.add_argument("--frames", type=int, help="--convergence: run only this many frames")
     ap.add_argument("--fracture", help="--convergence: the fracture binary (default build/app/fracture)")
     ap.add_argument("--reuse", action="store_true", help="--convergence: keep runs already in the folder")
+    ap.add_argument("--energy", action="store_true",
+                    help="--convergence: also run with the fracture_energy the toughness means (shown, not checked)")
     args = ap.parse_args()
     if args.convergence:
         return convergence(args)

@@ -1,6 +1,6 @@
 # Variant of bowl_3.yaml with a toughness that does not depend on the mesh: the same
 # bowl, Table 1's bowl #3 tau 33.1 N given as the tensile strength it means at this
-# scene's mesh_size 0.015 (tau / median node cross-section 1.074e-4 m^2 = 3.08e5 Pa,
+# scene's mesh_size 0.015 (tau / median node cross-section 1.074e-4 m^2 = 3.081e5 Pa,
 # docs/toughness.md). At mesh_size 0.015 each node's threshold is sigma_c A_n (median
 # 33.1 N); on a finer mesh the thresholds shrink with the nodes' cross-sections, so the
 # clay stays as strong, where bowl_3.yaml's fixed 33.1 N gets tougher.
@@ -11,7 +11,15 @@
 #   Elasticity, density and toughness are Table 1's; viscosity is 100x less than Table 1's
 #   (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box; snapping
 #   angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
-# Measured: see the end of this header (mesh convergence, bench/scene_checks.py --convergence).
+# Measured to 0.08 s (fracture run --no-render --frames 8, 2026-12-18, load 14 to 20):
+# 26 fragments, 2 pieces over 1% (50%, 49%), crack area 0.0347 m^2, 1916 -> 2043
+# elements, where bowl_3.yaml gives 4 fragments, 3 pieces (40%, 36%, 24%), 0.0290 m^2:
+# the median node gets 33.1 N, but a node with a smaller cross-section a lower threshold
+# (10.2 to 53.9 N, fracture check), so more crumbs break off.
+# Mesh convergence (bench/scene_checks.py --convergence scenes/bowl_3.yaml --frames 8):
+# at mesh_size 0.0107 and 0.0075 this strength gives 6 and 2 pieces over 1%, crack area
+# 0.0732 and 0.0555 m^2 (24% apart); bowl_3.yaml's 33.1 N does not break the bowl at
+# either. Details: docs/toughness.md.
 name: bowl_3_strength
 duration: 0.15
 frame_rate: 100
@@ -25,7 +33,7 @@ materials:
     phi: 2.64               # Table 1: 264
     psi: 3.97               # Table 1: 397
     density: 1013
-    strength: 3.08e5        # Pa; Table 1's 33.1 N at mesh_size 0.015 (docs/toughness.md)
+    strength: 3.081e5       # Pa; Table 1's 33.1 N at mesh_size 0.015 (docs/toughness.md)
 fracture:
   snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
   min_volume_fraction: 0.25
