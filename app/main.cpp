@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   app::StudyOptions study;
   CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
   studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
-  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 (default: the scene's)");
+  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 imex (default: the scene's)");
   studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
   studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
   studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");

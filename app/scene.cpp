@@ -173,7 +173,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
     MapReader ir = r.map("integrator");
     const std::string method = ir.string("method", "symplectic_euler");
     if (!sim::parseIntegrator(method, s.integrator))
-      ir.fail("method", "must be symplectic_euler, forward_euler or taylor2, got '" + method + "'");
+      ir.fail("method", "must be " + sim::integratorNames() + ", got '" + method + "'");
     if (ir.has("time_step") && ir.node()["time_step"].IsScalar() && ir.node()["time_step"].Scalar() == "auto")
       ir.string("time_step");
     else

@@ -1,8 +1,13 @@
 // `fracture study`: runs the sweep of app/study.hpp and writes study.csv, study.md and
 // study.png (log-log error against wall-clock time, drawn by gnuplot when installed).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -112,6 +117,27 @@ std::string plotScript(const Study& study, const std::string& png) {
   return s.str();
 }
 
+constexpr int kNotInstalled = -1;
+
+// Runs `gnuplot script` (argument list, no shell; its stderr to /dev/null) and returns
+// its exit status, or kNotInstalled when there is no gnuplot on the PATH.
+int runGnuplot(const std::string& script) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  std::string program = "gnuplot", arg = script;
+  char* argv[] = {program.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned == ENOENT) return kNotInstalled;
+  if (spawned != 0) return spawned;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return errno;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
 }  // namespace
 
 int studyCommand(const StudyOptions& o) {
@@ -120,7 +146,7 @@ int studyCommand(const StudyOptions& o) {
   for (const std::string& name : o.integrators) {
     sim::Integrator i;
     if (!sim::parseIntegrator(name, i))
-      throw inputError("--integrators: must be symplectic_euler, forward_euler or taylor2, got '" + name + "'");
+      throw inputError("--integrators: must be " + sim::integratorNames() + ", got '" + name + "'");
     integrators.push_back(i);
   }
   if (integrators.empty()) integrators.push_back(scene.integrator);
@@ -144,15 +170,15 @@ int studyCommand(const StudyOptions& o) {
   writeFileAtomically(csv, csvOf(study));
   writeFileAtomically(md, markdownOf(study, stable));
   std::cout << markdownOf(study, stable);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    std::cerr << "fracture study: gnuplot is not installed (apt-get install gnuplot-nox): wrote " << csv << " and "
-              << md << " but no plot\n";
-    return 0;
-  }
   const std::string png = (fs::path(dir) / "study.png").string(), gp = (fs::path(dir) / "study.gp").string();
   writeFileAtomically(gp, plotScript(study, png));
-  if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) != 0)
-    throw Error(ErrorKind::Output, png + ": gnuplot failed on " + gp);
+  const int status = runGnuplot(gp);
+  if (status == kNotInstalled) {
+    std::cerr << "fracture study: gnuplot is not installed (apt-get install gnuplot-nox): wrote " << csv << ", " << md
+              << " and the plot script " << gp << " but no plot\n";
+    return 0;
+  }
+  if (status != 0) throw Error(ErrorKind::Output, png + ": gnuplot failed on " + gp);
   if (!o.quiet) std::cerr << "wrote " << csv << ", " << md << " and " << png << "\n";
   return 0;
 }

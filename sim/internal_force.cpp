@@ -88,6 +88,21 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
   return summarize(s.jacobian, ne);
 }
 
+void addViscousForces(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& v, ForceScratch& s,
+                      std::vector<Vec3>& force) {
+  const std::size_t ne = mesh.elementCount();
+  s.cornerForce.resize(ne * 4);
+  s.jacobian.resize(ne);  // rewritten with the same det F values
+  s.blocks.refresh(mesh);
+  Material viscous = m;
+  viscous.lambda = viscous.mu = 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+    blockedElementForces(true, s.blocks, r.begin(), r.end(), mesh.world.data(), v.data(), viscous, s.cornerForce.data(),
+                         s.jacobian.data());
+  });
+  gatherCorners(mesh, s.cornerForce, force);
+}
+
 ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& s,
                                             std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();

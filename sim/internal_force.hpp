@@ -39,6 +39,12 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
 ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
                                             std::vector<Vec3>& force);
 
+// Adds the viscous force alone at velocities v (#N) and the mesh's positions:
+// -D(x) v, linear in v (implicit_viscosity.hpp). The blocked kernel with the elastic
+// moduli zeroed; uses the blocks `scratch` holds (refreshed here if stale).
+void addViscousForces(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& v, ForceScratch& scratch,
+                      std::vector<Vec3>& force);
+
 // Directional derivative of the internal force: df = (df/dx) dx + (df/dv) dv, added to
 // `df` (#N). Used by the Taylor scheme's jerk.
 void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,

@@ -56,6 +56,15 @@ void StabilityMonitor::check(const World& w) const {
         << pass.minJacobian << ")";
       stop(w, s.str());
     }
+    const ViscousSolve solve = w.lastViscousSolve(b);
+    if (!solve.converged) {
+      std::ostringstream s;
+      s.precision(3);
+      s << "the implicit viscous solve of body '" << body.name << "' did not converge: relative residual "
+        << solve.residual << " after " << solve.iterations << " conjugate-gradient iterations (tolerance "
+        << kViscousSolveTolerance << ")";
+      stop(w, s.str());
+    }
     for (std::size_t n = 0; n < body.mesh.nodeCount(); ++n)
       if (!body.mesh.world[n].allFinite() || !body.mesh.velocity[n].allFinite())
         stop(w, "non-finite position or velocity at node " + std::to_string(n) + " of body '" + body.name + "'");

@@ -49,6 +49,10 @@ Mat2 amplification(Integrator integrator, double w, double zeta, double h) {
   Mat2 a;  // acceleration as a row: acc = a_x x + a_v v
   const double ax = -k, av = -c;
   switch (integrator) {
+    // Imex: the damping here is the explicit part only (contact dampers, World::
+    // stableStepBound); the implicit viscous term leaves the bound, since with it the
+    // step is v' = (v - h w^2 x) / (1 + h c), x' = x + h v', stable for h^2 w^2 < 4 + 2 h c.
+    case Integrator::Imex:
     case Integrator::SymplecticEuler: {
       // v' = v + h (ax x + av v); x' = x + h v'
       const double vx = h * ax, vv = 1 + h * av;

@@ -38,7 +38,8 @@ double oscillatorStableStep(Integrator integrator, double omega, double zeta, do
 // Stable step for a system whose modes reach omega_max, with damping ratio
 // w * dampingTime / 2 at frequency w (stiffness-proportional damping). Every mode
 // frequency in (0, omega_max] is checked, since for forward Euler the binding mode is
-// not always the stiffest one. Returns 0 when no positive step is stable.
+// not always the stiffest one. Returns 0 when no positive step is stable. For Imex,
+// dampingTime is the explicitly integrated damping only (the viscous stress is implicit).
 double systemStableStep(Integrator integrator, double omegaMax, double dampingTime);
 
 // The default safety factor applied to systemStableStep.

@@ -50,7 +50,9 @@ StepBound World::stableStepBound() const {
     const Body& body = bodies[b];
     if (body.mesh.elementCount() == 0) continue;
     double omegaSq = *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end());
-    double dampingTime = body.material.dampingTime();
+    // The imex step takes the viscous stress implicitly: only the explicit (contact)
+    // damping enters its bound.
+    double dampingTime = integrator == Integrator::Imex ? 0.0 : body.material.dampingTime();
     double dampingRate = 0;
     for (const auto& ext : externalForces) {
       omegaSq += ext->omegaSqBound(body);  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
@@ -159,6 +161,8 @@ void World::stepBy(double h) {
             m.velocity[n] += h / m.mass[n] * f[n];
           });
           break;
+        case Integrator::Imex:
+          break;  // integrateImex below
         case Integrator::Taylor2:
           forEachNode(m.nodeCount(), [&](std::size_t n) {
             if (m.fixed[n]) return;
@@ -171,6 +175,7 @@ void World::stepBy(double h) {
       }
     }
   }
+  if (integrator == Integrator::Imex) integrateImex(h);
   for (auto& ext : externalForces) {
     ScopedStage t(times, "contact:" + std::string(ext->name()));
     ext->advance(bodies, time, h);
@@ -191,6 +196,36 @@ void World::stepBy(double h) {
     resizeLike(bodies, force_);
     refreshStep();
     checkBudget();
+  }
+}
+
+void World::integrateImex(double h) {
+  ScopedStage t(times, "viscous_solve");
+  lastSolve_.assign(bodies.size(), ViscousSolve{});
+  solveScratch_.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    TetMesh& m = bodies[b].mesh;
+    const Material& material = bodies[b].material;
+    const std::vector<Vec3>& f = force_[b];
+    if (material.phi == 0 && material.psi == 0) {
+      // No viscosity: D = 0 and the step is symplectic Euler's.
+      forEachNode(m.nodeCount(), [&](std::size_t n) {
+        if (m.fixed[n]) return;
+        m.velocity[n] += h / m.mass[n] * f[n];
+        m.world[n] += h * m.velocity[n];
+      });
+      continue;
+    }
+    hf_.resize(m.nodeCount());
+    forEachNode(m.nodeCount(), [&](std::size_t n) { hf_[n] = h * f[n]; });
+    // The force pass of this step left the body's blocks current.
+    lastSolve_[b] = solveViscousStep(m, material, h, hf_, bodies[b].scratch, solveScratch_[b], dv_);
+    viscousIterations += lastSolve_[b].iterations;
+    forEachNode(m.nodeCount(), [&](std::size_t n) {
+      if (m.fixed[n]) return;
+      m.velocity[n] += dv_[n];
+      m.world[n] += h * m.velocity[n];
+    });
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "sim/body.hpp"
 #include "sim/external_force.hpp"
+#include "sim/implicit_viscosity.hpp"
 #include "sim/integrator.hpp"
 #include "sim/stability_monitor.hpp"
 #include "sim/stage_times.hpp"
@@ -66,6 +67,13 @@ public:
   double automaticStep() const;
   Energies energies() const;
   ForcePassSummary lastForcePass(std::size_t body) const { return lastPass_[body]; }
+  // The imex integrator's last viscous solve of a body (converged, 0 iterations, for
+  // the other integrators and for bodies without viscosity).
+  ViscousSolve lastViscousSolve(std::size_t body) const {
+    return body < lastSolve_.size() ? lastSolve_[body] : ViscousSolve{};
+  }
+  // Conjugate-gradient iterations of the imex integrator since the start (all bodies).
+  long long viscousIterations = 0;
 
   // Checkpoints (sim/world_state.cpp): everything that decides the bits of later steps,
   // at a step boundary: time, step count and length, the monitor's reference, every
@@ -78,12 +86,16 @@ public:
 
 private:
   void computeForces(NodeForces& force);
+  void integrateImex(double h);
   void refreshStep();
   void checkBudget() const;
 
   double dt_ = 0;
   NodeForces force_, jerkForce_, accel_;
   std::vector<ForcePassSummary> lastPass_;
+  std::vector<ViscousSolve> lastSolve_;
+  std::vector<ViscousSolveScratch> solveScratch_;
+  std::vector<Vec3> hf_, dv_;
 };
 
 }  // namespace fracture::sim

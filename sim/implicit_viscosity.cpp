@@ -1,0 +1,164 @@
+#include "sim/implicit_viscosity.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracture::sim {
+
+namespace {
+
+// Nodes per reduction chunk. Partial sums are per chunk (each summed in node order) and
+// the chunks are added in chunk order: the same bits for any thread count.
+constexpr std::size_t kChunk = 1024;
+
+// Nodes that take part in the solve: free ones with mass (a node with no element has none).
+inline bool active(const TetMesh& mesh, std::size_t n) { return !mesh.fixed[n] && mesh.mass[n] > 0; }
+
+// Runs fn(begin, end) over each chunk of [0, n) in parallel and returns the sum of the
+// doubles fn returns, in chunk order.
+template <class Fn>
+double chunkedSum(std::size_t n, std::vector<double>& partial, Fn fn) {
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  partial.assign(chunks, 0.0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c) partial[c] = fn(c * kChunk, std::min(n, (c + 1) * kChunk));
+  });
+  double sum = 0;
+  for (double p : partial) sum += p;
+  return sum;
+}
+
+// Block-Jacobi preconditioner: the inverse of each free node's 3x3 diagonal block of
+// M + h D (implicit_viscosity.hpp), summed over its elements in incidence order.
+void buildPreconditioner(const TetMesh& mesh, const Material& m, double h, ViscousSolveScratch& ws) {
+  const std::size_t ne = mesh.elementCount(), nn = mesh.nodeCount();
+  ws.cornerBlock.resize(ne * 4 * 6);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Mat3 F = deformationGradient(mesh, e);
+      const Mat3 FFt = F * F.transpose();
+      for (int c = 0; c < 4; ++c) {
+        const Vec3 g = mesh.beta[e].row(c).transpose();
+        const Vec3 w = F * g;
+        const Mat3 B = mesh.volume[e] * ((m.phi + m.psi) * w * w.transpose() + m.psi * g.squaredNorm() * FFt);
+        double* out = &ws.cornerBlock[(e * 4 + c) * 6];
+        out[0] = B(0, 0), out[1] = B(1, 1), out[2] = B(2, 2), out[3] = B(0, 1), out[4] = B(0, 2), out[5] = B(1, 2);
+      }
+    }
+  });
+  ws.blockInverse.resize(nn);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      if (!active(mesh, n)) {
+        ws.blockInverse[n].setZero();
+        continue;
+      }
+      double s[6] = {0, 0, 0, 0, 0, 0};
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+        const double* b = &ws.cornerBlock[static_cast<std::size_t>(mesh.incidence[k]) * 6];
+        for (int i = 0; i < 6; ++i) s[i] += b[i];
+      }
+      Mat3 block;
+      block << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+      block *= h;
+      block.diagonal().array() += mesh.mass[n];
+      ws.blockInverse[n] = block.inverse();  // symmetric positive definite: m_n > 0
+    }
+  });
+}
+
+// q = (M + h D) p on free nodes, 0 on fixed ones; returns p . q.
+double applySystem(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& p, ForceScratch& scratch,
+                   ViscousSolveScratch& ws) {
+  std::fill(ws.q.begin(), ws.q.end(), Vec3::Zero());
+  addViscousForces(mesh, m, p, scratch, ws.q);  // q = -D p
+  return chunkedSum(mesh.nodeCount(), ws.partial, [&](std::size_t b, std::size_t e) {
+    double sum = 0;
+    for (std::size_t n = b; n < e; ++n) {
+      ws.q[n] = !active(mesh, n) ? Vec3::Zero() : Vec3(mesh.mass[n] * p[n] - h * ws.q[n]);
+      sum += p[n].dot(ws.q[n]);
+    }
+    return sum;
+  });
+}
+
+}  // namespace
+
+ViscousSolve solveViscousStep(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& hf,
+                              ForceScratch& scratch, ViscousSolveScratch& ws, std::vector<Vec3>& dv, double tolerance,
+                              int maxIterations) {
+  const std::size_t nn = mesh.nodeCount();
+  ViscousSolve out;
+  dv.assign(nn, Vec3::Zero());
+  ws.r.resize(nn), ws.z.resize(nn), ws.p.resize(nn), ws.q.resize(nn);
+  buildPreconditioner(mesh, m, h, ws);
+  // r = b (masked), z = P r, p = z; |b|_{M^-1}^2 and r . z.
+  double rz = 0;
+  const double bNormSq = chunkedSum(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+    double sum = 0;
+    for (std::size_t n = b; n < e; ++n) {
+      ws.r[n] = active(mesh, n) ? hf[n] : Vec3::Zero();
+      ws.z[n] = ws.blockInverse[n] * ws.r[n];
+      ws.p[n] = ws.z[n];
+      if (active(mesh, n)) sum += ws.r[n].squaredNorm() / mesh.mass[n];
+    }
+    return sum;
+  });
+  if (!(bNormSq > 0)) {
+    out.converged = std::isfinite(bNormSq);
+    return out;
+  }
+  rz = chunkedSum(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+    double sum = 0;
+    for (std::size_t n = b; n < e; ++n) sum += ws.r[n].dot(ws.z[n]);
+    return sum;
+  });
+  const double bNorm = std::sqrt(bNormSq);
+  out.converged = false;
+  for (int it = 1; it <= maxIterations; ++it) {
+    const double pq = applySystem(mesh, m, h, ws.p, scratch, ws);
+    if (!(pq > 0)) break;  // A is positive definite: only a non-finite state gets here
+    const double alpha = rz / pq;
+    double rNormSq = 0;
+    const double rzNew = [&] {
+      // dv += alpha p, r -= alpha q, z = P r; partial sums of r . z and |r|^2 / m.
+      const std::size_t chunks = (nn + kChunk - 1) / kChunk;
+      std::vector<double>& part = ws.partial;
+      part.assign(2 * chunks, 0.0);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t c = r.begin(); c < r.end(); ++c) {
+          double a = 0, b = 0;
+          for (std::size_t n = c * kChunk; n < std::min(nn, (c + 1) * kChunk); ++n) {
+            dv[n] += alpha * ws.p[n];
+            ws.r[n] -= alpha * ws.q[n];
+            ws.z[n] = ws.blockInverse[n] * ws.r[n];
+            a += ws.r[n].dot(ws.z[n]);
+            if (active(mesh, n)) b += ws.r[n].squaredNorm() / mesh.mass[n];
+          }
+          part[2 * c] = a, part[2 * c + 1] = b;
+        }
+      });
+      double a = 0;
+      for (std::size_t c = 0; c < chunks; ++c) a += part[2 * c], rNormSq += part[2 * c + 1];
+      return a;
+    }();
+    out.iterations = it;
+    out.residual = std::sqrt(rNormSq) / bNorm;
+    if (out.residual <= tolerance) {
+      out.converged = true;
+      break;
+    }
+    if (!std::isfinite(out.residual)) break;
+    const double beta = rzNew / rz;
+    rz = rzNew;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t n = r.begin(); n < r.end(); ++n) ws.p[n] = ws.z[n] + beta * ws.p[n];
+    });
+  }
+  return out;
+}
+
+}  // namespace fracture::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The implicit half of the implicit-explicit (imex) integrator: the velocity change of
+// one step with the viscous stress taken at the end of the step,
+//   (M + h D(x)) dv = h f(x, v),
+// where f is the whole force at the start (elastic, viscous, gravity, contact) and
+// D(x) the viscous damping matrix: the viscous force of eq. 27 is linear in the
+// velocity at a given deformation, f_visc = -D(x) v, with
+//   v^T D v = sum_e vol_e (phi tr(Edot)^2 + 2 psi Edot : Edot) >= 0,
+// the Rayleigh dissipation (Edot = sym(F^T Fdot)), so D is symmetric positive
+// semidefinite and M + h D positive definite: conjugate gradients apply. Then
+// v+ = v + dv = v + h M^-1 (f_explicit(x, v) - D v+), the symplectic-Euler step with the
+// viscous force implicit (docs/integrators.md).
+//
+// D is applied matrix-free, element by element, by the force kernel with the elastic
+// moduli set to zero (internal_force.hpp: addViscousForces). The preconditioner is
+// block Jacobi: each node's 3x3 diagonal block of M + h D,
+//   m_n I + h sum_e vol_e ((phi + psi) w w^T + psi |g|^2 F F^T),  w = F g,
+// g the node's shape gradient in element e. Fixed nodes keep dv = 0 (their rows and
+// columns leave the system). Every reduction sums fixed node chunks in a fixed order,
+// so the result is bit-identical for any number of threads.
+#include <vector>
+
+#include "sim/internal_force.hpp"
+
+namespace fracture::sim {
+
+struct ViscousSolve {
+  int iterations = 0;
+  double residual = 0;   // final |r|_{M^-1} / |h f|_{M^-1} (0 when h f = 0)
+  bool converged = true;
+};
+
+// Scratch kept between steps, so no step allocates once sizes settle.
+struct ViscousSolveScratch {
+  std::vector<Vec3> r, z, p, q;
+  std::vector<Mat3> blockInverse;    // per node: inverse of the 3x3 diagonal block (0 for fixed)
+  std::vector<double> cornerBlock;   // #E*4*6: the elements' diagonal-block contributions
+  std::vector<double> partial;       // per node chunk, for fixed-order reductions
+};
+
+// Relative tolerance on the residual, in the M^-1 norm (an energy norm of the velocity
+// error): |r|_{M^-1} <= kViscousSolveTolerance |h f|_{M^-1}, i.e. the velocity change
+// is solved to about 1e-9 of itself each step.
+inline constexpr double kViscousSolveTolerance = 1e-9;
+inline constexpr int kViscousSolveMaxIterations = 1000;
+
+// Solves (M + h D(mesh.world)) dv = hf for dv (#N), dv = 0 at fixed nodes (hf there is
+// ignored). `scratch` must hold the blocks of the step's force pass (a fresh
+// addInternalForces on this mesh). Reports convergence; does not throw.
+ViscousSolve solveViscousStep(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& hf,
+                              ForceScratch& scratch, ViscousSolveScratch& ws, std::vector<Vec3>& dv,
+                              double tolerance = kViscousSolveTolerance,
+                              int maxIterations = kViscousSolveMaxIterations);
+
+}  // namespace fracture::sim

@@ -1,0 +1,294 @@
+// The implicit-explicit integrator (sim/implicit_viscosity.hpp): the damping operator's
+// symmetry and definiteness, the solve's residual, agreement with symplectic Euler at a
+// small step, energy that never rises, thread-count independence, convergence order.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "sim/fixed_region.hpp"
+#include "sim/world.hpp"
+#include "support/box_mesh.hpp"
+
+using namespace fracture;
+using sim::Vec3;
+
+namespace {
+
+// Table 1's clay (bowls): damping time psi / mu = phi / lambda = 1e-4 s.
+sim::Material clay() {
+  sim::Material m;
+  m.name = "clay";
+  m.lambda = 2.65e6, m.mu = 3.97e6, m.phi = 264, m.psi = 397, m.density = 1013;
+  return m;
+}
+
+sim::World worldWith(sim::TetMesh mesh, const sim::Material& m, sim::Integrator integrator,
+                     Vec3 gravity = Vec3::Zero()) {
+  sim::World w;
+  sim::Body b;
+  b.name = "test";
+  b.material = m;
+  b.mesh = std::move(mesh);
+  w.bodies.push_back(std::move(b));
+  w.gravity = gravity;
+  w.integrator = integrator;
+  return w;
+}
+
+std::vector<Vec3> randomField(std::size_t n, unsigned seed, double scale) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-scale, scale);
+  std::vector<Vec3> v(n);
+  for (auto& x : v) x = Vec3(u(rng), u(rng), u(rng));
+  return v;
+}
+
+double dot(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i].dot(b[i]);
+  return s;
+}
+
+// A deformed clay block: 6 x 3 x 3 cubes, positions perturbed by 1% of a cube.
+sim::TetMesh deformedBlock(const sim::Material& m, unsigned seed = 3) {
+  sim::TetMesh mesh = test::boxMesh(6, 3, 3, Vec3(0.12, 0.06, 0.06), m);
+  const auto d = randomField(mesh.nodeCount(), seed, 2e-4);
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n) mesh.world[n] += d[n];
+  return mesh;
+}
+
+// A clamped-free bar (damped_bar.yaml's, 1 m x 0.1 m x 0.1 m, 20 x 2 x 2 cubes) in its
+// first axial mode shape, tip amplitude 1e-4 m.
+sim::TetMesh bar(const sim::Material& m) {
+  sim::TetMesh mesh = test::boxMesh(20, 2, 2, Vec3(1.0, 0.1, 0.1), m);
+  sim::FixedRegion clamp;
+  clamp.kind = sim::FixedRegion::Kind::BelowPlane;
+  clamp.planeNormal = Vec3::UnitX();
+  clamp.planeOffset = 1e-9;
+  sim::fixNodes(mesh, clamp);
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+    mesh.world[n].x() += 1e-4 * std::sin(M_PI * mesh.material[n].x() / 2);
+  return mesh;
+}
+
+std::size_t tipNode(const sim::TetMesh& mesh) {
+  std::size_t tip = 0;
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+    if (mesh.material[n].x() > mesh.material[tip].x()) tip = n;
+  return tip;
+}
+
+// Tip displacement of the bar at time T, stepping with `step` (0: the automatic one).
+double barTipAt(sim::Integrator integrator, double step, double T, const sim::Material& m) {
+  sim::World w = worldWith(bar(m), m, integrator);
+  w.requestedStep = step;
+  w.initialize();
+  w.advanceTo(T);
+  const std::size_t tip = tipNode(w.bodies[0].mesh);
+  return w.bodies[0].mesh.world[tip].x() - w.bodies[0].mesh.material[tip].x();
+}
+
+}  // namespace
+
+TEST(ImexDamping, OperatorIsSymmetricPositiveSemidefiniteAndSparesRigidRotation) {
+  const sim::Material m = clay();
+  const sim::TetMesh mesh = deformedBlock(m);
+  sim::ForceScratch scratch;
+  const std::size_t nn = mesh.nodeCount();
+  const auto p = randomField(nn, 7, 1.0), q = randomField(nn, 8, 1.0);
+  auto applyD = [&](const std::vector<Vec3>& v) {
+    std::vector<Vec3> f(nn, Vec3::Zero());
+    sim::addViscousForces(mesh, m, v, scratch, f);
+    for (auto& x : f) x = -x;  // D v = -f_visc(v)
+    return f;
+  };
+  const auto Dp = applyD(p), Dq = applyD(q);
+  // Symmetric: p.Dq = q.Dp to rounding (sums of ~1e4 terms of either sign: 1e-12 relative).
+  EXPECT_NEAR(dot(p, Dq), dot(q, Dp), 1e-12 * std::sqrt(dot(p, Dp) * dot(q, Dq)));
+  // p.Dp is the Rayleigh dissipation sum vol (phi tr(Edot)^2 + 2 psi Edot:Edot) >= 0,
+  // computed here element by element from its definition.
+  double dissipation = 0;
+  for (std::size_t e = 0; e < mesh.elementCount(); ++e) {
+    const sim::Mat3 F = sim::deformationGradient(mesh, e);
+    sim::Mat3 Fdot = sim::Mat3::Zero();
+    for (int c = 0; c < 4; ++c) Fdot += p[mesh.elements[e][c]] * mesh.beta[e].row(c);
+    const sim::Mat3 r = F.transpose() * Fdot, edot = 0.5 * (r + r.transpose());
+    dissipation += mesh.volume[e] * (m.phi * edot.trace() * edot.trace() + 2 * m.psi * edot.squaredNorm());
+  }
+  EXPECT_GT(dissipation, 0);
+  EXPECT_NEAR(dot(p, Dp), dissipation, 1e-12 * dissipation);
+  // A rigid rotation of the deformed body, v = w x x: F^T W F is skew, Edot = 0.
+  std::vector<Vec3> spin(nn);
+  for (std::size_t n = 0; n < nn; ++n) spin[n] = Vec3(0.3, -1.0, 0.7).cross(mesh.world[n]);
+  const auto Dspin = applyD(spin);
+  double spinForce = 0, randomForce = 0;
+  for (std::size_t n = 0; n < nn; ++n) spinForce += Dspin[n].squaredNorm(), randomForce += Dp[n].squaredNorm();
+  // |D spin| against |D p| for a field of the same size (|spin| ~ 0.1 m/s): rounding only.
+  EXPECT_LT(std::sqrt(spinForce), 1e-12 * std::sqrt(randomForce));
+}
+
+TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
+  const sim::Material m = clay();
+  sim::TetMesh mesh = deformedBlock(m);
+  mesh.fixed[0] = mesh.fixed[1] = 1;
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  const std::size_t nn = mesh.nodeCount();
+  const auto hf = randomField(nn, 11, 1e-3);
+  const double h = 3e-6;  // about the elastic stable step of this mesh, 25x the viscous one
+  std::vector<Vec3> dv;
+  const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
+  ASSERT_TRUE(s.converged);
+  EXPECT_LE(s.residual, sim::kViscousSolveTolerance);
+  EXPECT_GT(s.iterations, 1);
+  EXPECT_EQ(dv[0], Vec3::Zero());
+  EXPECT_EQ(dv[1], Vec3::Zero());
+  // The true residual b - (M + h D) dv on free nodes, in the M^-1 norm, recomputed here:
+  // the recursively updated residual of CG drifts from it by rounding only (1e-13 here).
+  std::vector<Vec3> f(nn, Vec3::Zero());
+  sim::addViscousForces(mesh, m, dv, scratch, f);
+  double r2 = 0, b2 = 0;
+  for (std::size_t n = 2; n < nn; ++n) {
+    const Vec3 r = hf[n] - (mesh.mass[n] * dv[n] - h * f[n]);
+    r2 += r.squaredNorm() / mesh.mass[n];
+    b2 += hf[n].squaredNorm() / mesh.mass[n];
+  }
+  EXPECT_LE(std::sqrt(r2 / b2), 2 * sim::kViscousSolveTolerance);
+}
+
+TEST(Imex, ResidualBelowToleranceEveryStepAndFixedNodesStay) {
+  const sim::Material m = clay();
+  sim::TetMesh mesh = deformedBlock(m);
+  sim::FixedRegion clamp;
+  clamp.kind = sim::FixedRegion::Kind::BelowPlane;
+  clamp.planeNormal = Vec3::UnitX();
+  clamp.planeOffset = 1e-9;
+  sim::fixNodes(mesh, clamp);
+  sim::World w = worldWith(std::move(mesh), m, sim::Integrator::Imex, Vec3(0, 0, -9.81));
+  w.initialize();
+  const auto start = w.bodies[0].mesh.world;
+  for (int i = 0; i < 300; ++i) {
+    w.step();
+    const sim::ViscousSolve s = w.lastViscousSolve(0);
+    ASSERT_TRUE(s.converged) << "step " << i;
+    ASSERT_LE(s.residual, sim::kViscousSolveTolerance) << "step " << i;
+    ASSERT_GE(s.iterations, 1) << "step " << i;
+  }
+  const sim::TetMesh& out = w.bodies[0].mesh;
+  std::size_t fixedCount = 0;
+  for (std::size_t n = 0; n < out.nodeCount(); ++n) {
+    if (!out.fixed[n]) continue;
+    ++fixedCount;
+    EXPECT_EQ(out.world[n], start[n]);
+  }
+  EXPECT_GT(fixedCount, 0u);
+}
+
+TEST(Imex, StepIsTheUndampedElasticBound) {
+  // Symplectic Euler's step is cut by the clay's viscosity (stiffness-proportional
+  // damping time 1e-4 s); imex's is 2 / omega_max, as undamped. On this coarse block
+  // (2 cm cubes, omega_max 2e4 / s, omega tau = 2) the cut is 2.4x; on the bowls' finer
+  // mesh it is 23x (README).
+  const sim::Material m = clay();
+  sim::World se = worldWith(deformedBlock(m), m, sim::Integrator::SymplecticEuler);
+  sim::World im = worldWith(deformedBlock(m), m, sim::Integrator::Imex);
+  se.initialize(), im.initialize();
+  const sim::StepBound b = im.stableStepBound();
+  EXPECT_NEAR(b.step, 2 / b.omegaMax, 1e-9 * b.step);
+  EXPECT_GT(im.timeStep(), 2 * se.timeStep());
+}
+
+TEST(Imex, MatchesSymplecticEulerAtASmallStepOnTheDampedBar) {
+  // damped_bar.yaml's bar (E 1e6, nu 0, psi 100: damping time 2e-4 s) after one period
+  // of its first mode (4 L / c = 0.1265 s). Symplectic Euler at a tenth of its step is
+  // the reference. Imex at its own step (5.5x symplectic Euler's automatic one) differs
+  // by its first-order error in the damping of the first mode (rate w^2 tau = 0.49 / s,
+  // shifted by h / 2 per step: ~h c / 2 = 1e-5 relative) plus the phase error
+  // (w h)^2 / 24 of the mode (~1e-7): 1e-3 of the amplitude covers both with room.
+  sim::Material m = test::testMaterial(1e6, 0, 1000);
+  m.psi = 100;
+  const double T = 4.0 / std::sqrt(1e6 / 1000.0);
+  sim::World probe = worldWith(bar(m), m, sim::Integrator::SymplecticEuler);
+  probe.initialize();
+  const double reference = barTipAt(sim::Integrator::SymplecticEuler, 0.1 * probe.timeStep(), T, m);
+  const double imex = barTipAt(sim::Integrator::Imex, 0, T, m);
+  EXPECT_GT(std::abs(reference), 0.5e-4);  // still near the amplitude after one period
+  EXPECT_NEAR(imex, reference, 1e-3 * 1e-4);
+}
+
+TEST(Imex, TotalEnergyNeverRisesWithViscosity) {
+  // For a linear system the imex step changes E = 1/2 v.M v + U by
+  //   -1/2 |dv|_M^2 + h^2/2 v+.K v+ - h v+.D v+
+  // which is <= 0 when D >= (h / 2) K: stiffness-proportional damping with damping time
+  // tau >= h / 2. Clay has tau = 1e-4 s, 30x the step (3e-6 s). A deformed block at 0.3%
+  // strain (close to linear), free, no gravity, no external work: E may not rise by more
+  // than rounding and the solve's 1e-9 relative velocity error (1e-12 of E per step).
+  const sim::Material m = clay();
+  sim::TetMesh mesh = deformedBlock(m, 5);
+  mesh.velocity = randomField(mesh.nodeCount(), 6, 0.05);
+  sim::World w = worldWith(std::move(mesh), m, sim::Integrator::Imex);
+  w.initialize();
+  ASSERT_GT(20 * w.timeStep(), 1e-4 / 2);  // the step is far above symplectic Euler's
+  double prev = w.energies().total(), maxRise = 0;
+  const double start = prev;
+  for (int i = 0; i < 2000; ++i) {
+    w.step();
+    const double e = w.energies().total();
+    maxRise = std::max(maxRise, (e - prev) / start);
+    prev = e;
+  }
+  EXPECT_LT(maxRise, 1e-12);
+  EXPECT_LT(prev, 0.5 * start);  // and it does dissipate
+}
+
+TEST(Imex, OneAndTwoThreadsGiveIdenticalBits) {
+  auto run = [](int threads) {
+    const sim::Material m = clay();
+    sim::TetMesh mesh = test::boxMesh(10, 6, 6, Vec3(0.2, 0.12, 0.12), m);  // 2160 elements, 539 nodes
+    mesh.velocity = randomField(mesh.nodeCount(), 9, 0.1);
+    sim::World w = worldWith(std::move(mesh), m, sim::Integrator::Imex, Vec3(0, 0, -9.81));
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      w.initialize();
+      for (int i = 0; i < 200; ++i) w.step();
+    });
+    return std::make_pair(w.bodies[0].mesh.world, w.viscousIterations);
+  };
+  const auto a = run(1), b = run(2);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_EQ(0, std::memcmp(a.first.data(), b.first.data(), a.first.size() * sizeof(Vec3)));
+}
+
+TEST(Imex, FirstOrderInTheStepAgainstAFineExplicitReference) {
+  // Clay bar (Table 1's viscosity: first mode damping ratio ~0.8%) after 1.5 periods.
+  // Reference: symplectic Euler at a hundredth of its (viscosity-bound) automatic step
+  // (at a tenth, the reference's own error bent the measured slope). Imex at 1, 1/2,
+  // 1/4 and 1/8 of its automatic step: the damping force is taken at the end of the step
+  // while the elastic one is at the start, an O(h) shift, so the error falls as h^1.
+  // Measured: errors 2.37e-8, 1.65e-8, 8.30e-9, 4.18e-9 m, each of the last two
+  // halvings halves it (order 0.99); the coarsest step is pre-asymptotic, so the order
+  // is fitted on the three finest, and 0.9-1.15 asks for first order, not second.
+  const sim::Material m = clay();
+  sim::World probe = worldWith(bar(m), m, sim::Integrator::Imex);
+  sim::World se = worldWith(bar(m), m, sim::Integrator::SymplecticEuler);
+  probe.initialize(), se.initialize();
+  const double c = std::sqrt(m.youngsModulus() / m.density), T = 1.5 * 4.0 / c;
+  const double reference = barTipAt(sim::Integrator::SymplecticEuler, 0.01 * se.timeStep(), T, m);
+  std::vector<double> logStep, logError;
+  for (double f : {0.5, 0.25, 0.125}) {
+    const double h = f * probe.timeStep();
+    logStep.push_back(std::log(h));
+    logError.push_back(std::log(std::abs(barTipAt(sim::Integrator::Imex, h, T, m) - reference)));
+  }
+  // Least-squares slope of log error against log step.
+  const double mx = (logStep[0] + logStep[1] + logStep[2]) / 3, my = (logError[0] + logError[1] + logError[2]) / 3;
+  double sxy = 0, sxx = 0;
+  for (int i = 0; i < 3; ++i) sxy += (logStep[i] - mx) * (logError[i] - my), sxx += (logStep[i] - mx) * (logStep[i] - mx);
+  const double order = sxy / sxx;
+  EXPECT_GT(order, 0.9);
+  EXPECT_LT(order, 1.15);
+}
