@@ -51,6 +51,7 @@ struct StudyOptions {
   std::vector<double> meshSizes;         // m; default: the scene's
   std::string output;                    // default out/study/<name>
   long long stabilitySteps = 0;          // > 0: also bisect each integrator's largest stable step
+  double referenceFactor = 0;            // > 0: errors against symplectic Euler at this factor (app/study.hpp)
   bool structured = false;               // regular meshes for box bodies (app/structured_box.hpp)
   bool quiet = false;
 };

@@ -101,6 +101,9 @@ int main(int argc, char** argv) {
   studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
   studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
   studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");
+  studyCmd->add_option("--reference-factor", study.referenceFactor,
+                       "errors against symplectic Euler at this fraction of its stable bound (not the exact answer)")
+      ->check(CLI::PositiveNumber);
   studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
   studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
   studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");

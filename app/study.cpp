@@ -35,9 +35,20 @@ const StudyRun* find(const std::vector<StudyRun>& runs, sim::Integrator i, doubl
 }  // namespace
 
 Study runStudy(const Scene& scene, const std::vector<sim::Integrator>& integrators, const std::vector<double>& factors,
-               const std::vector<double>& meshSizes, bool quiet, const ProbeSettings& base) {
+               const std::vector<double>& meshSizes, bool quiet, const ProbeSettings& base, double referenceFactor) {
   Study study;
   study.scene = scene.name;
+  if (referenceFactor > 0)
+    for (double mesh : meshSizes) {
+      ProbeSettings s = base;
+      s.integrator = sim::Integrator::SymplecticEuler;
+      s.stepFactor = referenceFactor;
+      s.meshSize = mesh;
+      study.references.push_back({sim::Integrator::SymplecticEuler, referenceFactor, mesh, runProbe(scene, s), {}});
+      if (!quiet)
+        std::cerr << "study " << scene.name << ": reference symplectic_euler factor " << referenceFactor << " mesh "
+                  << mesh << ": " << study.references.back().result.steps << " steps\n";
+    }
   for (sim::Integrator integrator : integrators)
     for (double mesh : meshSizes)
       for (double factor : factors) {
@@ -60,9 +71,12 @@ Study runStudy(const Scene& scene, const std::vector<sim::Integrator>& integrato
   // Errors: against the exact answer, else against the finest run of the integrator.
   for (StudyRun& run : study.runs) {
     const StudyRun* finest = find(study.runs, run.integrator, finestFactor, finestMesh);
+    const StudyRun* reference = find(study.references, sim::Integrator::SymplecticEuler, referenceFactor, run.meshSize);
     for (std::size_t q = 0; q < run.result.quantities.size(); ++q) {
       const Quantity& quantity = run.result.quantities[q];
-      if (std::isfinite(quantity.exact) && !run.result.unstable)
+      if (reference && !reference->result.unstable && !run.result.unstable && q < reference->result.quantities.size())
+        run.errors.push_back(relativeDifference(quantity.measured, reference->result.quantities[q].measured));
+      else if (std::isfinite(quantity.exact) && !run.result.unstable)
         run.errors.push_back(quantity.error());
       else if (finest && finest != &run && !run.result.unstable && q < finest->result.quantities.size())
         run.errors.push_back(relativeDifference(quantity.measured, finest->result.quantities[q].measured));

@@ -33,11 +33,16 @@ struct StudyOrder {
 struct Study {
   std::string scene;
   std::vector<StudyRun> runs;
+  // With a reference factor: one symplectic Euler run per mesh size at that fraction of
+  // its stable bound, and every run's error is against it (the time-stepping error
+  // alone: the spatial error, common to both, cancels).
+  std::vector<StudyRun> references;
   std::vector<StudyOrder> orders;
 };
 
 Study runStudy(const Scene& scene, const std::vector<sim::Integrator>& integrators, const std::vector<double>& factors,
-               const std::vector<double>& meshSizes, bool quiet, const ProbeSettings& base = {});
+               const std::vector<double>& meshSizes, bool quiet, const ProbeSettings& base = {},
+               double referenceFactor = 0);
 
 struct StableStep {
   sim::Integrator integrator;

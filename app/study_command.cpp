@@ -51,8 +51,17 @@ std::string csvOf(const Study& study) {
 std::string markdownOf(const Study& study, const std::vector<StableStep>& stable) {
   std::ostringstream s;
   s << "# Study: " << study.scene << "\n\n";
-  s << "Error: relative to the exact answer where there is one, else to the finest run of the same integrator. "
-       "Seconds: wall-clock time of the stepping loop (meshing excluded).\n\n";
+  if (!study.references.empty()) {
+    s << "Error: relative to the reference, symplectic Euler at " << study.references.front().stepFactor
+      << " of its stable bound on the same mesh (the time-stepping error alone):";
+    for (const StudyRun& r : study.references)
+      for (const Quantity& q : r.result.quantities)
+        s << " mesh " << r.meshSize << ", " << r.result.steps << " steps, " << q.name << " " << num(q.measured, 9) << ";";
+    s << " exact answers are shown for comparison. ";
+  } else {
+    s << "Error: relative to the exact answer where there is one, else to the finest run of the same integrator. ";
+  }
+  s << "Seconds: wall-clock time of the stepping loop (meshing excluded).\n\n";
   s << "| integrator | step factor | mesh size (m) | elements | step (s) | steps | seconds | quantity | measured | "
        "exact | error |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs)
@@ -157,7 +166,7 @@ int studyCommand(const StudyOptions& o) {
 
   ProbeSettings base;
   base.structured = o.structured;
-  const Study study = runStudy(scene, integrators, o.stepFactors, meshSizes, o.quiet, base);
+  const Study study = runStudy(scene, integrators, o.stepFactors, meshSizes, o.quiet, base, o.referenceFactor);
   std::vector<StableStep> stable;
   if (o.stabilitySteps > 0)
     for (sim::Integrator i : integrators) {
