@@ -2,7 +2,6 @@
 // study.png (log-log error against wall-clock time, drawn by gnuplot when installed).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -47,8 +46,17 @@ std::string csvOf(const Study& study) {
 std::string markdownOf(const Study& study, const std::vector<StableStep>& stable) {
   std::ostringstream s;
   s << "# Study: " << study.scene << "\n\n";
-  s << "Error: relative to the exact answer where there is one, else to the finest run of the same integrator. "
-       "Seconds: wall-clock time of the stepping loop (meshing excluded).\n\n";
+  if (!study.references.empty()) {
+    s << "Error: relative to the reference, symplectic Euler at " << study.references.front().stepFactor
+      << " of its stable bound on the same mesh (the time-stepping error alone):";
+    for (const StudyRun& r : study.references)
+      for (const Quantity& q : r.result.quantities)
+        s << " mesh " << r.meshSize << ", " << r.result.steps << " steps, " << q.name << " " << num(q.measured, 9) << ";";
+    s << " exact answers are shown for comparison. ";
+  } else {
+    s << "Error: relative to the exact answer where there is one, else to the finest run of the same integrator. ";
+  }
+  s << "Seconds: wall-clock time of the stepping loop (meshing excluded).\n\n";
   s << "| integrator | step factor | mesh size (m) | elements | step (s) | steps | seconds | quantity | measured | "
        "exact | error |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StudyRun& r : study.runs)
@@ -129,7 +137,7 @@ int studyCommand(const StudyOptions& o) {
   for (const std::string& name : o.integrators) {
     sim::Integrator i;
     if (!sim::parseIntegrator(name, i))
-      throw inputError("--integrators: must be symplectic_euler, forward_euler or taylor2, got '" + name + "'");
+      throw inputError("--integrators: must be " + sim::integratorNames() + ", got '" + name + "'");
     integrators.push_back(i);
   }
   if (integrators.empty()) integrators.push_back(scene.integrator);
@@ -140,7 +148,7 @@ int studyCommand(const StudyOptions& o) {
 
   ProbeSettings base;
   base.structured = o.structured;
-  const Study study = runStudy(scene, integrators, o.stepFactors, meshSizes, o.quiet, base);
+  const Study study = runStudy(scene, integrators, o.stepFactors, meshSizes, o.quiet, base, o.referenceFactor);
   std::vector<StableStep> stable;
   if (o.stabilitySteps > 0)
     for (sim::Integrator i : integrators) {
