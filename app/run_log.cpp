@@ -67,8 +67,12 @@ void RunLog::frame(int frame, const sim::World& world, const Extra& extra) {
   if (extra.fractureChecked)
     fragments += ",\"nodes_split\":" + std::to_string(extra.nodesSplit) +
                  ",\"pinches_separated\":" + std::to_string(extra.pinchesSeparated);
-  if (world.integrator == sim::Integrator::Imex)  // conjugate-gradient iterations since the start
-    fragments += ",\"viscous_iterations\":" + std::to_string(world.viscousIterations);
+  if (world.integrator == sim::Integrator::Imex) {
+    // Conjugate-gradient iterations in this frame's steps (a per-frame count, so a
+    // resumed run writes the same lines).
+    fragments += ",\"viscous_iterations\":" + std::to_string(world.viscousIterations - viscousIterations_);
+    viscousIterations_ = world.viscousIterations;
+  }
   if (!extra.state.empty()) fragments += ",\"state\":" + jsonString(extra.state);
   text_ += "{\"frame\":" + std::to_string(frame) + ",\"time\":" + jsonNumber(world.time) +
            ",\"steps\":" + std::to_string(world.steps) + ",\"dt\":" + jsonNumber(world.timeStep()) +

@@ -29,6 +29,7 @@ public:
 
 private:
   std::string path_, text_;
+  long long viscousIterations_ = 0;  // World::viscousIterations at the last frame
 };
 
 // JSON number: shortest exact form; non-finite values become null.

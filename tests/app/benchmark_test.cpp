@@ -116,3 +116,28 @@ TEST(ConvergenceOrder, LinearTetsAreSecondOrderInFrequencyUnderMeshRefinement) {
   // theory within 0.3.
   EXPECT_NEAR(study.orders[1].order, 2.0, 0.3);
 }
+
+TEST(ConvergenceOrder, ReferenceFactorMeasuresTheTimeErrorAlone) {
+  // damped_bar_clay on the structured 0.1 mesh (60 tets): with --reference-factor the
+  // error is against symplectic Euler at that factor on the same mesh, not against
+  // c / (4 L) (whose spatial error, ~1e-2 on this mesh, no step reduces).
+  app::ProbeSettings base;
+  base.structured = true;
+  base.meshSize = 0.1;
+  const app::Study study = app::runStudy(benchmark("damped_bar_clay"),
+                                         {sim::Integrator::SymplecticEuler, sim::Integrator::Imex}, {0.8, 0.2}, {0.1},
+                                         true, base, 0.02);
+  ASSERT_EQ(study.references.size(), 1u);
+  const double ref = study.references[0].result.quantities[0].measured;
+  ASSERT_EQ(study.runs.size(), 4u);
+  for (const app::StudyRun& r : study.runs) {
+    ASSERT_TRUE(r.result.failure.empty()) << r.result.failure;
+    const double measured = r.result.quantities[0].measured;
+    EXPECT_DOUBLE_EQ(r.errors[0], std::abs(measured - ref) / std::abs(ref));
+    // Time error only: far below the spatial error of this mesh.
+    EXPECT_LT(r.errors[0], 0.1 * r.result.quantities[0].error());
+  }
+  // A smaller step is closer to the reference, for both integrators.
+  EXPECT_LT(study.runs[1].errors[0], study.runs[0].errors[0]);
+  EXPECT_LT(study.runs[3].errors[0], study.runs[2].errors[0]);
+}
