@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace fracture::sim {
@@ -17,17 +18,21 @@ constexpr std::size_t kChunk = 1024;
 // Nodes that take part in the solve: free ones with mass (a node with no element has none).
 inline bool active(const TetMesh& mesh, std::size_t n) { return !mesh.fixed[n] && mesh.mass[n] > 0; }
 
-// Runs fn(begin, end) over each chunk of [0, n) in parallel and returns the sum of the
-// doubles fn returns, in chunk order.
-template <class Fn>
-double chunkedSum(std::size_t n, std::vector<double>& partial, Fn fn) {
+// Runs fn(begin, end) over each chunk of [0, n) in parallel and returns the sums of the
+// K doubles fn returns, each added in chunk order.
+template <int K, class Fn>
+std::array<double, K> chunkedSums(std::size_t n, std::vector<double>& partial, Fn fn) {
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  partial.assign(chunks, 0.0);
+  partial.assign(K * chunks, 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t c = r.begin(); c < r.end(); ++c) partial[c] = fn(c * kChunk, std::min(n, (c + 1) * kChunk));
+    for (std::size_t c = r.begin(); c < r.end(); ++c) {
+      const std::array<double, K> p = fn(c * kChunk, std::min(n, (c + 1) * kChunk));
+      for (int k = 0; k < K; ++k) partial[K * c + k] = p[k];
+    }
   });
-  double sum = 0;
-  for (double p : partial) sum += p;
+  std::array<double, K> sum{};
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (int k = 0; k < K; ++k) sum[k] += partial[K * c + k];
   return sum;
 }
 
@@ -75,14 +80,14 @@ double applySystem(const TetMesh& mesh, const Material& m, double h, const std::
                    ViscousSolveScratch& ws) {
   std::fill(ws.q.begin(), ws.q.end(), Vec3::Zero());
   addViscousForces(mesh, m, p, scratch, ws.q);  // q = -D p
-  return chunkedSum(mesh.nodeCount(), ws.partial, [&](std::size_t b, std::size_t e) {
+  return chunkedSums<1>(mesh.nodeCount(), ws.partial, [&](std::size_t b, std::size_t e) {
     double sum = 0;
     for (std::size_t n = b; n < e; ++n) {
       ws.q[n] = !active(mesh, n) ? Vec3::Zero() : Vec3(mesh.mass[n] * p[n] - h * ws.q[n]);
       sum += p[n].dot(ws.q[n]);
     }
-    return sum;
-  });
+    return std::array<double, 1>{sum};
+  })[0];
 }
 
 }  // namespace
@@ -95,56 +100,41 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Material& m, double h, 
   dv.assign(nn, Vec3::Zero());
   ws.r.resize(nn), ws.z.resize(nn), ws.p.resize(nn), ws.q.resize(nn);
   buildPreconditioner(mesh, m, h, ws);
-  // r = b (masked), z = P r, p = z; |b|_{M^-1}^2 and r . z.
-  double rz = 0;
-  const double bNormSq = chunkedSum(nn, ws.partial, [&](std::size_t b, std::size_t e) {
-    double sum = 0;
+  // r = b (masked), z = P r, p = z; sums |b|_{M^-1}^2 and r . z.
+  const auto [bNormSq, rz0] = chunkedSums<2>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+    double norm = 0, dotRZ = 0;
     for (std::size_t n = b; n < e; ++n) {
       ws.r[n] = active(mesh, n) ? hf[n] : Vec3::Zero();
       ws.z[n] = ws.blockInverse[n] * ws.r[n];
       ws.p[n] = ws.z[n];
-      if (active(mesh, n)) sum += ws.r[n].squaredNorm() / mesh.mass[n];
+      if (active(mesh, n)) norm += ws.r[n].squaredNorm() / mesh.mass[n];
+      dotRZ += ws.r[n].dot(ws.z[n]);
     }
-    return sum;
+    return std::array<double, 2>{norm, dotRZ};
   });
   if (!(bNormSq > 0)) {
     out.converged = std::isfinite(bNormSq);
     return out;
   }
-  rz = chunkedSum(nn, ws.partial, [&](std::size_t b, std::size_t e) {
-    double sum = 0;
-    for (std::size_t n = b; n < e; ++n) sum += ws.r[n].dot(ws.z[n]);
-    return sum;
-  });
+  double rz = rz0;
   const double bNorm = std::sqrt(bNormSq);
   out.converged = false;
   for (int it = 1; it <= maxIterations; ++it) {
     const double pq = applySystem(mesh, m, h, ws.p, scratch, ws);
     if (!(pq > 0)) break;  // A is positive definite: only a non-finite state gets here
     const double alpha = rz / pq;
-    double rNormSq = 0;
-    const double rzNew = [&] {
-      // dv += alpha p, r -= alpha q, z = P r; partial sums of r . z and |r|^2 / m.
-      const std::size_t chunks = (nn + kChunk - 1) / kChunk;
-      std::vector<double>& part = ws.partial;
-      part.assign(2 * chunks, 0.0);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t c = r.begin(); c < r.end(); ++c) {
-          double a = 0, b = 0;
-          for (std::size_t n = c * kChunk; n < std::min(nn, (c + 1) * kChunk); ++n) {
-            dv[n] += alpha * ws.p[n];
-            ws.r[n] -= alpha * ws.q[n];
-            ws.z[n] = ws.blockInverse[n] * ws.r[n];
-            a += ws.r[n].dot(ws.z[n]);
-            if (active(mesh, n)) b += ws.r[n].squaredNorm() / mesh.mass[n];
-          }
-          part[2 * c] = a, part[2 * c + 1] = b;
-        }
-      });
-      double a = 0;
-      for (std::size_t c = 0; c < chunks; ++c) a += part[2 * c], rNormSq += part[2 * c + 1];
-      return a;
-    }();
+    // dv += alpha p, r -= alpha q, z = P r; sums r . z and |r|_{M^-1}^2.
+    const auto [rzNew, rNormSq] = chunkedSums<2>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+      double dotRZ = 0, norm = 0;
+      for (std::size_t n = b; n < e; ++n) {
+        dv[n] += alpha * ws.p[n];
+        ws.r[n] -= alpha * ws.q[n];
+        ws.z[n] = ws.blockInverse[n] * ws.r[n];
+        dotRZ += ws.r[n].dot(ws.z[n]);
+        if (active(mesh, n)) norm += ws.r[n].squaredNorm() / mesh.mass[n];
+      }
+      return std::array<double, 2>{dotRZ, norm};
+    });
     out.iterations = it;
     out.residual = std::sqrt(rNormSq) / bNorm;
     if (out.residual <= tolerance) {
