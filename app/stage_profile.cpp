@@ -30,6 +30,7 @@ constexpr Row kRows[] = {
     {"contact:tet_contact/broad", "broad phase"},
     {"contact:tet_contact/narrow", "narrow phase"},
     {"integrate", "integration"},
+    {"viscous_solve", "viscous solve (imex)"},
     {"monitor", "stability monitor"},
     {"fracture", "fracture"},
     {"fracture/test", "fracture test"},
