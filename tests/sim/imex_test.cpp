@@ -159,6 +159,21 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
   EXPECT_LE(std::sqrt(r2 / b2), 2 * sim::kViscousSolveTolerance);
 }
 
+TEST(ImexDamping, SolveReportsFailureWhenItRunsOutOfIterations) {
+  // Two iterations cannot reach 1e-9 on this system (25x the viscous step): the solve
+  // must say so (World then stops the run through the stability monitor).
+  const sim::Material m = clay();
+  const sim::TetMesh mesh = deformedBlock(m);
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> dv;
+  const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, 3e-6, randomField(mesh.nodeCount(), 11, 1e-3), scratch,
+                                                    ws, dv, sim::kViscousSolveTolerance, 2);
+  EXPECT_FALSE(s.converged);
+  EXPECT_EQ(s.iterations, 2);
+  EXPECT_GT(s.residual, sim::kViscousSolveTolerance);
+}
+
 TEST(Imex, ResidualBelowToleranceEveryStepAndFixedNodesStay) {
   const sim::Material m = clay();
   sim::TetMesh mesh = deformedBlock(m);
