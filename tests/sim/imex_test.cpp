@@ -138,7 +138,7 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
   sim::ViscousSolveScratch ws;
   const std::size_t nn = mesh.nodeCount();
   const auto hf = randomField(nn, 11, 1e-3);
-  const double h = 3e-6;  // about the elastic stable step of this mesh, 25x the viscous one
+  const double h = 3e-6;  // s: the bowls' imex step (this coarser block's own is 9e-5 s)
   std::vector<Vec3> dv;
   const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
   ASSERT_TRUE(s.converged);
@@ -160,7 +160,7 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
 }
 
 TEST(ImexDamping, SolveReportsFailureWhenItRunsOutOfIterations) {
-  // Two iterations cannot reach 1e-9 on this system (25x the viscous step): the solve
+  // Two iterations cannot reach 1e-9 on this system: the solve
   // must say so (World then stops the run through the stability monitor).
   const sim::Material m = clay();
   const sim::TetMesh mesh = deformedBlock(m);
