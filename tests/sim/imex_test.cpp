@@ -138,7 +138,7 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
   sim::ViscousSolveScratch ws;
   const std::size_t nn = mesh.nodeCount();
   const auto hf = randomField(nn, 11, 1e-3);
-  const double h = 3e-6;  // about the elastic stable step of this mesh, 25x the viscous one
+  const double h = 3e-6;  // s: the bowls' imex step (this coarser block's own is 9e-5 s)
   std::vector<Vec3> dv;
   const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
   ASSERT_TRUE(s.converged);
@@ -157,6 +157,21 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
     b2 += hf[n].squaredNorm() / mesh.mass[n];
   }
   EXPECT_LE(std::sqrt(r2 / b2), 2 * sim::kViscousSolveTolerance);
+}
+
+TEST(ImexDamping, SolveReportsFailureWhenItRunsOutOfIterations) {
+  // Two iterations cannot reach 1e-9 on this system: the solve
+  // must say so (World then stops the run through the stability monitor).
+  const sim::Material m = clay();
+  const sim::TetMesh mesh = deformedBlock(m);
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> dv;
+  const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, 3e-6, randomField(mesh.nodeCount(), 11, 1e-3), scratch,
+                                                    ws, dv, sim::kViscousSolveTolerance, 2);
+  EXPECT_FALSE(s.converged);
+  EXPECT_EQ(s.iterations, 2);
+  EXPECT_GT(s.residual, sim::kViscousSolveTolerance);
 }
 
 TEST(Imex, ResidualBelowToleranceEveryStepAndFixedNodesStay) {
