@@ -41,6 +41,7 @@ set(FRACTURE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,un
 if(FRACTURE_SANITIZE)
   add_compile_options(-fsanitize=${FRACTURE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=${FRACTURE_SANITIZE})
+  add_compile_definitions(FRACTURE_DCHECKS)  # sim/check.hpp: FRACTURE_DCHECK on
 endif()
 # libFuzzer targets for the loaders (tests/fuzz, run by tests/fuzz/run_fuzzers.sh):
 # clang only; everything is built with coverage, AddressSanitizer and UBSan.
@@ -51,6 +52,7 @@ if(FRACTURE_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(FRACTURE_DCHECKS)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,7 +1,10 @@
 #include "collide/overlap_volume.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+
+#include "sim/check.hpp"
 
 namespace fracture::collide {
 
@@ -38,6 +41,10 @@ TetOverlap overlapMoments(const TetIntersection& intersection, const Tet& a, con
   if (!(six_volume > 6.0 * kOverlapRelativeVolumeTolerance * length * length * length)) return result;
 
   result.volume = six_volume / 6.0;
+  // P = A n B lies inside both tets (rounding aside).
+  FRACTURE_DCHECK(six_volume <= (1 + 1e-9) * std::min(std::abs(sixSignedVolume(a)), std::abs(sixSignedVolume(b))) +
+                                    1e-12 * length * length * length,
+                  "overlap volume " + std::to_string(result.volume) + " m^3 exceeds a tet's volume");
   result.centroid = intersection.origin + moment / (4.0 * six_volume);
   result.surface_area = 0.5 * twice_surface;
   result.relation = intersection.relation;

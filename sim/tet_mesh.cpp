@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "sim/check.hpp"
 #include "sim/face_key.hpp"
 #include "sim/material.hpp"
 #include "sim/time_step.hpp"
@@ -54,6 +55,7 @@ int32_t TetMesh::addNode(const Vec3& materialPosition) {
 
 void TetMesh::updateElement(std::size_t e, const Material& m) {
   const Tet& t = elements[e];
+  for (int32_t n : t) FRACTURE_CHECK(n >= 0 && std::size_t(n) < material.size(), "element " + std::to_string(e));
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
@@ -63,6 +65,7 @@ void TetMesh::updateElement(std::size_t e, const Material& m) {
 
 void TetMesh::updateElementCheaply(std::size_t e, const Material& m) {
   const Tet& t = elements[e];
+  for (int32_t n : t) FRACTURE_CHECK(n >= 0 && std::size_t(n) < material.size(), "element " + std::to_string(e));
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
@@ -108,6 +111,9 @@ void TetMesh::initialize(const Material& m) {
   recomputeMasses(m.density);
   buildIncidence();
   markBoundaryAsOriginal();
+  FRACTURE_CHECK(world.size() == material.size() && velocity.size() == material.size() &&
+                     mass.size() == material.size() && fixed.size() == material.size(),
+                 "per-node arrays of different lengths");
 }
 
 void TetMesh::recomputeMasses(double density) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/check.hpp"
 #include "sim/error.hpp"
 #include "sim/time_step.hpp"
 
@@ -121,6 +122,7 @@ void World::advanceTo(double t) {
 }
 
 void World::stepBy(double h) {
+  FRACTURE_DCHECK(h > 0 && std::isfinite(h), "step " + std::to_string(h) + " s");
   computeForces(force_);
   if (integrator == Integrator::Taylor2) {
     // Jerk j = M^-1 (df/dx . v + df/dv . a) (docs/method.md sec. 3).

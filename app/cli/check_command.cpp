@@ -9,8 +9,8 @@ namespace fracture::app {
 
 int checkCommand(const std::string& path, std::ostream& out) {
   const Scene scene = loadScene(path);
-  BuildReport report;
-  const sim::World world = buildWorld(scene, &report);
+  const BuiltWorld built = buildWorld(scene);
+  const sim::World& world = built.world;
   out << "scene " << scene.name << " (" << path << "): ok\n";
   out << "  duration " << scene.duration << " s at " << scene.frameRate << " frames/s: " << scene.frameCount()
       << " frames to " << scene.output << "\n";
@@ -19,7 +19,7 @@ int checkCommand(const std::string& path, std::ostream& out) {
     const auto& m = body.material;
     out << "  body " << body.name << ": " << body.mesh.nodeCount() << " nodes, " << body.mesh.elementCount()
         << " elements, volume " << body.mesh.totalVolume() << " m^3, mass " << body.mesh.totalMass() << " kg, "
-        << report.fixedNodes[b] << " fixed nodes\n";
+        << built.parts.fixedNodes[b] << " fixed nodes\n";
     out << "    material " << m.name << ": E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
         << ", c = " << m.dilatationalWaveSpeed() << " m/s, toughness "
         << (m.breakable() ? std::to_string(m.toughness) : std::string("infinite (unbreakable)")) << "\n";

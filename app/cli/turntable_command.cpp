@@ -18,7 +18,8 @@ int turntableCommand(const TurntableOptions& o) {
   Scene scene = loadScene(o.scene);
   if (!o.output.empty()) scene.output = o.output;
   applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
-  sim::World world = buildWorld(scene);
+  BuiltWorld built = buildWorld(scene);
+  sim::World& world = built.world;
   if (o.time > 0) {
     if (!o.quiet) std::cerr << "simulating to t = " << o.time << " s\n";
     world.advanceTo(o.time);
@@ -26,7 +27,7 @@ int turntableCommand(const TurntableOptions& o) {
   ensureDirectory(scene.output);
   FrameRenderer renderer(scene, scene.render.settings, false);
   auto meshes = toRenderMeshes(extractSurfaces(world));
-  for (auto& m : obstacleMeshes(world)) meshes.push_back(std::move(m));
+  for (auto& m : obstacleMeshes(built.parts.obstacles)) meshes.push_back(std::move(m));
   render::Bounds bounds = render::computeBounds(meshes);
   const render::RenderSettings& base = renderer.settings();
   if (base.ground.enabled) bounds.extend(Eigen::Vector3f(bounds.center().x(), bounds.center().y(), base.ground.height));

@@ -8,22 +8,20 @@
 
 namespace fracture::app {
 
-sim::TetMesh structuredBoxMesh(const BodySpec& spec, const sim::Material& material, double meshSize) {
-  if (spec.shape.type != Shape::Type::Box)
-    throw inputError(spec.where + ": --structured meshes only box bodies; '" + spec.name + "' is not a box");
-  const Vec3 size = spec.shape.size;
+RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize) {
+  if (shape.type != Shape::Type::Box)
+    throw inputError(shape.where + ": --structured meshes only box bodies; this shape is not a box");
+  const Vec3 size = shape.size;
   int n[3];
   for (int a = 0; a < 3; ++a) n[a] = std::max(1, int(std::lround(size[a] / meshSize)));
-  sim::TetMesh mesh = sim::structuredBox(n[0], n[1], n[2], size);
-  for (std::size_t i = 0; i < mesh.nodeCount(); ++i) {
-    const Vec3 local = spec.shape.placement.orientation * (mesh.material[i] - size / 2) + spec.shape.placement.position;
-    const Vec3 x = spec.placement.orientation * local + spec.placement.position;
-    mesh.material[i] = mesh.world[i] = x;
-    mesh.velocity[i] = spec.velocity + spec.angularVelocity.cross(x - spec.placement.position);
-  }
-  mesh.initialize(material);
-  for (const sim::FixedRegion& f : spec.fixed) sim::fixNodes(mesh, f);
-  return mesh;
+  const sim::TetMesh box = sim::structuredBox(n[0], n[1], n[2], size);
+  RawTetMesh raw;
+  raw.nodes.reserve(box.nodeCount());
+  // Centred like gmsh's box, then the shape's placement in the body.
+  for (const Vec3& u : box.material)
+    raw.nodes.push_back(shape.placement.orientation * (u - size / 2) + shape.placement.position);
+  raw.elements = box.elements;
+  return raw;
 }
 
 }  // namespace fracture::app

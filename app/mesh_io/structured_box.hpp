@@ -3,14 +3,14 @@
 // rounded, at least 1), each split into six tetrahedra around its main diagonal,
 // conforming across cubes. Unlike gmsh's unstructured meshes, halving meshSize halves
 // every element, so measured spatial convergence orders are clean (`fracture study
-// --structured`).
-#include "app/scene/scene.hpp"
-#include "sim/tet_mesh.hpp"
+// --structured`). The world builder places it like any other mesh
+// (app/run/world_builder.cpp, BuildOptions::structuredBoxes).
+#include "app/mesh_io/meshing.hpp"
 
 namespace fracture::app {
 
-// The box of `spec` (shape type Box) placed in the world, at rest, with its velocity
-// field and fixed nodes as buildWorld sets them; masses from `material`.
-sim::TetMesh structuredBoxMesh(const BodySpec& spec, const sim::Material& material, double meshSize);
+// The box `shape` (type Box) in the body frame, its own placement applied, as
+// meshShape returns a mesh. Error(Input) naming the body's shape if it is not a box.
+RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize);
 
 }  // namespace fracture::app

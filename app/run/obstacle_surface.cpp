@@ -46,11 +46,9 @@ void addSphere(SurfaceMesh& m, double r) {
 
 }  // namespace
 
-std::vector<render::SurfaceMesh> obstacleMeshes(const sim::World& world) {
+std::vector<render::SurfaceMesh> obstacleMeshes(const std::vector<collide::RigidContact*>& obstacles) {
   std::vector<render::SurfaceMesh> out;
-  for (const auto& ext : world.externalForces) {
-    const auto* rigid = dynamic_cast<const collide::RigidContact*>(ext.get());
-    if (!rigid) continue;
+  for (const collide::RigidContact* rigid : obstacles) {
     const collide::RigidShape& shape = rigid->settings().shape;
     SurfaceMesh m;
     m.material = -1;  // drawn by its tag

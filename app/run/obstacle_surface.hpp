@@ -3,11 +3,12 @@
 // current poses, tagged Obstacle, so the frames show what hits the bodies.
 #include <vector>
 
+#include "collide/rigid_contact.hpp"
 #include "render/surface_mesh.hpp"
-#include "sim/world.hpp"
 
 namespace fracture::app {
 
-std::vector<render::SurfaceMesh> obstacleMeshes(const sim::World& world);
+// `obstacles`: the world's rigid obstacles (WorldParts::obstacles, app/run/world_builder.hpp).
+std::vector<render::SurfaceMesh> obstacleMeshes(const std::vector<collide::RigidContact*>& obstacles);
 
 }  // namespace fracture::app

@@ -10,6 +10,7 @@
 #include "app/run/run_command.hpp"
 #include "app/run/frame_renderer.hpp"
 #include "app/run/frame_surface.hpp"
+#include "app/run/mesh_check.hpp"
 #include "app/run/obstacle_surface.hpp"
 #include "app/run/ply_writer.hpp"
 #include "app/run/progress.hpp"
@@ -22,7 +23,6 @@
 #include "sim/error.hpp"
 #include "sim/fracture.hpp"
 #include "sim/fragments.hpp"
-#include "sim/mesh_invariants.hpp"
 
 namespace fracture::app {
 
@@ -32,12 +32,6 @@ std::string framePath(const std::string& dir, const char* stem, int frame, const
   char b[64];
   std::snprintf(b, sizeof b, "%s_%05d.%s", stem, frame, ext);
   return (std::filesystem::path(dir) / b).string();
-}
-
-sim::FractureStage* fractureStage(sim::World& w) {
-  for (auto& s : w.postStepStages)
-    if (auto* f = dynamic_cast<sim::FractureStage*>(s.get())) return f;
-  return nullptr;
 }
 
 void encodeVideo(const std::string& dir, double frameRate, bool quiet) {
@@ -129,7 +123,8 @@ int runCommand(const RunOptions& o) {
   } else if (!o.output.empty()) {
     scene.output = o.output;
   }
-  sim::World world = buildWorld(scene);
+  BuiltWorld built = buildWorld(scene);
+  sim::World& world = built.world;
   // Taken before anything runs: a checkpoint names the scene and the state it started from.
   const CheckpointIdentity identity = identityFor(o.scene, world);
   ensureDirectory(scene.output);
@@ -167,14 +162,13 @@ int runCommand(const RunOptions& o) {
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;
   if (render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
-  sim::FractureStage* fracture = fractureStage(world);
-  std::vector<sim::MeshReference> reference;
-  for (const auto& b : world.bodies) reference.push_back(sim::referenceOf(b.mesh, b.material.density));
+  sim::FractureStage* fracture = built.parts.fracture;
+  const MeshCheck meshCheck(world);
   if (resumed) {
     // The automatic camera is framed on frame 0: this world, before the restore.
     if (renderer && scene.render.cameraAuto) {
       std::vector<render::SurfaceMesh> meshes = toRenderMeshes(extractSurfaces(world));
-      const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(world);
+      const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(built.parts.obstacles);
       meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
       renderer->frameCamera(meshes);
     }
@@ -184,7 +178,7 @@ int runCommand(const RunOptions& o) {
                 << " s, step " << world.steps << ")\n";
   }
 
-  StagePartRecorder parts(world);
+  StagePartRecorder stageParts(built.parts.tetContact);
   auto writeFrame = [&](int frame) {
     std::vector<BodySurface> surfaces;
     {
@@ -196,7 +190,7 @@ int runCommand(const RunOptions& o) {
       writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
     }
     if (renderer) {
-      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(world), frame, world.time,
+      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(built.parts.obstacles), frame, world.time,
                                                framePath(scene.output, "frame", frame, "png"));
       world.times.add("render", spent.render);
       world.times.add("png", spent.png);
@@ -208,17 +202,10 @@ int runCommand(const RunOptions& o) {
       extra.nodesSplit = f.statistics.nodesSplit;
       extra.pinchesSeparated = f.statistics.pinchesSeparated;
       extra.fractureChecked = true;
-      parts.addFracture(world, f.statistics);
+      stageParts.addFracture(world, f.statistics);
     }
-    parts.addContact(world);
-    if (o.checkMesh) {
-      for (std::size_t b = 0; b < world.bodies.size(); ++b) {
-        const auto bad = sim::checkMeshInvariants(world.bodies[b].mesh, reference[b]);
-        if (!bad.empty())
-          throw std::runtime_error("mesh invariant broken in body '" + world.bodies[b].name + "' at frame " +
-                                   std::to_string(frame) + ": " + bad.front());
-      }
-    }
+    stageParts.addContact(world);
+    if (o.checkMesh) meshCheck.check(world, frame);
     extra.state = hex(stateHash(world));
     log.frame(frame, world, extra);
     log.flush();

@@ -4,17 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "collide/tet_contact.hpp"
 
 namespace fracture::app {
 
 namespace {
-
-const collide::TetContact* tetContact(const sim::World& world) {
-  for (const auto& f : world.externalForces)
-    if (const auto* c = dynamic_cast<const collide::TetContact*>(f.get())) return c;
-  return nullptr;
-}
 
 struct Row {
   const char* key;
@@ -44,8 +37,8 @@ constexpr Row kRows[] = {
 
 }  // namespace
 
-StagePartRecorder::StagePartRecorder(const sim::World& world) {
-  if (const auto* c = tetContact(world)) {
+StagePartRecorder::StagePartRecorder(const collide::TetContact* tetContact) : tetContact_(tetContact) {
+  if (const auto* c = tetContact_) {
     broad_ = c->statistics().broadSeconds;
     narrow_ = c->statistics().narrowSeconds;
   }
@@ -59,7 +52,7 @@ void StagePartRecorder::addFracture(sim::World& world, const sim::FractureStatis
 }
 
 void StagePartRecorder::addContact(sim::World& world) {
-  const auto* c = tetContact(world);
+  const auto* c = tetContact_;
   if (!c) return;
   world.times.add("contact:tet_contact/broad", c->statistics().broadSeconds - broad_);
   world.times.add("contact:tet_contact/narrow", c->statistics().narrowSeconds - narrow_);

@@ -7,6 +7,7 @@
 // narrow phase). A part is included in its stage's time, never added to the total twice.
 #include <cstddef>
 
+#include "collide/tet_contact.hpp"
 #include "sim/fracture.hpp"
 #include "sim/world.hpp"
 
@@ -15,14 +16,16 @@ namespace fracture::app {
 class StagePartRecorder {
 public:
   // Takes the contact statistics as they are now (after a resume's restore), so only
-  // time spent from here on is added.
-  explicit StagePartRecorder(const sim::World& world);
+  // time spent from here on is added. `tetContact`: the world's body-body contact, or
+  // null when it has none (WorldParts::tetContact).
+  explicit StagePartRecorder(const collide::TetContact* tetContact);
   // The fracture stage's frame statistics (FractureStage::takeFrame) of this frame.
   void addFracture(sim::World& world, const sim::FractureStatistics& frame);
   // Broad and narrow phase of body-body contact since the last call.
   void addContact(sim::World& world);
 
 private:
+  const collide::TetContact* tetContact_;
   double broad_ = 0, narrow_ = 0;
 };
 

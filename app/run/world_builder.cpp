@@ -3,15 +3,76 @@
 #include <sstream>
 
 #include "app/mesh_io/meshing.hpp"
+#include "app/mesh_io/structured_box.hpp"
 #include "app/mesh_io/surface_file.hpp"
-#include "collide/ground_contact.hpp"
-#include "collide/rigid_contact.hpp"
-#include "collide/tet_contact.hpp"
-#include "sim/fracture.hpp"
 #include "sim/mesh_order.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
+
+namespace {
+
+// One placement path for every mesh: material coordinates are the placed rest shape
+// (the material frame is the world frame at t = 0).
+sim::Body placedBody(const Scene& scene, const BodySpec& spec, RawTetMesh raw, std::size_t& pinned) {
+  // Once, before anything is cached: neighbours in space become neighbours in memory.
+  sim::reorderForLocality(raw.nodes, raw.elements);
+  sim::Body body;
+  body.name = spec.name;
+  body.material = scene.materials.at(spec.material);
+  sim::TetMesh& m = body.mesh;
+  for (const Vec3& u : raw.nodes) {
+    const Vec3 x = spec.placement.orientation * u + spec.placement.position;
+    const int32_t n = m.addNode(x);
+    m.velocity[n] = spec.velocity + spec.angularVelocity.cross(x - spec.placement.position);
+  }
+  m.elements = std::move(raw.elements);
+  m.initialize(body.material);
+  pinned = 0;
+  for (const sim::FixedRegion& f : spec.fixed) pinned += sim::fixNodes(m, f);
+  if (!spec.fixed.empty() && pinned == 0)
+    throw inputError(spec.where + ": bodies." + spec.name + ".fixed selects no node of the body");
+  return body;
+}
+
+// Obstacles, then body-body contact, each kept by its type in `parts`.
+void addContacts(const Scene& scene, bool breakable, sim::World& world, WorldParts& parts) {
+  for (const ObstacleSpec& o : scene.obstacles) {
+    if (o.type == ObstacleSpec::Type::Plane) {
+      auto ground = std::make_unique<collide::GroundContact>(o.ground);
+      parts.grounds.push_back(ground.get());
+      world.externalForces.push_back(std::move(ground));
+    } else {
+      auto rigid = std::make_unique<collide::RigidContact>(rigidObstacleSettings(o, scene.gravity));
+      parts.obstacles.push_back(rigid.get());
+      world.externalForces.push_back(std::move(rigid));
+    }
+  }
+  // Pay for use: the tet-tet broad phase exists only when two bodies could meet or a
+  // body could break into fragments that meet (or the scene asks for self contact).
+  // Planes and rigid obstacles test the bodies directly and never need it.
+  const bool selfAlways = scene.contact.settings.self == collide::TetContactSettings::Self::All;
+  if (world.bodies.size() > 1 || breakable || selfAlways) {
+    auto tet = std::make_unique<collide::TetContact>(scene.contact.settings);
+    parts.tetContact = tet.get();
+    world.externalForces.push_back(std::move(tet));
+  }
+}
+
+// The automatic step comes from the meshes, so it is bounded here (kMaxSteps).
+void requireFiniteRun(const Scene& scene, const sim::World& world) {
+  const double steps = scene.duration / world.timeStep();
+  if (scene.timeStep == 0 && !(steps <= kMaxSteps)) {
+    const BodySpec& spec = scene.bodies[world.stableStepBound().body];
+    std::ostringstream m;
+    m << spec.where << ": bodies." << spec.name << " needs a time step of " << world.timeStep()
+      << " s, which gives more than a billion steps for the duration " << scene.duration
+      << " s (is its mesh or scale far too small?)";
+    throw inputError(m.str());
+  }
+}
+
+}  // namespace
 
 collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& o, const sim::Vec3& gravity) {
   collide::RigidObstacleSettings rigid = o.rigid;
@@ -28,8 +89,10 @@ collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& o, cons
   return rigid;
 }
 
-sim::World buildWorld(const Scene& scene, BuildReport* report) {
-  sim::World world;
+BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
+  BuiltWorld built;
+  sim::World& world = built.world;
+  WorldParts& parts = built.parts;
   world.gravity = scene.gravity;
   world.integrator = scene.integrator;
   world.requestedStep = scene.timeStep;
@@ -37,58 +100,24 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   world.maxElements = scene.maxElements;
   world.maxNodes = scene.maxNodes;
   for (const BodySpec& spec : scene.bodies) {
-    RawTetMesh raw = meshShape(spec.shape, spec.meshSize);
-    // Once, before anything is cached: neighbours in space become neighbours in memory.
-    sim::reorderForLocality(raw.nodes, raw.elements);
-    sim::Body body;
-    body.name = spec.name;
-    body.material = scene.materials.at(spec.material);
-    sim::TetMesh& m = body.mesh;
-    // Material coordinates are the placed rest shape: the material frame is the
-    // world frame at t = 0.
-    for (const Vec3& u : raw.nodes) {
-      const Vec3 x = spec.placement.orientation * u + spec.placement.position;
-      const int32_t n = m.addNode(x);
-      m.velocity[n] = spec.velocity + spec.angularVelocity.cross(x - spec.placement.position);
-    }
-    m.elements = std::move(raw.elements);
-    m.initialize(body.material);
+    const bool structured = options.structuredBoxes && spec.shape.type == Shape::Type::Box;
+    RawTetMesh raw = structured ? structuredBoxMesh(spec.shape, spec.meshSize) : meshShape(spec.shape, spec.meshSize);
     std::size_t pinned = 0;
-    for (const sim::FixedRegion& f : spec.fixed) pinned += sim::fixNodes(m, f);
-    if (!spec.fixed.empty() && pinned == 0)
-      throw inputError(spec.where + ": bodies." + spec.name + ".fixed selects no node of the body");
-    if (report) report->fixedNodes.push_back(pinned);
-    world.bodies.push_back(std::move(body));
+    world.bodies.push_back(placedBody(scene, spec, std::move(raw), pinned));
+    parts.fixedNodes.push_back(pinned);
   }
   // Pay for use: the fracture stage exists only if some body can break.
   bool breakable = false;
   for (const sim::Body& b : world.bodies) breakable = breakable || b.material.breakable();
-  if (breakable) world.postStepStages.push_back(std::make_unique<sim::FractureStage>(scene.fracture));
-  for (const ObstacleSpec& o : scene.obstacles) {
-    if (o.type == ObstacleSpec::Type::Plane) {
-      world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
-    } else {
-      world.externalForces.push_back(std::make_unique<collide::RigidContact>(rigidObstacleSettings(o, scene.gravity)));
-    }
+  if (breakable) {
+    auto fracture = std::make_unique<sim::FractureStage>(scene.fracture);
+    parts.fracture = fracture.get();
+    world.postStepStages.push_back(std::move(fracture));
   }
-  // Pay for use: the tet-tet broad phase exists only when two bodies could meet or a
-  // body could break into fragments that meet (or the scene asks for self contact).
-  // Planes and rigid obstacles test the bodies directly and never need it.
-  const bool selfAlways = scene.contact.settings.self == collide::TetContactSettings::Self::All;
-  if (world.bodies.size() > 1 || breakable || selfAlways)
-    world.externalForces.push_back(std::make_unique<collide::TetContact>(scene.contact.settings));
+  addContacts(scene, breakable, world, parts);
   world.initialize();
-  // The automatic step comes from the meshes, so it is bounded here (kMaxSteps).
-  const double steps = scene.duration / world.timeStep();
-  if (scene.timeStep == 0 && !(steps <= kMaxSteps)) {
-    const BodySpec& spec = scene.bodies[world.stableStepBound().body];
-    std::ostringstream m;
-    m << spec.where << ": bodies." << spec.name << " needs a time step of " << world.timeStep()
-      << " s, which gives more than a billion steps for the duration " << scene.duration
-      << " s (is its mesh or scale far too small?)";
-    throw inputError(m.str());
-  }
-  return world;
+  requireFiniteRun(scene, world);
+  return built;
 }
 
 }  // namespace fracture::app

@@ -1,19 +1,44 @@
 #pragma once
 // Scene -> sim::World: meshes every body, places it, sets its initial velocity field,
-// pins its fixed nodes and wires the obstacles in as external forces.
+// pins its fixed nodes and wires the obstacles in as external forces. It hands back,
+// typed, what it built (WorldParts), so no caller finds a part again by cast or name.
+#include <vector>
+
 #include "app/scene/scene.hpp"
+#include "collide/ground_contact.hpp"
+#include "collide/rigid_contact.hpp"
+#include "collide/tet_contact.hpp"
+#include "sim/fracture.hpp"
 #include "sim/world.hpp"
 
 namespace fracture::app {
 
-struct BuildReport {
-  std::vector<std::size_t> fixedNodes;  // per body
+// How the bodies are meshed, decided before the world exists.
+struct BuildOptions {
+  // Box bodies get the structured mesh of app/mesh_io/structured_box.hpp instead of
+  // gmsh's, so mesh refinement is uniform (`fracture study --structured`).
+  bool structuredBoxes = false;
+};
+
+// The parts of the world, by type. The world owns them (by unique_ptr), so these stay
+// valid while it lives, also after it is moved.
+struct WorldParts {
+  std::vector<std::size_t> fixedNodes;             // per body, nodes pinned
+  sim::FractureStage* fracture = nullptr;          // null: no body can break
+  std::vector<collide::GroundContact*> grounds;    // the scene's planes, in order
+  std::vector<collide::RigidContact*> obstacles;   // its rigid obstacles, in order
+  collide::TetContact* tetContact = nullptr;       // null: no two bodies or fragments can meet
+};
+
+struct BuiltWorld {
+  sim::World world;
+  WorldParts parts;
 };
 
 // A rigid obstacle's contact settings: the scene's gravity, and a mesh obstacle's
 // closed surface read from its file (Error(Input) naming the file if it is not closed).
 collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& obstacle, const sim::Vec3& gravity);
 
-sim::World buildWorld(const Scene& scene, BuildReport* report = nullptr);
+BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options = {});
 
 }  // namespace fracture::app

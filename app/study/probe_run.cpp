@@ -6,7 +6,6 @@
 #include <random>
 
 #include "app/study/axial_mode.hpp"
-#include "app/mesh_io/structured_box.hpp"
 #include "app/run/world_builder.hpp"
 #include "sim/error.hpp"
 #include "sim/fragments.hpp"
@@ -91,19 +90,16 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
 
   ProbeResult result;
   const auto buildStart = Clock::now();
-  sim::World world;
+  BuiltWorld built;
   try {
-    world = buildWorld(scene);
+    built = buildWorld(scene, BuildOptions{.structuredBoxes = settings.structured});
   } catch (const Error& err) {
     if (err.kind() != ErrorKind::Unstable) throw;
     result.failure = err.what();
     result.unstable = true;
     return result;
   }
-  if (settings.structured)
-    for (std::size_t k = 0; k < scene.bodies.size(); ++k)
-      if (scene.bodies[k].shape.type == Shape::Type::Box)
-        world.bodies[k].mesh = structuredBoxMesh(scene.bodies[k], world.bodies[k].material, scene.bodies[k].meshSize);
+  sim::World& world = built.world;
   sim::TetMesh& mesh = world.bodies[b].mesh;
   const Extent ext = extentOf(mesh);
   const double length = ext.maxX - ext.minX;
@@ -152,9 +148,7 @@ ProbeResult runProbe(Scene scene, const ProbeSettings& settings) {
       if (o.type == ObstacleSpec::Type::Plane) return o.ground.normal;
     return sim::Vec3(0, 0, 1);
   }();
-  sim::ExternalForce* ground = nullptr;
-  for (auto& f : world.externalForces)
-    if (f->name() == "ground") ground = f.get();
+  sim::ExternalForce* ground = built.parts.grounds.empty() ? nullptr : built.parts.grounds.front();
   double fAxial = 0, fBending = 0, deflection = 0;
   if (probe.type == ProbeSpec::Type::AxialFrequency) {
     fAxial = std::sqrt(e / rho) / (4 * length);

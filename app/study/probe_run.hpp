@@ -19,7 +19,7 @@ struct ProbeSettings {
   // mode, the stiffest included, starts above rounding (stability bisection).
   bool seedAllModes = false;
   // Box bodies get app/mesh_io/structured_box.hpp's regular mesh instead of gmsh's, so that
-  // mesh refinement is uniform (clean spatial convergence orders).
+  // mesh refinement is uniform (clean spatial convergence orders): BuildOptions.
   bool structured = false;
 };
 

@@ -314,7 +314,7 @@ std::pair<int, std::string> loadCheckpoint(const fs::path& file, const std::stri
   if (bytes.size() < 36) return {-1, ""};
   std::memcpy(&n, bytes.data() + 28, sizeof n);
   app::Scene scene = app::loadScene(scenePath);
-  sim::World world = app::buildWorld(scene);
+  sim::World world = std::move(app::buildWorld(scene).world);
   app::CheckpointIdentity id = app::identityFor(scenePath, world);
   id.build = bytes.substr(36, n);
   try {

@@ -147,15 +147,22 @@ TEST(ObstacleWiring, BroadPhaseOnlyWhenBodiesCanMeet) {
     for (const auto& f : w.externalForces) n.emplace_back(f->name());
     return n;
   };
-  const sim::World one = app::buildWorld(app::loadScene(writeScene("one", obstacles)));
-  EXPECT_EQ(names(one), (std::vector<std::string>{"ground", "obstacle1"}));
-  const sim::World two = app::buildWorld(app::loadScene(writeScene("two", std::string(R"(  - name: second
+  const app::BuiltWorld one = app::buildWorld(app::loadScene(writeScene("one", obstacles)));
+  EXPECT_EQ(names(one.world), (std::vector<std::string>{"ground", "obstacle1"}));
+  // The handles are the world's own parts, in the scene's order.
+  ASSERT_EQ(one.parts.grounds.size(), 1u);
+  ASSERT_EQ(one.parts.obstacles.size(), 1u);
+  EXPECT_EQ(one.parts.grounds[0], one.world.externalForces[0].get());
+  EXPECT_EQ(one.parts.obstacles[0], one.world.externalForces[1].get());
+  EXPECT_EQ(one.parts.tetContact, nullptr);
+  const app::BuiltWorld two = app::buildWorld(app::loadScene(writeScene("two", std::string(R"(  - name: second
     shape: {type: box, size: [0.1, 0.1, 0.1]}
     mesh_size: 0.05
     material: m
     position: [0, 0, 0.3]
 )") + obstacles)));
-  EXPECT_EQ(names(two), (std::vector<std::string>{"ground", "obstacle1", "tet_contact"}));
+  EXPECT_EQ(names(two.world), (std::vector<std::string>{"ground", "obstacle1", "tet_contact"}));
+  EXPECT_EQ(two.parts.tetContact, two.world.externalForces[2].get());
 }
 
 TEST(ObstacleLoader, ReadsATriangleMeshObstacle) {

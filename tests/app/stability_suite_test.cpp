@@ -39,7 +39,7 @@ Outcome run(const std::string& name, double step = 0) {
   Outcome o;
   sim::World w;
   try {
-    w = app::buildWorld(scene);
+    w = std::move(app::buildWorld(scene).world);
   } catch (const Error& e) {
     o.error = e.what();
     o.kind = e.kind();
