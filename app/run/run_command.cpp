@@ -1,25 +1,29 @@
+#include "app/run/run_command.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "app/run/atomic_file.hpp"
 #include "app/run/checkpoint.hpp"
-#include "app/run/run_command.hpp"
+#include "app/run/frame_output.hpp"
+#include "app/run/frame_outputs.hpp"
 #include "app/run/frame_renderer.hpp"
 #include "app/run/frame_surface.hpp"
 #include "app/run/mesh_check.hpp"
 #include "app/run/obstacle_surface.hpp"
-#include "app/run/ply_writer.hpp"
 #include "app/run/progress.hpp"
 #include "app/run/render_overrides.hpp"
 #include "app/run/run_guard.hpp"
 #include "app/run/run_log.hpp"
 #include "app/run/stage_profile.hpp"
-#include "app/scene/scene.hpp"
 #include "app/run/world_builder.hpp"
+#include "app/scene/scene.hpp"
 #include "sim/error.hpp"
 #include "sim/fracture.hpp"
 #include "sim/fragments.hpp"
@@ -27,12 +31,6 @@
 namespace fracture::app {
 
 namespace {
-
-std::string framePath(const std::string& dir, const char* stem, int frame, const char* ext) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%s_%05d.%s", stem, frame, ext);
-  return (std::filesystem::path(dir) / b).string();
-}
 
 void encodeVideo(const std::string& dir, double frameRate, bool quiet) {
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
@@ -46,27 +44,6 @@ void encodeVideo(const std::string& dir, double frameRate, bool quiet) {
                           out + "'";
   if (std::system(cmd.c_str()) != 0) throw Error(ErrorKind::Output, out + ": ffmpeg failed to encode the frames");
   if (!quiet) std::cerr << "wrote " << out << "\n";
-}
-
-// A new run replaces the last one in its folder: stale frames past this run's end
-// would otherwise be mistaken for its own.
-void removeStaleFrames(const std::string& dir) {
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 &&
-                       (name.ends_with(".ply") || name.ends_with(".png"));
-    if (frame || name == "video.mp4") std::filesystem::remove(entry.path());
-  }
-}
-
-// Frames after `last` (and the video): a resumed run writes them again.
-void removeFramesAfter(const std::string& dir, int last) {
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    const bool frame = name.size() == 15 && name.rfind("frame_", 0) == 0 &&
-                       (name.ends_with(".ply") || name.ends_with(".png"));
-    if ((frame && std::atoi(name.c_str() + 6) > last) || name == "video.mp4") std::filesystem::remove(entry.path());
-  }
 }
 
 // Temporary files of a killed run (the atomic writers' NAME.tmp<pid> and
@@ -107,12 +84,9 @@ void useCheckpointRendering(render::RenderSettings& s, const CheckpointRun& r, c
   s.backend = static_cast<render::Backend>(r.backend);
 }
 
-}  // namespace
-
-int runCommand(const RunOptions& o) {
+// The output folder: a resumed run's own, else -o, else the scene's.
+void chooseOutput(Scene& scene, const RunOptions& o) {
   namespace fs = std::filesystem;
-  const auto wallStart = std::chrono::steady_clock::now();
-  Scene scene = loadScene(o.scene);
   if (!o.resume.empty()) {
     if (!fs::exists(o.resume))
       throw inputError("--resume " + o.resume + ": no such folder (give a run's output folder)");
@@ -123,6 +97,156 @@ int runCommand(const RunOptions& o) {
   } else if (!o.output.empty()) {
     scene.output = o.output;
   }
+}
+
+// What this run does: from the options, or for a resumed run from its checkpoint.
+struct RunPlan {
+  int frames = 0;  // last frame
+  int every = 0;   // checkpoint every this many frames (0: only on interrupt)
+  bool render = true, ply = true;
+};
+
+RunPlan planOf(const Scene& scene, const RunOptions& o, const std::optional<LoadedCheckpoint>& resumed) {
+  RunPlan p;
+  p.frames = o.frames >= 0 ? o.frames : scene.frameCount();
+  p.every = o.checkpointEvery > 0 ? o.checkpointEvery : resumed ? resumed->run.checkpointEvery : 0;
+  p.render = o.render && (!resumed || resumed->run.render);
+  p.ply = o.ply && (!resumed || resumed->run.ply);
+  return p;
+}
+
+// One frame's files and its line in the log, in a fixed order: surfaces, each output
+// (PLY, PNG), fragments and stage parts, the mesh check, the state hash, the log line.
+class FrameWriter {
+public:
+  FrameWriter(const Scene& scene, const RunPlan& plan, const MeshCheck* meshCheck, BuiltWorld& built, RunLog& log,
+              FrameRenderer* renderer)
+      : dir_(scene.output), world_(built.world), fracture_(built.parts.fracture), log_(log),
+        stageParts_(built.parts.tetContact), meshCheck_(meshCheck),
+        outputs_(makeFrameOutputs(plan.ply, renderer, built.parts.obstacles)) {}
+  void operator()(int frame) {
+    std::vector<BodySurface> surfaces;
+    {
+      sim::ScopedStage t(world_.times, "surface");
+      surfaces = extractSurfaces(world_);
+    }
+    for (auto& out : outputs_) out->write(world_, surfaces, frame, framePath(dir_, frame, out->extension()));
+    RunLog::Extra extra;
+    for (const auto& b : world_.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
+    if (fracture_) {
+      const sim::FractureFrame f = fracture_->takeFrame();
+      extra.nodesSplit = f.statistics.nodesSplit;
+      extra.pinchesSeparated = f.statistics.pinchesSeparated;
+      extra.fractureChecked = true;
+      stageParts_.addFracture(world_, f.statistics);
+    }
+    stageParts_.addContact(world_);
+    if (meshCheck_) meshCheck_->check(world_, frame);
+    extra.state = hex(stateHash(world_));
+    log_.frame(frame, world_, extra);
+    log_.flush();
+  }
+
+private:
+  std::string dir_;
+  sim::World& world_;
+  sim::FractureStage* fracture_;
+  RunLog& log_;
+  StagePartRecorder stageParts_;
+  const MeshCheck* meshCheck_;  // null: no --check-mesh
+  std::vector<std::unique_ptr<FrameOutput>> outputs_;
+};
+
+// Frames 0..lastFrame are on disk and in the log; the world is at a step boundary.
+void writeCheckpointAt(int lastFrame, const Scene& scene, const RunPlan& plan, const CheckpointIdentity& identity,
+                       const RunLog& log, const sim::World& world) {
+  CheckpointRun c;
+  c.lastFrame = lastFrame;
+  c.checkpointEvery = plan.every;
+  c.width = scene.render.settings.width;
+  c.height = scene.render.settings.height;
+  c.spp = scene.render.settings.samplesPerPixel;
+  c.backend = static_cast<int>(scene.render.settings.backend);
+  c.render = plan.render;
+  c.ply = plan.ply;
+  c.runLog = log.text();
+  c.stageSeconds = world.times.seconds();
+  writeCheckpoint(scene.output, identity, c, world);
+}
+
+// An interrupt between two steps leaves a whole state: checkpoint it and say how to go on.
+Error interrupted(const Error& e, int written, const Scene& scene, const RunOptions& o,
+                  const std::function<void(int)>& checkpoint) {
+  std::string how;
+  try {
+    checkpoint(written);
+    std::string cmd = o.program + " run " + shellQuoted(o.scene) + " --resume " + shellQuoted(scene.output);
+    if (o.frames >= 0) cmd += " --frames " + std::to_string(o.frames);
+    how = "; checkpoint written to " + (std::filesystem::path(scene.output) / kCheckpointFile).string() +
+          ": resume with: " + cmd;
+  } catch (const Error& w) {
+    how = std::string("; no checkpoint could be written (") + w.what() + "): rerun to start over";
+  }
+  return Error(ErrorKind::Interrupted,
+               std::string(e.what()) + "; frames 0 to " + std::to_string(written) + " are in " + scene.output + how);
+}
+
+// A new run replaces the last one in its folder (stale frames past its end would be
+// mistaken for its own); a resumed one goes on from its checkpoint's log.
+void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& resumed, RunLog& log,
+                   const sim::World& world) {
+  namespace fs = std::filesystem;
+  if (resumed) {
+    removeFramesAfter(scene.output, resumed->run.lastFrame);
+    log.resumeFrom(resumed->run.runLog);
+    log.flush();
+  } else {
+    removeFramesAfter(scene.output, -1);
+    fs::remove(fs::path(scene.output) / kCheckpointFile);
+    fs::remove(fs::path(scene.output) / kPreviousCheckpointFile);
+    log.header(scene.name, world);
+  }
+  removeTemporaries(scene.output);
+}
+
+// Restores a checkpoint into the world; the automatic camera is framed on frame 0 first.
+void resume(const LoadedCheckpoint& resumed, const Scene& scene, BuiltWorld& built, FrameRenderer* renderer,
+            bool quiet) {
+  sim::World& world = built.world;
+  if (renderer && scene.render.cameraAuto) {
+    std::vector<render::SurfaceMesh> meshes = toRenderMeshes(extractSurfaces(world));
+    const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(built.parts.obstacles);
+    meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
+    renderer->frameCamera(meshes);
+  }
+  restoreWorld(resumed, world);
+  if (!quiet)
+    std::cerr << "resuming from " << resumed.path << " at frame " << resumed.run.lastFrame << " (t = " << world.time
+              << " s, step " << world.steps << ")\n";
+}
+
+void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, int firstFrame, int lastFrame,
+            std::chrono::steady_clock::time_point wallStart) {
+  const sim::World& world = built.world;
+  if (!o.quiet)
+    std::cerr << "wrote frames " << firstFrame << " to " << lastFrame << " to " << scene.output << " ("
+              << world.steps << " steps of " << world.timeStep() << " s)\n";
+  if (o.profile) {
+    std::size_t elements = 0;
+    for (const auto& b : world.bodies) elements += b.mesh.elementCount();
+    const sim::FractureStage* fracture = built.parts.fracture;
+    printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
+                 world.steps, elements, fracture ? &fracture->total() : nullptr);
+  }
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& o) {
+  namespace fs = std::filesystem;
+  const auto wallStart = std::chrono::steady_clock::now();
+  Scene scene = loadScene(o.scene);
+  chooseOutput(scene, o);
   BuiltWorld built = buildWorld(scene);
   sim::World& world = built.world;
   // Taken before anything runs: a checkpoint names the scene and the state it started from.
@@ -135,109 +259,37 @@ int runCommand(const RunOptions& o) {
     useCheckpointRendering(scene.render.settings, resumed->run, o, resumed->path);
   else
     applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
-  const int frames = o.frames >= 0 ? o.frames : scene.frameCount();
-  const int every = o.checkpointEvery > 0 ? o.checkpointEvery : resumed ? resumed->run.checkpointEvery : 0;
-  const bool render = o.render && (!resumed || resumed->run.render);
-  const bool ply = o.ply && (!resumed || resumed->run.ply);
-  if (resumed && resumed->run.lastFrame >= frames) {
+  const RunPlan plan = planOf(scene, o, resumed);
+  if (resumed && resumed->run.lastFrame >= plan.frames) {
     if (!o.quiet)
       std::cerr << resumed->path << ": the checkpoint is at frame " << resumed->run.lastFrame
-                << ", at or past the last frame " << frames << ": nothing to do (give --frames to go further)\n";
+                << ", at or past the last frame " << plan.frames << ": nothing to do (give --frames to go further)\n";
     return 0;
   }
   const InterruptGuard interrupt;
   world.interrupt = interrupt.flag();
   RunLog log((fs::path(scene.output) / "run.jsonl").string());
-  if (resumed) {
-    removeFramesAfter(scene.output, resumed->run.lastFrame);
-    log.resumeFrom(resumed->run.runLog);
-    log.flush();
-  } else {
-    removeStaleFrames(scene.output);
-    fs::remove(fs::path(scene.output) / kCheckpointFile);
-    fs::remove(fs::path(scene.output) / kPreviousCheckpointFile);
-    log.header(scene.name, world);
-  }
-  removeTemporaries(scene.output);
+  prepareFolder(scene, resumed, log, world);
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;
-  if (render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
-  sim::FractureStage* fracture = built.parts.fracture;
-  const MeshCheck meshCheck(world);
-  if (resumed) {
-    // The automatic camera is framed on frame 0: this world, before the restore.
-    if (renderer && scene.render.cameraAuto) {
-      std::vector<render::SurfaceMesh> meshes = toRenderMeshes(extractSurfaces(world));
-      const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(built.parts.obstacles);
-      meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
-      renderer->frameCamera(meshes);
-    }
-    restoreWorld(*resumed, world);
-    if (!o.quiet)
-      std::cerr << "resuming from " << resumed->path << " at frame " << resumed->run.lastFrame << " (t = " << world.time
-                << " s, step " << world.steps << ")\n";
-  }
-
-  StagePartRecorder stageParts(built.parts.tetContact);
-  auto writeFrame = [&](int frame) {
-    std::vector<BodySurface> surfaces;
-    {
-      sim::ScopedStage t(world.times, "surface");
-      surfaces = extractSurfaces(world);
-    }
-    if (ply) {
-      sim::ScopedStage t(world.times, "ply");
-      writePly(framePath(scene.output, "frame", frame, "ply"), surfaces);
-    }
-    if (renderer) {
-      const auto spent = renderer->renderFrame(surfaces, obstacleMeshes(built.parts.obstacles), frame, world.time,
-                                               framePath(scene.output, "frame", frame, "png"));
-      world.times.add("render", spent.render);
-      world.times.add("png", spent.png);
-    }
-    RunLog::Extra extra;
-    for (const auto& b : world.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
-    if (fracture) {
-      const sim::FractureFrame f = fracture->takeFrame();
-      extra.nodesSplit = f.statistics.nodesSplit;
-      extra.pinchesSeparated = f.statistics.pinchesSeparated;
-      extra.fractureChecked = true;
-      stageParts.addFracture(world, f.statistics);
-    }
-    stageParts.addContact(world);
-    if (o.checkMesh) meshCheck.check(world, frame);
-    extra.state = hex(stateHash(world));
-    log.frame(frame, world, extra);
-    log.flush();
-  };
-  // Frames 0..lastFrame are on disk and in the log; the world is at a step boundary.
-  auto checkpoint = [&](int lastFrame) {
-    CheckpointRun c;
-    c.lastFrame = lastFrame;
-    c.checkpointEvery = every;
-    c.width = scene.render.settings.width;
-    c.height = scene.render.settings.height;
-    c.spp = scene.render.settings.samplesPerPixel;
-    c.backend = static_cast<int>(scene.render.settings.backend);
-    c.render = render;
-    c.ply = ply;
-    c.runLog = log.text();
-    c.stageSeconds = world.times.seconds();
-    writeCheckpoint(scene.output, identity, c, world);
-  };
-
-  Progress progress(frames, frames / scene.frameRate, o.quiet);
+  if (plan.render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
+  FrameRenderer* pictures = renderer ? &*renderer : nullptr;
+  const MeshCheck meshCheck(world);  // the meshes as built, before a resume's restore
+  if (resumed) resume(*resumed, scene, built, pictures, o.quiet);
+  FrameWriter writeFrame(scene, plan, o.checkMesh ? &meshCheck : nullptr, built, log, pictures);
+  const auto checkpoint = [&](int last) { writeCheckpointAt(last, scene, plan, identity, log, world); };
+  Progress progress(plan.frames, plan.frames / scene.frameRate, o.quiet);
   int written = resumed ? resumed->run.lastFrame : -1;
   try {
     if (!resumed) {
       writeFrame(0);
       written = 0;
     }
-    for (int k = written + 1; k <= frames; ++k) {
+    for (int k = written + 1; k <= plan.frames; ++k) {
       world.advanceTo(k / scene.frameRate);
       writeFrame(k);
       written = k;
-      if (every > 0 && (k % every == 0 || k == frames)) {
+      if (plan.every > 0 && (k % plan.every == 0 || k == plan.frames)) {
         sim::ScopedStage t(world.times, "checkpoint");
         checkpoint(k);
       }
@@ -245,25 +297,12 @@ int runCommand(const RunOptions& o) {
     }
   } catch (const Error& e) {
     progress.finish();
-    if (e.kind() == ErrorKind::Interrupted && written >= 0) {
-      // advanceTo stopped between two steps: a whole state, safe to write.
-      std::string how;
-      try {
-        checkpoint(written);
-        std::string cmd = o.program + " run " + shellQuoted(o.scene) + " --resume " + shellQuoted(scene.output);
-        if (o.frames >= 0) cmd += " --frames " + std::to_string(o.frames);
-        how = "; checkpoint written to " + (fs::path(scene.output) / kCheckpointFile).string() +
-              ": resume with: " + cmd;
-      } catch (const Error& w) {
-        how = std::string("; no checkpoint could be written (") + w.what() + "): rerun to start over";
-      }
-      log.stop(e.what(), e.exitCode());
-      log.flush();
-      throw Error(ErrorKind::Interrupted, std::string(e.what()) + "; frames 0 to " + std::to_string(written) +
-                                              " are in " + scene.output + how);
-    }
+    const bool resumable = e.kind() == ErrorKind::Interrupted && written >= 0;
+    const std::optional<Error> stop =
+        resumable ? std::optional<Error>(interrupted(e, written, scene, o, checkpoint)) : std::nullopt;
     log.stop(e.what(), e.exitCode());
     log.flush();
+    if (stop) throw *stop;
     throw;
   } catch (const std::exception& e) {
     progress.finish();
@@ -272,15 +311,7 @@ int runCommand(const RunOptions& o) {
     throw;
   }
   progress.finish();
-  if (!o.quiet)
-    std::cerr << "wrote frames " << (resumed ? resumed->run.lastFrame + 1 : 0) << " to " << frames << " to "
-              << scene.output << " (" << world.steps << " steps of " << world.timeStep() << " s)\n";
-  if (o.profile) {
-    std::size_t elements = 0;
-    for (const auto& b : world.bodies) elements += b.mesh.elementCount();
-    printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements, fracture ? &fracture->total() : nullptr);
-  }
+  report(o, scene, built, resumed ? resumed->run.lastFrame + 1 : 0, plan.frames, wallStart);
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.quiet);
   if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";
   return 0;
