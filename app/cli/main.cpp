@@ -23,6 +23,83 @@ void addResolution(CLI::App* cmd, int& width, int& height) {
          "image size, e.g. 1280x720 (default: the scene's)");
 }
 
+CLI::App* addRunCommand(CLI::App& cli, fracture::app::RunOptions& run, const char* program) {
+  CLI::App* runCmd = cli.add_subcommand("run", "simulate a scene and write its frames");
+  runCmd->add_option("scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  runCmd->add_option("--output,-o", run.output, "output folder (default: the scene's, out/<name>)");
+  runCmd->add_option("--frames", run.frames, "simulate this many frames instead of the scene's duration")
+      ->check(CLI::NonNegativeNumber);
+  runCmd->add_flag(
+      "--no-render", [r = &run](std::size_t) { r->render = false; }, "skip rendering (no renderer starts)");
+  runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
+  runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
+  runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
+  runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
+  runCmd->add_option("--checkpoint-every", run.checkpointEvery,
+                     "write the whole state to <output>/checkpoint.bin every N frames (and on SIGINT/SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  runCmd->add_option("--resume", run.resume,
+                     "go on from the checkpoint in this output folder; the frames come out as if never stopped");
+  run.program = program;
+  addResolution(runCmd, run.width, run.height);
+  runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
+  runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")
+      ->check(CLI::IsMember({"embree", "osmesa"}));
+  return runCmd;
+}
+
+CLI::App* addTurntableCommand(CLI::App& cli, fracture::app::TurntableOptions& turn) {
+  CLI::App* turnCmd = cli.add_subcommand("turntable", "simulate to a time, then render views orbiting the bodies");
+  turnCmd->add_option("scene", turn.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  turnCmd->add_option("--time", turn.time, "simulated time to show, s (default 0)")->check(CLI::NonNegativeNumber);
+  turnCmd->add_option("--views", turn.views, "number of views (default 12)")->check(CLI::Range(1, 360));
+  turnCmd->add_option("--output,-o", turn.output, "output folder (default: the scene's)");
+  addResolution(turnCmd, turn.width, turn.height);
+  turnCmd->add_option("--spp", turn.spp, "samples per pixel")->check(CLI::Range(1, 1024));
+  turnCmd->add_option("--backend", turn.backend, "embree or osmesa")->check(CLI::IsMember({"embree", "osmesa"}));
+  turnCmd->add_flag("--quiet,-q", turn.quiet, "no progress output");
+  return turnCmd;
+}
+
+CLI::App* addContactSheetCommand(CLI::App& cli, fracture::app::ContactSheetCommandOptions& sheet) {
+  CLI::App* sheetCmd = cli.add_subcommand("contact-sheet", "a grid of a run's frames in one PNG, labelled with time");
+  sheetCmd->add_option("folder", sheet.folder, "a run's output folder")->required();
+  sheetCmd->add_option("--output,-o", sheet.output, "PNG to write (default <folder>/contact_sheet.png)");
+  sheetCmd->add_option("--count,-n", sheet.count, "frames to pick, evenly spaced (default 12)")->check(CLI::Range(1, 400));
+  sheetCmd->add_option("--frames", sheet.frames, "explicit frame numbers instead of --count");
+  sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
+  sheetCmd->add_option("--downscale", sheet.downscale, "shrink each frame by this factor (default 1)")
+      ->check(CLI::Range(1, 16));
+  return sheetCmd;
+}
+
+CLI::App* addDiffCommand(CLI::App& cli, std::string& diffA, std::string& diffB, fracture::render::DiffOptions& diff) {
+  CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
+  diffCmd->add_option("a", diffA, "reference image or folder")->required();
+  diffCmd->add_option("b", diffB, "image or folder to compare")->required();
+  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)");
+  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)");
+  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image");
+  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn");
+  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed");
+  diffCmd->add_option("--diff-folder", diff.diffFolder, "where amplified difference pictures go (default diff/)");
+  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (0: normalize)");
+  return diffCmd;
+}
+
+CLI::App* addStudyCommand(CLI::App& cli, fracture::app::StudyOptions& study) {
+  CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
+  studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
+  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 (default: the scene's)");
+  studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
+  studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");
+  studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
+  studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
+  studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
+  return studyCmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,75 +112,21 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
 
   app::RunOptions run;
-  CLI::App* runCmd = cli.add_subcommand("run", "simulate a scene and write its frames");
-  runCmd->add_option("scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-  runCmd->add_option("--output,-o", run.output, "output folder (default: the scene's, out/<name>)");
-  runCmd->add_option("--frames", run.frames, "simulate this many frames instead of the scene's duration")
-      ->check(CLI::NonNegativeNumber);
-  runCmd->add_flag("--no-render", [&](std::size_t) { run.render = false; }, "skip rendering (no renderer starts)");
-  runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
-  runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
-  runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
-  runCmd->add_flag("--video", run.video, "also encode out/<scene>/video.mp4 with ffmpeg, if installed");
-  runCmd->add_option("--checkpoint-every", run.checkpointEvery,
-                     "write the whole state to <output>/checkpoint.bin every N frames (and on SIGINT/SIGTERM)")
-      ->check(CLI::PositiveNumber);
-  runCmd->add_option("--resume", run.resume,
-                     "go on from the checkpoint in this output folder; the frames come out as if never stopped");
-  run.program = argv[0];
-  addResolution(runCmd, run.width, run.height);
-  runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
-  runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")
-      ->check(CLI::IsMember({"embree", "osmesa"}));
+  CLI::App* runCmd = addRunCommand(cli, run, argv[0]);
 
   std::string checkScene;
   CLI::App* checkCmd = cli.add_subcommand("check", "validate a scene and print what a run would do");
   checkCmd->add_option("scene", checkScene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
 
   app::TurntableOptions turn;
-  CLI::App* turnCmd = cli.add_subcommand("turntable", "simulate to a time, then render views orbiting the bodies");
-  turnCmd->add_option("scene", turn.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-  turnCmd->add_option("--time", turn.time, "simulated time to show, s (default 0)")->check(CLI::NonNegativeNumber);
-  turnCmd->add_option("--views", turn.views, "number of views (default 12)")->check(CLI::Range(1, 360));
-  turnCmd->add_option("--output,-o", turn.output, "output folder (default: the scene's)");
-  addResolution(turnCmd, turn.width, turn.height);
-  turnCmd->add_option("--spp", turn.spp, "samples per pixel")->check(CLI::Range(1, 1024));
-  turnCmd->add_option("--backend", turn.backend, "embree or osmesa")->check(CLI::IsMember({"embree", "osmesa"}));
-  turnCmd->add_flag("--quiet,-q", turn.quiet, "no progress output");
-
+  CLI::App* turnCmd = addTurntableCommand(cli, turn);
   app::ContactSheetCommandOptions sheet;
-  CLI::App* sheetCmd = cli.add_subcommand("contact-sheet", "a grid of a run's frames in one PNG, labelled with time");
-  sheetCmd->add_option("folder", sheet.folder, "a run's output folder")->required();
-  sheetCmd->add_option("--output,-o", sheet.output, "PNG to write (default <folder>/contact_sheet.png)");
-  sheetCmd->add_option("--count,-n", sheet.count, "frames to pick, evenly spaced (default 12)")->check(CLI::Range(1, 400));
-  sheetCmd->add_option("--frames", sheet.frames, "explicit frame numbers instead of --count");
-  sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
-  sheetCmd->add_option("--downscale", sheet.downscale, "shrink each frame by this factor (default 1)")
-      ->check(CLI::Range(1, 16));
-
+  CLI::App* sheetCmd = addContactSheetCommand(cli, sheet);
   std::string diffA, diffB;
   render::DiffOptions diff;
-  CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
-  diffCmd->add_option("a", diffA, "reference image or folder")->required();
-  diffCmd->add_option("b", diffB, "image or folder to compare")->required();
-  diffCmd->add_option("--fail", diff.thresholds.fail, "per-channel error for a pixel to fail, in [0,1] (default 1e-6)");
-  diffCmd->add_option("--failpercent", diff.thresholds.failPercent, "percent of failing pixels allowed (default 0)");
-  diffCmd->add_option("--hardfail", diff.thresholds.hardFail, "any channel error above this fails the image");
-  diffCmd->add_option("--warn", diff.thresholds.warn, "per-channel error for a pixel to warn");
-  diffCmd->add_option("--warnpercent", diff.thresholds.warnPercent, "percent of warning pixels allowed");
-  diffCmd->add_option("--diff-folder", diff.diffFolder, "where amplified difference pictures go (default diff/)");
-  diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (0: normalize)");
-
+  CLI::App* diffCmd = addDiffCommand(cli, diffA, diffB, diff);
   app::StudyOptions study;
-  CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
-  studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
-  studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 (default: the scene's)");
-  studyCmd->add_option("--step-factors", study.stepFactors, "fractions of the stable step bound")->check(CLI::PositiveNumber);
-  studyCmd->add_option("--mesh-sizes", study.meshSizes, "element sizes, m (default: the scene's)")->check(CLI::PositiveNumber);
-  studyCmd->add_option("--output,-o", study.output, "output folder (default out/study/<name>)");
-  studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
-  studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
-  studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
+  CLI::App* studyCmd = addStudyCommand(cli, study);
 
   try {
     cli.parse(argc, argv);

@@ -108,6 +108,65 @@ private:
   int lastLine_ = 0;
 };
 
+// The $Nodes section's blocks (after "$Nodes", up to "$EndNodes").
+void readMsh4Nodes(Tokens& in, double scale, RawTetMesh& m, std::map<long long, int32_t>& nodeIndex) {
+  const std::size_t blocks = in.count("the number of node blocks", 4);
+  in.count("the number of nodes", 4);
+  in.number("the minimum node tag");
+  in.number("the maximum node tag");
+  for (std::size_t b = 0; b < blocks; ++b) {
+    in.integer("the entity dimension", 0, 3);
+    in.number("the entity tag");
+    const bool parametric = in.integer("the parametric flag", 0, 1) == 1;
+    const std::size_t n = in.count("the number of nodes in the block", 4);
+    std::vector<long long> tags(n);
+    for (auto& t : tags) {
+      t = in.integer("a node tag", 1, 1ll << 53);
+      if (nodeIndex.count(t)) in.failBack("node tag " + std::to_string(t) + " appears twice");
+    }
+    for (long long t : tags) {
+      Vec3 x;
+      for (int k = 0; k < 3; ++k) x[k] = in.coordinate("a node coordinate", scale);
+      if (parametric) in.failBack("parametric node coordinates are not supported");
+      nodeIndex[t] = static_cast<int32_t>(m.nodes.size());
+      m.nodes.push_back(x);
+    }
+  }
+}
+
+// The $Elements section's blocks: tetrahedra (type 4) kept, other linear types skipped.
+void readMsh4Elements(Tokens& in, std::map<long long, int32_t>& nodeIndex,
+                      std::vector<std::array<long long, 4>>& tets) {
+  const std::size_t blocks = in.count("the number of element blocks", 4);
+  in.count("the number of elements", 2);
+  in.number("the minimum element tag");
+  in.number("the maximum element tag");
+  for (std::size_t b = 0; b < blocks; ++b) {
+    in.integer("the entity dimension", 0, 3);
+    in.number("the entity tag");
+    const long long type = in.integer("the element type", 1, 200);
+    const std::size_t n = in.count("the number of elements in the block", 2);
+    // Nodes per element for the types that can appear beside tetrahedra.
+    static const std::map<long long, int> nodesPerType = {{15, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 4}, {5, 8}, {6, 6}, {7, 5}};
+    const auto it = nodesPerType.find(type);
+    if (it == nodesPerType.end()) in.failBack("element type " + std::to_string(type) + " is not supported (linear elements only)");
+    for (std::size_t e = 0; e < n; ++e) {
+      in.integer("an element tag", 0, 1ll << 53);
+      std::array<long long, 4> t{};
+      for (int k = 0; k < it->second; ++k) {
+        const long long tag = in.integer("a node tag", 0, 1ll << 53);
+        if (type == 4) {
+          if (!nodeIndex.count(tag))
+            in.failBack("element " + std::to_string(tets.size() + 1) + " refers to node tag " + std::to_string(tag) +
+                        ", which the $Nodes section does not define");
+          t[k] = nodeIndex[tag];
+        }
+      }
+      if (type == 4) tets.push_back(t);
+    }
+  }
+}
+
 }  // namespace
 
 RawTetMesh readGmshMsh4(const std::string& path, double scale) {
@@ -131,60 +190,12 @@ RawTetMesh parseGmshMsh4(std::string_view text, const std::string& path, double 
       sawFormat = true;
     } else if (section == "$Nodes") {
       if (!sawFormat) in.failBack("$Nodes before $MeshFormat");
-      const std::size_t blocks = in.count("the number of node blocks", 4);
-      in.count("the number of nodes", 4);
-      in.number("the minimum node tag");
-      in.number("the maximum node tag");
-      for (std::size_t b = 0; b < blocks; ++b) {
-        in.integer("the entity dimension", 0, 3);
-        in.number("the entity tag");
-        const bool parametric = in.integer("the parametric flag", 0, 1) == 1;
-        const std::size_t n = in.count("the number of nodes in the block", 4);
-        std::vector<long long> tags(n);
-        for (auto& t : tags) {
-          t = in.integer("a node tag", 1, 1ll << 53);
-          if (nodeIndex.count(t)) in.failBack("node tag " + std::to_string(t) + " appears twice");
-        }
-        for (long long t : tags) {
-          Vec3 x;
-          for (int k = 0; k < 3; ++k) x[k] = in.coordinate("a node coordinate", scale);
-          if (parametric) in.failBack("parametric node coordinates are not supported");
-          nodeIndex[t] = static_cast<int32_t>(m.nodes.size());
-          m.nodes.push_back(x);
-        }
-      }
+      readMsh4Nodes(in, scale, m, nodeIndex);
       in.expect("$EndNodes");
       sawNodes = true;
     } else if (section == "$Elements") {
       if (!sawNodes) in.failBack("$Elements before $Nodes");
-      const std::size_t blocks = in.count("the number of element blocks", 4);
-      in.count("the number of elements", 2);
-      in.number("the minimum element tag");
-      in.number("the maximum element tag");
-      for (std::size_t b = 0; b < blocks; ++b) {
-        in.integer("the entity dimension", 0, 3);
-        in.number("the entity tag");
-        const long long type = in.integer("the element type", 1, 200);
-        const std::size_t n = in.count("the number of elements in the block", 2);
-        // Nodes per element for the types that can appear beside tetrahedra.
-        static const std::map<long long, int> nodesPerType = {{15, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 4}, {5, 8}, {6, 6}, {7, 5}};
-        const auto it = nodesPerType.find(type);
-        if (it == nodesPerType.end()) in.failBack("element type " + std::to_string(type) + " is not supported (linear elements only)");
-        for (std::size_t e = 0; e < n; ++e) {
-          in.integer("an element tag", 0, 1ll << 53);
-          std::array<long long, 4> t{};
-          for (int k = 0; k < it->second; ++k) {
-            const long long tag = in.integer("a node tag", 0, 1ll << 53);
-            if (type == 4) {
-              if (!nodeIndex.count(tag))
-                in.failBack("element " + std::to_string(tets.size() + 1) + " refers to node tag " + std::to_string(tag) +
-                            ", which the $Nodes section does not define");
-              t[k] = nodeIndex[tag];
-            }
-          }
-          if (type == 4) tets.push_back(t);
-        }
-      }
+      readMsh4Elements(in, nodeIndex, tets);
       in.expect("$EndElements");
     } else if (!section.empty() && section[0] == '$') {
       // Skip a section we do not need ($Entities, $PhysicalNames, ...).

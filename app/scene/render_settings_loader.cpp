@@ -28,24 +28,7 @@ render::Material readMaterial(MapReader r, render::Material m) {
   return m;
 }
 
-}  // namespace
-
-RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
-  RenderSpec spec;
-  render::RenderSettings& s = spec.settings;
-  // Defaults for animation frames: 960x540 at 8 samples renders in well under a second.
-  s.width = 960;
-  s.height = 540;
-  s.samplesPerPixel = 8;
-  if (!node) return spec;
-  MapReader r(file, *node, "render");
-  const std::string backend = r.string("backend", "embree");
-  if (backend == "embree")
-    s.backend = render::Backend::Embree;
-  else if (backend == "osmesa")
-    s.backend = render::Backend::OSMesa;
-  else
-    r.fail("backend", "must be embree or osmesa, got '" + backend + "'");
+void readResolution(MapReader& r, render::RenderSettings& s) {
   if (r.has("resolution")) {
     const auto v = r.sequence("resolution");
     if (v.size() != 2) r.fail("resolution", "must be [width, height]");
@@ -57,8 +40,10 @@ RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
     s.width = int(w);
     s.height = int(h);
   }
-  s.samplesPerPixel = r.integer("spp", s.samplesPerPixel, 1, 1024);
-  s.exposure = static_cast<float>(r.positive("exposure", s.exposure));
+}
+
+void readCamera(MapReader& r, RenderSpec& spec) {
+  render::RenderSettings& s = spec.settings;
   if (r.has("camera") && !(r.node()["camera"].IsScalar() && r.node()["camera"].Scalar() == "auto")) {
     MapReader c = r.map("camera");
     spec.cameraAuto = false;
@@ -73,6 +58,10 @@ RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
   } else {
     r.allow("camera");
   }
+}
+
+// The sun, the sky and the ground plane's look.
+void readLights(MapReader& r, render::RenderSettings& s) {
   if (r.has("sun")) {
     MapReader l = r.map("sun");
     s.sun.direction = vec3f(l, "direction", s.sun.direction);
@@ -97,6 +86,11 @@ RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
     s.ground.checkerSize = static_cast<float>(g.nonNegative("checker_size", s.ground.checkerSize));
     g.finish();
   }
+}
+
+// Materials per surface tag, and per body by name.
+void readMaterials(MapReader& r, RenderSpec& spec) {
+  render::RenderSettings& s = spec.settings;
   if (r.has("materials")) {
     MapReader m = r.map("materials");
     const char* tags[] = {"outer", "fracture", "obstacle", "ground"};
@@ -113,6 +107,32 @@ RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
     }
     b.finish();
   }
+}
+
+}  // namespace
+
+RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
+  RenderSpec spec;
+  render::RenderSettings& s = spec.settings;
+  // Defaults for animation frames: 960x540 at 8 samples renders in well under a second.
+  s.width = 960;
+  s.height = 540;
+  s.samplesPerPixel = 8;
+  if (!node) return spec;
+  MapReader r(file, *node, "render");
+  const std::string backend = r.string("backend", "embree");
+  if (backend == "embree")
+    s.backend = render::Backend::Embree;
+  else if (backend == "osmesa")
+    s.backend = render::Backend::OSMesa;
+  else
+    r.fail("backend", "must be embree or osmesa, got '" + backend + "'");
+  readResolution(r, s);
+  s.samplesPerPixel = r.integer("spp", s.samplesPerPixel, 1, 1024);
+  s.exposure = static_cast<float>(r.positive("exposure", s.exposure));
+  readCamera(r, spec);
+  readLights(r, s);
+  readMaterials(r, spec);
   r.finish();
   return spec;
 }
