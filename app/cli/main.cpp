@@ -26,8 +26,6 @@ void addResolution(CLI::App* cmd, int& width, int& height) {
          "image size, e.g. 1280x720 (default: the scene's)");
 }
 
-// idiff's single-dash long options (-fail 0.01) as this command line spells them
-// (--fail 0.01), so a script written for idiff runs `fracture diff` unchanged.
 // The index of the command word in argv (the first word that is neither an option
 // nor --threads' value), or argc when there is none.
 int commandIndex(int argc, char** argv) {
@@ -41,6 +39,8 @@ int commandIndex(int argc, char** argv) {
   return argc;
 }
 
+// idiff's single-dash long options (-fail 0.01) as this command line spells them
+// (--fail 0.01), so a script written for idiff runs `fracture diff` unchanged.
 std::vector<std::string> idiffSpellings(int argc, char** argv) {
   static const char* const kLong[] = {"-fail",     "-failpercent", "-hardfail", "-allowfailures",
                                       "-warn",     "-warnpercent", "-hardwarn", "-scale"};
@@ -113,25 +113,14 @@ std::string unknownCommandMessage(CLI::App& cli, int argc, char** argv) {
   return "";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace fracture;
-  CLI::App cli{"fracture: brittle fracture after O'Brien and Hodgins (1999), from a scene file to frames"};
-  cli.set_version_flag("--version", FRACTURE_VERSION);
-  cli.require_subcommand(1);
-  cli.fallthrough();  // inherited by the subcommands: --threads may also follow the command
-  int threads = 0;
-  cli.add_option("--threads", threads, "worker threads (default: all cores); results are identical for any count")
-      ->check(CLI::NonNegativeNumber);
-
-  app::RunOptions run;
+CLI::App* addRunCommand(CLI::App& cli, fracture::app::RunOptions& run, const char* program) {
   CLI::App* runCmd = cli.add_subcommand("run", "simulate a scene and write its frames");
   runCmd->add_option("scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
   runCmd->add_option("--output,-o", run.output, "output folder (default: the scene's, out/<name>)");
   runCmd->add_option("--frames", run.frames, "simulate this many frames instead of the scene's duration")
       ->check(CLI::NonNegativeNumber);
-  runCmd->add_flag("--no-render", [&](std::size_t) { run.render = false; }, "skip rendering (no renderer starts)");
+  runCmd->add_flag(
+      "--no-render", [r = &run](std::size_t) { r->render = false; }, "skip rendering (no renderer starts)");
   runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
   runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
@@ -144,17 +133,15 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   runCmd->add_option("--resume", run.resume,
                      "go on from the checkpoint in this output folder; the frames come out as if never stopped");
-  run.program = argv[0];
+  run.program = program;
   addResolution(runCmd, run.width, run.height);
   runCmd->add_option("--spp", run.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
   runCmd->add_option("--backend", run.backend, "embree (ray tracer, default) or osmesa (rasterizer)")
       ->check(CLI::IsMember({"embree", "osmesa"}));
+  return runCmd;
+}
 
-  std::string checkScene;
-  CLI::App* checkCmd = cli.add_subcommand("check", "validate a scene and print what a run would do");
-  checkCmd->add_option("scene", checkScene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-
-  app::TurntableOptions turn;
+CLI::App* addTurntableCommand(CLI::App& cli, fracture::app::TurntableOptions& turn) {
   CLI::App* turnCmd = cli.add_subcommand("turntable", "simulate to a time, then render views orbiting the bodies");
   turnCmd->add_option("scene", turn.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
   turnCmd->add_option("--time", turn.time, "simulated time to show, s (default 0)")->check(CLI::NonNegativeNumber);
@@ -164,8 +151,10 @@ int main(int argc, char** argv) {
   turnCmd->add_option("--spp", turn.spp, "samples per pixel")->check(CLI::Range(1, 1024));
   turnCmd->add_option("--backend", turn.backend, "embree or osmesa")->check(CLI::IsMember({"embree", "osmesa"}));
   turnCmd->add_flag("--quiet,-q", turn.quiet, "no progress output");
+  return turnCmd;
+}
 
-  app::ContactSheetCommandOptions sheet;
+CLI::App* addContactSheetCommand(CLI::App& cli, fracture::app::ContactSheetCommandOptions& sheet) {
   CLI::App* sheetCmd = cli.add_subcommand("contact-sheet", "a grid of a run's frames in one PNG, labelled with time");
   sheetCmd->add_option("folder", sheet.folder, "a run's output folder")->required();
   sheetCmd->add_option("--output,-o", sheet.output, "PNG to write (default <folder>/contact_sheet.png)");
@@ -174,9 +163,10 @@ int main(int argc, char** argv) {
   sheetCmd->add_option("--columns", sheet.columns, "columns (default: about square)")->check(CLI::Range(1, 100));
   sheetCmd->add_option("--downscale", sheet.downscale, "shrink each frame by this factor (default 1)")
       ->check(CLI::Range(1, 16));
+  return sheetCmd;
+}
 
-  std::string diffA, diffB;
-  render::DiffOptions diff;
+CLI::App* addDiffCommand(CLI::App& cli, std::string& diffA, std::string& diffB, fracture::render::DiffOptions& diff) {
   CLI::App* diffCmd = cli.add_subcommand("diff", "compare two PNGs or two folders of frames (idiff semantics)");
   diffCmd->add_option("a", diffA, "reference image or folder")->required();
   diffCmd->add_option("b", diffB, "image or folder to compare")->required();
@@ -200,8 +190,10 @@ int main(int argc, char** argv) {
                       "folders (default: none)");
   diffCmd->add_option("--scale", diff.diffScale, "amplification of the difference pictures (default 0: normalize)")
       ->check(kThreshold);
+  return diffCmd;
+}
 
-  app::StudyOptions study;
+CLI::App* addStudyCommand(CLI::App& cli, fracture::app::StudyOptions& study) {
   CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
   studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
   studyCmd->add_option("--integrators", study.integrators, "symplectic_euler forward_euler taylor2 imex (default: the scene's)");
@@ -214,6 +206,37 @@ int main(int argc, char** argv) {
   studyCmd->add_option("--stable-steps", study.stabilitySteps, "also bisect the largest stable step, N steps per trial");
   studyCmd->add_flag("--structured", study.structured, "regular six-tet-cube meshes for box bodies (clean mesh orders)");
   studyCmd->add_flag("--quiet,-q", study.quiet, "no progress output");
+  return studyCmd;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fracture;
+  CLI::App cli{"fracture: brittle fracture after O'Brien and Hodgins (1999), from a scene file to frames"};
+  cli.set_version_flag("--version", FRACTURE_VERSION);
+  cli.require_subcommand(1);
+  cli.fallthrough();  // inherited by the subcommands: --threads may also follow the command
+  int threads = 0;
+  cli.add_option("--threads", threads, "worker threads (default: all cores); results are identical for any count")
+      ->check(CLI::NonNegativeNumber);
+
+  app::RunOptions run;
+  CLI::App* runCmd = addRunCommand(cli, run, argv[0]);
+
+  std::string checkScene;
+  CLI::App* checkCmd = cli.add_subcommand("check", "validate a scene and print what a run would do");
+  checkCmd->add_option("scene", checkScene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+
+  app::TurntableOptions turn;
+  CLI::App* turnCmd = addTurntableCommand(cli, turn);
+  app::ContactSheetCommandOptions sheet;
+  CLI::App* sheetCmd = addContactSheetCommand(cli, sheet);
+  std::string diffA, diffB;
+  render::DiffOptions diff;
+  CLI::App* diffCmd = addDiffCommand(cli, diffA, diffB, diff);
+  app::StudyOptions study;
+  CLI::App* studyCmd = addStudyCommand(cli, study);
 
   if (const std::string unknown = unknownCommandMessage(cli, argc, argv); !unknown.empty()) {
     std::cerr << "fracture: " << unknown << "\n";
