@@ -144,6 +144,13 @@ void readContact(MapReader& r, ContactSpec& c) {
   collide::TetContactSettings& s = c.settings;
   readPenalty(r, s.stiffness, s.damping, s.friction);
   s.margin = autoOrPositive(r, "margin");
+  const std::string law = r.string("law", "potential");
+  if (law == "potential")
+    s.law = collide::ContactLaw::Potential;
+  else if (law == "paper")
+    s.law = collide::ContactLaw::Paper;
+  else
+    r.fail("law", "must be potential (energy k V^2 / 2) or paper (force k V), got '" + law + "'");
   const std::string method = r.string("method", "overlap_volume");
   if (method == "overlap_volume")
     s.method = collide::TetContactSettings::Method::OverlapVolume;

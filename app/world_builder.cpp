@@ -50,10 +50,13 @@ sim::World buildWorld(const Scene& scene, BuildReport* report) {
   if (breakable) world.postStepStages.push_back(std::make_unique<sim::FractureStage>(scene.fracture));
   for (const ObstacleSpec& o : scene.obstacles) {
     if (o.type == ObstacleSpec::Type::Plane) {
-      world.externalForces.push_back(std::make_unique<collide::GroundContact>(o.ground));
+      collide::GroundSettings ground = o.ground;
+      ground.law = scene.contact.settings.law;  // contact.law applies to every contact
+      world.externalForces.push_back(std::make_unique<collide::GroundContact>(ground));
     } else {
       collide::RigidObstacleSettings rigid = o.rigid;
       rigid.gravity = scene.gravity;
+      rigid.law = scene.contact.settings.law;
       world.externalForces.push_back(std::make_unique<collide::RigidContact>(rigid));
     }
   }

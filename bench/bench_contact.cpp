@@ -6,7 +6,9 @@
 //    update, tree-vs-tree and self traversal, sort), after every node moved a little;
 //    counters: candidate pairs, and pairs per second.
 //  - BM_NarrowPhase: one addForces on the cached list (what every step costs between
-//    rebuilds); counters: candidate pairs tested per second, contacts.
+//    rebuilds), under the potential law (the default) and the paper's (the law before
+//    issue 14: the volume gradient costs more than a centroid); counters: candidate
+//    pairs tested per second, contacts.
 //  - BM_Step: addForces with the nodes moving 1/40 of the margin per step, so the list is
 //    rebuilt every ~40 steps as in a run; per-step time including the amortized rebuild.
 #include <benchmark/benchmark.h>
@@ -65,7 +67,9 @@ void BM_BroadPhase(benchmark::State& state) {
 
 void BM_NarrowPhase(benchmark::State& state) {
   auto bodies = slabs(static_cast<int>(state.range(0)), state.range(1) != 0);
-  collide::TetContact contact;
+  collide::TetContactSettings settings;
+  settings.law = state.range(2) ? collide::ContactLaw::Paper : collide::ContactLaw::Potential;
+  collide::TetContact contact(settings);
   sim::NodeForces f(2);
   for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
   contact.addForces(bodies, 0, f);  // builds the list
@@ -106,6 +110,7 @@ void BM_Step(benchmark::State& state) {
 
 // Args: {n, self contact}
 BENCHMARK(BM_BroadPhase)->Args({20, 0})->Args({46, 0})->Args({20, 1})->Args({46, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_NarrowPhase)->Args({20, 0})->Args({46, 0})->Args({20, 1})->Args({46, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+// BM_NarrowPhase: {n, self contact, law (0 potential, 1 paper)}
+BENCHMARK(BM_NarrowPhase)->Args({20, 0, 0})->Args({46, 0, 0})->Args({20, 1, 0})->Args({46, 1, 0})->Args({20, 0, 1})->Args({46, 0, 1})->Args({20, 1, 1})->Args({46, 1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Step)->Args({20, 0})->Args({46, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

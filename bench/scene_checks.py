@@ -192,6 +192,23 @@ def check_ran_to_end(runs, name):
         len(r.frames), t, r.last["steps"], r.frames[0]["elements"], r.last["elements"], r.last["fragments"])
 
 
+def check_energy_never_rises(runs, name, share=0.01):
+    """Total energy (kinetic + elastic + gravity + contact, rigid obstacles' included)
+    never rises between two frames by more than `share` of the run's energy scale: the
+    largest total minus the lowest gravity energy over the frames (the energy above the
+    bodies' lowest state in the run, e.g. a drop's m g h). Contact, damping and fracture
+    only remove energy; every obstacle in the paper scenes is dynamic (no scripted work)."""
+    frames = runs[name].frames
+    if len(frames) < 2:
+        return False, "fewer than two frames"
+    scale = max(f["total"] for f in frames) - min(f["gravity"] for f in frames)
+    if not scale > 0:
+        return False, "no energy scale (%g J)" % scale
+    worst, at = max((b["total"] - a["total"], b["time"]) for a, b in zip(frames, frames[1:]))
+    return worst <= share * scale, "largest rise between frames %.3g J (%.2f%% of the scale %.3g J) at t = %g s" % (
+        worst, 100 * worst / scale, scale, at)
+
+
 def check_more_fragments(more, fewer):
     def check(runs, _name):
         a, b = runs[more].last["fragments"], runs[fewer].last["fragments"]
@@ -267,7 +284,8 @@ def check_rising_pieces(names, share=0.01):
 BOWLS = ["bowl_1", "bowl_2", "bowl_3", "bowl_4"]  # toughness 52.9, 39.6, 33.1, 13.2
 
 # Checks per scene, run when that scene's run folder exists. Every scene gets
-# check_ran_to_end; a check with `needs` runs only if all the scenes it names have runs.
+# check_ran_to_end and check_energy_never_rises; a check with `needs` runs only if all
+# the scenes it names have runs.
 CHECKS = {
     "glass_slab": [
         ("fragments near the impact smaller than far ones",
@@ -311,7 +329,9 @@ def main():
             if args.names:
                 failures += 1
             continue
-        for title, check in [("ran to its end, all values finite", check_ran_to_end)] + CHECKS.get(n, []):
+        default = [("ran to its end, all values finite", check_ran_to_end),
+                   ("total energy never rises by more than 1% of its scale between frames", check_energy_never_rises)]
+        for title, check in default + CHECKS.get(n, []):
             missing = [x for x in getattr(check, "needs", []) if x not in runs]
             if missing:
                 print("FAIL  %s: %s: no run of %s" % (n, title, ", ".join(missing)))

@@ -77,6 +77,55 @@ double automaticStiffness(const sim::Body& body) {
   return h > 0 ? body.material.pWaveModulus() / h : 0.0;
 }
 
+namespace {
+// Largest face area and surface area of element e, material frame.
+std::pair<double, double> faceAreas(const sim::TetMesh& m, std::size_t e) {
+  const auto x = materialCorners(m, e);
+  double largest = 0, sum = 0;
+  for (const auto& f : sim::kTetFaces) {
+    const double a = 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm();
+    largest = std::max(largest, a);
+    sum += a;
+  }
+  return {largest, sum};
+}
+}  // namespace
+
+double meanFaceArea(const sim::TetMesh& m) {
+  double sum = 0;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) sum += faceAreas(m, e).second / 4;
+  return sum / static_cast<double>(std::max<std::size_t>(1, m.elementCount()));
+}
+
+double automaticPotentialStiffness(const sim::Body& body) {
+  const double a = meanFaceArea(body.mesh);
+  return a > 0 ? automaticStiffness(body) / a : 0.0;
+}
+
+double potentialSectionPerNodeMass(const sim::TetMesh& m) {
+  const std::size_t ne = m.elementCount(), nn = m.nodeCount();
+  std::vector<double> product(ne);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const auto [largest, sum] = faceAreas(m, e);
+      product[e] = largest * sum;
+    }
+  });
+  std::vector<double> row(nn, 0.0);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int32_t n : m.elements[e]) row[n] += product[e];
+  double best = 0;
+  for (std::size_t n = 0; n < nn; ++n)
+    if (!m.fixed[n] && m.mass[n] > 0) best = std::max(best, row[n] / m.mass[n]);
+  return best;
+}
+
+double maxElementSurface(const sim::TetMesh& m) {
+  double best = 0;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) best = std::max(best, faceAreas(m, e).second);
+  return best;
+}
+
 double impedance(const sim::Body& body) {
   return body.material.density * body.material.dilatationalWaveSpeed();
 }

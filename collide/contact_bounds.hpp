@@ -30,6 +30,31 @@ double meanMinimumAltitude(const sim::TetMesh& mesh);
 /// strain-of-one pressure.
 double automaticStiffness(const sim::Body& body);
 
+/// Mean face area of the body's elements, material frame, m^2.
+double meanFaceArea(const sim::TetMesh& mesh);
+
+/// The automatic stiffness of the potential law E = k V^2 / 2 (contact_law.hpp), N/m^5:
+/// automaticStiffness / meanFaceArea. Two flat faces pressed d together over a pair's
+/// patch of area a store k (a d)^2 / 2 and push with k a^2 d, where the paper's law pushes
+/// with k_paper a d; dividing by a typical face area keeps the force per penetration, and
+/// so the bodies' typical penetration, about the paper law's.
+double automaticPotentialStiffness(const sim::Body& body);
+
+/// The potential law's Hessian bound, m^4/kg: the largest over the free nodes i of
+///   sum over the elements e around i of F_e S_e / m_i,
+/// F_e the largest face area and S_e the surface area of e. The Hessian of k V^2 / 2 is
+/// k (dV dV^T + V d2V). Row i of M^-1 k dV dV^T sums to k |dV/dx_i| sum_j |dV/dx_j| / m_i
+/// (Gershgorin); |dV/dx_i| <= sum over e's faces f through i of int_f lambda_i = F_f / 3,
+/// at most F_e, summed over the pairs of e (their polygons on e's faces do not overlap),
+/// and sum_j |dV/dx_j| <= the surface of the intersection <= S_e (a convex subset of e).
+/// V d2V is smaller by about the penetration over the element size; the callers allow
+/// kPotentialHessianMargin for it.
+double potentialSectionPerNodeMass(const sim::TetMesh& mesh);
+inline constexpr double kPotentialHessianMargin = 1.25;
+
+/// Largest element surface area (sum of its four faces), material frame, m^2.
+double maxElementSurface(const sim::TetMesh& mesh);
+
 /// Acoustic impedance rho c of the body's material, kg/(m^2 s).
 double impedance(const sim::Body& body);
 

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "collide/contact_bounds.hpp"
-#include "collide/friction.hpp"
 #include "collide/halfspace_overlap.hpp"
 
 namespace fracture::collide {
@@ -36,7 +35,8 @@ void forEachPenetrating(const Body& body, const GroundSettings& s, Fn fn) {
 double GroundContact::stiffnessFor(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
   if (auto it = stiffness_.find(&body); it != stiffness_.end()) return it->second;
-  return stiffness_[&body] = automaticStiffness(body);
+  return stiffness_[&body] = settings_.law == ContactLaw::Potential ? automaticPotentialStiffness(body)
+                                                                   : automaticStiffness(body);
 }
 
 void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeForces& force) {
@@ -44,16 +44,14 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
   // the same sums for any thread count.
   struct Push {
     std::size_t element;
-    Eigen::Vector4d w;
-    Vec3 f;
+    std::array<Vec3, 8> f;
   };
   constexpr std::size_t kChunk = 1024;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   const GroundSettings& s = settings_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
-    const double k = stiffnessFor(body);
-    const double z = s.damping * impedance(body);
+    const ContactLawSettings law{s.law, stiffnessFor(body), s.damping * impedance(body), friction};
     const sim::TetMesh& m = body.mesh;
     const std::size_t chunks = (m.elementCount() + kChunk - 1) / kChunk;
     std::vector<std::vector<Push>> found(chunks);
@@ -67,39 +65,49 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
         const Tet x = worldCorners(m, e);
         const TetHalfSpaceOverlap o = halfSpaceOverlap(x, s.normal, s.offset);
         if (!(o.volume > 0)) continue;
+        ContactPatch patch;
+        patch.count = 4;
+        patch.volume = o.volume;
+        if (s.law == ContactLaw::Potential) patch.dV = halfSpaceGradient(x, s.normal, s.offset);
+        patch.normal = s.normal;
+        patch.area = o.cross_section;
         // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
-        // node forces have the applied force's net force and moment.
+        // friction's node forces have its net force and moment.
         const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
-        Vec3 vc = Vec3::Zero();
-        double inverseMass = 0;
         for (int i = 0; i < 4; ++i) {
-          vc += w[i] * m.velocity[t[i]];
-          if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+          patch.weight[i] = w[i];
+          patch.velocity[i] = m.velocity[t[i]];
+          patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
         }
-        const double vn = s.normal.dot(vc);
-        const double fn = std::max(0.0, k * o.volume - z * o.cross_section * vn);  // never pulls
-        Vec3 f = fn * s.normal;
-        if (friction.coefficient > 0) f += frictionForce(friction, fn, vc - vn * s.normal, inverseMass, lastStep_);
-        found[c].push_back({e, w, f});
+        found[c].push_back({e, contactResponse(law, patch, lastStep_).force});
       }
     });
     for (const auto& chunk : found)
       for (const Push& p : chunk) {
         const sim::Tet& t = m.elements[p.element];
-        for (int i = 0; i < 4; ++i) force[b][t[i]] += p.w[i] * p.f;
+        for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
       }
   }
 }
 
 void GroundContact::addForceDifferential(std::span<const Body> bodies, double, const sim::NodeForces& dx,
                                          const sim::NodeForces&, sim::NodeForces& df) {
-  // dF = k A (n . dc) n with dc the centroid's motion; damping's and friction's
-  // derivatives omitted.
+  // Paper law: dF = k A (n . dc) n with dc the centroid's motion. Potential law: the
+  // Gauss-Newton part of the Hessian, df_i = -k dV/dx_i (sum_j dV/dx_j . dx_j) (the
+  // V d2V term is smaller by the penetration over the element size). Damping's and
+  // friction's derivatives omitted.
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double k = stiffnessFor(bodies[b]);
     const sim::TetMesh& m = bodies[b].mesh;
     forEachPenetrating(bodies[b], settings_, [&](std::size_t e, const Tet& x, const TetHalfSpaceOverlap& o) {
       const sim::Tet& t = m.elements[e];
+      if (settings_.law == ContactLaw::Potential) {
+        const OverlapGradient g = halfSpaceGradient(x, settings_.normal, settings_.offset);
+        double dv = 0;
+        for (int i = 0; i < 4; ++i) dv += g.gradient[i].dot(dx[b][t[i]]);
+        for (int i = 0; i < 4; ++i) df[b][t[i]] -= (k * dv) * g.gradient[i];
+        return;
+      }
       const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
       Vec3 dc = Vec3::Zero();
       for (int i = 0; i < 4; ++i) dc += w[i] * dx[b][t[i]];
@@ -110,12 +118,15 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
 }
 
 double GroundContact::omegaSqBound(const Body& body) const {
+  if (settings_.law == ContactLaw::Potential)
+    return kPotentialHessianMargin * stiffnessFor(body) * potentialSectionPerNodeMass(body.mesh);
   // Per element, the penalty adds stiffness at most k A_section w w^T: see
   // maxSectionPerNodeMass.
   return stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double GroundContact::dampingRateBound(const Body& body) const {
+  if (settings_.law == ContactLaw::Potential) return 0;  // capped per element: contact_law.hpp
   // c / m <= damping rho c S (maxSectionPerNodeMass)
   return settings_.damping * impedance(body) * maxSectionPerNodeMass(body.mesh);
 }
@@ -125,7 +136,10 @@ double GroundContact::potentialEnergy(std::span<const Body> bodies) const {
   for (const Body& body : bodies) {
     const double k = stiffnessFor(body);
     forEachPenetrating(body, settings_, [&](std::size_t, const Tet&, const TetHalfSpaceOverlap& o) {
-      if (o.cross_section > 0) u += k * o.volume * o.volume / (2 * o.cross_section);
+      if (settings_.law == ContactLaw::Potential)
+        u += 0.5 * k * o.volume * o.volume;
+      else if (o.cross_section > 0)
+        u += k * o.volume * o.volume / (2 * o.cross_section);
     });
   }
   return u;

@@ -1,14 +1,17 @@
 #pragma once
-// Contact with a rigid half-space (the ground) by the overlap-volume penalty of
-// ALGORITHM.md section 4, specialised to a plane: every element pushes out with
-// force k V along the plane normal, V the volume of the element below the plane,
-// applied at the centroid of that volume. Summed over a body this is k times the
+// Contact with a rigid half-space (the ground) by the overlap-volume penalty,
+// specialised to a plane: V is the volume of an element below the plane
+// (halfspace_overlap.hpp) and the contact law (contact_law.hpp) acts on it. Potential
+// law (the default): energy k V^2 / 2, node forces -(k V + c Vdot) dV/dx_i with the
+// exact gradient (halfSpaceGradient). Paper law (docs/contact.md): force k V along the
+// plane normal at the centroid of that volume; summed over a body this is k times the
 // body's volume below the plane, so it does not depend on the tessellation.
-// Friction (optional): penalty Coulomb at the same point, see collide/friction.hpp.
+// Friction (optional): penalty Coulomb at the centroid, see collide/friction.hpp.
 #include <algorithm>
 #include <map>
 #include <vector>
 
+#include "collide/contact_law.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -16,9 +19,11 @@ namespace fracture::collide {
 struct GroundSettings {
   sim::Vec3 normal = sim::Vec3::UnitZ();  // unit, pointing out of the ground
   double offset = 0;                      // the surface is normal.x = offset, m
-  // Penalty stiffness k, N/m^3 (pressure per metre of penetration). 0: automatic,
-  // (lambda + 2 mu) / h per body, h its mean smallest element altitude, so a
-  // penetration of one element height costs a strain-of-one pressure.
+  ContactLaw law = ContactLaw::Potential;  // contact_law.hpp
+  // Penalty stiffness k: paper law N/m^3 (pressure per metre of penetration), potential
+  // law N/m^5. 0: automatic, (lambda + 2 mu) / h per body, h its mean smallest element
+  // altitude, so a penetration of one element height costs a strain-of-one pressure
+  // (divided by the mean face area for the potential law, automaticPotentialStiffness).
   double stiffness = 0;
   // Normal damping as a fraction of the body's acoustic impedance rho c: a pressure
   // -damping * rho c v_n on the contact patch. At 1 it absorbs a normally incident
@@ -42,7 +47,8 @@ public:
                             const sim::NodeForces& dv, sim::NodeForces& df) override;
   double omegaSqBound(const sim::Body& body) const override;
   double dampingRateBound(const sim::Body& body) const override;
-  // Approximate: k V^2 / (2 A) per element (exact for a flat face pressed in).
+  // Potential law: k V^2 / 2 per element. Paper law, approximate: k V^2 / (2 A) per
+  // element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
   // Remembers the step for the friction's stick limit.
   void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "collide/contact_bounds.hpp"
-#include "collide/friction.hpp"
+#include "collide/contact_law.hpp"
 #include "collide/overlap_volume.hpp"
 #include "collide/penalty_distribution.hpp"
 
@@ -55,11 +55,15 @@ RigidContact::RigidContact(RigidObstacleSettings settings) : settings_(std::move
   }
 }
 
+bool RigidContact::potential() const {
+  return settings_.law == ContactLaw::Potential && settings_.shape.type == RigidShape::Type::Box;
+}
+
 double RigidContact::stiffnessFor(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
   for (const auto& [b, k] : stiffness_)
     if (b == &body) return k;
-  stiffness_.emplace_back(&body, automaticStiffness(body));
+  stiffness_.emplace_back(&body, potential() ? automaticPotentialStiffness(body) : automaticStiffness(body));
   return stiffness_.back().second;
 }
 
@@ -120,8 +124,8 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
-    const double k = stiffnessFor(bodies[b]);
-    const double z = settings_.damping * impedance(bodies[b]);
+    const ContactLawSettings law{settings_.law, stiffnessFor(bodies[b]), settings_.damping * impedance(bodies[b]),
+                                 friction};
     for (int32_t e : boundary_[b].elements) {
       const sim::Tet& t = m.elements[e];
       Vec3 elo = m.world[t[0]], ehi = m.world[t[0]];
@@ -131,49 +135,55 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
       }
       if ((ehi.array() < lo.array()).any() || (elo.array() > hi.array()).any()) continue;
       const Tet x = worldCorners(m, e);
-      double volume = 0;
+      ContactPatch patch;
+      patch.count = 4;
       Vec3 moment = Vec3::Zero(), normal = Vec3::Zero();
       for (int j = 0; j < 6; ++j) {
         const TetIntersection inter = intersectTets(x, boxTets[j]);
         if (inter.relation == TetRelation::Separated) continue;
         const TetOverlap o = overlapMoments(inter, x, boxTets[j]);
         if (!(o.volume > 0)) continue;
-        volume += o.volume;
+        patch.volume += o.volume;
         moment += o.volume * o.centroid;
-        normal += surfaceAreaNormal(inter, boxTets[j], boundary_[b].faceMask[e], kuhn.surfaceMask[j]);
+        if (potential()) {
+          // V is the sum over the six pieces; only the element's nodes move with the
+          // body (the box's side is its rigid motion, subtracted from the velocities).
+          const OverlapGradient g = overlapGradient(inter, x, boxTets[j]);
+          for (int i = 0; i < 4; ++i) patch.dV.gradient[i] += g.gradient[i];
+        } else {
+          normal += surfaceAreaNormal(inter, boxTets[j], boundary_[b].faceMask[e], kuhn.surfaceMask[j]);
+        }
       }
-      if (!(volume > 0)) continue;
-      const Vec3 c = moment / volume;
-      double area = normal.norm();
-      Vec3 n;
-      if (area > 0) {
-        n = normal / area;
-      } else {  // deep inside: out through the nearest face of the box
-        const Vec3 local = r.transpose() * (c - pose_.position);
-        int axis = 0;
-        double best = INFINITY;
-        for (int i = 0; i < 3; ++i)
-          if (shape.halfExtents[i] - std::abs(local[i]) < best) {
-            best = shape.halfExtents[i] - std::abs(local[i]);
-            axis = i;
-          }
-        n = r.col(axis) * (local[axis] < 0 ? -1.0 : 1.0);
+      if (!(patch.volume > 0)) continue;
+      const Vec3 c = moment / patch.volume;
+      if (!potential()) {
+        patch.area = normal.norm();
+        if (patch.area > 0) {
+          patch.normal = normal / patch.area;
+        } else {  // deep inside: out through the nearest face of the box
+          const Vec3 local = r.transpose() * (c - pose_.position);
+          int axis = 0;
+          double best = INFINITY;
+          for (int i = 0; i < 3; ++i)
+            if (shape.halfExtents[i] - std::abs(local[i]) < best) {
+              best = shape.halfExtents[i] - std::abs(local[i]);
+              axis = i;
+            }
+          patch.normal = r.col(axis) * (local[axis] < 0 ? -1.0 : 1.0);
+        }
       }
       const Eigen::Vector4d w = barycentricCoordinates(x, c);
-      Vec3 v = Vec3::Zero();
-      double inverseMass = 0;
       for (int i = 0; i < 4; ++i) {
-        v += w[i] * m.velocity[t[i]];
-        if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+        patch.weight[i] = w[i];
+        patch.velocity[i] = m.velocity[t[i]] - pose_.velocityAt(x[i]);
+        patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
       }
-      const Vec3 vrel = v - pose_.velocityAt(c);
-      const double vn = vrel.dot(n);
-      const double fn = std::max(0.0, k * volume - z * area * vn);
-      Vec3 f = fn * n;
-      if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * n, inverseMass, lastStep_);
-      for (int i = 0; i < 4; ++i) force[b][t[i]] += w[i] * f;
-      react(f, c);
-      if (area > 0) energy_ += k * volume * volume / (2 * area);
+      const ContactResponse response = contactResponse(law, patch, lastStep_);
+      for (int i = 0; i < 4; ++i) {
+        force[b][t[i]] += response.force[i];
+        react(response.force[i], x[i]);  // sum_i w_i x_i = c: the same net moment as at c
+      }
+      energy_ += response.energy;
     }
   }
 }
@@ -184,18 +194,13 @@ void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, c
   const int32_t node = boundary_[b].nodes[i];
   const double area = std::max(0.0, -n.dot(areaNormal_[b][i]));
   if (!(area > 0)) return;
-  const double k = stiffnessFor(body);
-  const double z = settings_.damping * impedance(body);
-  const Vec3 vrel = m.velocity[node] - pose_.velocityAt(m.world[node]);
-  const double vn = vrel.dot(n);
-  const double fn = std::max(0.0, area * (k * depth - z * vn));
-  Vec3 f = fn * n;
-  const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
-  if (friction.coefficient > 0 && !m.fixed[node])
-    f += frictionForce(friction, fn, vrel - vn * n, 1.0 / m.mass[node], lastStep_);
-  force[b][node] += f;
-  react(f, m.world[node]);
-  energy_ += 0.5 * k * depth * depth * area;
+  const ContactLawSettings law{settings_.law, stiffnessFor(body), settings_.damping * impedance(body),
+                               {settings_.friction, settings_.frictionVelocity}};
+  const ContactResponse r = nodePressure(law, depth, area, n, m.velocity[node] - pose_.velocityAt(m.world[node]),
+                                         m.fixed[node] ? 0.0 : 1.0 / m.mass[node], lastStep_);
+  force[b][node] += r.force[0];
+  react(r.force[0], m.world[node]);
+  energy_ += r.energy;
 }
 
 void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces& force) {
@@ -269,6 +274,12 @@ double rigidShare(const RigidObstacleSettings& s, double perArea) {
 
 double RigidContact::omegaSqBound(const Body& body) const {
   const double k = stiffnessFor(body);
+  if (potential()) {
+    // The obstacle's row: sum over the elements of k |dV/dx_box| sum_j |dV/dx_j| / M,
+    // with the patches at most half the box's surface and sum_j below an element's surface.
+    const double own = kPotentialHessianMargin * rigidShare(settings_, k * maxElementSurface(body.mesh));
+    return own + kPotentialHessianMargin * k * potentialSectionPerNodeMass(body.mesh);
+  }
   const double own = rigidShare(settings_, k);
   if (settings_.shape.type == RigidShape::Type::Box)
     return own + k * maxSectionPerNodeMass(body.mesh);
@@ -283,6 +294,9 @@ double RigidContact::omegaSqBound(const Body& body) const {
 double RigidContact::dampingRateBound(const Body& body) const {
   const double z = settings_.damping * impedance(body);
   const double own = rigidShare(settings_, z);
+  // The potential law caps the damping with the body's node masses, not the obstacle's:
+  // only the obstacle's share stays.
+  if (settings_.law == ContactLaw::Potential) return own;
   if (settings_.shape.type == RigidShape::Type::Box)
     return own + z * maxSectionPerNodeMass(body.mesh);
   const MeshBoundary bd = meshBoundary(body.mesh);

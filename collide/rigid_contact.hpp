@@ -3,9 +3,11 @@
 // scripted or dynamic), by the same penalty idea as the rest of collide/:
 //  - Box: exact overlap volume. The box is cut into its six Kuhn tetrahedra (around one
 //    main diagonal) and every element near it is intersected with each (overlapVolume),
-//    which sums to the element's exact overlap with the box; the force k V n acts at the
-//    overlap centroid, n from the area normals of the polygons on the element's boundary
-//    and the box's faces (the cuts between the six tets cancel). A box has edges and
+//    which sums to the element's exact overlap V with the box, and the contact law acts on
+//    it (contact_law.hpp): potential law, node forces -(k V + c Vdot) dV/dx_i with dV/dx_i
+//    summed over the six pieces; paper law, k V n at the overlap centroid, n from the
+//    area normals of the polygons on the element's boundary and the box's faces (the
+//    cuts between the six tets cancel). A box has edges and
 //    corners that poke into a body between its nodes, which a node test would miss.
 //  - Sphere: node penetration with an area-weighted pressure. A boundary node at depth
 //    d = r - |x - c| gets k d A_i along the sphere's normal n, A_i = max(0, -n . N_i) with
@@ -32,6 +34,7 @@
 #include <vector>
 
 #include "collide/boundary.hpp"
+#include "collide/contact_law.hpp"
 #include "collide/rigid_motion.hpp"
 #include "collide/triangle_mesh_distance.hpp"
 #include "sim/external_force.hpp"
@@ -43,7 +46,8 @@ struct RigidObstacleSettings {
   RigidShape shape;
   RigidMotion motion;
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2: for a dynamic body and the pendulum's rate
-  double stiffness = 0;              ///< N/m^3; 0: each body's automatic (lambda + 2 mu) / h
+  ContactLaw law = ContactLaw::Potential;  ///< for the box; sphere and mesh: nodePressure
+  double stiffness = 0;              ///< N/m^3 (N/m^5 for a box under the potential law); 0: automatic
   double damping = 0.5;              ///< fraction of the body's impedance rho c
   double friction = 0;               ///< Coulomb coefficient (0: off)
   double frictionVelocity = 1e-3;    ///< m/s, see FrictionSettings
@@ -77,6 +81,7 @@ public:
 
 private:
   double stiffnessFor(const sim::Body& body) const;
+  bool potential() const;  ///< a box under the potential law
   void refreshBoundaries(std::span<const sim::Body> bodies);
   void boxContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void sphereContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);

@@ -22,12 +22,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Narrow-phase result of one pair that touches: the point force on A (the force on B is
-// its negation) and the penalty energy.
+// Narrow-phase result of one pair that touches: the forces on A's four nodes and B's
+// four, and the stored energy.
 struct Contact {
   std::size_t pair;
-  Vec3 force;
-  Vec3 point;
+  std::array<Vec3, 8> force;
   double energy;
 };
 
@@ -43,10 +42,14 @@ bool TetContact::selfContact(const Body& body) const {
   }
 }
 
+bool TetContact::potential() const {
+  return settings_.law == ContactLaw::Potential && settings_.method == TetContactSettings::Method::OverlapVolume;
+}
+
 double TetContact::stiffnessOf(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
   if (auto it = stiffness_.find(&body); it != stiffness_.end()) return it->second;
-  return stiffness_[&body] = automaticStiffness(body);
+  return stiffness_[&body] = potential() ? automaticPotentialStiffness(body) : automaticStiffness(body);
 }
 
 std::size_t TetContact::findFragments(std::span<const Body> bodies, std::size_t b) {
@@ -256,6 +259,80 @@ void TetContact::carryAllowances(std::span<const Body> bodies, const std::vector
   allowance_.swap(next);
 }
 
+double TetContact::buildPatch(std::span<const Body> bodies, const CandidatePair& p, double allowed,
+                              ContactPatch& patch) const {
+  const sim::TetMesh& ma = bodies[p.a.body].mesh;
+  const sim::TetMesh& mb = bodies[p.b.body].mesh;
+  const Tet a = worldCorners(ma, p.a.element);
+  const Tet b = worldCorners(mb, p.b.element);
+  patch.volume = 0;
+  const TetIntersection inter = intersectTets(a, b);
+  if (inter.relation == TetRelation::Separated) return 0;
+  const TetOverlap o = overlapMoments(inter, a, b);
+  if (!(o.volume > 0)) return 0;
+  if (!(o.volume - allowed > 0)) return o.volume;  // within its allowance
+  if (potential()) {
+    patch.dV = overlapGradient(inter, a, b);
+  } else {
+    // The normal from the two bodies' surfaces; failing that (no surface face inside
+    // the other tet, or opposite faces cancelling), from all faces.
+    Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
+                               boundary_[p.b.body].faceMask[p.b.element]);
+    double area = n.norm();
+    if (area > 1e-9 * o.surface_area) {
+      n /= area;
+    } else {
+      n = separatingDirection(o, a, b);
+      area = (0.5 * (o.area_normal_b - o.area_normal_a)).norm();
+    }
+    if (n.squaredNorm() == 0) return o.volume;
+    patch.normal = n;
+    patch.area = area;
+  }
+  patch.volume = o.volume - allowed;  // penalised overlap
+  const sim::Tet& ta = ma.elements[p.a.element];
+  const sim::Tet& tb = mb.elements[p.b.element];
+  if (!potential() || settings_.friction > 0) {  // the weights of the centroid's point force
+    const Eigen::Vector4d wa = barycentricCoordinates(a, o.centroid);
+    const Eigen::Vector4d wb = barycentricCoordinates(b, o.centroid);
+    for (int j = 0; j < 4; ++j) {
+      patch.weight[j] = wa[j];
+      patch.weight[4 + j] = wb[j];
+    }
+  }
+  for (int j = 0; j < 4; ++j) {
+    patch.velocity[j] = ma.velocity[ta[j]];
+    patch.velocity[4 + j] = mb.velocity[tb[j]];
+    patch.inverseMass[j] = ma.fixed[ta[j]] ? 0.0 : 1.0 / ma.mass[ta[j]];
+    patch.inverseMass[4 + j] = mb.fixed[tb[j]] ? 0.0 : 1.0 / mb.mass[tb[j]];
+  }
+  return o.volume;
+}
+
+double TetContact::potentialEnergy(std::span<const Body> bodies) const {
+  // At the current positions (the world's elastic energy is too), with the allowances of
+  // the last addForces; per-chunk sums added in chunk order: the same bits for any
+  // thread count.
+  if (!pairsValid_ || allowance_.size() != pairs_.size() || settings_.method != TetContactSettings::Method::OverlapVolume)
+    return energy_;
+  for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
+  const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
+  std::vector<double> sum(chunks, 0.0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      ContactPatch patch;
+      buildPatch(bodies, pairs_[i], allowance_[i], patch);
+      if (!(patch.volume > 0)) continue;
+      const double k = std::min(stiffnessOf(bodies[pairs_[i].a.body]), stiffnessOf(bodies[pairs_[i].b.body]));
+      sum[c] += contactResponse({settings_.law, k, 0.0, {}}, patch, 0.0).energy;
+    }
+  });
+  double energy = 0;
+  for (double e : sum) energy += e;
+  return energy;
+}
+
 void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
@@ -267,53 +344,17 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const CandidatePair& p = pairs_[i];
       const Body& ba = bodies[p.a.body];
       const Body& bb = bodies[p.b.body];
-      const sim::TetMesh& ma = ba.mesh;
-      const sim::TetMesh& mb = bb.mesh;
-      const Tet a = worldCorners(ma, p.a.element);
-      const Tet b = worldCorners(mb, p.b.element);
       // The allowance shrinks to the overlap now (0 when apart); each pair is its own
       // slot, so the parallel writes do not meet.
-      const double allowed = allowance_[i];
-      allowance_[i] = 0;
-      const TetIntersection inter = intersectTets(a, b);
-      if (inter.relation == TetRelation::Separated) continue;
-      const TetOverlap o = overlapMoments(inter, a, b);
-      if (!(o.volume > 0)) continue;
-      allowance_[i] = std::min(allowed, o.volume);
-      const double volume = o.volume - allowed;  // penalised overlap
-      if (!(volume > 0)) continue;
-      // The normal from the two bodies' surfaces; failing that (no surface face inside
-      // the other tet, or opposite faces cancelling), from all faces.
-      Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
-                                 boundary_[p.b.body].faceMask[p.b.element]);
-      double area = n.norm();
-      if (area > 1e-9 * o.surface_area) {
-        n /= area;
-      } else {
-        n = separatingDirection(o, a, b);
-        area = (0.5 * (o.area_normal_b - o.area_normal_a)).norm();
-      }
-      if (n.squaredNorm() == 0) continue;
-      const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
+      ContactPatch patch;
+      const double overlap = buildPatch(bodies, p, allowance_[i], patch);
+      allowance_[i] = std::min(allowance_[i], overlap);
+      if (!(patch.volume > 0)) continue;
       const double za = impedance(ba), zb = impedance(bb);
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
-      const sim::Tet& ta = ma.elements[p.a.element];
-      const sim::Tet& tb = mb.elements[p.b.element];
-      const Eigen::Vector4d wa = barycentricCoordinates(a, o.centroid);
-      const Eigen::Vector4d wb = barycentricCoordinates(b, o.centroid);
-      Vec3 vrel = Vec3::Zero();
-      double inverseMass = 0;
-      for (int j = 0; j < 4; ++j) {
-        vrel += wa[j] * ma.velocity[ta[j]] - wb[j] * mb.velocity[tb[j]];
-        if (!ma.fixed[ta[j]]) inverseMass += wa[j] * wa[j] / ma.mass[ta[j]];
-        if (!mb.fixed[tb[j]]) inverseMass += wb[j] * wb[j] / mb.mass[tb[j]];
-      }
-      const double vn = vrel.dot(n);
-      const double fn = std::max(0.0, k * volume - z * area * vn);
-      Vec3 f = fn * n;
-      if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * n, inverseMass, lastStep_);
-      const double energy = area > 0 ? k * volume * volume / (2 * area) : 0.0;
-      found[c].push_back({i, f, o.centroid, energy});
+      const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
+      const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, lastStep_);
+      found[c].push_back({i, r.force, r.energy});
     }
   });
 
@@ -326,14 +367,12 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const CandidatePair& p = pairs_[ct.pair];
       const sim::TetMesh& ma = bodies[p.a.body].mesh;
       const sim::TetMesh& mb = bodies[p.b.body].mesh;
-      const TetNodeVectors fa = distributePointForce(worldCorners(ma, p.a.element), ct.point, ct.force);
-      const TetNodeVectors fb = distributePointForce(worldCorners(mb, p.b.element), ct.point, -ct.force);
       for (int j = 0; j < 4; ++j) {
-        force[p.a.body][ma.elements[p.a.element][j]] += fa[j];
-        force[p.b.body][mb.elements[p.b.element][j]] += fb[j];
+        force[p.a.body][ma.elements[p.a.element][j]] += ct.force[j];
+        force[p.b.body][mb.elements[p.b.element][j]] += ct.force[4 + j];
+        bodyForce_[p.a.body] += ct.force[j];
+        bodyForce_[p.b.body] += ct.force[4 + j];
       }
-      bodyForce_[p.a.body] += ct.force;
-      bodyForce_[p.b.body] -= ct.force;
       energy_ += ct.energy;
       ++contacts;
     }
@@ -344,12 +383,14 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
 }
 
 double TetContact::omegaSqBound(const Body& body) const {
+  if (potential()) return kPotentialHessianMargin * stiffnessOf(body) * potentialSectionPerNodeMass(body.mesh);
   // Twice the ground's: the other side's nodes move too (Gershgorin row sums, see
   // maxSectionPerNodeMass), with the pair's k no larger than this body's.
   return 2 * stiffnessOf(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double TetContact::dampingRateBound(const Body& body) const {
+  if (potential()) return 0;  // the law caps the damping per pair: contact_law.hpp
   // The pair's Z = Za Zb / (Za + Zb) is below this body's rho c.
   return 2 * settings_.damping * impedance(body) * maxSectionPerNodeMass(body.mesh);
 }

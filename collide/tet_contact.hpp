@@ -18,14 +18,14 @@
 //    `margin` from where it was when the list was built (two boxes apart by more than
 //    2 margin cannot touch before one of their nodes has moved more than margin), so it is
 //    rebuilt only then, or after a mesh change. Pairs sharing a node are skipped.
-//  - Narrow phase on every cached pair, in parallel: exact overlap V, centroid c and
-//    area-weighted normal N of the polygons on the two bodies' surfaces
+//  - Narrow phase on every cached pair, in parallel: the exact intersection P of the two
+//    tets, its volume V and the contact law (contact_law.hpp). The potential law (the
+//    default) gives node i the force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
+//    polygons (overlapGradient); the paper's law gives f_n = max(0, k V - z A v_n) along
+//    the area-weighted normal n of the polygons on the two bodies' surfaces
 //    (surfaceAreaNormal; all faces when no surface face is inside, separatingDirection),
-//    n = N / |N|, A = |N| (the projected contact area), v_n the normal relative velocity at c, and
-//      f_n = max(0, k V - z A v_n),   f on A = f_n n + f_t (friction.hpp), -f on B,
-//    each split over its element's nodes by barycentric weights at c (net force and
-//    moment exact: momentum conserved). k V and z A both integrate over the contact patch,
-//    so the force does not depend on the tessellation.
+//    A = |N|, at the overlap centroid c. Friction in both at c, split by barycentric
+//    weights. Net force and moment zero in both: momentum conserved.
 //  - Overlap a pair already had when it became a candidate within one body (the faces
 //    of a crack that has just run through, or a pinched node separated, were left out
 //    while they were one piece, and may have passed into each other by then) is an
@@ -41,13 +41,17 @@
 
 #include "collide/boundary.hpp"
 #include "collide/broad_phase.hpp"
+#include "collide/contact_law.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
 
 struct TetContactSettings {
-  /// Penalty stiffness k, N/m^3. 0: automatic, the smaller of the two bodies' automatic
-  /// stiffness (lambda + 2 mu) / h (contact_bounds.hpp).
+  /// Potential (E = k V^2 / 2, the default) or Paper (f = k V n); contact_law.hpp.
+  ContactLaw law = ContactLaw::Potential;
+  /// Penalty stiffness k: N/m^5 for the potential law, N/m^3 for the paper's and for
+  /// node penetration. 0: automatic, the smaller of the two bodies' automatic stiffness
+  /// (automaticPotentialStiffness, or (lambda + 2 mu) / h: contact_bounds.hpp).
   double stiffness = 0;
   /// Normal damping as a fraction of the pair's impedance Z = Za Zb / (Za + Zb), Z = rho c
   /// (the damper that absorbs a normally incident wave between two half-spaces is
@@ -94,13 +98,18 @@ public:
   explicit TetContact(TetContactSettings settings = {}) : settings_(settings) {}
   std::string_view name() const override { return "tet_contact"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
-  /// 2 k S and 2 z S with S = maxSectionPerNodeMass (contact_bounds.hpp): twice the
-  /// ground's, since both sides move.
+  /// Potential law: 1.25 k S', S' = potentialSectionPerNodeMass, and no damping term
+  /// (the law caps its damping). Paper law and node penetration: 2 k S and 2 z S with
+  /// S = maxSectionPerNodeMass (contact_bounds.hpp): twice the ground's, since both
+  /// sides move.
   double omegaSqBound(const sim::Body& body) const override;
   double dampingRateBound(const sim::Body& body) const override;
-  /// sum k V^2 / (2 A) over the contacts of the last addForces (exact for flat faces
-  /// pressed together); the state one step old, which is what the monitor needs.
-  double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
+  /// The contact law's energy (k V^2 / 2, or the paper law's k V^2 / (2 A)) summed over
+  /// the candidate pairs at the current positions, as the world's elastic energy is
+  /// (taking it from the last addForces, one step old, made the undamped energy test's
+  /// total oscillate by the step's share of the contact's energy change). Node
+  /// penetration: the last addForces's.
+  double potentialEnergy(std::span<const sim::Body> bodies) const override;
   void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
   // Checkpoints (collide/contact_state.cpp): stiffness per body, margin, the candidate
   // pairs with the positions they were found at, largest step (not the statistics).
@@ -124,6 +133,12 @@ private:
   bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
   void rebuildPairs(std::span<const sim::Body> bodies);
   double stiffnessOf(const sim::Body& body) const;
+  bool potential() const;
+  /// The law's view of pair p at the current positions with overlap allowance `allowed`
+  /// (patch.volume = 0 when it does not touch beyond it); returns the whole overlap
+  /// volume (0 when apart), which the allowance shrinks to.
+  double buildPatch(std::span<const sim::Body> bodies, const CandidatePair& p, double allowed,
+                    ContactPatch& patch) const;  ///< the potential law on overlap volumes (not node penetration)
   void overlapForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void nodePenetrationForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void buildNodeCandidates(std::span<const sim::Body> bodies);

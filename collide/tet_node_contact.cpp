@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "collide/contact_bounds.hpp"
-#include "collide/friction.hpp"
+#include "collide/contact_law.hpp"
 #include "collide/node_penetration.hpp"
 #include "collide/tet_contact.hpp"
 
@@ -70,12 +70,10 @@ void TetContact::nodePenetrationForces(std::span<const Body> bodies, sim::NodeFo
         vt += w[j] * mt.velocity[t[j]];
         if (!mt.fixed[t[j]]) inverseMass += w[j] * w[j] / mt.mass[t[j]];
       }
-      const Vec3 vrel = mn.velocity[q.node] - vt;
-      const double vn = vrel.dot(pen.normal);
-      const double fn = std::max(0.0, area * (k * pen.depth - z * vn));
-      Vec3 f = fn * pen.normal;
-      if (friction.coefficient > 0) f += frictionForce(friction, fn, vrel - vn * pen.normal, inverseMass, lastStep_);
-      found[c].push_back({i, f, w, 0.5 * k * pen.depth * pen.depth * area});
+      const ContactLawSettings law{settings_.law, k, z, friction};
+      const ContactResponse r =
+          nodePressure(law, pen.depth, area, pen.normal, mn.velocity[q.node] - vt, inverseMass, lastStep_);
+      found[c].push_back({i, r.force[0], w, r.energy});
     }
   });
   bodyForce_.assign(bodies.size(), Vec3::Zero());

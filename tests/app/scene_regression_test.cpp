@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Recorded from this build's own run (Release, x86-64-v3, -ffp-contract=off).
-constexpr int kFragments = 24;
-constexpr const char* kStateHash = "b11e9237a8e84697";
+constexpr int kFragments = 28;
+constexpr const char* kStateHash = "59d0104dd0532dd9";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";

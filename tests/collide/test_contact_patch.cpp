@@ -236,57 +236,72 @@ TEST(TetContact, DefaultSelfContactIsBetweenFragmentsOnly) {
 // pressing further in is resisted as contact from there on; once the pieces have come
 // apart the allowance is gone and the same overlap is resisted in full.
 TEST(TetContact, OverlapPresentWhenFragmentsFormIsAllowedAndShrinks) {
-  const sim::Material mat = breakableMaterial();
-  std::vector<sim::Body> bodies;
-  bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
-  sim::TetMesh& m = bodies[0].mesh;
-  TetContact contact;
-  sim::NodeForces f(1);
-  const auto step = [&] {
-    f[0].assign(m.nodeCount(), Vec3::Zero());
-    contact.addForces(bodies, 0, f);
-  };
-  step();
-  const double x0 = kSize / 3;
-  cut(m, mat, x0, -1.0, 1.0);  // through at once: two fragments
-  ASSERT_EQ(sim::fragments(m).size(), 2u);
-  std::vector<uint8_t> right(m.nodeCount(), 0);  // nodes of the +x piece
-  for (const sim::Tet& t : m.elements)
-    if (0.25 * (m.material[t[0]] + m.material[t[1]] + m.material[t[2]] + m.material[t[3]]).x() > x0)
-      for (int32_t n : t) right[n] = 1;
-  const double d = 1e-3;  // under the margin, as motion between two list builds is
-  const auto shift = [&](double dx) {
-    for (std::size_t n = 0; n < m.nodeCount(); ++n)
-      if (right[n]) m.world[n].x() += dx;
-  };
-  const auto pushOnRight = [&] {
-    double fx = 0;
-    for (std::size_t n = 0; n < m.nodeCount(); ++n)
-      if (right[n]) fx += f[0][n].x();
-    return fx;
-  };
-  shift(-d);  // the crack's faces passed 1 mm into each other before it ran through
-  step();
-  ASSERT_GT(contact.margin(), d);
-  EXPECT_GT(contact.candidates().size(), 0u);
-  EXPECT_EQ(contact.statistics().lastContacts, 0u) << "the overlap found at the split is allowed";
-  EXPECT_EQ(pushOnRight(), 0.0);
-  shift(-d);  // pressed 1 mm further: resisted, pushing the right piece back out
-  step();
-  const double pressed = pushOnRight();
-  EXPECT_GT(pressed, 0.0);
-  shift(3 * d);  // 1 mm apart: the allowances shrink to nothing
-  step();
-  EXPECT_EQ(pushOnRight(), 0.0);
-  shift(-2 * d);  // 1 mm in again, now resisted in full
-  step();
-  const double full = pushOnRight();
-  // Flat faces: the overlap grows linearly with depth, so 1 mm past the allowance and
-  // 1 mm in from contact give the same penalty (0.07% apart observed, 514 N: the
-  // pairs' patches and normals at the block's edges differ a little between the two
-  // states; 0.5% allows for that, far below the 100% an unallowed overlap adds).
-  EXPECT_GT(full, 0.0);
-  EXPECT_NEAR(full, pressed, 0.005 * full);
+  for (const ContactLaw law : {ContactLaw::Paper, ContactLaw::Potential}) {
+    SCOPED_TRACE(law == ContactLaw::Paper ? "paper law" : "potential law");
+    const sim::Material mat = breakableMaterial();
+    std::vector<sim::Body> bodies;
+    bodies.push_back(blockBody("block", 3, 3, 3, Vec3(kSize, kSize, kSize), mat, Vec3::Zero()));
+    sim::TetMesh& m = bodies[0].mesh;
+    TetContactSettings settings;
+    settings.law = law;
+    TetContact contact(settings);
+    sim::NodeForces f(1);
+    const auto step = [&] {
+      f[0].assign(m.nodeCount(), Vec3::Zero());
+      contact.addForces(bodies, 0, f);
+    };
+    step();
+    const double x0 = kSize / 3;
+    cut(m, mat, x0, -1.0, 1.0);  // through at once: two fragments
+    ASSERT_EQ(sim::fragments(m).size(), 2u);
+    std::vector<uint8_t> right(m.nodeCount(), 0);  // nodes of the +x piece
+    for (const sim::Tet& t : m.elements)
+      if (0.25 * (m.material[t[0]] + m.material[t[1]] + m.material[t[2]] + m.material[t[3]]).x() > x0)
+        for (int32_t n : t) right[n] = 1;
+    const double d = 1e-3;  // under the margin, as motion between two list builds is
+    const auto shift = [&](double dx) {
+      for (std::size_t n = 0; n < m.nodeCount(); ++n)
+        if (right[n]) m.world[n].x() += dx;
+    };
+    const auto pushOnRight = [&] {
+      double fx = 0;
+      for (std::size_t n = 0; n < m.nodeCount(); ++n)
+        if (right[n]) fx += f[0][n].x();
+      return fx;
+    };
+    shift(-d);  // the crack's faces passed 1 mm into each other before it ran through
+    step();
+    ASSERT_GT(contact.margin(), d);
+    EXPECT_GT(contact.candidates().size(), 0u);
+    EXPECT_EQ(contact.statistics().lastContacts, 0u) << "the overlap found at the split is allowed";
+    EXPECT_EQ(pushOnRight(), 0.0);
+    shift(-d);  // pressed 1 mm further: resisted, pushing the right piece back out
+    step();
+    const double pressed = pushOnRight();
+    EXPECT_GT(pressed, 0.0);
+    shift(3 * d);  // 1 mm apart: the allowances shrink to nothing
+    step();
+    EXPECT_EQ(pushOnRight(), 0.0);
+    shift(-2 * d);  // 1 mm in again, now resisted in full
+    step();
+    const double full = pushOnRight();
+    // Flat faces: the overlap grows linearly with depth, so 1 mm past the allowance and
+    // 1 mm in from contact give the same penalty (0.07% apart observed, 514 N: the
+    // pairs' patches and normals at the block's edges differ a little between the two
+    // states; 0.5% allows for that, far below the 100% an unallowed overlap adds).
+    EXPECT_GT(full, 0.0);
+    if (law == ContactLaw::Paper) {
+      EXPECT_NEAR(full, pressed, 0.005 * full);
+    } else {
+      // The potential law's force is per pair, k (V - V0) dV: a tet's section changes with
+      // depth, so a pair's V is not linear in it even where the sum over pairs is, and the
+      // two states differ (measured 266 N pressed against 348 N full). What holds is the
+      // allowance's effect, far below the 100% more an unallowed overlap would add: within
+      // a factor 1.5 either way.
+      EXPECT_GT(pressed, full / 1.5);
+      EXPECT_LT(pressed, full * 1.5);
+    }
+  }
 }
 
 }  // namespace

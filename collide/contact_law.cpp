@@ -1,0 +1,206 @@
+#include "collide/contact_law.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "collide/overlap_volume.hpp"
+
+namespace fracture::collide {
+
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+// Barycentric coordinates in one tet by a precomputed frame (Cramer's rule as
+// barycentricCoordinates, its cross products formed once per tet instead of per polygon).
+struct BarycentricFrame {
+  Vec3 origin, c23, c31, c12;
+  double inverse_det = 0;
+  explicit BarycentricFrame(const Tet& t) : origin(t[0]) {
+    const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], e3 = t[3] - t[0];
+    c23 = e2.cross(e3);
+    c31 = e3.cross(e1);
+    c12 = e1.cross(e2);
+    const double det = e1.dot(c23);
+    inverse_det = det != 0 ? 1.0 / det : 0.0;
+  }
+  Eigen::Vector4d operator()(const Vec3& x) const {
+    if (inverse_det == 0) return Eigen::Vector4d::Constant(0.25);
+    const Vec3 r = x - origin;
+    Eigen::Vector4d w;
+    w[1] = r.dot(c23) * inverse_det;
+    w[2] = r.dot(c31) * inverse_det;
+    w[3] = r.dot(c12) * inverse_det;
+    w[0] = 1.0 - w[1] - w[2] - w[3];
+    return w;
+  }
+};
+
+// Adds area_vector(P) lambda_i(centroid(P)) to the gradient of the face's three nodes.
+// `frame` is the source tet's, in the polygon's frame; lambda of the node opposite the
+// face is zero on the face (the face's plane does not depend on it), so it is left out
+// rather than given its rounding.
+template <class Vertices>
+void addPolygon(const Vertices& v, int count, const BarycentricFrame& frame, int face, int offset,
+                OverlapGradient& out) {
+  // Fan triangles (v0, vk, vk+1): twice their area vectors, and the centroid as the
+  // mean of their centroids weighted by their signed areas along the polygon's normal.
+  std::array<Vec3, kMaxPolygonVertices> twice;
+  Vec3 twice_area = Vec3::Zero();
+  for (int k = 1; k + 1 < count; ++k) {
+    twice[k] = (v[k] - v[0]).cross(v[k + 1] - v[0]);
+    twice_area += twice[k];
+  }
+  const double twice_norm_sq = twice_area.squaredNorm();
+  if (!(twice_norm_sq > 0)) return;
+  Vec3 moment = Vec3::Zero();
+  double weight = 0;
+  for (int k = 1; k + 1 < count; ++k) {
+    const double w = twice_area.dot(twice[k]);  // |twice_area| x the signed area, x 2
+    moment += w * (v[0] + v[k] + v[k + 1]);
+    weight += w;
+  }
+  if (!(weight > 0)) return;
+  const Eigen::Vector4d lambda = frame(moment / (3 * weight));
+  for (int i = 0; i < 4; ++i)
+    if (i != face) out.gradient[offset + i] += (0.5 * lambda[i]) * twice_area;
+}
+
+}  // namespace
+
+OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& a, const Tet& b) {
+  OverlapGradient out;
+  if (intersection.relation == TetRelation::Separated || intersection.count == 0 || intersection.overflow)
+    return out;
+  // The volume test of overlapMoments, so the gradient is zero exactly when V is.
+  double six_volume = 0;
+  for (int p = 0; p < intersection.count; ++p) {
+    const IntersectionPolygon& poly = intersection.polygon[p];
+    for (int k = 1; k + 1 < poly.count; ++k)
+      six_volume += poly.vertex[0].dot(poly.vertex[k].cross(poly.vertex[k + 1]));
+  }
+  const double length = intersection.length_scale;
+  if (!(six_volume > 6.0 * kOverlapRelativeVolumeTolerance * length * length * length)) return out;
+  Tet local_a, local_b;
+  for (int i = 0; i < 4; ++i) {
+    local_a[i] = a[i] - intersection.origin;
+    local_b[i] = b[i] - intersection.origin;
+  }
+  const BarycentricFrame frame_a(local_a), frame_b(local_b);
+  for (int p = 0; p < intersection.count; ++p) {
+    const IntersectionPolygon& poly = intersection.polygon[p];
+    const bool on_a = poly.source == FaceSource::A;
+    addPolygon(poly.vertex, poly.count, on_a ? frame_a : frame_b, poly.face, on_a ? 0 : 4, out);
+  }
+  return out;
+}
+
+OverlapGradient halfSpaceGradient(const Tet& tet, const Vec3& normal, double offset) {
+  OverlapGradient out;
+  Tet local;
+  std::array<double, 4> s;  // signed height above the plane; < 0 inside H
+  for (int i = 0; i < 4; ++i) {
+    local[i] = tet[i] - tet[0];
+    s[i] = normal.dot(tet[i]) - offset;
+  }
+  const bool positive = sixSignedVolume(local) >= 0;
+  const BarycentricFrame frame(local);
+  for (int f = 0; f < 4; ++f) {
+    const auto fv = outwardFace(f, positive);
+    // Sutherland-Hodgman: the part of the triangle with s <= 0 (at most a quadrilateral).
+    std::array<Vec3, 4> clipped;
+    int n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int i = fv[k], j = fv[(k + 1) % 3];
+      if (s[i] < 0) clipped[n++] = local[i];
+      if ((s[i] < 0) != (s[j] < 0)) clipped[n++] = local[i] + (s[i] / (s[i] - s[j])) * (local[j] - local[i]);
+    }
+    if (n >= 3) addPolygon(clipped, n, frame, f, 0, out);
+  }
+  return out;
+}
+
+namespace {
+
+// Coulomb friction at the centroid: +w_i f_t on the first side's nodes, -w_i f_t on the
+// second's.
+void addFriction(const ContactLawSettings& s, const ContactPatch& patch, const Vec3& n, double fn, double step,
+                 ContactResponse& out) {
+  if (!(s.friction.coefficient > 0) || !(fn > 0)) return;
+  Vec3 vrel = Vec3::Zero();
+  double inverse_mass = 0;
+  for (int i = 0; i < patch.count; ++i) {
+    vrel += (i < 4 ? patch.weight[i] : -patch.weight[i]) * patch.velocity[i];
+    inverse_mass += patch.weight[i] * patch.weight[i] * patch.inverseMass[i];
+  }
+  const Vec3 ft = frictionForce(s.friction, fn, vrel - vrel.dot(n) * n, inverse_mass, step);
+  for (int i = 0; i < patch.count; ++i) out.force[i] += (i < 4 ? patch.weight[i] : -patch.weight[i]) * ft;
+}
+
+ContactResponse potentialLaw(const ContactLawSettings& s, const ContactPatch& patch, double step) {
+  ContactResponse out;
+  const double k = s.stiffness, volume = patch.volume;
+  Vec3 ga = Vec3::Zero();
+  double vdot = 0, stiffness_sum = 0;  // Vdot; sum |dV/dx_i|^2 / m_i
+  for (int i = 0; i < patch.count; ++i) {
+    const Vec3& g = patch.dV.gradient[i];
+    if (i < 4) ga += g;
+    vdot += g.dot(patch.velocity[i]);
+    stiffness_sum += g.squaredNorm() * patch.inverseMass[i];
+  }
+  const double area = ga.norm();
+  double c = 0;  // N s / m^6
+  if (step > 0 && area > 0 && s.impedance > 0) {
+    c = s.impedance / area;
+    if (stiffness_sum > 0) c = std::min(c, 0.5 / (step * stiffness_sum));
+  }
+  const double p = std::max(0.0, k * volume + c * vdot);  // N/m^2: the force per unit gradient
+  for (int i = 0; i < patch.count; ++i) out.force[i] = -p * patch.dV.gradient[i];
+  out.energy = 0.5 * k * volume * volume;
+  out.normalForce = p * area;
+  if (area > 0) addFriction(s, patch, -ga / area, out.normalForce, step, out);
+  return out;
+}
+
+ContactResponse paperLaw(const ContactLawSettings& s, const ContactPatch& patch, double step) {
+  ContactResponse out;
+  const Vec3& n = patch.normal;
+  Vec3 vrel = Vec3::Zero();
+  for (int i = 0; i < patch.count; ++i) vrel += (i < 4 ? patch.weight[i] : -patch.weight[i]) * patch.velocity[i];
+  const double fn = std::max(0.0, s.stiffness * patch.volume - s.impedance * patch.area * vrel.dot(n));
+  for (int i = 0; i < patch.count; ++i) out.force[i] = ((i < 4 ? fn : -fn) * patch.weight[i]) * n;
+  out.energy = patch.area > 0 ? s.stiffness * patch.volume * patch.volume / (2 * patch.area) : 0.0;
+  out.normalForce = fn;
+  addFriction(s, patch, n, fn, step, out);
+  return out;
+}
+
+}  // namespace
+
+ContactResponse contactResponse(const ContactLawSettings& settings, const ContactPatch& patch, double step) {
+  if (!(patch.volume > 0)) return ContactResponse{};
+  return settings.law == ContactLaw::Potential ? potentialLaw(settings, patch, step)
+                                               : paperLaw(settings, patch, step);
+}
+
+ContactResponse nodePressure(const ContactLawSettings& settings, double depth, double area, const Vec3& normal,
+                             const Vec3& relative_velocity, double inverse_mass, double step) {
+  ContactResponse out;
+  if (!(depth > 0) || !(area > 0)) return out;
+  double z = settings.impedance;
+  if (settings.law == ContactLaw::Potential) {
+    if (!(step > 0)) z = 0;
+    else if (inverse_mass > 0) z = std::min(z, 0.5 / (step * area * inverse_mass));
+  }
+  const double vn = relative_velocity.dot(normal);
+  const double fn = std::max(0.0, area * (settings.stiffness * depth - z * vn));
+  out.force[0] = fn * normal;
+  if (settings.friction.coefficient > 0)
+    out.force[0] += frictionForce(settings.friction, fn, relative_velocity - vn * normal, inverse_mass, step);
+  out.normalForce = fn;
+  out.energy = 0.5 * settings.stiffness * depth * depth * area;
+  return out;
+}
+
+}  // namespace fracture::collide

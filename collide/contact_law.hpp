@@ -1,0 +1,112 @@
+#pragma once
+// The contact law: one home for the penalty every contact in collide/ applies (tet-tet
+// and node penetration in tet_contact.cpp / tet_node_contact.cpp, the ground in
+// ground_contact.cpp, box, sphere and mesh obstacles in rigid_contact.cpp). docs/contact.md
+// derives it; in short, for an overlap of volume V between a tet A and a tet B (or the
+// ground, or a rigid obstacle):
+//
+//  - Potential (the default, `contact.law: potential`): the stored energy is
+//      E = k V^2 / 2,   force on node i  f_i = -dE/dx_i = -k V dV/dx_i,
+//    with dV/dx_i exact (overlapGradient / halfSpaceGradient). Elastic contact is then
+//    conservative: a symplectic integrator keeps the total energy bounded. V is invariant
+//    under a rigid motion of both sides together, so sum_i dV/dx_i = 0 and
+//    sum_i x_i x dV/dx_i = 0: the pair's linear and angular momentum are conserved.
+//    Damping acts along the same gradient: with Vdot = sum_i dV/dx_i . v_i,
+//      f_i = -max(0, k V + c Vdot) dV/dx_i,   c = z / a,
+//    a = |sum over A's nodes of dV/dx_i| (the patch area projected on the contact normal)
+//    and z the damping impedance, so the damping pressure is z v_n as in the paper's law.
+//    Its power, -(p - k V) Vdot with p - k V between 0 and c Vdot, is never positive,
+//    pair by pair. c is capped at 0.5 / (h sum_i |dV/dx_i|^2 / m_i): one step removes at
+//    most half of Vdot and never reverses it, so the damping needs no room in the stable
+//    step (dampingRateBound is 0 for this law).
+//  - Paper (`contact.law: paper`, O'Brien & Hodgins 1999 sec. 3.3): force on A
+//      f = max(0, k V - z a v_n) n
+//    at the overlap centroid, n and a from the area-weighted normal of the surface
+//    polygons. Not the gradient of an energy when the overlap changes shape; kept for
+//    comparison. Energy reported as k V^2 / (2 a) (exact for flat faces).
+//  - Friction (both laws, collide/friction.hpp): Coulomb with a regularised stick, a
+//    point force at the overlap centroid on A and its negation on B, split by barycentric
+//    weights (net force and moment exact), |f_t| <= mu f_n with f_n the normal force.
+//  - Node contacts (sphere and mesh obstacles, the node_penetration method) push a node
+//    at depth d over its area A with the pressure k d - z v_n (nodePressure): not an
+//    overlap, and not changed by `contact.law`, except that the potential law caps its
+//    damping the same way.
+#include <array>
+#include <cstdint>
+
+#include "collide/friction.hpp"
+#include "collide/tet_intersection.hpp"
+
+namespace fracture::collide {
+
+enum class ContactLaw : std::uint8_t { Potential, Paper };
+
+/// The gradient of an overlap volume with respect to the nodes of the two sides: nodes
+/// 0..3 are the first tet's, 4..7 the second's (zero for the ground).
+struct OverlapGradient {
+  std::array<Eigen::Vector3d, 8> gradient;  ///< dV/dx_i, m^2
+  OverlapGradient() { gradient.fill(Eigen::Vector3d::Zero()); }
+};
+
+/// dV/dx_i of V = |A n B| from the polygons of the intersection. Moving node i of A moves
+/// the planes of A's faces through i, and the boundary of P = A n B with them; a point x
+/// of face f moves with lambda_i(x) times node i's motion (lambda_i the linear hat of
+/// node i on face f), so by the transport theorem
+///   dV/dx_i = sum over the polygons P_f of P on A's faces f through i of
+///             n_f int_{P_f} lambda_i dA = area_vector(P_f) lambda_i(centroid(P_f)),
+/// lambda_i being linear. Likewise for B. Zero when the intersection has no volume (the
+/// polygons' volume below kOverlapRelativeVolumeTolerance L^3, as overlapMoments).
+/// Where two faces are exactly coplanar V is not differentiable; the clip keeps such a
+/// polygon once, as A's (tet_intersection.hpp), which gives one of the one-sided
+/// derivatives.
+OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& a, const Tet& b);
+
+/// dV/dx_i (i = 0..3) of V = |T n H|, H = {x : normal.x < offset} a fixed half-space
+/// (normal unit): the same sum over T's faces clipped to H; the cap on the plane does
+/// not move.
+OverlapGradient halfSpaceGradient(const Tet& tet, const Eigen::Vector3d& normal, double offset);
+
+struct ContactLawSettings {
+  ContactLaw law = ContactLaw::Potential;
+  /// k: N/m^5 for the potential law (E = k V^2 / 2), N/m^3 for the paper's (f = k V).
+  double stiffness = 0;
+  /// z, kg/(m^2 s): the damping pressure per unit normal speed.
+  double impedance = 0;
+  FrictionSettings friction;
+};
+
+/// One overlap as the law sees it: up to eight nodes, the first side's (0..3) then the
+/// second's (4..7; count 4 when the other side is the ground or a rigid obstacle, whose
+/// motion the caller subtracts from the velocities).
+struct ContactPatch {
+  int count = 8;
+  double volume = 0;  ///< penalised overlap, m^3
+  OverlapGradient dV;  ///< potential law: dV/dx_i
+  std::array<double, 8> weight{};          ///< barycentric weight of the centroid in the node's tet
+  std::array<Eigen::Vector3d, 8> velocity;  ///< m/s, relative to a rigid other side
+  std::array<double, 8> inverseMass{};      ///< 1/kg, 0 for a fixed node
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< paper law: unit, pushes the first side out
+  double area = 0;  ///< paper law: the projected contact area a, m^2
+  ContactPatch() { velocity.fill(Eigen::Vector3d::Zero()); }
+};
+
+struct ContactResponse {
+  std::array<Eigen::Vector3d, 8> force;  ///< N on each node of the patch
+  double energy = 0;                     ///< stored elastic energy, J
+  double normalForce = 0;                ///< f_n, N (the friction's bound is mu f_n)
+  ContactResponse() { force.fill(Eigen::Vector3d::Zero()); }
+};
+
+/// The law on one overlap. `step`: the largest step taken so far (0 before the first:
+/// the potential law's damping is then off, its cap needs the step), s.
+ContactResponse contactResponse(const ContactLawSettings& settings, const ContactPatch& patch, double step);
+
+/// A node pressed `depth` (m) through a surface of outward unit `normal` over `area`
+/// (m^2): force on the node max(0, area (k d - z v_n)) normal plus friction, v_rel the
+/// node's velocity relative to the surface point, m/s. k in N/m^3. Energy k d^2 area / 2.
+/// Under the potential law z is capped at 0.5 / (h area inverse_mass).
+ContactResponse nodePressure(const ContactLawSettings& settings, double depth, double area,
+                             const Eigen::Vector3d& normal, const Eigen::Vector3d& relative_velocity,
+                             double inverse_mass, double step);
+
+}  // namespace fracture::collide
