@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collide/halfspace_overlap.hpp"
 #include "collide/overlap_volume.hpp"
 
 namespace fracture::collide {
@@ -121,6 +122,42 @@ OverlapGradient halfSpaceGradient(const Tet& tet, const Vec3& normal, double off
   return out;
 }
 
+HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double offset) {
+  HalfSpacePotential out;
+  Tet local;
+  std::array<double, 4> s;  // signed height above the plane; < 0 inside H
+  for (int i = 0; i < 4; ++i) {
+    local[i] = tet[i] - tet[0];
+    s[i] = normal.dot(tet[i]) - offset;
+  }
+  const double s0 = s[0];  // the depth of a local point x is -(s0 + normal.x)
+  const auto depth = [&](const Vec3& x) { return -(s0 + normal.dot(x)); };
+  const bool positive = sixSignedVolume(local) >= 0;
+  const BarycentricFrame frame(local);
+  for (int f = 0; f < 4; ++f) {
+    const auto fv = outwardFace(f, positive);
+    std::array<Vec3, 4> v;
+    int n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int i = fv[k], j = fv[(k + 1) % 3];
+      if (s[i] < 0) v[n++] = local[i];
+      if ((s[i] < 0) != (s[j] < 0)) v[n++] = local[i] + (s[i] / (s[i] - s[j])) * (local[j] - local[i]);
+    }
+    for (int k = 1; k + 1 < n; ++k) {
+      const Vec3 twice_area = (v[k] - v[0]).cross(v[k + 1] - v[0]);
+      // Edge midpoints: exact for the quadratic d lambda_i over the triangle.
+      const Vec3 mid[3] = {0.5 * (v[0] + v[k]), 0.5 * (v[k] + v[k + 1]), 0.5 * (v[k + 1] + v[0])};
+      Eigen::Vector4d moment = Eigen::Vector4d::Zero();
+      for (const Vec3& m : mid) moment += depth(m) * frame(m);
+      for (int i = 0; i < 4; ++i)  // (area / 3) x the sum, area vector = twice_area / 2
+        if (i != f) out.gradient.gradient[i] += (moment[i] / 6.0) * twice_area;
+    }
+  }
+  const TetHalfSpaceOverlap o = halfSpaceOverlap(tet, normal, offset);
+  out.psi = o.volume > 0 ? o.volume * (offset - normal.dot(o.centroid)) : 0.0;
+  return out;
+}
+
 namespace {
 
 // Coulomb friction at the centroid: +w_i f_t on the first side's nodes, -w_i f_t on the
@@ -154,6 +191,21 @@ ContactResponse potentialLaw(const ContactLawSettings& s, const ContactPatch& pa
   if (step > 0 && area > 0 && s.impedance > 0) {
     c = s.impedance / area;
     if (stiffness_sum > 0) c = std::min(c, 0.5 / (step * stiffness_sum));
+  }
+  if (patch.hydrostatic) {
+    // Elastic -k dpsi/dx_i; damping -q dV/dx_i with q = c Vdot, clamped so the total
+    // normal force does not pull (q a >= -k |sum dpsi|): q keeps the sign of Vdot, its
+    // power -q Vdot is never positive.
+    Vec3 gp = Vec3::Zero();
+    for (int i = 0; i < patch.count; ++i) gp += patch.pressure.gradient.gradient[i];
+    const double elastic = k * gp.norm();  // N: |sum dpsi| = V (divergence theorem), so k V
+    const double q = area > 0 ? std::max(-elastic / area, c * vdot) : 0.0;
+    for (int i = 0; i < patch.count; ++i)
+      out.force[i] = -k * patch.pressure.gradient.gradient[i] - q * patch.dV.gradient[i];
+    out.energy = k * patch.pressure.psi;
+    out.normalForce = std::max(0.0, elastic + q * area);
+    if (area > 0) addFriction(s, patch, -ga / area, out.normalForce, step, out);
+    return out;
   }
   const double p = std::max(0.0, k * volume + c * vdot);  // N/m^2: the force per unit gradient
   for (int i = 0; i < patch.count; ++i) out.force[i] = -p * patch.dV.gradient[i];

@@ -19,6 +19,10 @@
 //    pair by pair. c is capped at 0.5 / (h sum_i |dV/dx_i|^2 / m_i): one step removes at
 //    most half of Vdot and never reverses it, so the damping needs no room in the stable
 //    step (dampingRateBound is 0 for this law).
+//    Against a half-space (the ground) the potential law stores k psi, psi the integral of
+//    the depth over the overlap (halfSpacePotential): the same force k V on a body as the
+//    paper's, for any tessellation, and a fully submerged element is pushed up, not
+//    crushed (-k V dV/dx_i would shrink it).
 //  - Paper (`contact.law: paper`, O'Brien & Hodgins 1999 sec. 3.3): force on A
 //      f = max(0, k V - z a v_n) n
 //    at the overlap centroid, n and a from the area-weighted normal of the surface
@@ -66,6 +70,21 @@ OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& 
 /// not move.
 OverlapGradient halfSpaceGradient(const Tet& tet, const Eigen::Vector3d& normal, double offset);
 
+/// The hydrostatic potential of a tet in the half-space H (normal unit): psi =
+/// integral over T n H of the depth d(x) = offset - normal.x, m^4 (= V d(centroid)), and
+/// its gradient: moving a face moves the boundary of T n H where the integrand is d, so
+///   dpsi/dx_i = sum over T's faces f through i of n_f integral_{P_f} d lambda_i dA
+/// (the cap on the plane, where d = 0, adds nothing): the pressure k d on the submerged
+/// faces, shared out by the hats. Summed over a body the faces between elements cancel
+/// (the pressure is continuous), so the total force is k V n for any tessellation, the
+/// paper's k V (Archimedes). Each fan triangle's integral of the quadratic d lambda_i is
+/// exact by the edge-midpoint rule.
+struct HalfSpacePotential {
+  double psi = 0;  ///< m^4
+  OverlapGradient gradient;  ///< dpsi/dx_i, m^3
+};
+HalfSpacePotential halfSpacePotential(const Tet& tet, const Eigen::Vector3d& normal, double offset);
+
 struct ContactLawSettings {
   ContactLaw law = ContactLaw::Potential;
   /// k: N/m^5 for the potential law (E = k V^2 / 2), N/m^3 for the paper's (f = k V).
@@ -82,6 +101,10 @@ struct ContactPatch {
   int count = 8;
   double volume = 0;  ///< penalised overlap, m^3
   OverlapGradient dV;  ///< potential law: dV/dx_i
+  /// Potential law against a half-space: the elastic energy is k psi (halfSpacePotential,
+  /// k in N/m^3) instead of k V^2 / 2; the damping still acts along dV.
+  bool hydrostatic = false;
+  HalfSpacePotential pressure;
   std::array<double, 8> weight{};          ///< barycentric weight of the centroid in the node's tet
   std::array<Eigen::Vector3d, 8> velocity;  ///< m/s, relative to a rigid other side
   std::array<double, 8> inverseMass{};      ///< 1/kg, 0 for a fixed node

@@ -35,8 +35,7 @@ void forEachPenetrating(const Body& body, const GroundSettings& s, Fn fn) {
 double GroundContact::stiffnessFor(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
   if (auto it = stiffness_.find(&body); it != stiffness_.end()) return it->second;
-  return stiffness_[&body] = settings_.law == ContactLaw::Potential ? automaticPotentialStiffness(body)
-                                                                   : automaticStiffness(body);
+  return stiffness_[&body] = automaticStiffness(body);  // N/m^3 under both laws
 }
 
 void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeForces& force) {
@@ -68,7 +67,11 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
         ContactPatch patch;
         patch.count = 4;
         patch.volume = o.volume;
-        if (s.law == ContactLaw::Potential) patch.dV = halfSpaceGradient(x, s.normal, s.offset);
+        if (s.law == ContactLaw::Potential) {
+          patch.dV = halfSpaceGradient(x, s.normal, s.offset);
+          patch.hydrostatic = true;
+          patch.pressure = halfSpacePotential(x, s.normal, s.offset);
+        }
         patch.normal = s.normal;
         patch.area = o.cross_section;
         // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
@@ -92,22 +95,14 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
 
 void GroundContact::addForceDifferential(std::span<const Body> bodies, double, const sim::NodeForces& dx,
                                          const sim::NodeForces&, sim::NodeForces& df) {
-  // Paper law: dF = k A (n . dc) n with dc the centroid's motion. Potential law: the
-  // Gauss-Newton part of the Hessian, df_i = -k dV/dx_i (sum_j dV/dx_j . dx_j) (the
-  // V d2V term is smaller by the penetration over the element size). Damping's and
+  // dF = k A (n . dc) n with dc the centroid's motion: the paper law's, and the leading
+  // part of the hydrostatic potential's (its force k V n moves with V); damping's and
   // friction's derivatives omitted.
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double k = stiffnessFor(bodies[b]);
     const sim::TetMesh& m = bodies[b].mesh;
     forEachPenetrating(bodies[b], settings_, [&](std::size_t e, const Tet& x, const TetHalfSpaceOverlap& o) {
       const sim::Tet& t = m.elements[e];
-      if (settings_.law == ContactLaw::Potential) {
-        const OverlapGradient g = halfSpaceGradient(x, settings_.normal, settings_.offset);
-        double dv = 0;
-        for (int i = 0; i < 4; ++i) dv += g.gradient[i].dot(dx[b][t[i]]);
-        for (int i = 0; i < 4; ++i) df[b][t[i]] -= (k * dv) * g.gradient[i];
-        return;
-      }
       const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
       Vec3 dc = Vec3::Zero();
       for (int i = 0; i < 4; ++i) dc += w[i] * dx[b][t[i]];
@@ -118,8 +113,11 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
 }
 
 double GroundContact::omegaSqBound(const Body& body) const {
+  // Potential law: the hydrostatic force's derivative is the pressure gradient k over
+  // the section (the paper's term, below) plus the change of the submerged faces' area
+  // times k d, smaller by the depth over the element size: the margin for it.
   if (settings_.law == ContactLaw::Potential)
-    return kPotentialHessianMargin * stiffnessFor(body) * potentialSectionPerNodeMass(body.mesh);
+    return kPotentialHessianMargin * stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
   // Per element, the penalty adds stiffness at most k A_section w w^T: see
   // maxSectionPerNodeMass.
   return stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
@@ -137,7 +135,7 @@ double GroundContact::potentialEnergy(std::span<const Body> bodies) const {
     const double k = stiffnessFor(body);
     forEachPenetrating(body, settings_, [&](std::size_t, const Tet&, const TetHalfSpaceOverlap& o) {
       if (settings_.law == ContactLaw::Potential)
-        u += 0.5 * k * o.volume * o.volume;
+        u += k * o.volume * (settings_.offset - settings_.normal.dot(o.centroid));  // k psi
       else if (o.cross_section > 0)
         u += k * o.volume * o.volume / (2 * o.cross_section);
     });

@@ -2,10 +2,12 @@
 // Contact with a rigid half-space (the ground) by the overlap-volume penalty,
 // specialised to a plane: V is the volume of an element below the plane
 // (halfspace_overlap.hpp) and the contact law (contact_law.hpp) acts on it. Potential
-// law (the default): energy k V^2 / 2, node forces -(k V + c Vdot) dV/dx_i with the
-// exact gradient (halfSpaceGradient). Paper law (docs/contact.md): force k V along the
-// plane normal at the centroid of that volume; summed over a body this is k times the
-// body's volume below the plane, so it does not depend on the tessellation.
+// law (the default): the hydrostatic energy k psi, psi = the integral of the depth over
+// V (halfSpacePotential), node forces -k dpsi/dx_i (the pressure k d on the element's
+// submerged faces) and the damping along dV. Paper law (docs/contact.md): force k V
+// along the plane normal at the centroid of that volume. Under both, the sum over a
+// body is k times the body's volume below the plane, so it does not depend on the
+// tessellation.
 // Friction (optional): penalty Coulomb at the centroid, see collide/friction.hpp.
 #include <algorithm>
 #include <map>
@@ -20,10 +22,9 @@ struct GroundSettings {
   sim::Vec3 normal = sim::Vec3::UnitZ();  // unit, pointing out of the ground
   double offset = 0;                      // the surface is normal.x = offset, m
   ContactLaw law = ContactLaw::Potential;  // contact_law.hpp
-  // Penalty stiffness k: paper law N/m^3 (pressure per metre of penetration), potential
-  // law N/m^5. 0: automatic, (lambda + 2 mu) / h per body, h its mean smallest element
-  // altitude, so a penetration of one element height costs a strain-of-one pressure
-  // (divided by the mean face area for the potential law, automaticPotentialStiffness).
+  // Penalty stiffness k, N/m^3 (pressure per metre of penetration) under both laws.
+  // 0: automatic, (lambda + 2 mu) / h per body, h its mean smallest element altitude,
+  // so a penetration of one element height costs a strain-of-one pressure.
   double stiffness = 0;
   // Normal damping as a fraction of the body's acoustic impedance rho c: a pressure
   // -damping * rho c v_n on the contact patch. At 1 it absorbs a normally incident
@@ -47,7 +48,7 @@ public:
                             const sim::NodeForces& dv, sim::NodeForces& df) override;
   double omegaSqBound(const sim::Body& body) const override;
   double dampingRateBound(const sim::Body& body) const override;
-  // Potential law: k V^2 / 2 per element. Paper law, approximate: k V^2 / (2 A) per
+  // Potential law: k psi per element (exact). Paper law, approximate: k V^2 / (2 A) per
   // element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
   // Remembers the step for the friction's stick limit.

@@ -12,14 +12,19 @@
 # - the step is fixed at 5e-7 s: the automatic one follows the smallest element the
 #   remeshing makes and fell to 1.7e-7 s within 6 ms (at toughness 300);
 # - snapping scaled to the mesh (snap_distance 8 mm, paper 5 mm; snap_angle 0.3 rad,
-#   paper 0.1; min_volume_fraction 0.3), fragment-fragment contact off (self: never):
-#   with it the run stopped for runaway energy at 0.9 ms, at this step and at 3.9e-7 s.
+#   paper 0.1; min_volume_fraction 0.3).
+# Fragment-fragment contact is on (contact.self: auto) under the potential contact law
+# (docs/contact.md); with the paper's k V law it stopped for runaway energy at 0.9 ms,
+# at this step and at 3.9e-7 s, and the scene had to turn it off (self: never).
 # Not the paper's stiffness: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
 # glass) the slab bends visibly before the weight punches through.
-# Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1620 -> 2433
-# elements, 574 -> 1995 nodes, 80,000 steps; crushed under the weight, radial cracks
-# across the rest: 150 fragments, 6 over 1% of the slab (the largest 41%), smaller near
-# the impact (bench/scene_checks.py); 39 s with --no-render, 49 s rendered.
+# Measured (2026-12-18, fracture run scenes/glass_slab.yaml --no-render, nice, 2 cores
+# at load 13 to 20): 1620 -> 2350 elements, 574 -> 1885 nodes, 80,000 steps, ran to the
+# end; 83 fragments at 5 ms, 122 from 20 ms on, 15 over 1% of the slab (the largest
+# 16.5%, 14.7%, 8.4%), smaller near the impact; total energy 355.4 -> 154.5 J, falling
+# at every frame (bench/scene_checks.py: 3 of 3 pass); 20 min wall time under that load.
+# Before, with fragment contact off: 150 fragments, 6 over 1% (the largest 41%), 39 s
+# with --no-render at load 3 to 4 (pieces then passed through each other).
 name: glass_slab
 duration: 0.04
 frame_rate: 800
@@ -38,7 +43,6 @@ fracture:
   snap_distance: 0.008
   snap_angle: 0.3
   min_volume_fraction: 0.3
-contact: {self: never}
 bodies:
   - name: slab
     shape: {type: box, size: [0.4, 0.4, 0.03]}

@@ -4,10 +4,7 @@
 # peak force 4/3 E* sqrt(R) delta^(3/2) = 313 N, contact time 2.9432 delta / v = 6.15 ms.
 # The contact time is 7 times the sphere's wave transit 2R/c, so the quasi-static
 # Hertz picture holds to a few percent. The plane is a penalty (no damping here):
-# its compliance adds to the sphere's, so a stiff plane is asked for. contact.law: paper
-# (force k V): under the potential law (k V^2 / 2 per element, docs/contact.md) an
-# element barely through the plane pushes far less (V grows as the cube of its depth),
-# the plane is softer and the contact time came out 9.0% long (5% allowed).
+# its compliance adds to the sphere's, so a stiff plane is asked for.
 name: hertz_sphere
 duration: 0.02
 gravity: [0, 0, 0]
@@ -24,7 +21,6 @@ bodies:
     material: rubber
     position: [0, 0, 0.0505]   # 0.5 mm above the plane
     velocity: [0, 0, -1]
-contact: {law: paper}
 obstacles:
   - type: plane
     point: [0, 0, 0]

@@ -236,6 +236,35 @@ TEST(ContactLaw, HalfSpaceGradientMatchesFiniteDifferences) {
   EXPECT_LT(worst, kTolerance);
 }
 
+TEST(ContactLaw, HydrostaticPotentialGradientMatchesFiniteDifferences) {
+  // psi = integral of the depth over T n H (contact_law.hpp): its gradient against the
+  // five-point stencil (psi is a piecewise quartic of each coordinate, so the stencil,
+  // exact for quartics, again has no truncation error between vertex crossings), and
+  // sum_i dpsi/dx_i = -V n (the pressure's resultant, Archimedes).
+  Random r(1407);
+  double worst = 0;
+  int cases = 0;
+  while (cases < 1000) {
+    const Tet t = testing::randomTet(r, Vec3::Zero(), 1.0);
+    const Vec3 n = r.rotation().col(0);
+    const double offset = r.uniform(-0.8, 0.8);
+    const auto psi = [&](const Tet& x, const Tet&) { return halfSpacePotential(x, n, offset).psi; };
+    const double volume = halfSpaceOverlap(t, n, offset).volume;
+    if (!(volume > kSmallestOverlap * std::pow(boxExtent(t), 3))) continue;
+    ++cases;
+    const HalfSpacePotential p = halfSpacePotential(t, n, offset);
+    const auto fd = finiteDifference(psi, t, t, stepFor(1.0) * boxExtent(t));
+    Vec3 sum = Vec3::Zero();
+    for (int i = 0; i < 4; ++i) {
+      worst = std::max(worst, (fd[i] - p.gradient.gradient[i]).norm() / scaleOf(p.gradient, 4));
+      sum += p.gradient.gradient[i];
+    }
+    EXPECT_NEAR((sum + volume * n).norm(), 0.0, 1e-12 * std::pow(boxExtent(t), 3));
+  }
+  std::printf("hydrostatic half-space: worst relative error dpsi %.2e\n", worst);
+  EXPECT_LT(worst, kTolerance);
+}
+
 TEST(ContactLaw, PotentialDampingNeverAddsEnergyAndConservesMomentum) {
   // The damped force's power on random overlaps and velocities is at most the elastic
   // force's (the damping part never does positive work), and the eight node forces sum

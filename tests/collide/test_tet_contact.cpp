@@ -135,7 +135,6 @@ TEST(GroundContact, StaticPressForceIsTessellationIndependent) {
   const sim::Material mat = test::testMaterial();
   GroundSettings g;
   g.stiffness = k;
-  g.law = ContactLaw::Paper;  // k V is tessellation independent; k V^2 / 2 is not (docs/contact.md)
   double forces[2];
   const int meshes[2][3] = {{2, 2, 2}, {5, 3, 4}};
   for (int i = 0; i < 2; ++i) {
@@ -170,8 +169,7 @@ TEST(GroundContact, RestingBlockSinksTheSameForTwoMeshings) {
                                  Vec3(0, 0, 0.001)));
     GroundSettings g;
     g.stiffness = k;
-    g.law = ContactLaw::Paper;  // k V is tessellation independent; k V^2 / 2 is not (docs/contact.md)
-    g.damping = 1.0;
+      g.damping = 1.0;
     w.externalForces.push_back(std::make_unique<GroundContact>(g));
     w.initialize();
     w.advanceTo(0.25);
@@ -303,7 +301,6 @@ TEST(GroundContact, FrictionStopsASlidingBlockAtTheCoulombDistance) {
     // Resting at its sink depth m g / (k A) already, so it starts sliding, not bouncing.
     GroundSettings s;
     s.stiffness = 1e8;
-    s.law = ContactLaw::Paper;  // the sink depth m g / (k A) below is the paper law's
     s.damping = 1.0;
     s.friction = friction;
     const double sink = 1.0 * g / (s.stiffness * 0.01);
