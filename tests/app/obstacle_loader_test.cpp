@@ -78,6 +78,7 @@ contact:
   margin: 0.001
   self: always
   method: node_penetration
+  law: paper
 )"));
   ASSERT_EQ(s.obstacles.size(), 4u);
   const auto& plane = s.obstacles[0];
@@ -101,6 +102,7 @@ contact:
   EXPECT_EQ(s.contact.settings.margin, 0.001);
   EXPECT_EQ(s.contact.settings.self, collide::TetContactSettings::Self::All);
   EXPECT_EQ(s.contact.settings.method, collide::TetContactSettings::Method::NodePenetration);
+  EXPECT_EQ(s.contact.settings.law, collide::ContactLaw::Paper);
 }
 
 TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
@@ -124,6 +126,7 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
       {"negative_radius", "obstacles:\n  - type: sphere\n    radius: -1\n    position: [0, 0, 0]\n",
        ":11:13: obstacles[0].radius must be > 0, got -1"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
+      {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method self stiffness"},
   };
   for (const Case& c : cases) {
