@@ -15,7 +15,7 @@
 //      f_i = -max(0, k V + c Vdot) dV/dx_i,   c = z / a,
 //    a = |sum over A's nodes of dV/dx_i| (the patch area projected on the contact normal)
 //    and z the damping impedance, so the damping pressure is z v_n as in the paper's law.
-//    Its power, -(p - k V) Vdot with p - k V between 0 and c Vdot, is never positive,
+//    Its power, -(p - k V) Vdot with p - k V between -k V and c Vdot (the sign of Vdot), is never positive,
 //    pair by pair. c is capped at 0.5 / (h sum_i |dV/dx_i|^2 / m_i): one step removes at
 //    most half of Vdot and never reverses it, so the damping needs no room in the stable
 //    step (dampingRateBound is 0 for this law).
