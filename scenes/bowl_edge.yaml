@@ -27,6 +27,13 @@
 #  - total energy 8.91 -> 2.84 J; it rose once, by 0.33 J (kinetic +0.44 J), between
 #    40 and 45 ms while fragments separated (14 -> 15), then fell again; no stability stop.
 #  - wall time 48 s with --no-render, 44 s rendered (20 frames, 640x360, 4 spp).
+# Under the potential contact law (docs/contact.md, 2026-12-18, load 13 to 20): at a
+# fixed 5e-7 s (a copy of this scene with integrator.time_step: 5.0e-7, --no-render) it
+# runs to its end: 200,000 steps, 1916 -> 2127 elements, 10 fragments (8 over 1%), energy
+# 8.91 -> 2.09 J falling at every frame (bench/scene_checks.py 2 of 2). (With k V^2 / 2 on the ground it
+# stopped at 16.8 ms, and at 18.0 ms with self: never, for an inverted element; the
+# automatic-step run below was not repeated under the new law.)
+# The paragraphs below are the paper law's (contact.law: paper).
 # Fragment-fragment contact (contact.self: auto, the default) is the likely source of the
 # 0.33 J rise, and is fragile here: with the step fixed at 5e-7 s (less than half this
 # run's) the run stops at t = 0.01035 s, just after the first 49 splits: "runaway energy:

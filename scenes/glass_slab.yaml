@@ -19,10 +19,14 @@
 # Not the paper's stiffness: with Table 1's moduli (E = 2.6e8 Pa, 270x softer than real
 # glass) the slab bends visibly before the weight punches through.
 # Measured (2026-12-18, fracture run scenes/glass_slab.yaml --no-render, nice, 2 cores
-# at load 13 to 20): 1620 -> 2350 elements, 574 -> 1885 nodes, 80,000 steps, ran to the
+# at load 13 to 20), with commit f67cf86 (the ground then on k V^2 / 2 per element, not
+# today's hydrostatic potential): 1620 -> 2350 elements, 574 -> 1885 nodes, 80,000 steps, ran to the
 # end; 83 fragments at 5 ms, 122 from 20 ms on, 15 over 1% of the slab (the largest
 # 16.5%, 14.7%, 8.4%), smaller near the impact; total energy 355.4 -> 154.5 J, falling
 # at every frame (bench/scene_checks.py: 3 of 3 pass); 20 min wall time under that load.
+# With the ground's hydrostatic potential (commit 3d76120 on) the same run stopped at
+# 18.1 ms: element 2336 of the slab inverted (det F = -8.9e-4), 121 fragments, energy
+# falling every frame until then. Not yet resolved (README, Known limits).
 # Before, with fragment contact off: 150 fragments, 6 over 1% (the largest 41%), 39 s
 # with --no-render at load 3 to 4 (pieces then passed through each other).
 name: glass_slab
