@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "collide/contact_bounds.hpp"
-#include "collide/friction.hpp"
 #include "collide/halfspace_overlap.hpp"
 
 namespace fracture::collide {
@@ -36,7 +35,7 @@ void forEachPenetrating(const Body& body, const GroundSettings& s, Fn fn) {
 double GroundContact::stiffnessFor(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
   if (auto it = stiffness_.find(&body); it != stiffness_.end()) return it->second;
-  return stiffness_[&body] = automaticStiffness(body);
+  return stiffness_[&body] = automaticStiffness(body);  // N/m^3 under both laws
 }
 
 void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeForces& force) {
@@ -44,16 +43,14 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
   // the same sums for any thread count.
   struct Push {
     std::size_t element;
-    Eigen::Vector4d w;
-    Vec3 f;
+    std::array<Vec3, 8> f;
   };
   constexpr std::size_t kChunk = 1024;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   const GroundSettings& s = settings_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
-    const double k = stiffnessFor(body);
-    const double z = s.damping * impedance(body);
+    const ContactLawSettings law{s.law, stiffnessFor(body), s.damping * impedance(body), friction};
     const sim::TetMesh& m = body.mesh;
     const std::size_t chunks = (m.elementCount() + kChunk - 1) / kChunk;
     std::vector<std::vector<Push>> found(chunks);
@@ -67,34 +64,40 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
         const Tet x = worldCorners(m, e);
         const TetHalfSpaceOverlap o = halfSpaceOverlap(x, s.normal, s.offset);
         if (!(o.volume > 0)) continue;
-        // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
-        // node forces have the applied force's net force and moment.
-        const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
-        Vec3 vc = Vec3::Zero();
-        double inverseMass = 0;
-        for (int i = 0; i < 4; ++i) {
-          vc += w[i] * m.velocity[t[i]];
-          if (!m.fixed[t[i]]) inverseMass += w[i] * w[i] / m.mass[t[i]];
+        ContactPatch patch;
+        patch.count = 4;
+        patch.volume = o.volume;
+        if (s.law == ContactLaw::Potential) {
+          patch.dV = halfSpaceGradient(x, s.normal, s.offset);
+          patch.hydrostatic = true;
+          patch.pressure = halfSpacePotential(x, s.normal, s.offset);
         }
-        const double vn = s.normal.dot(vc);
-        const double fn = std::max(0.0, k * o.volume - z * o.cross_section * vn);  // never pulls
-        Vec3 f = fn * s.normal;
-        if (friction.coefficient > 0) f += frictionForce(friction, fn, vc - vn * s.normal, inverseMass, lastStep_);
-        found[c].push_back({e, w, f});
+        patch.normal = s.normal;
+        patch.area = o.cross_section;
+        // Barycentric weights of the centroid: sum w = 1 and sum w x_i = c, so the
+        // friction's node forces have its net force and moment.
+        const Eigen::Vector4d w = barycentricCoordinates(x, o.centroid);
+        for (int i = 0; i < 4; ++i) {
+          patch.weight[i] = w[i];
+          patch.velocity[i] = m.velocity[t[i]];
+          patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
+        }
+        found[c].push_back({e, contactResponse(law, patch, lastStep_).force});
       }
     });
     for (const auto& chunk : found)
       for (const Push& p : chunk) {
         const sim::Tet& t = m.elements[p.element];
-        for (int i = 0; i < 4; ++i) force[b][t[i]] += p.w[i] * p.f;
+        for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
       }
   }
 }
 
 void GroundContact::addForceDifferential(std::span<const Body> bodies, double, const sim::NodeForces& dx,
                                          const sim::NodeForces&, sim::NodeForces& df) {
-  // dF = k A (n . dc) n with dc the centroid's motion; damping's and friction's
-  // derivatives omitted.
+  // dF = k A (n . dc) n with dc the centroid's motion: the paper law's, and the leading
+  // part of the hydrostatic potential's (its force k V n moves with V); damping's and
+  // friction's derivatives omitted.
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double k = stiffnessFor(bodies[b]);
     const sim::TetMesh& m = bodies[b].mesh;
@@ -110,12 +113,18 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
 }
 
 double GroundContact::omegaSqBound(const Body& body) const {
+  // Potential law: the hydrostatic force's derivative is the pressure gradient k over
+  // the section (the paper's term, below) plus the change of the submerged faces' area
+  // times k d, smaller by the depth over the element size: the margin for it.
+  if (settings_.law == ContactLaw::Potential)
+    return kPotentialHessianMargin * stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
   // Per element, the penalty adds stiffness at most k A_section w w^T: see
   // maxSectionPerNodeMass.
   return stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
 }
 
 double GroundContact::dampingRateBound(const Body& body) const {
+  if (settings_.law == ContactLaw::Potential) return 0;  // capped per element: contact_law.hpp
   // c / m <= damping rho c S (maxSectionPerNodeMass)
   return settings_.damping * impedance(body) * maxSectionPerNodeMass(body.mesh);
 }
@@ -125,7 +134,10 @@ double GroundContact::potentialEnergy(std::span<const Body> bodies) const {
   for (const Body& body : bodies) {
     const double k = stiffnessFor(body);
     forEachPenetrating(body, settings_, [&](std::size_t, const Tet&, const TetHalfSpaceOverlap& o) {
-      if (o.cross_section > 0) u += k * o.volume * o.volume / (2 * o.cross_section);
+      if (settings_.law == ContactLaw::Potential)
+        u += k * o.volume * (settings_.offset - settings_.normal.dot(o.centroid));  // k psi
+      else if (o.cross_section > 0)
+        u += k * o.volume * o.volume / (2 * o.cross_section);
     });
   }
   return u;

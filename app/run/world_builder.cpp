@@ -39,11 +39,15 @@ sim::Body placedBody(const Scene& scene, const BodySpec& spec, RawTetMesh raw, s
 void addContacts(const Scene& scene, bool breakable, sim::World& world, WorldParts& parts) {
   for (const ObstacleSpec& o : scene.obstacles) {
     if (o.type == ObstacleSpec::Type::Plane) {
-      auto ground = std::make_unique<collide::GroundContact>(o.ground);
+      collide::GroundSettings settings = o.ground;
+      settings.law = scene.contact.settings.law;  // contact.law applies to every contact
+      auto ground = std::make_unique<collide::GroundContact>(settings);
       parts.grounds.push_back(ground.get());
       world.externalForces.push_back(std::move(ground));
     } else {
-      auto rigid = std::make_unique<collide::RigidContact>(rigidObstacleSettings(o, scene.gravity));
+      collide::RigidObstacleSettings settings = rigidObstacleSettings(o, scene.gravity);
+      settings.law = scene.contact.settings.law;
+      auto rigid = std::make_unique<collide::RigidContact>(settings);
       parts.obstacles.push_back(rigid.get());
       world.externalForces.push_back(std::move(rigid));
     }
