@@ -7,7 +7,13 @@
 # With a hundredth of the viscosity the clay is springy: the bowl and its pieces bounce
 # about 0.2 m (a floor damping of 1.0 instead of 0.5 bounced bowl_3 about as high and
 # still broke it in 3 pieces over 1%), so the camera is wide.
-# Measured (fracture run --no-render, 2 cores at load 4 to 7, 2026-12-15): it breaks
+# Measured under the potential contact law, the default since 2026-12-18 (fracture run
+# scenes/bowl_3.yaml, rendered, 32 s at load 2): it breaks in two (43% and 57% of the
+# bowl) and two chips fly off: 4 fragments; 2029 elements at the end; 40,269 steps (the
+# step is 3.7e-6 s: the contact damping no longer bounds it); total energy falls every
+# frame (5.49 J at the start, 3.64 J at 0.03 s, 3.25 J at 0.15 s) while the halves
+# still bounce.
+# Under the paper's contact law (2026-12-15, --no-render, load 4 to 7): it broke
 # into three large pieces (40%, 36%, 24%) and a chip: 4 fragments; 1916 -> 2028
 # elements; 87,915 steps, 20 s.
 # Across the four (bench/scene_checks.py): fragments 1, 3, 4, 74 and pieces over 1%
