@@ -25,6 +25,20 @@ sim::Material elastic() {
   return m;
 }
 
+// Ground and body-body contact under `law` without damping (frictionless by default),
+// then the world initialised: the runs below must conserve energy.
+void addUndampedContact(sim::World& w, ContactLaw law) {
+  GroundSettings g;
+  g.law = law;
+  g.damping = 0;
+  w.externalForces.push_back(std::make_unique<GroundContact>(g));
+  TetContactSettings c;
+  c.law = law;
+  c.damping = 0;
+  w.externalForces.push_back(std::make_unique<TetContact>(c));
+  w.initialize();
+}
+
 // Block B (2x2x2 cubes, 5 cm) resting on the ground, block A dropped onto it from 2 cm
 // above, a little off centre and turning: both bounce on each other and B on the ground
 // for the whole run.
@@ -35,15 +49,7 @@ sim::World stackedBlocks(ContactLaw law) {
   w.bodies.push_back(blockBody("b", 2, 2, 2, size, elastic(), Vec3(0, 0, 1e-4)));
   w.bodies.push_back(blockBody("a", 2, 2, 2, size, elastic(), Vec3(0.01, 0.005, 0.07), Vec3(0, 0, -0.5),
                                Eigen::AngleAxisd(0.2, Vec3(1, 1, 0).normalized()).toRotationMatrix()));
-  GroundSettings g;
-  g.law = law;
-  g.damping = 0;
-  w.externalForces.push_back(std::make_unique<GroundContact>(g));
-  TetContactSettings c;
-  c.law = law;
-  c.damping = 0;
-  w.externalForces.push_back(std::make_unique<TetContact>(c));
-  w.initialize();
+  addUndampedContact(w, law);
   return w;
 }
 
@@ -74,15 +80,7 @@ sim::World cutBlock(ContactLaw law) {
   sim::World w;
   w.gravity = Vec3(0, 0, -9.81);
   w.bodies.push_back(std::move(body));
-  GroundSettings g;
-  g.law = law;
-  g.damping = 0;
-  w.externalForces.push_back(std::make_unique<GroundContact>(g));
-  TetContactSettings c;
-  c.law = law;
-  c.damping = 0;
-  w.externalForces.push_back(std::make_unique<TetContact>(c));
-  w.initialize();
+  addUndampedContact(w, law);
   return w;
 }
 
