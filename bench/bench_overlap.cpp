@@ -11,8 +11,8 @@
 
 #include "collide/halfspace_overlap.hpp"
 #include "collide/node_penetration.hpp"
+#include "collide/contact_law.hpp"
 #include "collide/overlap_volume.hpp"
-#include "collide/penalty_distribution.hpp"
 
 namespace {
 
@@ -73,15 +73,20 @@ BENCHMARK(BM_OverlapVolume_Overlapping);
 BENCHMARK(BM_OverlapVolume_SeparatedByFacePlane);
 BENCHMARK(BM_OverlapVolume_DisjointBoxes);
 
-// Overlap plus the penalty and its distribution to the eight nodes: the whole per-pair
-// narrow-phase cost.
+// Overlap plus the contact law on the eight nodes (the potential law's exact gradient, as
+// the run computes it): the whole per-pair narrow-phase cost.
 void BM_OverlapPenalty_Overlapping(benchmark::State& state) {
   const auto pairs = makePairs(Kind::Overlapping);
+  fracture::collide::ContactLawSettings law;
+  law.stiffness = 1e9;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = pairs[i++ & (kPairs - 1)];
-    const auto o = fracture::collide::overlapVolume(a, b);
-    benchmark::DoNotOptimize(fracture::collide::overlapPenalty(a, b, o, 1e9));
+    const fracture::collide::TetIntersection inter = fracture::collide::intersectTets(a, b);
+    fracture::collide::ContactPatch patch;
+    patch.volume = fracture::collide::overlapMoments(inter, a, b).volume;
+    patch.dV = fracture::collide::overlapGradient(inter, a, b);
+    benchmark::DoNotOptimize(fracture::collide::contactResponse(law, patch, 1e-6));
   }
   state.SetItemsProcessed(state.iterations());
 }

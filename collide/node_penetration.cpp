@@ -35,18 +35,4 @@ NodePenetration nodePenetration(const Eigen::Vector3d& point, const Tet& tet, un
   return result;
 }
 
-NodePenalty nodePenalty(const NodePenetration& penetration, double stiffness, double damping,
-                        const Eigen::Vector3d& node_velocity, const TetNodeVectors& tet_velocity) {
-  NodePenalty penalty;
-  if (!penetration.inside || penetration.face < 0) return penalty;
-  const Eigen::Vector4d& w = penetration.weights;
-  const Eigen::Vector3d v_tet =
-      w[0] * tet_velocity[0] + w[1] * tet_velocity[1] + w[2] * tet_velocity[2] + w[3] * tet_velocity[3];
-  const double v_n = (node_velocity - v_tet).dot(penetration.normal);
-  const double magnitude = std::max(0.0, stiffness * penetration.depth - damping * v_n);
-  penalty.on_node = magnitude * penetration.normal;
-  for (int i = 0; i < 4; ++i) penalty.on_tet[i] = -w[i] * penalty.on_node;
-  return penalty;
-}
-
 }  // namespace fracture::collide

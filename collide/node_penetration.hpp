@@ -24,19 +24,7 @@ struct NodePenetration {
 NodePenetration nodePenetration(const Eigen::Vector3d& point, const Tet& tet,
                                 unsigned face_mask = 0b1111u);
 
-/// Penalty force on the node and the reaction on the tet's nodes.
-struct NodePenalty {
-  Eigen::Vector3d on_node = Eigen::Vector3d::Zero();  ///< N, along the face normal: pushes the node out
-  TetNodeVectors on_tet = zeroNodeVectors();                           ///< N, node-indexed as the tet
-};
-
-/// on_node = max(0, stiffness depth - damping v_n) normal, with stiffness in N/m, damping
-/// in N s/m and v_n = (v_node - v_tet(point)).normal the normal relative velocity
-/// (negative while the node moves deeper; v_tet interpolated barycentrically). The tet's
-/// node i gets -w_i on_node: sum_i w_i = 1 gives net force -on_node, and sum_i w_i p_i =
-/// point gives net moment -(point - o) x on_node about any o, the negation of the node's.
-NodePenalty nodePenalty(const NodePenetration& penetration, double stiffness, double damping = 0.0,
-                        const Eigen::Vector3d& node_velocity = Eigen::Vector3d::Zero(),
-                        const TetNodeVectors& tet_velocity = zeroNodeVectors());
+// The force of a node contact is the contact law's nodePressure (collide/contact_law.hpp);
+// the tet's nodes take -weights[i] times it (collide/tet_node_contact.cpp).
 
 }  // namespace fracture::collide

@@ -6,7 +6,6 @@
 #include "collide/contact_bounds.hpp"
 #include "collide/contact_law.hpp"
 #include "collide/overlap_volume.hpp"
-#include "collide/penalty_distribution.hpp"
 
 namespace fracture::collide {
 

@@ -9,7 +9,6 @@
 #include "collide/contact_bounds.hpp"
 #include "collide/friction.hpp"
 #include "collide/overlap_volume.hpp"
-#include "collide/penalty_distribution.hpp"
 #include "sim/fragments.hpp"
 
 namespace fracture::collide {

@@ -1,6 +1,8 @@
 // Tests of the node-penetration criterion (collide/node_penetration.hpp).
 #include "collide/node_penetration.hpp"
 
+#include "collide/contact_law.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,19 +46,21 @@ TEST(NodePenetration, OutsideAndBoundaryPointsDoNotPenetrate) {
     const NodePenetration p = nodePenetration(x, unitRightTet());
     EXPECT_FALSE(p.inside);
     EXPECT_EQ(p.depth, 0.0);
-    const NodePenalty f = nodePenalty(p, 1e6);
-    EXPECT_EQ(f.on_node.norm(), 0.0);
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(f.on_tet[i].norm(), 0.0);  // zeroed, not left uninitialized
+    EXPECT_EQ(p.face, -1);  // no face to push through: the node contact skips it
   }
 }
 
 // Random tets and interior points: inside agrees with the naive determinant test, depth
 // equals the smallest of the four plane distances computed here independently, and the
-// reaction on the tet's nodes has net force and moment (about any point) equal to the
-// negation of the node's. Tolerances: 1e-12 relative to the force and force x arm, the
-// same barycentric rounding argument as in PenaltyDistribution.
+// weights are the point's barycentric coordinates (sum w_i = 1, sum w_i p_i = x), which
+// is what lets the node contact (collide/tet_node_contact.cpp) give the tet's nodes
+// -w_i f, the negation of the node's force and of its moment about any point. The
+// pressure law itself (nodePressure, the function the run calls) pushes with area k d.
+// Tolerances: 1e-12 relative to the force and force x arm, barycentric rounding.
 TEST(NodePenetration, ReactionNegatesForceAndMoment) {
   Random random(12);
+  ContactLawSettings law;
+  law.stiffness = 2e7;
   for (int trial = 0; trial < 200; ++trial) {
     const Tet t = randomTet(random, random.point(5.0), 1.0);
     const Vector3d x = random.pointIn(t);
@@ -69,32 +73,42 @@ TEST(NodePenetration, ReactionNegatesForceAndMoment) {
       nearest = std::min(nearest, std::abs(n.dot(x - a)));
     }
     EXPECT_NEAR(p.depth, nearest, 1e-13);  // O(1) distances from 5 m-away data: ~5e-16 x 50 margin
-    const NodePenalty f = nodePenalty(p, 2e7);
-    const double mag = f.on_node.norm();
-    EXPECT_NEAR(mag, 2e7 * p.depth, 1e-12 * mag);
+    const double area = 0.01;
+    const Vector3d on_node = nodePressure(law, p.depth, area, p.normal, Vector3d::Zero(), 1.0, 1e-6).force[0];
+    const double mag = on_node.norm();
+    EXPECT_NEAR(mag, 2e7 * p.depth * area, 1e-12 * mag);
     Vector3d net = Vector3d::Zero(), moment = Vector3d::Zero();
     const Vector3d o = random.point(10.0);
     for (int i = 0; i < 4; ++i) {
-      net += f.on_tet[i];
-      moment += (t[i] - o).cross(f.on_tet[i]);
+      net -= p.weights[i] * on_node;
+      moment += (t[i] - o).cross(-p.weights[i] * on_node);
     }
     const double arm = (x - o).norm() + 2.0;
-    EXPECT_NEAR((net + f.on_node).norm(), 0.0, 1e-12 * mag);
-    EXPECT_NEAR((moment + (x - o).cross(f.on_node)).norm(), 0.0, 1e-12 * mag * arm);
+    EXPECT_NEAR((net + on_node).norm(), 0.0, 1e-12 * mag);
+    EXPECT_NEAR((moment + (x - o).cross(on_node)).norm(), 0.0, 1e-12 * mag * arm);
   }
 }
 
-// Damping on the node: moving deeper at 1 m/s through the x = 0 face (v_n = -1 along the
-// normal -e_x) adds c x 1; moving out fast enough clamps the force at zero.
+// Damping on the node (nodePressure under the paper's law: no cap): moving deeper at
+// 1 m/s through the x = 0 face (v_n = -1 along the normal -e_x) adds area z x 1; moving
+// out fast enough clamps the force at zero. The potential law caps z at
+// 0.5 / (h area / m).
 TEST(NodePenetration, DampingOpposesNormalMotion) {
   const NodePenetration p = nodePenetration(Vector3d(0.1, 0.2, 0.3), unitRightTet());
-  const TetNodeVectors rest{Vector3d::Zero(), Vector3d::Zero(), Vector3d::Zero(), Vector3d::Zero()};
-  // 1e3 x 0.1 + 50 x 1 = 150 N from exact-ish inputs: 1e-12 absolute.
-  EXPECT_NEAR(nodePenalty(p, 1e3, 50.0, Vector3d(1, 0, 0), rest).on_node.x(), -150.0, 1e-12);
-  EXPECT_EQ(nodePenalty(p, 1e3, 500.0, Vector3d(-1, 0, 0), rest).on_node.norm(), 0.0);
-  // The same relative velocity from the tet moving instead.
-  const Vector3d back(-1, 0, 0);
-  EXPECT_NEAR(nodePenalty(p, 1e3, 50.0, Vector3d::Zero(), {back, back, back, back}).on_node.x(), -150.0, 1e-12);
+  ContactLawSettings law;
+  law.law = ContactLaw::Paper;
+  law.stiffness = 1e3;
+  law.impedance = 50.0;
+  const double area = 2.0;
+  // area (1e3 x 0.1 + 50 x 1) = 300 N from exact-ish inputs: 1e-12 absolute.
+  EXPECT_NEAR(nodePressure(law, p.depth, area, p.normal, Vector3d(1, 0, 0), 1.0, 1e-6).force[0].x(), -300.0, 1e-12);
+  law.impedance = 500.0;
+  EXPECT_EQ(nodePressure(law, p.depth, area, p.normal, Vector3d(-1, 0, 0), 1.0, 1e-6).force[0].norm(), 0.0);
+  // Potential law: z = min(50, 0.5 / (h area / m)) = 0.5 / (0.1 x 2 x 1) = 2.5 at h = 0.1 s.
+  law.law = ContactLaw::Potential;
+  law.impedance = 50.0;
+  EXPECT_NEAR(nodePressure(law, p.depth, area, p.normal, Vector3d(1, 0, 0), 1.0, 0.1).force[0].x(),
+              -area * (1e3 * 0.1 + 2.5), 1e-12);
 }
 
 }  // namespace
