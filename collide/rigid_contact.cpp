@@ -269,6 +269,16 @@ double rigidShare(const RigidObstacleSettings& s, double perArea) {
   if (s.motion.type != RigidMotion::Type::Dynamic || !(s.motion.mass > 0)) return 0.0;
   return perArea * 0.5 * s.shape.surfaceArea() / s.motion.mass;
 }
+
+// The largest surface area per mass of a boundary node, m^2/kg: a sphere or mesh contact
+// presses each node on its own over its area A_i (nodePressure).
+double maxNodeAreaPerMass(const sim::TetMesh& mesh) {
+  const MeshBoundary bd = meshBoundary(mesh);
+  double best = 0;
+  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
+    if (mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / mesh.mass[bd.nodes[i]]);
+  return best;
+}
 }  // namespace
 
 double RigidContact::omegaSqBound(const Body& body) const {
@@ -282,12 +292,7 @@ double RigidContact::omegaSqBound(const Body& body) const {
   const double own = rigidShare(settings_, k);
   if (settings_.shape.type == RigidShape::Type::Box)
     return own + k * maxSectionPerNodeMass(body.mesh);
-  // Sphere and mesh: a node alone on a spring k A_i.
-  const MeshBoundary bd = meshBoundary(body.mesh);
-  double best = 0;
-  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
-    if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
-  return own + k * best;
+  return own + k * maxNodeAreaPerMass(body.mesh);  // sphere and mesh: a node alone on a spring k A_i
 }
 
 double RigidContact::dampingRateBound(const Body& body) const {
@@ -298,11 +303,7 @@ double RigidContact::dampingRateBound(const Body& body) const {
   if (settings_.law == ContactLaw::Potential) return own;
   if (settings_.shape.type == RigidShape::Type::Box)
     return own + z * maxSectionPerNodeMass(body.mesh);
-  const MeshBoundary bd = meshBoundary(body.mesh);
-  double best = 0;
-  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
-    if (body.mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / body.mesh.mass[bd.nodes[i]]);
-  return own + z * best;
+  return own + z * maxNodeAreaPerMass(body.mesh);
 }
 
 }  // namespace fracture::collide

@@ -332,9 +332,7 @@ class EmbreeRenderer final : public Renderer {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     stats_ = {};
-    const RenderGeometry geometry = buildRenderGeometry(meshes, settings);
-    const Camera camera = resolveCamera(settings, geometry.bounds);
-    const ResolvedLighting lighting = resolveLighting(settings, geometry.bounds);
+    const auto [geometry, camera, lighting] = prepareFrame(meshes, settings);
     std::vector<uint32_t> triangleOf[2];
     for (size_t t = 0; t < geometry.triangles.size(); ++t)
       triangleOf[geometry.materials[geometry.materialSlot[t]].glassLike ? kGlassGeometry : kOpaqueGeometry]

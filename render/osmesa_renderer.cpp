@@ -131,9 +131,7 @@ class OsMesaRenderer final : public Renderer {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     stats_ = {};
-    const RenderGeometry geometry = buildRenderGeometry(meshes, settings);
-    const Camera camera = resolveCamera(settings, geometry.bounds);
-    const ResolvedLighting lighting = resolveLighting(settings, geometry.bounds);
+    const auto [geometry, camera, lighting] = prepareFrame(meshes, settings);
     makeCurrent(settings.width, settings.height);
     if (!glReady_) initGl();
     const int samples = settings.samplesPerPixel > 1 ? 4 : 1;

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fracture::render {
 
@@ -67,6 +68,12 @@ RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const Re
     }
   }
   return geometry;
+}
+
+PreparedFrame prepareFrame(std::span<const SurfaceMesh> meshes, const RenderSettings& settings) {
+  RenderGeometry geometry = buildRenderGeometry(meshes, settings);
+  const Bounds bounds = geometry.bounds;
+  return {std::move(geometry), resolveCamera(settings, bounds), resolveLighting(settings, bounds)};
 }
 
 }  // namespace fracture::render

@@ -2,6 +2,8 @@
 // The meshes of one frame, validated and flattened into a single triangle list that
 // both backends draw: materials resolved per triangle, shading normals per corner.
 
+#include "render/camera.hpp"
+#include "render/lighting.hpp"
 #include "render/render_settings.hpp"
 #include "render/surface_mesh.hpp"
 
@@ -29,5 +31,15 @@ struct RenderGeometry {
 // per triangle): those are bugs in the caller, not physics. Material indices outside
 // settings.bodyMaterials fall back to the tag materials.
 RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const RenderSettings& settings);
+
+// What both backends resolve before they draw a frame: the geometry, and the camera and
+// lighting fitted to its bounds (so a render of the same frame by either backend frames
+// and lights it the same way).
+struct PreparedFrame {
+  RenderGeometry geometry;
+  Camera camera;
+  ResolvedLighting lighting;
+};
+PreparedFrame prepareFrame(std::span<const SurfaceMesh> meshes, const RenderSettings& settings);
 
 }  // namespace fracture::render
