@@ -9,6 +9,7 @@
 
 #include "sim/material.hpp"
 #include "sim/tet_mesh.hpp"
+#include "support/test_material.hpp"
 
 namespace fracture::sim::testing {
 
@@ -29,15 +30,7 @@ inline Mat3 arbitraryRotation() {
   return Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
 }
 
-inline Material testMaterial(double youngs, double poisson, double density, double toughness,
-                             double dampingTime = 0) {
-  Material m = Material::fromYoungPoisson(youngs, poisson);
-  m.density = density;
-  m.toughness = toughness;
-  m.phi = dampingTime * m.lambda;
-  m.psi = dampingTime * m.mu;
-  return m;
-}
+using fracture::test::testMaterial;  // tests/support/test_material.hpp
 
 // Builds and initializes the mesh (material = world = rotation * grid + offset).
 // gridPositions, if given, receives each node's (jittered) grid-frame position.

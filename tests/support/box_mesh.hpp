@@ -1,8 +1,9 @@
 #pragma once
 // Test meshes: a structured box (sim/structured_box.hpp) placed at `origin` and
-// initialized, and a default material.
+// initialized (testMaterial from test_material.hpp comes with it).
 #include "sim/material.hpp"
 #include "sim/structured_box.hpp"
+#include "support/test_material.hpp"
 
 namespace fracture::test {
 
@@ -12,13 +13,6 @@ inline sim::TetMesh boxMesh(int nx, int ny, int nz, const sim::Vec3& size, const
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) mesh.world[n] = mesh.material[n] += origin;
   mesh.initialize(m);
   return mesh;
-}
-
-inline sim::Material testMaterial(double youngs = 1e6, double poisson = 0.25, double density = 1000) {
-  sim::Material m = sim::Material::fromYoungPoisson(youngs, poisson);
-  m.name = "test";
-  m.density = density;
-  return m;
 }
 
 }  // namespace fracture::test
