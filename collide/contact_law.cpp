@@ -255,4 +255,25 @@ ContactResponse nodePressure(const ContactLawSettings& settings, double depth, d
   return out;
 }
 
+ContactResponse rigidResponse(const RigidLawSettings& settings, const RigidOverlap& overlap,
+                              const Vec3& relative_velocity, double normal_inverse_mass, double tangent_inverse_mass,
+                              double step) {
+  ContactResponse out;
+  if (!(overlap.volume > 0) || !(normal_inverse_mass > 0)) return out;
+  const double k = settings.stiffness;
+  const Vec3& n = overlap.normal;
+  double c = 0;  // N s/m
+  if (step > 0 && settings.dampingRatio > 0 && overlap.area > 0)
+    c = std::min(2 * settings.dampingRatio * std::sqrt(k * overlap.area / normal_inverse_mass),
+                 0.5 / (step * normal_inverse_mass));
+  const double vn = relative_velocity.dot(n);
+  const double fn = std::max(0.0, k * overlap.volume - c * vn);
+  out.force[0] = fn * n;
+  if (settings.friction.coefficient > 0)
+    out.force[0] += frictionForce(settings.friction, fn, relative_velocity - vn * n, tangent_inverse_mass, step);
+  out.normalForce = fn;
+  out.energy = k * overlap.psi;
+  return out;
+}
+
 }  // namespace fracture::collide

@@ -31,6 +31,10 @@
 //  - Friction (both laws, collide/friction.hpp): Coulomb with a regularised stick, a
 //    point force at the overlap centroid on A and its negation on B, split by barycentric
 //    weights (net force and moment exact), |f_t| <= mu f_n with f_n the normal force.
+//  - Rigid against rigid (a dynamic obstacle on the ground or on another obstacle,
+//    obstacle_contact.hpp): the hydrostatic energy E = k psi of the overlap, k V along
+//    the contact normal through the overlap's centre of buoyancy (rigidResponse), with a
+//    damper of ratio zeta to critical and the same friction.
 //  - Node contacts (sphere and mesh obstacles, the node_penetration method) push a node
 //    at depth d over its area A with the pressure k d - z v_n (nodePressure): not an
 //    overlap, and not changed by `contact.law`, except that the potential law caps its
@@ -131,5 +135,33 @@ ContactResponse contactResponse(const ContactLawSettings& settings, const Contac
 ContactResponse nodePressure(const ContactLawSettings& settings, double depth, double area,
                              const Eigen::Vector3d& normal, const Eigen::Vector3d& relative_velocity,
                              double inverse_mass, double step);
+
+/// Two rigid bodies (or a rigid body and the ground) overlapping: the geometry the law
+/// needs, computed by collide/obstacle_contact.cpp for each pair of shapes.
+struct RigidOverlap {
+  double volume = 0;  ///< V, m^3
+  double psi = 0;     ///< the hydrostatic potential per unit k, m^4: dpsi/d(depth) = V
+  double area = 0;    ///< the overlap's section by the contact plane, m^2: dV/d(depth)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, pushes the first body out of the second
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< on the contact plane, on the line of the elastic force, m
+};
+
+struct RigidLawSettings {
+  double stiffness = 0;     ///< k, N/m^3: the elastic force is k V
+  double dampingRatio = 0;  ///< zeta, of the critical damping 2 sqrt(k area m)
+  FrictionSettings friction;
+};
+
+/// The law between two rigid bodies: force on the first at `overlap.point`
+///   f = max(0, k V - c v_n) n + friction,  c = min(2 zeta sqrt(k a / w_n), 0.5 / (h w_n)),
+/// v_n = relative_velocity . n (first minus second, negative while approaching), w_n and
+/// w_t the pair's inverse effective masses at the point along n and along the slip, 1/kg.
+/// k V n at the centre of buoyancy is the resultant of the pressure k d on the overlap's
+/// boundary, the gradient of E = k psi: elastic contact is conservative. The damping is
+/// capped like the bodies' (one step removes at most half of v_n, never reverses it) and
+/// never pulls. Energy k psi, J. `step`: the largest step so far (0: no damping).
+ContactResponse rigidResponse(const RigidLawSettings& settings, const RigidOverlap& overlap,
+                              const Eigen::Vector3d& relative_velocity, double normal_inverse_mass,
+                              double tangent_inverse_mass, double step);
 
 }  // namespace fracture::collide

@@ -6,6 +6,8 @@
 //  - RigidContact: the pose and rigid-body state, the reaction of the last addForces
 //    (a dynamic obstacle integrates it in advance), the injected work, and the reach of
 //    the mesh-distance structure, which was fixed from the meshes at the first step;
+//  - ObstacleContact: the largest step (its stiffness follows from it), the injected
+//    work and the energy and power of the last addForces;
 //  - TetContact: the margin, the candidate pairs and the node positions they were found
 //    at (rebuilding them at resume would move the next rebuild to another step), the
 //    element and node counts the boundary was built for.
@@ -13,6 +15,7 @@
 // arithmetic on the same mesh); FCL's trees start afresh, which gives the same sorted
 // pair set. Statistics and timings restart at zero.
 #include "collide/ground_contact.hpp"
+#include "collide/obstacle_contact.hpp"
 #include "collide/rigid_contact.hpp"
 #include "collide/tet_contact.hpp"
 #include "sim/state_archive.hpp"
@@ -238,6 +241,20 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   if (valid && current && settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
   stats_ = TetContactStatistics{};
   stats_.candidatePairs = pairs_.size();
+}
+
+void ObstacleContact::saveState(StateWriter& out, std::span<const Body>) const {
+  out.value(lastStep_);
+  out.value(injected_);
+  out.value(energy_);
+  out.value(power_);
+}
+
+void ObstacleContact::loadState(StateReader& in, std::span<const Body>) {
+  in.value(lastStep_);
+  in.value(injected_);
+  in.value(energy_);
+  in.value(power_);
 }
 
 }  // namespace fracture::collide

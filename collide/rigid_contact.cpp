@@ -5,46 +5,13 @@
 
 #include "collide/contact_bounds.hpp"
 #include "collide/contact_law.hpp"
+#include "collide/kuhn_tets.hpp"
 #include "collide/overlap_volume.hpp"
 
 namespace fracture::collide {
 
 using sim::Body;
 
-namespace {
-
-// The cube [-1, 1]^3 as six tets around its 0-7 diagonal (corner c: bit 0 -> +x, bit 1
-// -> +y, bit 2 -> +z), each with the mask of its faces on the cube's surface.
-struct KuhnTets {
-  std::array<std::array<Vec3, 4>, 6> corners;
-  std::array<unsigned, 6> surfaceMask;
-};
-
-const KuhnTets& kuhnTets() {
-  static const KuhnTets k = [] {
-    KuhnTets out;
-    const int paths[6][2] = {{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}};
-    const auto corner = [](int c) { return Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1); };
-    for (int t = 0; t < 6; ++t) {
-      const int ids[4] = {0, paths[t][0], paths[t][1], 7};
-      unsigned mask = 0;
-      for (int f = 0; f < 4; ++f) {  // face f: the three ids other than ids[f]
-        for (int axis = 0; axis < 3; ++axis) {
-          int ones = 0;
-          for (int i = 0; i < 4; ++i)
-            if (i != f) ones += (ids[i] >> axis) & 1;
-          if (ones == 0 || ones == 3) mask |= 1u << f;
-        }
-        out.corners[t][f] = corner(ids[f]);
-      }
-      out.surfaceMask[t] = mask;
-    }
-    return out;
-  }();
-  return k;
-}
-
-}  // namespace
 
 RigidContact::RigidContact(RigidObstacleSettings settings) : settings_(std::move(settings)) {
   pose_ = scriptedPose(settings_.motion, settings_.gravity, 0.0);

@@ -28,7 +28,7 @@
 // The reaction -f acts on the obstacle at the same point (a dynamic one integrates it in
 // advance()), so the pair's linear and angular momentum balance exactly. A scripted
 // obstacle's work on the bodies, sum f . v_obstacle, is reported as injectedWork().
-// Not modelled: obstacles touching the ground or each other.
+// Obstacles touching the ground or each other: obstacle_contact.hpp.
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +78,13 @@ public:
   /// last addForces, N and N m.
   const Vec3& reactionForce() const { return force_; }
   const Vec3& reactionTorque() const { return torque_; }
+  bool dynamic() const { return settings_.motion.type == RigidMotion::Type::Dynamic; }
+  /// A force on the obstacle from outside the bodies (another obstacle, the ground:
+  /// obstacle_contact.hpp) at `point`, added to this step's reaction after addForces.
+  void addLoad(const Vec3& f, const Vec3& point) {
+    force_ += f;
+    torque_ += (point - pose_.position).cross(f);
+  }
 
 private:
   double stiffnessFor(const sim::Body& body) const;

@@ -1,5 +1,6 @@
 #include "app/run/world_builder.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "app/mesh_io/meshing.hpp"
@@ -51,6 +52,17 @@ void addContacts(const Scene& scene, bool breakable, sim::World& world, WorldPar
       parts.obstacles.push_back(rigid.get());
       world.externalForces.push_back(std::move(rigid));
     }
+  }
+  // Obstacles against the ground and each other, after every RigidContact (it adds to
+  // their reactions): only when a dynamic one has something to touch.
+  const bool anyDynamic = std::any_of(parts.obstacles.begin(), parts.obstacles.end(),
+                                      [](const collide::RigidContact* r) { return r->dynamic(); });
+  if (anyDynamic && (!parts.grounds.empty() || parts.obstacles.size() > 1)) {
+    std::vector<collide::GroundSettings> planes;
+    for (const collide::GroundContact* g : parts.grounds) planes.push_back(g->settings());
+    auto between = std::make_unique<collide::ObstacleContact>(parts.obstacles, std::move(planes));
+    parts.obstacleContact = between.get();
+    world.externalForces.push_back(std::move(between));
   }
   // Pay for use: the tet-tet broad phase exists only when two bodies could meet or a
   // body could break into fragments that meet (or the scene asks for self contact).

@@ -6,6 +6,7 @@
 
 #include "app/scene/scene.hpp"
 #include "collide/ground_contact.hpp"
+#include "collide/obstacle_contact.hpp"
 #include "collide/rigid_contact.hpp"
 #include "collide/tet_contact.hpp"
 #include "sim/fracture.hpp"
@@ -27,6 +28,7 @@ struct WorldParts {
   sim::FractureStage* fracture = nullptr;          // null: no body can break
   std::vector<collide::GroundContact*> grounds;    // the scene's planes, in order
   std::vector<collide::RigidContact*> obstacles;   // its rigid obstacles, in order
+  collide::ObstacleContact* obstacleContact = nullptr;  // null: no dynamic obstacle can touch anything
   collide::TetContact* tetContact = nullptr;       // null: no two bodies or fragments can meet
 };
 
