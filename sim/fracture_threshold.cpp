@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "sim/toughness_field.hpp"
+
 namespace fracture::sim {
 
 double nodeCrossSection(const TetMesh& mesh, int32_t node) {
@@ -25,12 +27,12 @@ double nodeVolume(const TetMesh& mesh, int32_t node) {
 
 bool uniformThreshold(const Material& m) {
   return !(m.strength < std::numeric_limits<double>::infinity()) &&
-         !(m.fractureEnergy < std::numeric_limits<double>::infinity());
+         !(m.fractureEnergy < std::numeric_limits<double>::infinity()) && m.toughnessField == nullptr;
 }
 
 double nodeThreshold(const Material& m, double area, double volume) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  if (uniformThreshold(m)) return m.toughness;
+  if (m.toughness < inf || !m.breakable()) return m.toughness;
   if (!(area > 0) || !(volume > 0)) return inf;
   if (m.strength < inf) return m.strength * area;
   // Griffith: sigma = sqrt(E G_c / (pi a)) for a crack of half-length a = V_n / A_n.
@@ -40,7 +42,10 @@ double nodeThreshold(const Material& m, double area, double volume) {
 
 double nodeThreshold(const TetMesh& mesh, const Material& m, int32_t node) {
   if (uniformThreshold(m)) return m.toughness;
-  return nodeThreshold(m, nodeCrossSection(mesh, node), nodeVolume(mesh, node));
+  const double tau = m.toughness < std::numeric_limits<double>::infinity()
+                         ? m.toughness
+                         : nodeThreshold(m, nodeCrossSection(mesh, node), nodeVolume(mesh, node));
+  return m.toughnessField ? tau * m.toughnessField->factor(mesh.material[node]) : tau;
 }
 
 namespace {
@@ -76,7 +81,9 @@ ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m) {
 }
 
 bool NodeThresholds::current(const TetMesh& mesh, const Material& m) const {
-  if (m.toughness != toughness_ || m.strength != strength_ || m.fractureEnergy != fractureEnergy_) return false;
+  if (m.toughness != toughness_ || m.strength != strength_ || m.fractureEnergy != fractureEnergy_ ||
+      m.toughnessField != field_)
+    return false;
   if (uniformThreshold(m)) return true;  // no per-node data to keep up
   return youngs_ == m.youngsModulus() && version_ == mesh.version && nodes_ == mesh.nodeCount();
 }
@@ -86,6 +93,7 @@ void NodeThresholds::refresh(const TetMesh& mesh, const Material& m) {
   toughness_ = m.toughness;
   strength_ = m.strength;
   fractureEnergy_ = m.fractureEnergy;
+  field_ = m.toughnessField;
   youngs_ = m.youngsModulus();
   uniform_ = uniformThreshold(m);
   uniformValue_ = m.toughness;

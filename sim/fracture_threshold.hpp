@@ -18,7 +18,9 @@
 //   fracture energy G_c:     tau_n = sigma_n A_n with Griffith's sigma_n = sqrt(E G_c / (pi a_n))
 //                            for a crack of half-length a_n = V_n / A_n (V_n = sum_e V_e / 4:
 //                            for a ball-shaped star of radius r, a_n = r, the crack one split opens);
-//   toughness tau (paper):   tau_n = tau.
+//   toughness tau (paper):   tau_n = tau;
+// each times the material's toughness field at the node's rest position, if it has one
+// (sim/toughness_field.hpp).
 #include <cstdint>
 #include <vector>
 
@@ -31,12 +33,13 @@ namespace fracture::sim {
 double nodeCrossSection(const TetMesh& mesh, int32_t node);
 // V_n = sum of a quarter of each incident element's volume, m^3 (lumped mass / rho).
 double nodeVolume(const TetMesh& mesh, int32_t node);
-// tau_n, N, for a node of cross-section `area` and volume `volume`; infinite for a
-// material that cannot break, and for a node with no elements.
+// tau_n, N, for a node of cross-section `area` and volume `volume`, before any toughness
+// field; infinite for a material that cannot break, and for a node with no elements.
 double nodeThreshold(const Material& m, double area, double volume);
-// The same for a node of a mesh.
+// The same for a node of a mesh, with the toughness field.
 double nodeThreshold(const TetMesh& mesh, const Material& m, int32_t node);
-// True when tau_n is the same at every node (the paper's toughness, or unbreakable).
+// True when tau_n is the same at every node (the paper's toughness without a field, or
+// unbreakable).
 bool uniformThreshold(const Material& m);
 
 // The numbers that map one way of giving the toughness to the others on a given mesh
@@ -75,6 +78,7 @@ private:
   std::uint64_t version_ = ~0ull;
   std::size_t nodes_ = 0;
   double toughness_ = 0, strength_ = 0, fractureEnergy_ = 0, youngs_ = 0;
+  std::shared_ptr<const ToughnessField> field_;
   bool uniform_ = true;
   double uniformValue_ = 0;
 };

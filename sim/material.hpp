@@ -1,9 +1,12 @@
 #pragma once
 // Isotropic material of docs/method.md section 2 with Table 1's parameter names.
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace fracture::sim {
+
+class ToughnessField;  // sim/toughness_field.hpp
 
 struct Material {
   std::string name;
@@ -21,6 +24,8 @@ struct Material {
   double strength = std::numeric_limits<double>::infinity();
   // G_c, J/m^2: a fracture energy per crack area, through Griffith's relation.
   double fractureEnergy = std::numeric_limits<double>::infinity();
+  // A factor on each node's threshold that varies through the body (null: none).
+  std::shared_ptr<const ToughnessField> toughnessField;
 
   bool breakable() const {
     constexpr double inf = std::numeric_limits<double>::infinity();

@@ -2,6 +2,8 @@
 #include <limits>
 #include <sstream>
 
+#include "sim/toughness_field.hpp"
+
 #include "app/cli/commands.hpp"
 #include "app/scene/scene.hpp"
 #include "app/run/world_builder.hpp"
@@ -18,8 +20,19 @@ std::string toughnessText(const sim::Material& m) {
     s << "strength " << m.strength << " Pa";
   else if (m.fractureEnergy < std::numeric_limits<double>::infinity())
     s << "fracture_energy " << m.fractureEnergy << " J/m^2";
-  else
+  else if (m.toughnessField == nullptr)
     s << "toughness " << m.toughness << " N at every node (the paper's)";
+  else
+    s << "toughness " << m.toughness << " N (the paper's)";
+  if (m.toughnessField) {
+    const sim::ToughnessFieldSettings& f = m.toughnessField->settings();
+    s << ", times a toughness field (";
+    if (f.spread > 0)
+      s << "random: spread " << f.spread << ", correlation length " << f.correlationLength << " m, seed " << f.seed
+        << (f.weakPlanes.empty() ? "" : "; ");
+    if (!f.weakPlanes.empty()) s << f.weakPlanes.size() << " weak plane" << (f.weakPlanes.size() > 1 ? "s" : "");
+    s << ")";
+  }
   return s.str();
 }
 }  // namespace

@@ -11,6 +11,7 @@
 #include "app/scene/obstacle_loader.hpp"
 #include "app/scene/probe_loader.hpp"
 #include "app/scene/render_settings_loader.hpp"
+#include "app/scene/toughness_field_loader.hpp"
 #include "app/scene/yaml_reader.hpp"
 #include "sim/error.hpp"
 
@@ -151,6 +152,9 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
     if (!(*values[k] > 0))
       r.fail(kinds[k], "must be > 0 (or .inf for unbreakable), got " + r.node()[kinds[k]].Scalar());
   }
+  m.toughnessField = readToughnessField(r);
+  if (m.toughnessField && !m.breakable())
+    r.fail("toughness_field", "varies a toughness: give toughness, strength or fracture_energy too");
   r.finish();
   return m;
 }

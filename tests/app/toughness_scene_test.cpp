@@ -67,11 +67,43 @@ TEST(ToughnessScene, BadToughnessNamesFileLineKeyAndExitsTwo) {
            Bad{", strength: -2.0e5", "t.yaml:4:58: materials.m.strength must be > 0 (or .inf for unbreakable), got -2.0e5"},
            Bad{", fracture_energy: 0", "materials.m.fracture_energy must be > 0"},
            Bad{", strength: strong", "materials.m.strength must be a number or .inf, got 'strong'"},
-           Bad{", strenght: 2.0e5", "unknown key materials.m.strenght; expected one of: density fracture_energy lambda mu phi psi strength toughness"},
+           Bad{", strenght: 2.0e5", "unknown key materials.m.strenght; expected one of: density fracture_energy lambda mu phi psi strength toughness toughness_field"},
        }) {
     const Result r = check("t", scene(b.keys));
     EXPECT_EQ(r.exitCode, 2) << b.keys << ": " << r.output;
     EXPECT_NE(r.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << r.output;
+  }
+}
+
+// A toughness field (sim/toughness_field.hpp) is read from the material and reported by
+// `fracture check`, its node thresholds varying around the material's; bad fields name
+// the file, line, key and exit 2.
+TEST(ToughnessScene, ToughnessFieldIsReadCheckedAndReported) {
+  const Result r = check("field", scene(", toughness: 33.1, toughness_field: {spread: 0.2, correlation_length: 0.02, "
+                                        "seed: 4, weak_planes: [{point: [0, 0, 0], normal: [0, 0, 1], width: 0.01, "
+                                        "factor: 0.5}]}"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("toughness 33.1 N (the paper's), times a toughness field (random: spread 0.2, correlation "
+                          "length 0.02 m, seed 4; 1 weak plane)"),
+            std::string::npos)
+      << r.output;
+  struct Bad {
+    const char* keys;
+    const char* expected;
+  };
+  for (const Bad& b : {
+           Bad{", toughness: 33.1, toughness_field: {spread: 0.2}", "materials.m.toughness_field.correlation_length"},
+           Bad{", toughness: 33.1, toughness_field: {}", "a toughness field needs spread (a random field) or weak_planes"},
+           Bad{", toughness_field: {spread: 0.2, correlation_length: 0.02}", "materials.m.toughness_field varies a toughness"},
+           Bad{", toughness: 33.1, toughness_field: {weak_planes: [{point: [0, 0, 0], normal: [0, 0, 0], width: 0.01, "
+               "factor: 0.5}]}",
+               "materials.m.toughness_field.weak_planes[0].normal must not be the zero vector"},
+           Bad{", toughness: 33.1, toughness_field: {spread: 0.2, correlation_length: 0.02, sead: 4}",
+               "unknown key materials.m.toughness_field.sead"},
+       }) {
+    const Result bad = check("t", scene(b.keys));
+    EXPECT_EQ(bad.exitCode, 2) << b.keys << ": " << bad.output;
+    EXPECT_NE(bad.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << bad.output;
   }
 }
 

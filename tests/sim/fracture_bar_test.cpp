@@ -11,6 +11,7 @@
 #include "sim/fracture.hpp"
 #include "sim/fragments.hpp"
 #include "sim/mesh_invariants.hpp"
+#include "sim/toughness_field.hpp"
 #include "sim/world.hpp"
 #include "test_fracture_meshes.hpp"
 
@@ -159,6 +160,41 @@ TEST(FractureStage, BarPulledApartCracksAcrossItsAxis) {
   EXPECT_GT((mesh.world[first.node] - mesh.world[first.nodeMinus]).norm(), 1e-3);
   const std::vector<std::string> bad = checkMeshInvariants(mesh, bar.reference);
   EXPECT_TRUE(bad.empty()) << bad.front();
+}
+
+// A toughness field directs where the bar breaks (sim/toughness_field.hpp). A band at
+// 0.3 L at half the toughness fails first, although the middle is loaded longer: the
+// band reaches its threshold at half the strain, 0.33 ms at 15/s, long before the free
+// end's unloading wave gets there (0.3 L / c = 1.4 ms) and before the middle's first
+// crack without it (~0.75 ms). Without a band, a 20% random field decides the place, and
+// another seed another place.
+TEST(FractureStage, ToughnessFieldDecidesWhereTheBarBreaks) {
+  const GridSpec g = irregularBar();
+  const double tau = uniformStretchSeparation(g, barMaterial(1), 0.01);
+  const Vec3 axis = g.rotation * Vec3::UnitX();
+  const double length = g.nx * g.h;
+  const auto firstCrackAt = [&](const ToughnessFieldSettings& settings) {
+    Material m = barMaterial(tau);
+    m.toughnessField = std::make_shared<const ToughnessField>(settings);
+    FlyingApartBar bar(g, m, 15.0, FractureSettings{});
+    while (bar.world.time < 0.002 && bar.stage->total().nodesSplit == 0) bar.world.step();
+    const FractureFrame frame = bar.stage->takeFrame();
+    EXPECT_FALSE(frame.events.empty());
+    return frame.events.empty() ? -1.0 : bar.alongAxis(bar.world.bodies[0].mesh.material[frame.events.front().node]);
+  };
+  ToughnessFieldSettings band;
+  band.weakPlanes.push_back({g.offset + 0.3 * length * axis, axis, 1.5 * g.h, 0.5});
+  const double s = firstCrackAt(band);
+  EXPECT_NEAR(s, 0.3 * length, 0.75 * g.h + 0.2 * g.h);  // inside the band (nodes jittered 0.2 h)
+  ToughnessFieldSettings random;
+  random.spread = 0.2;
+  random.correlationLength = 2 * g.h;
+  random.seed = 1;
+  const double a = firstCrackAt(random);
+  random.seed = 2;
+  const double b = firstCrackAt(random);
+  std::printf("first crack: band at %.3f L, seeds 1 and 2 at %.3f L and %.3f L\n", s / length, a / length, b / length);
+  EXPECT_GT(std::abs(a - b), 0.5 * g.h);
 }
 
 // One cell across, the crack has few nodes to cut through, so the same loading
