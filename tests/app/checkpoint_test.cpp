@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -295,8 +296,8 @@ bool temporaryName(const std::string& name) {
   return std::regex_match(name, std::regex(".*\\.tmp[0-9]+(_[0-9]+)?"));
 }
 
-// PLY header counts against the file size: binary little endian, 3 floats a vertex,
-// a uchar count, 3 ints, an int and a uchar a face.
+// PLY header counts against the file (ASCII, app/run/ply_writer.hpp): one line a vertex
+// and one a face after the header, the last one ended.
 bool plyComplete(const std::string& bytes) {
   const std::size_t end = bytes.find("end_header\n");
   std::smatch v, f;
@@ -305,7 +306,8 @@ bool plyComplete(const std::string& bytes) {
       !std::regex_search(header, v, std::regex("element vertex ([0-9]+)")) ||
       !std::regex_search(header, f, std::regex("element face ([0-9]+)")))
     return false;
-  return bytes.size() == end + 11 + 12 * std::stoull(v[1]) + 18 * std::stoull(f[1]);
+  const std::size_t lines = std::count(bytes.begin() + std::ptrdiff_t(end) + 11, bytes.end(), '\n');
+  return lines == std::stoull(v[1]) + std::stoull(f[1]) && bytes.back() == '\n';
 }
 
 // Loads a checkpoint file in this process (the build identity taken from the file, since
