@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/run/plot_command.hpp"
 #include "app/run/render_overrides.hpp"
 #include "render/image_diff.hpp"
 #include "sim/error.hpp"
@@ -121,6 +122,17 @@ CLI::App* addRunCommand(CLI::App& cli, fracture::app::RunOptions& run, const cha
       ->check(CLI::NonNegativeNumber);
   runCmd->add_flag(
       "--no-render", [r = &run](std::size_t) { r->render = false; }, "skip rendering (no renderer starts)");
+  runCmd->add_option_function<std::string>(
+      "--outputs",
+      [r = &run](const std::string& list) {
+        r->outputs.clear();
+        for (std::size_t at = 0; at <= list.size();) {
+          const std::size_t comma = std::min(list.find(',', at), list.size());
+          r->outputs.push_back(list.substr(at, comma - at));
+          at = comma + 1;
+        }
+      },
+      "files per frame, comma-separated: png, ply, vtu, obj (default: the scene's `outputs`, else png,ply)");
   runCmd->add_flag("--quiet,-q", run.quiet, "no progress output");
   runCmd->add_flag("--check-mesh", run.checkMesh, "check the mesh invariants after every frame");
   runCmd->add_flag("--profile", run.profile, "print seconds per stage (forces, contact, fracture, render, ...) at the end");
@@ -237,6 +249,10 @@ int main(int argc, char** argv) {
   CLI::App* diffCmd = addDiffCommand(cli, diffA, diffB, diff);
   app::StudyOptions study;
   CLI::App* studyCmd = addStudyCommand(cli, study);
+  std::string plotFolder;
+  CLI::App* plotCmd =
+      cli.add_subcommand("plot", "DIR/run.png: energies, fragment count and time step against time (gnuplot)");
+  plotCmd->add_option("folder", plotFolder, "a run's output folder (holding run.jsonl)")->required();
 
   if (const std::string unknown = unknownCommandMessage(cli, argc, argv); !unknown.empty()) {
     std::cerr << "fracture: " << unknown << "\n";
@@ -260,6 +276,7 @@ int main(int argc, char** argv) {
     if (*turnCmd) return app::turntableCommand(turn);
     if (*sheetCmd) return app::contactSheetCommand(sheet);
     if (*studyCmd) return app::studyCommand(study);
+    if (*plotCmd) return app::plotCommand(plotFolder);
     if (*diffCmd) return render::printDiffReport(render::diffPaths(diffA, diffB, diff), std::cout);
   } catch (const Error& e) {
     std::cerr << "fracture: " << e.what() << "\n";

@@ -130,6 +130,22 @@ TriangleSurface readSurfaceFile(const std::string& path, double scale) {
   return readStl(path, scale);
 }
 
+double signedVolume(const TriangleSurface& s) {
+  double v = 0;
+  for (const auto& t : s.triangles) v += s.vertices[t[0]].dot(s.vertices[t[1]].cross(s.vertices[t[2]]));
+  return v / 6;
+}
+
+void requireOutwardSurface(const TriangleSurface& s, const std::string& path) {
+  const double v = signedVolume(s);
+  if (v > 0) return;
+  std::ostringstream m;
+  m << path << ": the surface is inside out: its signed volume is " << v
+    << " m^3 (its triangles wind clockwise seen from outside, so their normals point in); reverse the order of "
+       "the vertices of every face";
+  throw inputError(m.str());
+}
+
 void requireClosedSurface(const TriangleSurface& s, const std::string& path) {
   std::map<std::pair<int32_t, int32_t>, int> directed;
   for (const auto& t : s.triangles)

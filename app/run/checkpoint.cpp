@@ -76,7 +76,8 @@ std::string checkpointBytes(const CheckpointIdentity& id, const CheckpointRun& r
   p.value(run.spp);
   p.value(run.backend);
   p.value<std::uint8_t>(run.render);
-  p.value<std::uint8_t>(run.ply);
+  // One byte for the mesh formats, bit 0 PLY (what older checkpoints hold), 1 VTU, 2 OBJ.
+  p.value<std::uint8_t>(std::uint8_t(run.ply | run.vtu << 1 | run.obj << 2));
   p.string(run.runLog);
   p.value<std::uint64_t>(run.stageSeconds.size());
   for (const auto& [name, s] : run.stageSeconds) {
@@ -164,7 +165,10 @@ LoadedCheckpoint readCheckpoint(const std::string& where, const CheckpointIdenti
   p.value(r.spp);
   p.value(r.backend);
   r.render = p.value<std::uint8_t>() != 0;
-  r.ply = p.value<std::uint8_t>() != 0;
+  const std::uint8_t meshFormats = p.value<std::uint8_t>();
+  r.ply = meshFormats & 1;
+  r.vtu = meshFormats & 2;
+  r.obj = meshFormats & 4;
   r.runLog = p.string();
   const std::uint64_t stages = p.value<std::uint64_t>();
   p.expect(stages <= p.remaining(), "too many stage times");

@@ -37,7 +37,7 @@ struct CheckpointRun {
   int checkpointEvery = 0;   // frames between checkpoints (0: only on interrupt)
   // The render options the frames were made with (resolved: the scene's or overridden).
   int width = 0, height = 0, spp = 0, backend = 0;
-  bool render = true, ply = true;
+  bool render = true, ply = true, vtu = false, obj = false;
   std::string runLog;        // run.jsonl up to lastFrame, without a stop line
   std::map<std::string, double> stageSeconds;
 };

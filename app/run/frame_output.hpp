@@ -29,7 +29,8 @@ int frameNumber(const std::string& fileName, const std::vector<std::string>& ext
 // Every output's extension, whether or not this run writes it: a run replaces the
 // files of any format an earlier run in the folder wrote.
 const std::vector<std::string>& frameExtensions();
-// Removes the frame files numbered above `last` (every one for -1) and the video.
+// Removes the frame files numbered above `last` (every one for -1) and the video; for
+// -1 also the run-wide frames.pvd and frames.mtl.
 void removeFramesAfter(const std::string& dir, int last);
 
 }  // namespace fracture::app

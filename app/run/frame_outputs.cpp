@@ -4,8 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/run/atomic_file.hpp"
+#include "app/run/obj_writer.hpp"
 #include "app/run/obstacle_surface.hpp"
 #include "app/run/ply_writer.hpp"
+#include "app/run/vtu_writer.hpp"
 
 namespace fracture::app {
 
@@ -18,6 +21,39 @@ public:
     sim::ScopedStage t(world.times, "ply");
     writePly(path, surfaces);
   }
+};
+
+// The tetrahedral mesh with its fields, and the time series listing every frame so far.
+class VtuOutput : public FrameOutput {
+public:
+  explicit VtuOutput(double frameRate) : frameRate_(frameRate) {}
+  const char* extension() const override { return "vtu"; }
+  void write(sim::World& world, const std::vector<BodySurface>&, int frame, const std::string& path) override {
+    sim::ScopedStage t(world.times, "vtu");
+    writeFileAtomically(path, vtuBytes(world));
+    writeFileAtomically((std::filesystem::path(path).parent_path() / kPvdFile).string(), pvdBytes(frame, frameRate_));
+  }
+
+private:
+  double frameRate_;
+};
+
+class ObjOutput : public FrameOutput {
+public:
+  const char* extension() const override { return "obj"; }
+  void write(sim::World& world, const std::vector<BodySurface>& surfaces, int, const std::string& path) override {
+    sim::ScopedStage t(world.times, "obj");
+    if (!materialsWritten_) {
+      writeFileAtomically((std::filesystem::path(path).parent_path() / kObjMaterialFile).string(), mtlBytes());
+      materialsWritten_ = true;
+    }
+    std::vector<std::string> names;
+    for (const sim::Body& b : world.bodies) names.push_back(b.name);
+    writeFileAtomically(path, objBytes(surfaces, names));
+  }
+
+private:
+  bool materialsWritten_ = false;
 };
 
 class PngOutput : public FrameOutput {
@@ -56,22 +92,26 @@ int frameNumber(const std::string& name, const std::vector<std::string>& extensi
 }
 
 const std::vector<std::string>& frameExtensions() {
-  static const std::vector<std::string> all = {"ply", "png"};
+  static const std::vector<std::string> all = {"ply", "png", "vtu", "obj"};
   return all;
 }
 
 void removeFramesAfter(const std::string& dir, int last) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (frameNumber(name, frameExtensions()) > last || name == "video.mp4") std::filesystem::remove(entry.path());
+    const bool runFile = name == "video.mp4" || (last < 0 && (name == kPvdFile || name == kObjMaterialFile));
+    if (frameNumber(name, frameExtensions()) > last || runFile) std::filesystem::remove(entry.path());
   }
 }
 
-std::vector<std::unique_ptr<FrameOutput>> makeFrameOutputs(bool ply, FrameRenderer* renderer,
+std::vector<std::unique_ptr<FrameOutput>> makeFrameOutputs(const OutputSpec& formats, double frameRate,
+                                                           FrameRenderer* renderer,
                                                            const std::vector<collide::RigidContact*>& obstacles) {
   std::vector<std::unique_ptr<FrameOutput>> outputs;
-  if (ply) outputs.push_back(std::make_unique<PlyOutput>());
-  if (renderer) outputs.push_back(std::make_unique<PngOutput>(*renderer, obstacles));
+  if (formats.ply) outputs.push_back(std::make_unique<PlyOutput>());
+  if (formats.vtu) outputs.push_back(std::make_unique<VtuOutput>(frameRate));
+  if (formats.obj) outputs.push_back(std::make_unique<ObjOutput>());
+  if (formats.png && renderer) outputs.push_back(std::make_unique<PngOutput>(*renderer, obstacles));
   return outputs;
 }
 

@@ -7,20 +7,14 @@ namespace fracture::app {
 std::vector<BodySurface> extractSurfaces(const sim::World& world) {
   std::vector<BodySurface> out;
   for (const sim::Body& body : world.bodies) {
+    // Closed 2-manifolds: a node where separate fans of faces meet is one vertex per fan.
+    const sim::ManifoldSurface m = sim::manifoldSurface(body.mesh);
     BodySurface s;
-    std::vector<int32_t> remap(body.mesh.nodeCount(), -1);
-    for (const sim::BoundaryFace& f : sim::boundaryFaces(body.mesh)) {
-      std::array<uint32_t, 3> t;
-      for (int k = 0; k < 3; ++k) {
-        int32_t& r = remap[f.nodes[k]];
-        if (r < 0) {
-          r = static_cast<int32_t>(s.vertices.size());
-          s.vertices.push_back(body.mesh.world[f.nodes[k]].cast<float>());
-        }
-        t[k] = static_cast<uint32_t>(r);
-      }
-      s.triangles.push_back(t);
-      s.fracture.push_back(f.fracture ? 1 : 0);
+    s.vertices.reserve(m.vertexNode.size());
+    for (int32_t node : m.vertexNode) s.vertices.push_back(body.mesh.world[node].cast<float>());
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+      s.triangles.push_back({uint32_t(m.corners[f][0]), uint32_t(m.corners[f][1]), uint32_t(m.corners[f][2])});
+      s.fracture.push_back(m.faces[f].fracture ? 1 : 0);
     }
     out.push_back(std::move(s));
   }

@@ -1,5 +1,6 @@
 #pragma once
-// The boundary surface of every body at one instant, compacted to the nodes it uses:
+// The boundary surface of every body at one instant as closed 2-manifolds (sim/surface.hpp:
+// a node where separate fans of faces meet is one vertex per fan), compacted to the nodes it uses:
 // what the PLY writer and the renderer take.
 #include <array>
 #include <vector>

@@ -121,27 +121,38 @@ void chooseOutput(Scene& scene, const RunOptions& o) {
 struct RunPlan {
   int frames = 0;  // last frame
   int every = 0;   // checkpoint every this many frames (0: only on interrupt)
-  bool render = true, ply = true;
+  bool render = true, ply = true, vtu = false, obj = false;
 };
 
 RunPlan planOf(const Scene& scene, const RunOptions& o, const std::optional<LoadedCheckpoint>& resumed) {
   RunPlan p;
   p.frames = o.frames >= 0 ? o.frames : scene.frameCount();
   p.every = o.checkpointEvery > 0 ? o.checkpointEvery : resumed ? resumed->run.checkpointEvery : 0;
-  p.render = o.render && (!resumed || resumed->run.render);
-  p.ply = o.ply && (!resumed || resumed->run.ply);
+  OutputSpec formats = scene.outputs;
+  if (!o.outputs.empty())
+    if (const auto e = parseOutputFormats(o.outputs, formats)) throw inputError("--outputs: " + *e);
+  if (resumed) {  // a resumed run writes what the run it continues wrote
+    const CheckpointRun& r = resumed->run;
+    formats = {r.render, r.ply, r.vtu, r.obj};
+  }
+  p.render = o.render && formats.png;
+  p.ply = o.ply && formats.ply;
+  p.vtu = formats.vtu;
+  p.obj = formats.obj;
   return p;
 }
 
 // One frame's files and its line in the log, in a fixed order: surfaces, each output
-// (PLY, PNG), fragments and stage parts, the mesh check, the state hash, the log line.
+// (PLY, VTU, OBJ, PNG), fragments, obstacle poses and stage parts, the mesh check, the
+// state hash, the log line.
 class FrameWriter {
 public:
   FrameWriter(const Scene& scene, const RunPlan& plan, const MeshCheck* meshCheck, BuiltWorld& built, RunLog& log,
               FrameRenderer* renderer)
       : dir_(scene.output), world_(built.world), fracture_(built.parts.fracture), log_(log),
-        stageParts_(built.parts.tetContact), meshCheck_(meshCheck),
-        outputs_(makeFrameOutputs(plan.ply, renderer, built.parts.obstacles)) {}
+        stageParts_(built.parts.tetContact), meshCheck_(meshCheck), obstacles_(built.parts.obstacles),
+        outputs_(makeFrameOutputs({plan.render, plan.ply, plan.vtu, plan.obj}, scene.frameRate, renderer,
+                                  built.parts.obstacles)) {}
   void operator()(int frame) {
     std::vector<BodySurface> surfaces;
     {
@@ -151,6 +162,8 @@ public:
     for (auto& out : outputs_) out->write(world_, surfaces, frame, framePath(dir_, frame, out->extension()));
     RunLog::Extra extra;
     for (const auto& b : world_.bodies) extra.fragments.push_back(sim::fragments(b.mesh));
+    for (const collide::RigidContact* o : obstacles_)
+      extra.obstacles.push_back({std::string(o->name()), o->pose().position, o->pose().orientation});
     if (fracture_) {
       const sim::FractureFrame f = fracture_->takeFrame();
       extra.nodesSplit = f.statistics.nodesSplit;
@@ -172,6 +185,7 @@ private:
   RunLog& log_;
   StagePartRecorder stageParts_;
   const MeshCheck* meshCheck_;  // null: no --check-mesh
+  std::vector<collide::RigidContact*> obstacles_;
   std::vector<std::unique_ptr<FrameOutput>> outputs_;
 };
 
@@ -187,6 +201,8 @@ void writeCheckpointAt(int lastFrame, const Scene& scene, const RunPlan& plan, c
   c.backend = static_cast<int>(scene.render.settings.backend);
   c.render = plan.render;
   c.ply = plan.ply;
+  c.vtu = plan.vtu;
+  c.obj = plan.obj;
   c.runLog = log.text();
   c.stageSeconds = world.times.seconds();
   writeCheckpoint(scene.output, identity, c, world);
@@ -331,7 +347,8 @@ int runCommand(const RunOptions& o) {
   progress.finish();
   report(o, scene, built, resumed ? resumed->run.lastFrame + 1 : 0, plan.frames, wallStart);
   if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.videoFps, o.quiet);
-  if (o.video && !renderer) std::cerr << "fracture: --video needs rendered frames; drop --no-render\n";
+  if (o.video && !renderer)
+    std::cerr << "fracture: --video needs rendered frames: drop --no-render, and keep png in the outputs\n";
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // `fracture run`: simulate a scene and write its frames (app/run/run_command.cpp).
 #include <string>
+#include <vector>
 
 namespace fracture::app {
 
@@ -12,6 +13,8 @@ struct RunOptions {
   bool quiet = false;
   bool checkMesh = false;  // check the mesh invariants every frame
   bool ply = true;         // write the per-frame surface PLY files
+  // Output formats per frame (app/scene/output_spec.hpp); empty: the scene's.
+  std::vector<std::string> outputs;
   // Render overrides (0 / empty: the scene's).
   int width = 0, height = 0;
   int spp = 0;

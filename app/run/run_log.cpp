@@ -73,6 +73,18 @@ void RunLog::frame(int frame, const sim::World& world, const Extra& extra) {
     fragments += ",\"viscous_iterations\":" + std::to_string(world.viscousIterations - viscousIterations_);
     viscousIterations_ = world.viscousIterations;
   }
+  if (!extra.obstacles.empty()) {
+    fragments += ",\"obstacles\":[";
+    for (std::size_t i = 0; i < extra.obstacles.size(); ++i) {
+      const auto& o = extra.obstacles[i];
+      const Eigen::Quaterniond& q = o.orientation;
+      fragments += std::string(i ? "," : "") + "{\"name\":" + jsonString(o.name) + ",\"position\":[" +
+                   jsonNumber(o.position.x()) + "," + jsonNumber(o.position.y()) + "," + jsonNumber(o.position.z()) +
+                   "],\"orientation\":[" + jsonNumber(q.w()) + "," + jsonNumber(q.x()) + "," + jsonNumber(q.y()) + "," +
+                   jsonNumber(q.z()) + "]}";
+    }
+    fragments += "]";
+  }
   if (!extra.state.empty()) fragments += ",\"state\":" + jsonString(extra.state);
   text_ += "{\"frame\":" + std::to_string(frame) + ",\"time\":" + jsonNumber(world.time) +
            ",\"steps\":" + std::to_string(world.steps) + ",\"dt\":" + jsonNumber(world.timeStep()) +

@@ -2,7 +2,9 @@
 // The run log: one JSON object per line (run.jsonl), one line per frame plus a first
 // line describing the run and, on a stop, a last line saying why. Rewritten
 // atomically after every frame so it is always complete.
+#include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 #include "sim/fragments.hpp"
 #include "sim/world.hpp"
@@ -19,6 +21,13 @@ public:
     long long pinchesSeparated = 0;  // pinched nodes separated since the previous frame
     bool fractureChecked = false;  // a fracture stage ran (some body can break)
     std::string state;             // hex state hash (app/run/checkpoint.hpp), empty: none
+    // The rigid obstacles' poses at the frame (an "obstacles" list; left out when none).
+    struct ObstaclePose {
+      std::string name;
+      sim::Vec3 position;                 // centre, m
+      Eigen::Quaterniond orientation;     // world from shape
+    };
+    std::vector<ObstaclePose> obstacles;
   };
   void frame(int frame, const sim::World& world, const Extra& extra);
   void stop(const std::string& reason, int exitCode);

@@ -84,6 +84,7 @@ collide::RigidObstacleSettings rigidObstacleSettings(const ObstacleSpec& o, cons
   if (o.type == ObstacleSpec::Type::Mesh) {
     TriangleSurface surface = readSurfaceFile(o.surfacePath, o.surfaceScale);
     requireClosedSurface(surface, o.surfacePath);
+    requireOutwardSurface(surface, o.surfacePath);
     auto shape = std::make_shared<collide::TriangleSurfaceShape>();
     shape->vertices = std::move(surface.vertices);
     shape->triangles = std::move(surface.triangles);

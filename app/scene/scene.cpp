@@ -184,6 +184,12 @@ Scene parseScene(const std::string& text, const std::string& path) {
   // Compared as doubles: 1e300 x 1e300 overflows the integer frameCount().
   if (!(s.duration * s.frameRate <= 1000000)) r.fail("duration", "times frame_rate gives more than a million frames");
   s.output = r.string("output", (fs::path("out") / s.name).string());
+  if (r.has("outputs")) {
+    std::vector<std::string> words;
+    for (const YAML::Node& n : r.sequence("outputs"))
+      words.push_back(n.IsScalar() ? n.Scalar() : describe(n));
+    if (const auto e = parseOutputFormats(words, s.outputs)) r.fail("outputs", *e);
+  }
   s.gravity = r.vec3("gravity", s.gravity);
 
   if (r.has("integrator")) {

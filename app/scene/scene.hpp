@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/scene/obstacle_spec.hpp"
+#include "app/scene/output_spec.hpp"
 #include "app/scene/probe.hpp"
 #include "app/scene/render_spec.hpp"
 #include "collide/ground_contact.hpp"
@@ -58,6 +59,7 @@ struct Scene {
   double duration = 1;     // s
   double frameRate = 30;   // frames per simulated second
   std::string output;      // output folder; default out/<name>
+  OutputSpec outputs;      // files per frame (`outputs:`); default PNG and PLY
   Vec3 gravity = Vec3(0, 0, -9.81);
   sim::Integrator integrator = sim::Integrator::SymplecticEuler;
   double timeStep = 0;     // s; 0 = automatic

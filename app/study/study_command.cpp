@@ -12,6 +12,7 @@
 #include "app/study/study_command.hpp"
 #include "app/scene/scene.hpp"
 #include "app/study/study.hpp"
+#include "app/run/gnuplot.hpp"
 #include "app/run/subprocess.hpp"
 #include "sim/error.hpp"
 
@@ -93,14 +94,6 @@ std::string markdownOf(const Study& study, const std::vector<StableStep>& stable
         << " |\n";
   }
   return s.str();
-}
-
-// A gnuplot single-quoted string: inside one, a quote is written twice and nothing
-// else is special, so any path or name (spaces, `%`, `"`, non-ASCII) goes in as it is.
-std::string gnuplotQuoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
 }
 
 // A gnuplot script plotting error against seconds, one series per integrator and
