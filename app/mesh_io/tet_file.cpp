@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/mesh_io/gmsh_msh_file.hpp"
 #include "app/scene/scalar_number.hpp"
 #include "sim/error.hpp"
 
@@ -266,9 +267,24 @@ RawTetMesh parseTetGen(std::string_view nodeText, const std::string& nodePath, s
   return m;
 }
 
+namespace {
+// True unless the header names another version or binary: "$MeshFormat 4.1 0 8". A file
+// that does not start so goes to the hand parser, which says what is wrong with it.
+bool asciiMsh4(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string tag;
+  double version = 0;
+  int type = -1;
+  in >> tag >> version >> type;
+  return !in || tag != "$MeshFormat" || (version >= 4 && version < 5 && type == 0);
+}
+}  // namespace
+
 RawTetMesh readTetFile(const std::string& path, double scale) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".msh") return readGmshMsh4(path, scale);
+  // ASCII format 4 by hand (errors with line numbers, bounded allocation, fuzzed);
+  // format 2 and binary files through gmsh's own reader.
+  if (ext == ".msh") return asciiMsh4(path) ? readGmshMsh4(path, scale) : readMshThroughGmsh(path, scale);
   return readTetGen(path, scale);
 }
 

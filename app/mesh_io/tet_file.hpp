@@ -1,7 +1,8 @@
 #pragma once
-// Tetrahedral meshes made elsewhere: gmsh .msh (format 4, ASCII) and TetGen .node/.ele.
-// Read by hand rather than through gmsh::open so that every error names the file and
-// line, and so that hostile headers (huge counts) cannot make us allocate unboundedly.
+// Tetrahedral meshes made elsewhere: gmsh .msh and TetGen .node/.ele. ASCII .msh format 4
+// and TetGen are read by hand so that every error names the file and line, and so that
+// hostile headers (huge counts) cannot make us allocate unboundedly; .msh format 2 and
+// binary files go through gmsh's own reader (app/mesh_io/gmsh_msh_file.hpp).
 #include <string>
 #include <string_view>
 

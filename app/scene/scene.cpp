@@ -230,7 +230,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
     b.name = br.string("name", "body" + std::to_string(i));
     if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
     b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
-    b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
+    if (b.shape.type == Shape::Type::TetFile && br.has("mesh_size"))
+      br.fail("mesh_size", "is not used for a tetrahedral mesh file (its elements are the file's): remove it");
+    b.meshSize = b.shape.type == Shape::Type::TetFile ? 0 : br.positive("mesh_size");
     b.material = br.string("material");
     if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
     b.placement = readPlacement(br);

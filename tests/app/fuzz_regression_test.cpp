@@ -196,6 +196,10 @@ TEST(FuzzRegression, HostileMeshesExitTwoFromTheCli) {
       if (target == "scene" || it == kExpected.end()) continue;
       const std::string stem = std::string(folder) + "_" + file.stem().string();
       std::string expected = it->second, mesh;
+      // Through the CLI a .msh of format 2 or binary goes to gmsh's own reader
+      // (app/mesh_io/gmsh_msh_file.hpp), which refuses these two in its words.
+      if (key(file) == "seeds/msh/version2.msh") expected = "seeds_version2.msh: gmsh cannot read it";
+      if (key(file) == "seeds/msh/binary_flag.msh") expected = "seeds_binary_flag.msh: gmsh read no tetrahedra from it";
       const std::string text = slurp(file);
       if (target == "msh") {
         mesh = (dir / (stem + ".msh")).string();
