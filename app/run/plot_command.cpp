@@ -66,8 +66,10 @@ std::string runPlotScript(const RunSeries& s, const std::string& title, const st
     << "plot $run using 1:2 with lines title 'kinetic', '' using 1:3 with lines title 'elastic', "
        "'' using 1:4 with lines title 'gravity', '' using 1:5 with lines title 'contact', "
        "'' using 1:6 with lines linewidth 2 title 'total'\n"
-    << "set ylabel 'fragments'\nplot $run using 1:7 with steps title 'fragments'\n"
-    << "set ylabel 'time step (s)'\nset format y '%g'\nplot $run using 1:8 with lines title 'dt'\n"
+    // One fragment of headroom so a constant count does not lie on the frame.
+    << "set ylabel 'fragments'\nset offsets 0, 0, 1, 0\nplot $run using 1:7 with steps title 'fragments'\n"
+    << "set offsets 0, 0, 0, 0\nset ylabel 'time step (s)'\nset format y '%g'\n"
+    << "plot $run using 1:8 with lines title 'dt'\n"
     << "unset multiplot\n";
   return o.str();
 }

@@ -53,14 +53,14 @@ EdgeCounts countEdges(const std::vector<std::array<uint32_t, 3>>& triangles) {
   return out;
 }
 
-}  // namespace
-
-TEST(SurfaceManifold, EveryFrameOfTheTearIsClosedTwoManifolds) {
-  app::Scene scene = app::loadScene(FRACTURE_SOURCE_DIR "/scenes/regression/tear_small.yaml");
+// The frames 0..lastFrame of a scene's run; returns the edges of more than two faces and
+// the pinched nodes the mesh's own boundary (by node) had over those frames.
+int checkFrames(const std::string& scenePath, int lastFrame) {
+  app::Scene scene = app::loadScene(scenePath);
   app::BuiltWorld built = app::buildWorld(scene);
   sim::World& world = built.world;
-  int crackFaces = 0;
-  for (int frame = 0; frame <= 6; ++frame) {
+  int crackFaces = 0, touching = 0;
+  for (int frame = 0; frame <= lastFrame; ++frame) {
     SCOPED_TRACE("frame " + std::to_string(frame));
     if (frame > 0) world.advanceTo(frame / scene.frameRate);
     const sim::TetMesh& mesh = world.bodies[0].mesh;
@@ -70,8 +70,10 @@ TEST(SurfaceManifold, EveryFrameOfTheTearIsClosedTwoManifolds) {
       byNode.push_back({uint32_t(f.nodes[0]), uint32_t(f.nodes[1]), uint32_t(f.nodes[2])});
       crackFaces += f.fracture;
     }
+    const EdgeCounts before = countEdges(byNode);
+    touching += before.nonManifoldEdges + before.pinchedVertices;
     const std::vector<app::BodySurface> surfaces = app::extractSurfaces(world);
-    ASSERT_EQ(surfaces.size(), 1u);
+    EXPECT_EQ(surfaces.size(), 1u);
     EXPECT_EQ(surfaces[0].triangles.size(), byNode.size());
     const EdgeCounts c = countEdges(surfaces[0].triangles);
     EXPECT_EQ(c.nonManifoldEdges, 0);
@@ -79,4 +81,18 @@ TEST(SurfaceManifold, EveryFrameOfTheTearIsClosedTwoManifolds) {
     EXPECT_EQ(c.pinchedVertices, 0);
   }
   EXPECT_GT(crackFaces, 0);  // it tore
+  return touching;
+}
+
+}  // namespace
+
+TEST(SurfaceManifold, EveryFrameOfTheTearIsClosedTwoManifolds) {
+  checkFrames(FRACTURE_SOURCE_DIR "/scenes/regression/tear_small.yaml", 6);
+}
+
+// slab_pull's crack leaves wedges of solid touching along edges (measured: 3 edges of
+// four faces and 9 pinched nodes in its mesh boundary from frame 2 on); its surface is
+// closed 2-manifolds all the same.
+TEST(SurfaceManifold, SlabPullCrackWhereWedgesTouchIsClosedTwoManifolds) {
+  EXPECT_GT(checkFrames(FRACTURE_SOURCE_DIR "/scenes/slab_pull.yaml", 2), 0);
 }
