@@ -188,6 +188,12 @@ Scene parseScene(const std::string& text, const std::string& path) {
   // Compared as doubles: 1e300 x 1e300 overflows the integer frameCount().
   if (!(s.duration * s.frameRate <= 1000000)) r.fail("duration", "times frame_rate gives more than a million frames");
   s.output = r.string("output", (fs::path("out") / s.name).string());
+  if (r.has("outputs")) {
+    std::vector<std::string> words;
+    for (const YAML::Node& n : r.sequence("outputs"))
+      words.push_back(n.IsScalar() ? n.Scalar() : describe(n));
+    if (const auto e = parseOutputFormats(words, s.outputs)) r.fail("outputs", *e);
+  }
   s.gravity = r.vec3("gravity", s.gravity);
 
   if (r.has("integrator")) {
@@ -228,7 +234,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
     b.name = br.string("name", "body" + std::to_string(i));
     if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
     b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
-    b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
+    if (b.shape.type == Shape::Type::TetFile && br.has("mesh_size"))
+      br.fail("mesh_size", "is not used for a tetrahedral mesh file (its elements are the file's): remove it");
+    b.meshSize = b.shape.type == Shape::Type::TetFile ? 0 : br.positive("mesh_size");
     b.material = br.string("material");
     if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
     b.placement = readPlacement(br);
