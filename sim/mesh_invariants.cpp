@@ -34,7 +34,7 @@ bool closeRelative(double a, double b, double tol) { return std::abs(a - b) <= t
 MeshReference referenceOf(const TetMesh& mesh, double density) {
   MeshReference r;
   r.totalVolume = mesh.totalVolume();
-  r.totalMass = mesh.totalMass();
+  r.totalMass = mesh.totalMass() - mesh.addedMass(density);  // the physical mass
   r.density = density;
   return r;
 }
@@ -49,7 +49,7 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
   if (mesh.world.size() != nn || mesh.velocity.size() != nn || mesh.mass.size() != nn || mesh.fixed.size() != nn)
     out.push_back("per-node arrays differ in size");
   if (mesh.beta.size() != ne || mesh.volume.size() != ne || mesh.omegaSqBound.size() != ne ||
-      mesh.originalFaces.size() != ne)
+      mesh.originalFaces.size() != ne || (!mesh.massScale.empty() && mesh.massScale.size() != ne))
     out.push_back("per-element arrays differ in size");
   if (!out.empty()) return out;
 
@@ -89,10 +89,12 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
     s << "total volume " << mesh.totalVolume() << " m^3 differs from the reference " << ref.totalVolume;
     out.push_back(s.str());
   }
-  if (ref.totalMass > 0 && !closeRelative(mesh.totalMass(), ref.totalMass, ref.relativeTolerance)) {
+  // Mass scaling adds mass on purpose (sim/mass_scaling.hpp): compare the physical mass.
+  const double physicalMass = mesh.totalMass() - mesh.addedMass(ref.density);
+  if (ref.totalMass > 0 && !closeRelative(physicalMass, ref.totalMass, ref.relativeTolerance)) {
     std::ostringstream s;
     s.precision(17);
-    s << "total mass " << mesh.totalMass() << " kg differs from the reference " << ref.totalMass;
+    s << "total mass " << physicalMass << " kg (without the added mass) differs from the reference " << ref.totalMass;
     out.push_back(s.str());
   }
 
@@ -132,7 +134,7 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
     int badMass = 0;
     std::vector<double> expect(nn, 0.0);
     for (std::size_t e = 0; e < ne; ++e)
-      for (int32_t v : mesh.elements[e]) expect[v] += ref.density * mesh.volume[e] / 4.0;
+      for (int32_t v : mesh.elements[e]) expect[v] += ref.density * mesh.volume[e] * mesh.elementMassScale(e) / 4.0;
     for (std::size_t n = 0; n < nn; ++n)
       if (!closeRelative(mesh.mass[n], expect[n], ref.relativeTolerance)) {
         std::ostringstream s;

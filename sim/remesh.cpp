@@ -286,6 +286,8 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
       mesh.volume.push_back(0.0);
       mesh.omegaSqBound.push_back(0.0);
       mesh.originalFaces.push_back(0);
+      // The parent's mass scale: the children's scaled masses sum to the parent's.
+      if (!mesh.massScale.empty()) mesh.massScale.push_back(mesh.massScale[pt.parent]);
     }
     mesh.elements[e] = t;
     mesh.originalFaces[e] = pt.faces;

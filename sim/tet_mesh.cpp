@@ -59,7 +59,7 @@ void TetMesh::updateElement(std::size_t e, const Material& m) {
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
-  omegaSqBound[e] = elementOmegaSqBound(beta[e], volume[e], m);
+  omegaSqBound[e] = elementOmegaSqBound(beta[e], volume[e], m) / elementMassScale(e);
   noteElementChanged(e);
 }
 
@@ -69,7 +69,7 @@ void TetMesh::updateElementCheaply(std::size_t e, const Material& m) {
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
   volume[e] = std::abs(signedVolume(corners[0], corners[1], corners[2], corners[3]));
   beta[e] = shapeGradients(corners);
-  omegaSqBound[e] = elementOmegaSqCheapBound(beta[e], volume[e], m);
+  omegaSqBound[e] = elementOmegaSqCheapBound(beta[e], volume[e], m) / elementMassScale(e);
   noteElementChanged(e);
 }
 
@@ -78,7 +78,7 @@ int TetMesh::settleOmegaSqBounds(const Material& m) {
   while (!omegaSqBound.empty()) {
     const std::size_t e = static_cast<std::size_t>(
         std::max_element(omegaSqBound.begin(), omegaSqBound.end()) - omegaSqBound.begin());
-    const double exact = elementOmegaSqBound(beta[e], volume[e], m);
+    const double exact = elementOmegaSqBound(beta[e], volume[e], m) / elementMassScale(e);
     ++computed;
     // Equal bits: it was exact already (the same arithmetic on the same data). A NaN
     // bound (a degenerate element) ends it too: the monitor reports those.
@@ -107,6 +107,7 @@ void TetMesh::initialize(const Material& m) {
   beta.resize(ne);
   volume.resize(ne);
   omegaSqBound.resize(ne);
+  if (massScale.size() != ne) massScale.clear();  // elements edited by hand: unscaled
   for (std::size_t e = 0; e < ne; ++e) updateElement(e, m);
   recomputeMasses(m.density);
   buildIncidence();
@@ -120,13 +121,19 @@ void TetMesh::recomputeMasses(double density) {
   mass.assign(material.size(), 0.0);
   // Sequential over elements in index order: the same sum for any thread count.
   for (std::size_t e = 0; e < elements.size(); ++e)
-    for (int32_t n : elements[e]) mass[n] += density * volume[e] / 4.0;
+    for (int32_t n : elements[e]) mass[n] += density * volume[e] * elementMassScale(e) / 4.0;
 }
 
 double TetMesh::lumpedMass(int32_t node, double density) const {
   double sum = 0.0;
   for (int32_t k = incidenceStart[node]; k < incidenceStart[node + 1]; ++k)
-    sum += density * volume[incidence[k] / 4] / 4.0;
+    sum += density * volume[incidence[k] / 4] * elementMassScale(incidence[k] / 4) / 4.0;
+  return sum;
+}
+
+double TetMesh::addedMass(double density) const {
+  double sum = 0.0;
+  for (std::size_t e = 0; e < massScale.size(); ++e) sum += (massScale[e] - 1.0) * density * volume[e];
   return sum;
 }
 

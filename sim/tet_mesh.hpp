@@ -34,6 +34,10 @@ struct TetMesh {
   std::vector<ShapeGradients> beta;     // cached, recomputed when material positions change
   std::vector<double> volume;           // material volume, m^3 (eq. 25)
   std::vector<double> omegaSqBound;     // upper bound on the element's modal w^2 (1/s^2)
+  // Selective mass scaling (sim/mass_scaling.hpp): the element's mass is rho vol times
+  // this factor (>= 1), split over its corners like eq. 25. Empty: every factor is 1,
+  // the paper's masses. Children of a remeshed element inherit their parent's factor.
+  std::vector<double> massScale;
   // Bit f set: local face f lies on the body's original (meshed) surface. Boundary
   // faces without the bit are fracture surface.
   std::vector<uint8_t> originalFaces;
@@ -60,6 +64,9 @@ struct TetMesh {
   }
 
   std::size_t nodeCount() const { return material.size(); }
+  double elementMassScale(std::size_t e) const { return massScale.empty() ? 1.0 : massScale[e]; }
+  // Mass added by scaling, sum over elements of (factor - 1) rho vol, kg.
+  double addedMass(double density) const;
   std::size_t elementCount() const { return elements.size(); }
 
   // Adds a node at rest (world = material, zero velocity); returns its index.
@@ -82,7 +89,8 @@ struct TetMesh {
   // and originalFaces from the current boundary.
   void initialize(const Material& m);
   void recomputeMasses(double density);
-  // One node's lumped mass (eq. 25: rho vol / 4 from each of its elements), summed in
+  // One node's lumped mass (eq. 25: rho vol / 4 from each of its elements, times the
+  // element's mass scale), summed in
   // incidence (element) order like recomputeMasses(), for nodes a local change touched.
   double lumpedMass(int32_t node, double density) const;
   void buildIncidence();

@@ -79,7 +79,14 @@ void World::refreshStep() {
     dt_ = requestedStep;
     return;
   }
-  const StepBound bound = stableStepBound();
+  StepBound bound = stableStepBound();
+  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
+  if (massScaling.enabled && bound.step > 0 && std::isfinite(bound.step)) {
+    if (!(massTarget_ > 0))
+      massTarget_ = massScaling.targetFraction * safety * bound.step;  // from the first automatic step
+    else if (safety * bound.step < massTarget_ && applyMassScaling())
+      bound = stableStepBound();
+  }
   if (!(bound.step > 0) || !std::isfinite(bound.step)) {
     std::ostringstream s;
     s << "integrator " << integratorName(integrator) << " has no stable time step for body '"
@@ -88,7 +95,51 @@ void World::refreshStep() {
          "Use integrator.method: symplectic_euler, add damping, or set integrator.time_step explicitly";
     throw Error(ErrorKind::Unstable, s.str());
   }
-  dt_ = (safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor) * bound.step;  // = automaticStep()
+  dt_ = safety * bound.step;  // = automaticStep()
+}
+
+bool World::applyMassScaling() {
+  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
+  omegaSqCap_.resize(bodies.size(), -1.0);
+  bool scaled = false;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    Body& body = bodies[b];
+    TetMesh& mesh = body.mesh;
+    if (mesh.elementCount() == 0) continue;
+    if (omegaSqCap_[b] < 0) {
+      // An element's own step: its mode with the body's viscous damping (none for imex,
+      // whose viscous stress is implicit), contact left out.
+      const double dampingTime = integrator == Integrator::Imex ? 0.0 : body.material.dampingTime();
+      omegaSqCap_[b] = omegaSqForStep(integrator, dampingTime, safety, massTarget_);
+    }
+    const double cap = omegaSqCap_[b];
+    if (!(cap > 0) || !(*std::max_element(mesh.omegaSqBound.begin(), mesh.omegaSqBound.end()) > cap)) continue;
+    const double added = mesh.addedMass(body.material.density);
+    const double budget = std::max(0.0, massScaling.maxAddedMassFraction * (mesh.totalMass() - added) - added);
+    const MassScalingResult r = scaleMasses(mesh, body.material, cap, budget);
+    scaled = scaled || r.elementsScaled > 0;
+    if (r.budgetExhausted && massScalingWarning.empty()) {
+      std::ostringstream s;
+      s << "mass scaling: body '" << body.name << "' needs more than integrator.mass_scaling.max_added_mass = "
+        << massScaling.maxAddedMassFraction << " of its mass at t = " << time
+        << " s; the time step falls below the target " << massTarget_ << " s from here";
+      massScalingWarning = s.str();
+    }
+  }
+  return scaled;
+}
+
+double World::addedMass() const {
+  double sum = 0;
+  for (const Body& b : bodies) sum += b.mesh.addedMass(b.material.density);
+  return sum;
+}
+
+double World::addedMassFraction() const {
+  double total = 0;
+  for (const Body& b : bodies) total += b.mesh.totalMass();
+  const double added = addedMass();
+  return total - added > 0 ? added / (total - added) : 0.0;
 }
 
 void World::computeForces(NodeForces& force) {

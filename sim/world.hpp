@@ -3,12 +3,14 @@
 // explicit step of docs/method.md section 3.
 #include <atomic>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/body.hpp"
 #include "sim/external_force.hpp"
 #include "sim/implicit_viscosity.hpp"
 #include "sim/integrator.hpp"
+#include "sim/mass_scaling.hpp"
 #include "sim/stability_monitor.hpp"
 #include "sim/stage_times.hpp"
 #include "sim/state_archive.hpp"
@@ -40,6 +42,9 @@ public:
   Integrator integrator = Integrator::SymplecticEuler;
   double safetyFactor = 0;  // 0: kDefaultSafetyFactor
   double requestedStep = 0; // s; 0: automatic
+  // Selective mass scaling of elements whose own step falls below the target after a
+  // remesh (sim/mass_scaling.hpp). Applies to the automatic step only.
+  MassScalingSettings massScaling;
 
   double time = 0;          // s
   long long steps = 0;
@@ -74,6 +79,13 @@ public:
   }
   // Conjugate-gradient iterations of the imex integrator since the start (all bodies).
   long long viscousIterations = 0;
+  // Mass scaling's target step, s (0 before the first automatic step, or when off).
+  double massScalingTarget() const { return massTarget_; }
+  // Mass added by scaling, kg, over all bodies, and as a fraction of their own mass.
+  double addedMass() const;
+  double addedMassFraction() const;
+  // Set once, when a body's mass-scaling budget first runs out (the step then falls).
+  std::string massScalingWarning;
 
   // Checkpoints (sim/world_state.cpp): everything that decides the bits of later steps,
   // at a step boundary: time, step count and length, the monitor's reference, every
@@ -88,9 +100,12 @@ private:
   void computeForces(NodeForces& force);
   void integrateImex(double h);
   void refreshStep();
+  bool applyMassScaling();
   void checkBudget() const;
 
   double dt_ = 0;
+  double massTarget_ = 0;
+  std::vector<double> omegaSqCap_;  // per body, the cap for massTarget_ (-1: not yet found)
   NodeForces force_, jerkForce_, accel_;
   std::vector<ForcePassSummary> lastPass_;
   std::vector<ViscousSolve> lastSolve_;

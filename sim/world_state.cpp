@@ -33,6 +33,7 @@ void saveMesh(const TetMesh& m, StateWriter& out) {
   out.array(m.volume);
   out.array(m.omegaSqBound);
   out.array(m.originalFaces);
+  out.array(m.massScale);
   out.array(m.incidenceStart);
   out.array(m.incidence);
   out.value(m.version);
@@ -50,13 +51,15 @@ void loadMesh(TetMesh& m, StateReader& in, const std::string& body) {
   in.array(m.volume);
   in.array(m.omegaSqBound);
   in.array(m.originalFaces);
+  in.array(m.massScale);
   in.array(m.incidenceStart);
   in.array(m.incidence);
   in.value(m.version);
   const std::size_t nn = m.material.size(), ne = m.elements.size();
   bool ok = m.world.size() == nn && m.velocity.size() == nn && m.mass.size() == nn && m.fixed.size() == nn &&
             m.beta.size() == ne && m.volume.size() == ne && m.omegaSqBound.size() == ne &&
-            m.originalFaces.size() == ne && m.incidenceStart.size() == nn + 1 && m.incidence.size() == 4 * ne;
+            m.originalFaces.size() == ne && (m.massScale.empty() || m.massScale.size() == ne) &&
+            m.incidenceStart.size() == nn + 1 && m.incidence.size() == 4 * ne;
   for (std::size_t e = 0; ok && e < ne; ++e)
     for (int32_t n : m.elements[e]) ok = ok && n >= 0 && std::size_t(n) < nn;
   in.expect(ok, "the mesh of body '" + body + "' is inconsistent");

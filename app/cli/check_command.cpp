@@ -54,6 +54,12 @@ int checkCommand(const std::string& path, std::ostream& out) {
       << (scene.timeStep > 0 ? " (requested)" : " (automatic)") << "\n";
   if (scene.timeStep > 0 && dt > bound.step)
     out << "  warning: the requested step exceeds the stable bound; the run will likely stop as unstable\n";
+  if (world.massScalingTarget() > 0)
+    out << "  mass scaling: target step " << world.massScalingTarget() << " s (" << world.massScaling.targetFraction
+        << " of the first), at most " << world.massScaling.maxAddedMassFraction
+        << " of each body's mass added; added now " << world.addedMass() << " kg\n";
+  else
+    out << "  mass scaling: off\n";
   out << "  about " << std::llround(scene.duration / dt) << " steps\n";
   for (const auto& ext : world.externalForces) out << "  external force: " << ext->name() << "\n";
   return 0;

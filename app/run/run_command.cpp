@@ -249,6 +249,9 @@ void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, in
   if (!o.quiet)
     std::cerr << "wrote frames " << firstFrame << " to " << lastFrame << " to " << scene.output << " ("
               << world.steps << " steps of " << world.timeStep() << " s)\n";
+  if (!o.quiet && world.massScalingTarget() > 0)
+    std::cerr << "mass scaling added " << world.addedMass() << " kg (" << 100 * world.addedMassFraction()
+              << "% of the bodies' mass) to keep the step above " << world.massScalingTarget() << " s\n";
   if (o.profile) {
     std::size_t elements = 0;
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
@@ -298,6 +301,7 @@ int runCommand(const RunOptions& o) {
   const auto checkpoint = [&](int last) { writeCheckpointAt(last, scene, plan, identity, log, world); };
   Progress progress(plan.frames, plan.frames / scene.frameRate, o.quiet);
   int written = resumed ? resumed->run.lastFrame : -1;
+  bool warnedMass = false;
   try {
     if (!resumed) {
       writeFrame(0);
@@ -305,6 +309,10 @@ int runCommand(const RunOptions& o) {
     }
     for (int k = written + 1; k <= plan.frames; ++k) {
       world.advanceTo(k / scene.frameRate);
+      if (!world.massScalingWarning.empty() && !warnedMass) {
+        if (!o.quiet) std::cerr << "warning: " << world.massScalingWarning << "\n";
+        warnedMass = true;
+      }
       writeFrame(k);
       written = k;
       if (plan.every > 0 && (k % plan.every == 0 || k == plan.frames)) {

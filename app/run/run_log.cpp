@@ -73,6 +73,9 @@ void RunLog::frame(int frame, const sim::World& world, const Extra& extra) {
     fragments += ",\"viscous_iterations\":" + std::to_string(world.viscousIterations - viscousIterations_);
     viscousIterations_ = world.viscousIterations;
   }
+  if (world.massScalingTarget() > 0)  // sim/mass_scaling.hpp: the mass added so far
+    fragments += ",\"added_mass\":" + jsonNumber(world.addedMass()) +
+                 ",\"added_mass_fraction\":" + jsonNumber(world.addedMassFraction());
   if (!extra.state.empty()) fragments += ",\"state\":" + jsonString(extra.state);
   text_ += "{\"frame\":" + std::to_string(frame) + ",\"time\":" + jsonNumber(world.time) +
            ",\"steps\":" + std::to_string(world.steps) + ",\"dt\":" + jsonNumber(world.timeStep()) +

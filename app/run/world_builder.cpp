@@ -101,6 +101,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   world.integrator = scene.integrator;
   world.requestedStep = scene.timeStep;
   world.safetyFactor = scene.safety;
+  world.massScaling = scene.massScaling;
   world.maxElements = scene.maxElements;
   world.maxNodes = scene.maxNodes;
   for (const BodySpec& spec : scene.bodies) {

@@ -155,6 +155,25 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
   return m;
 }
 
+// integrator.mass_scaling: off | on | {target_fraction, max_added_mass} (sim/mass_scaling.hpp).
+sim::MassScalingSettings readMassScaling(MapReader& ir) {
+  sim::MassScalingSettings m;
+  if (!ir.has("mass_scaling")) return m;
+  if (!ir.node()["mass_scaling"].IsMap()) {
+    m.enabled = ir.boolean("mass_scaling", true);
+    return m;
+  }
+  MapReader r = ir.map("mass_scaling");
+  m.targetFraction = r.positive("target_fraction", m.targetFraction);
+  if (m.targetFraction > 1) r.fail("target_fraction", "must be in (0, 1], got " + std::to_string(m.targetFraction));
+  m.maxAddedMassFraction = r.nonNegative("max_added_mass", m.maxAddedMassFraction);
+  if (m.maxAddedMassFraction > 1)
+    r.fail("max_added_mass", "must be a fraction of the body's mass in [0, 1], got " +
+                                 std::to_string(m.maxAddedMassFraction));
+  r.finish();
+  return m;
+}
+
 }  // namespace
 
 int Scene::frameCount() const { return static_cast<int>(std::llround(duration * frameRate)); }
@@ -200,6 +219,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
                                " s, got " + ir.node()["time_step"].Scalar());
     s.safety = ir.positive("safety", 0.0);
     if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
+    s.massScaling = readMassScaling(ir);
     ir.finish();
   } else {
     r.allow("integrator");

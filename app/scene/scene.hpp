@@ -16,6 +16,7 @@
 #include "sim/fracture.hpp"
 #include "sim/fixed_region.hpp"
 #include "sim/integrator.hpp"
+#include "sim/mass_scaling.hpp"
 #include "sim/material.hpp"
 
 namespace fracture::app {
@@ -62,6 +63,7 @@ struct Scene {
   sim::Integrator integrator = sim::Integrator::SymplecticEuler;
   double timeStep = 0;     // s; 0 = automatic
   double safety = 0;       // 0 = default safety factor
+  sim::MassScalingSettings massScaling;  // integrator.mass_scaling
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;
   std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_spec.hpp
