@@ -10,8 +10,16 @@
 # Tried first: a clay block (6 cm cube, edge first) against the bowl at 4 m/s each: the
 # bowl's rim broke, the block bounced off intact; a bowl's rim against the other's
 # outer wall (tipped 60 degrees about y): only the rim-struck bowl broke.
-# Departures:
-#  - the step is fixed at 1e-6 s (0.3 of the initial bound, 3.28e-6 s). With the
+# Step: automatic. Measured 2026-12-18 (this scene, mass scaling on by default,
+# `nice -n 10 fracture run scenes/collide.yaml --no-render`, 2 cores at load 7): ran to
+# its end, 68,085 steps (150,000 at the old fixed step), 106 s; first step 3.90e-6 s,
+# smallest 2.05e-6 s (0.52 of the first, from the first splits on; dt at frame ends), no
+# mass added (no element fell below the 1.95e-6 s target); 3832 -> 4084 elements,
+# 15 fragments, 11 over 1% of the two bowls (19.9, 19.2, 19.1, 12.8, 11.7, 4.4, 3.8, 2.9,
+# 2.6, 1.8, 1.6%); total energy 13.18 -> 5.22 J, falling at every frame. The
+# measurements below are from the fixed step.
+# Departures (history):
+#  - the step was fixed at 1e-6 s (0.3 of the initial bound, 3.28e-6 s). With the
 #    automatic step the second try above (self contact on, as here) stopped at
 #    t = 0.01193 s (step 8950, dt 2.78e-7 s): "runaway energy: total 328.5 J against
 #    13.24 J at the start (scale 11.53 J)"; with self: never it ran to 0.12 s, but the
@@ -37,7 +45,7 @@ duration: 0.15
 frame_rate: 200
 integrator:
   method: symplectic_euler
-  time_step: 1.0e-6        # fixed: see the header
+  time_step: auto
 materials:
   clay:
     lambda: 2.65e6

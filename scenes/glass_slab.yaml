@@ -9,8 +9,15 @@
 #   inverted element at 6.7 ms and 1.3 ms at this step;
 # - psi 676 instead of 6760: the paper's viscosity makes the damping-limited step
 #   3.5e-7 s (fracture check), 3.6x below the elastic one, 1.25e-6 s;
-# - the step is fixed at 5e-7 s: the automatic one follows the smallest element the
-#   remeshing makes and fell to 1.7e-7 s within 6 ms (at toughness 300);
+# - the step is automatic (it was fixed at 5e-7 s, when the automatic one fell to 1.7e-7 s
+#   within 6 ms at toughness 300). Measured 2026-12-18 with mass scaling on (the default,
+#   docs/integrators.md), `nice -n 10 fracture run <this scene> --no-render --frames 4`
+#   (the first 5 ms; load 6 to 7): first step 1.93e-6 s, 4.02e-7 s at 5 ms (0.21 of the
+#   first, below issue 15's one third; dt at frame ends), 9,145 steps, 93 fragments,
+#   1620 -> 2382 elements, added mass 2.2e-5 of the slab's: the elements are held at the
+#   9.6e-7 s target, what sets the step below it is the contact bound at light nodes
+#   (not covered by mass scaling yet). The old fixed 5e-7 s was above that bound;
+#   the whole run was not repeated at the automatic step;
 # - snapping scaled to the mesh (snap_distance 8 mm, paper 5 mm; snap_angle 0.3 rad,
 #   paper 0.1; min_volume_fraction 0.3).
 # Fragment-fragment contact is on (contact.self: auto) under the potential contact law
@@ -34,7 +41,7 @@ duration: 0.04
 frame_rate: 800
 integrator:
   method: symplectic_euler
-  time_step: 5.0e-7
+  time_step: auto
 materials:
   glass:
     lambda: 1.04e8

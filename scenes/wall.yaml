@@ -5,10 +5,16 @@
 # Material: Table 1's wall #1 values unchanged (lambda 6.03e8, mu 1.21e8, phi 3015,
 # psi 6030, rho 2309, tau 6030); with 0.15 m elements tau = 6030 N is a stress of about
 # 6030 / 0.15^2 = 270 kPa, an adobe-like tensile strength.
-# Departures: the automatic step follows the smallest element the remeshing makes and
-# fell from 4.3e-6 s to 1.7e-7 s within 0.03 s (too slow for this machine), so the
-# step is fixed at 1.2e-6 s (0.28 of the initial bound; a 0.05 s test ran stably);
-# snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
+# Step: automatic (an earlier build's fell from 4.3e-6 s to 1.7e-7 s within 0.03 s and
+# the scene fixed it at 1.2e-6 s). Measured 2026-12-18 with mass scaling on (the
+# default, docs/integrators.md), `nice -n 10 fracture run <this scene> --no-render
+# --frames 5` (the first 0.033 s, the impact and the crack network; load 7 to 9): first
+# step 3.51e-6 s, smallest 1.29e-6 s (0.37 of the first, from 0.013 s on; dt at frame
+# ends), 20,554 steps, 75 fragments, 1253 -> 1804 elements, no mass added (every
+# element's own step stayed above the 1.75e-6 s target: what sets the step is the
+# contact bound at light nodes, which mass scaling does not yet cover). The whole run
+# was not repeated at the automatic step.
+# Departures: snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
 # 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Fragment contact is on
 # (an earlier build, before contact allowances, ran away at 9.4 ms with it).
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 1838
@@ -20,7 +26,7 @@ duration: 0.1
 frame_rate: 150
 integrator:
   method: symplectic_euler
-  time_step: 1.2e-6
+  time_step: auto
 materials:
   adobe:
     lambda: 6.03e8

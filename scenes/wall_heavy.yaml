@@ -3,13 +3,18 @@
 # (mesh_size 0.15: 422 nodes, 1253 elements; paper 338 / 1109).
 # Material: Table 1's wall #2 values unchanged (lambda 0, mu 1.81e8, phi 0, psi 18090,
 # rho 2309, tau 6030).
-# Departures, as in wall.yaml: the step is fixed at 1.2e-6 s (the automatic one
-# follows the remeshing's smallest element down 25x), snapping scaled to the coarse
-# mesh (snap_distance 0.05 m, paper 5 mm; snap_angle 0.3 rad, paper 0.1;
-# min_volume_fraction 0.3); fragment contact on, as in wall.yaml.
-# The fixed step is marginal here: the same scene at duration 0.12 s, 125 frames/s
-# (frame ends cut steps short, so the steps differ) stopped at t = 16.5 ms with an
-# inverted element (an earlier build); this one runs to its end.
+# Departures, as in wall.yaml: snapping scaled to the coarse mesh (snap_distance 0.05 m,
+# paper 5 mm; snap_angle 0.3 rad, paper 0.1; min_volume_fraction 0.3); fragment contact
+# on, as in wall.yaml.
+# Step: automatic. It was fixed at 1.2e-6 s, a marginal step here (the same scene at
+# duration 0.12 s, 125 frames/s stopped at t = 16.5 ms with an inverted element, an
+# earlier build). Measured 2026-12-18 with mass scaling on (the default), `nice -n 10
+# fracture run <this scene> --no-render --frames 4` (the first 0.027 s; load 6 to 7):
+# first step 4.16e-6 s, smallest 1.12e-6 s (0.27 of the first, below issue 15's one
+# third; dt at frame ends), 17,951 steps, 104 fragments, 1253 -> 1946 elements, added
+# mass 5.5e-6 of the wall's. The elements were held at the 2.08e-6 s target; the step
+# below it is the contact bound at light nodes (not covered by mass scaling yet). The
+# whole run was not repeated at the automatic step.
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
 # 1% of the wall (largest 19%); 169 s with --no-render (81% of it fragment contact),
@@ -19,7 +24,7 @@ duration: 0.1
 frame_rate: 150
 integrator:
   method: symplectic_euler
-  time_step: 1.2e-6
+  time_step: auto
 materials:
   adobe:
     lambda: 0
