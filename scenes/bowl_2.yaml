@@ -1,30 +1,44 @@
 # Paper Fig. 11, bowl #2 of four: identical bowls dropped from the same height onto a
 # hard floor, differing only in toughness (Table 1: 52.9, 39.6, 33.1, 13.2; this one 39.6).
 # The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
-# Elasticity, density and toughness are Table 1's; viscosity is 100x less than Table 1's
-# (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box; snapping
+# Elasticity, density, toughness and viscosity are Table 1's (phi 264, psi 397, since
+# 2026-12-18), integrated with `imex` (docs/integrators.md: the viscous stress implicit,
+# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping
 # angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
-# With a hundredth of the viscosity the clay is springy: the bowl and its pieces bounce
-# about 0.2 m (a floor damping of 1.0 instead of 0.5 bounced bowl_3 about as high and
-# still broke it in 3 pieces over 1%), so the camera is wide.
+# Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
+# --no-render`, 2 cores at load 6 to 8): it breaks in two (52% and 48%) and sheds a
+# crumb: 3 fragments, 2 over 1%; 1916 -> 1959 elements; 32,598 steps; 58.2 s; automatic
+# step 4.72e-06 s at the start, smallest 4.6e-06 s (0.97 of the first; dt at frame
+# ends), no mass added; total energy 5.49 -> 2.79 J, falling at every frame. The camera
+# was set for the springier clay at a hundredth of the viscosity (pieces bounced about
+# 0.2 m).
+# Earlier, at viscosity / 100 with symplectic Euler:
 # Measured (fracture run --no-render, 2 cores at load 4 to 7, 2026-12-15): it breaks in
 # two halves (52% and 48%) and sheds one chip: 3 fragments; 1916 -> 2014 elements;
 # 484,939 steps (a remeshing sliver cut the automatic step from 2.1e-6 to 2.9e-7 s at 12
 # ms), 142 s.
-# Across the four (bench/scene_checks.py): fragments 1, 3, 4, 74 and pieces over 1%
-# of the bowl 1, 2, 3, 29: the weakest breaks into many pieces, the toughest into few.
+# Mass scaling at viscosity / 100 with symplectic Euler (2026-12-18, `nice -n 10
+# fracture run <scene> --no-render --frames 3`, the first
+# 0.03 s, load 7; today's potential contact law, first step 3.90e-6 s; dt at frame
+# ends): on (the default) 14,382 steps, smallest step 1.68e-6 s (0.43 of the first),
+# added mass 4.6e-6 of the bowl's; off 16,077 steps, 1.47e-6 s (0.38); 3 fragments both.
+# What holds the step below the 1.95e-6 s target is the contact bound at light nodes.
+# Across the four at Table 1's viscosity (imex, 2026-12-18): fragments 1, 3, 2, 25 and
+# pieces over 1% of the bowl 1, 2, 2, 14 (at viscosity / 100, bench/scene_checks.py:
+# fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
+# toughest into few.
 name: bowl_2
 duration: 0.15
 frame_rate: 100
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
 materials:
   clay:
     lambda: 2.65e6
     mu: 3.97e6
-    phi: 2.64               # Table 1: 264
-    psi: 3.97               # Table 1: 397
+    phi: 264               # Table 1
+    psi: 397               # Table 1
     density: 1013
     toughness: 39.6
 fracture:

@@ -1,12 +1,17 @@
 # Paper Fig. 11, bowl #3 of four: identical bowls dropped from the same height onto a
 # hard floor, differing only in toughness (Table 1: 52.9, 39.6, 33.1, 13.2; this one 33.1).
 # The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
-# Elasticity, density and toughness are Table 1's; viscosity is 100x less than Table 1's
-# (phi 264, psi 397 limit the explicit step to ~1e-7 s), as in bowl_and_box; snapping
+# Elasticity, density, toughness and viscosity are Table 1's (phi 264, psi 397, since
+# 2026-12-18), integrated with `imex` (docs/integrators.md: the viscous stress implicit,
+# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping
 # angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
-# With a hundredth of the viscosity the clay is springy: the bowl and its pieces bounce
-# about 0.2 m (a floor damping of 1.0 instead of 0.5 bounced bowl_3 about as high and
-# still broke it in 3 pieces over 1%), so the camera is wide.
+# Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
+# --no-render`, 2 cores at load 6 to 8): it breaks in two (67% and 33%): 2 fragments;
+# 1916 -> 1975 elements; 32,434 steps; 51.5 s; automatic step 4.72e-06 s at the start,
+# smallest 4.62e-06 s (0.98 of the first; dt at frame ends), no mass added; total energy
+# 5.49 -> 2.74 J, falling at every frame. The camera was set for the springier clay at a
+# hundredth of the viscosity (pieces bounced about 0.2 m).
+# Earlier, at viscosity / 100 with symplectic Euler:
 # Measured under the potential contact law, the default since 2026-12-18 (fracture run
 # scenes/bowl_3.yaml, rendered, 32 s at load 2): it breaks in two (43% and 57% of the
 # bowl) and two chips fly off: 4 fragments; 2029 elements at the end; 40,269 steps (the
@@ -16,20 +21,22 @@
 # Under the paper's contact law (2026-12-15, --no-render, load 4 to 7): it broke
 # into three large pieces (40%, 36%, 24%) and a chip: 4 fragments; 1916 -> 2028
 # elements; 87,915 steps, 20 s.
-# Across the four (bench/scene_checks.py): fragments 1, 3, 4, 74 and pieces over 1%
-# of the bowl 1, 2, 3, 29: the weakest breaks into many pieces, the toughest into few.
+# Across the four at Table 1's viscosity (imex, 2026-12-18): fragments 1, 3, 2, 25 and
+# pieces over 1% of the bowl 1, 2, 2, 14 (at viscosity / 100, bench/scene_checks.py:
+# fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
+# toughest into few.
 name: bowl_3
 duration: 0.15
 frame_rate: 100
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
 materials:
   clay:
     lambda: 2.65e6
     mu: 3.97e6
-    phi: 2.64               # Table 1: 264
-    psi: 3.97               # Table 1: 397
+    phi: 264               # Table 1
+    psi: 397               # Table 1
     density: 1013
     toughness: 33.1
 fracture:

@@ -33,6 +33,11 @@
 # 8.91 -> 2.09 J falling at every frame (bench/scene_checks.py 2 of 2). (With k V^2 / 2 on the ground it
 # stopped at 16.8 ms, and at 18.0 ms with self: never, for an inverted element; the
 # automatic-step run below was not repeated under the new law.)
+# At the automatic step under the potential law with mass scaling (2026-12-18, `nice -n 10
+# fracture run scenes/bowl_edge.yaml --no-render`, load 7): runs to its end, 27,016 steps,
+# 20 s; first step 3.90e-6 s, smallest 3.68e-6 s (0.94 of the first; dt at frame ends),
+# no mass added; 1916 -> 2121 elements, 19 fragments, 10 over 1% (22.2, 18.7, 15.8, 12.7,
+# 9.6, 6.2, 5.7, 5.1, 1.8, 1.0%); energy 8.91 -> 1.89 J, falling at every frame.
 # The paragraphs below are the paper law's (contact.law: paper).
 # Fragment-fragment contact (contact.self: auto, the default) is the likely source of the
 # 0.33 J rise, and is fragile here: with the step fixed at 5e-7 s (less than half this

@@ -59,7 +59,7 @@ int checkCommand(const std::string& path, std::ostream& out) {
         << " of the first), at most " << world.massScaling.maxAddedMassFraction
         << " of each body's mass added; added now " << world.addedMass() << " kg\n";
   else
-    out << "  mass scaling: off\n";
+    out << "  mass scaling: off" << (scene.timeStep > 0 ? " (the step is set by hand)" : "") << "\n";
   out << "  about " << std::llround(scene.duration / dt) << " steps\n";
   for (const auto& ext : world.externalForces) out << "  external force: " << ext->name() << "\n";
   return 0;
