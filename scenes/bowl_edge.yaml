@@ -6,9 +6,15 @@
 # degrees the spherical wall, not the rim, touches first: at 75 degrees the contact is
 # 15 degrees of arc, 2.6 cm, short of the rim.) It starts 3 mm above the floor at
 # 4.43 m/s, the speed of a 1 m fall (sqrt(2 g h)).
-# Material: the bowls' (Table 1 bowl elasticity and density, toughness 33.1 = Table 1's
-# bowl #3), viscosity 100x less than Table 1's as in bowl_*.yaml (phi 264, psi 397 limit
-# the explicit step to ~1e-7 s). Table 1's own Fig. 13 row (comparison bowl: lambda 0,
+# Material: the bowls' (Table 1 bowl elasticity, density and viscosity, phi 264, psi 397,
+# toughness 33.1 = Table 1's bowl #3), integrated with imex as bowl_*.yaml (since
+# 2026-12-18; symplectic Euler would need a ~1.3e-7 s step). Measured at Table 1's
+# viscosity (`nice -n 10 fracture run scenes/bowl_edge.yaml --no-render`, load 7 to 8):
+# runs to its end, 21,621 steps, 60 s; step 4.72e-6 s at the start, smallest 4.62e-6 s
+# (0.98; dt at frame ends), no mass added; 1916 -> 2035 elements, 6 fragments, 3 over 1%
+# (50.4, 43.5, 6.0%): it splits into two large pieces and a chip; energy 8.91 -> 1.55 J,
+# falling at every frame. The measurements further below are at viscosity / 100 with
+# symplectic Euler. Table 1's own Fig. 13 row (comparison bowl: lambda 0,
 # mu 5.29e7, phi 0, psi 198, tau 106) is not used: with it `fracture check` gives a
 # 3.2e-7 s step (309,186 steps for this duration, 9x this scene's at the start), and
 # this scene is meant to sit beside the four Fig. 11 bowls.
@@ -50,14 +56,14 @@ name: bowl_edge
 duration: 0.1
 frame_rate: 200
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
 materials:
   clay:
     lambda: 2.65e6
     mu: 3.97e6
-    phi: 2.64               # Table 1: 264
-    psi: 3.97               # Table 1: 397
+    phi: 264               # Table 1
+    psi: 397               # Table 1
     density: 1013
     toughness: 33.1         # Table 1 bowl #3; Fig. 13's row: 106 with mu 5.29e7
 fracture:

@@ -4,12 +4,18 @@
 # bowl_a (orange) moves at +4 m/s, tipped 20 degrees about x; bowl_b (grey) at -3.5 m/s,
 # tipped -30 degrees about x, 1.5 cm aside in y and 1 cm higher, so the rims meet
 # off-centre and at an angle (not a mirror image). Same bowl and material as bowl_edge.yaml
-# and bowl_3.yaml (Table 1 bowl elasticity and density, toughness 33.1 = bowl #3,
-# viscosity 100x less than Table 1's). Table 1's Fig. 14 row (lambda 0, mu 9.21e8,
+# and bowl_3.yaml (Table 1 bowl elasticity, density and viscosity, toughness 33.1 =
+# bowl #3). Table 1's Fig. 14 row (lambda 0, mu 9.21e8,
 # psi 9.2, rho 705, tau 73.6) is for the paper's stiff letters, not used.
 # Tried first: a clay block (6 cm cube, edge first) against the bowl at 4 m/s each: the
 # bowl's rim broke, the block bounced off intact; a bowl's rim against the other's
 # outer wall (tipped 60 degrees about y): only the rim-struck bowl broke.
+# Viscosity: Table 1's (phi 264, psi 397) with imex since 2026-12-18, as bowl_*.yaml.
+# Measured (`nice -n 10 fracture run scenes/collide.yaml --no-render`, load 7 to 8): runs
+# to its end, 32,809 steps, 139 s; step 4.72e-6 s at the start, smallest 4.56e-6 s (0.97;
+# dt at frame ends), no mass added; 3832 -> 3933 elements, 6 fragments in all, 5 over 1%
+# of the two bowls (31.1, 25.7, 18.9, 16.0, 8.2%); energy 13.18 -> 5.54 J, falling at
+# every frame. Everything below is at viscosity / 100 with symplectic Euler.
 # Step: automatic. Measured 2026-12-18 (this scene, mass scaling on by default,
 # `nice -n 10 fracture run scenes/collide.yaml --no-render`, 2 cores at load 7): ran to
 # its end, 68,085 steps (150,000 at the old fixed step), 106 s; first step 3.90e-6 s,
@@ -44,14 +50,14 @@ name: collide
 duration: 0.15
 frame_rate: 200
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
 materials:
   clay:
     lambda: 2.65e6
     mu: 3.97e6
-    phi: 2.64               # Table 1: 264
-    psi: 3.97               # Table 1: 397
+    phi: 264               # Table 1
+    psi: 397               # Table 1
     density: 1013
     toughness: 33.1
 fracture:
