@@ -156,10 +156,13 @@ TEST(MassScaling, TheBudgetIsRespectedAndTheRestOfTheStepFallsEvenly) {
 // A post-step stage that cuts the body at fixed steps, as a crack front does.
 class ScheduledCuts : public PostStepStage {
 public:
-  ScheduledCuts(unsigned seed, int cutsPerRemesh) : rng_(seed), cutsPerRemesh_(cutsPerRemesh) {}
+  ScheduledCuts(unsigned seed, int cutsPerRemesh) : seed_(seed), cutsPerRemesh_(cutsPerRemesh) {}
+  void saveState(StateWriter& out, std::span<const Body>) const override { out.value(step_); }
+  void loadState(StateReader& in, std::span<const Body>) override { in.value(step_); }
   std::string_view name() const override { return "scheduled_cuts"; }
   bool afterStep(std::span<Body> bodies, double) override {
     if (++step_ % 5 != 0 || step_ > 60) return false;
+    rng_.seed(seed_ + step_);  // a function of the step alone: a resumed run cuts alike
     std::uniform_real_distribution<double> u(-1, 1);
     TetMesh& mesh = bodies[0].mesh;
     RemeshSettings settings;
@@ -176,6 +179,7 @@ public:
 
 private:
   std::mt19937 rng_;
+  unsigned seed_;
   int cutsPerRemesh_;
   int step_ = 0;
 };
@@ -185,20 +189,24 @@ struct CutWorld {
   double firstStep = 0, smallestStep = 0;
 };
 
-CutWorld runCutWorld(bool scaling, double budget, Integrator integrator = Integrator::SymplecticEuler) {
-  CutWorld c;
+void buildCutWorld(World& world, bool scaling, double budget, Integrator integrator) {
   Body body;
   body.name = "block";
   body.material = clay();
   body.mesh = slicedBlock(body.material, 0, 3);
   for (Vec3& v : body.mesh.velocity) v *= 0.01;
-  c.world.bodies.push_back(std::move(body));
-  c.world.gravity = Vec3::Zero();
-  c.world.integrator = integrator;
-  c.world.massScaling.enabled = scaling;
-  c.world.massScaling.maxAddedMassFraction = budget;
-  c.world.postStepStages.push_back(std::make_unique<ScheduledCuts>(11, 1));
-  c.world.initialize();
+  world.bodies.push_back(std::move(body));
+  world.gravity = Vec3::Zero();
+  world.integrator = integrator;
+  world.massScaling.enabled = scaling;
+  world.massScaling.maxAddedMassFraction = budget;
+  world.postStepStages.push_back(std::make_unique<ScheduledCuts>(11, 1));
+  world.initialize();
+}
+
+CutWorld runCutWorld(bool scaling, double budget, Integrator integrator = Integrator::SymplecticEuler) {
+  CutWorld c;
+  buildCutWorld(c.world, scaling, budget, integrator);
   c.firstStep = c.smallestStep = c.world.timeStep();
   for (int k = 0; k < 110; ++k) {
     c.world.step();
@@ -211,8 +219,8 @@ TEST(MassScaling, RemeshedSliversNoLongerCutTheWorldsStep) {
   const CutWorld off = runCutWorld(false, 0.01), on = runCutWorld(true, 0.01);  // the default budget
   EXPECT_EQ(off.firstStep, on.firstStep);  // nothing is scaled at the start
   // 12 random cuts (one every 5 steps) with the default 10% volume guard: measured, the
-  // step falls to 0.19 of its first without scaling and stays at 0.5 with it, adding
-  // 0.8% of the mass (within the default 1% budget).
+  // step falls to 0.29 of its first without scaling and stays at 0.5 with it, adding
+  // 0.41% of the mass (within the default 1% budget).
   // Without scaling the slivers take the step below a third of its first ...
   EXPECT_LT(off.smallestStep, off.firstStep / 3);
   // ... with it the step stays at the target (half the first) or above: the elements are
@@ -239,6 +247,27 @@ TEST(MassScaling, ScaledRunsAreBitIdenticalForOneAndTwoThreads) {
     EXPECT_EQ(0, std::memcmp(one.world.data(), two.world.data(), one.nodeCount() * sizeof(Vec3)));
     EXPECT_EQ(0, std::memcmp(one.velocity.data(), two.velocity.data(), one.nodeCount() * sizeof(Vec3)));
   }
+}
+
+// A checkpoint taken after the first scalings restores the mass scales: the resumed run
+// ends in the same bits as the uninterrupted one.
+TEST(MassScaling, ACheckpointRestoresTheScaledMasses) {
+  World whole, first, resumed;
+  for (World* w : {&whole, &first, &resumed}) buildCutWorld(*w, true, 1.0, Integrator::SymplecticEuler);
+  for (int k = 0; k < 110; ++k) whole.step();
+  for (int k = 0; k < 40; ++k) first.step();
+  ASSERT_GT(first.addedMass(), 0);  // scaled before the checkpoint
+  StateWriter out;
+  first.saveState(out);
+  StateReader in(out.bytes(), "test");
+  resumed.loadState(in);
+  for (int k = 40; k < 110; ++k) resumed.step();
+  const TetMesh &a = whole.bodies[0].mesh, &b = resumed.bodies[0].mesh;
+  ASSERT_EQ(a.elements, b.elements);
+  EXPECT_EQ(a.massScale, b.massScale);
+  EXPECT_EQ(a.mass, b.mass);
+  EXPECT_EQ(0, std::memcmp(a.velocity.data(), b.velocity.data(), a.nodeCount() * sizeof(Vec3)));
+  EXPECT_EQ(whole.timeStep(), resumed.timeStep());
 }
 
 }  // namespace
