@@ -48,6 +48,25 @@ Placement readPlacement(MapReader& r) {
 constexpr int kMaxShapeDepth = 32;
 constexpr std::size_t kMaxShapes = 10000;  // in the whole scene
 
+// A shape read from a surface or tetrahedral mesh file, relative to the scene file.
+void readMeshFile(MapReader& r, const std::string& file, Shape& s) {
+  const std::string rel = r.string("path");
+  s.scale = r.positive("scale", 1.0);
+  fs::path p = fs::path(file).parent_path() / rel;
+  if (fs::path(rel).is_absolute()) p = rel;
+  const std::string ext = p.extension().string();
+  if (ext == ".stl" || ext == ".STL" || ext == ".obj" || ext == ".OBJ")
+    s.type = Shape::Type::SurfaceFile;
+  else if (ext == ".msh" || ext == ".node" || ext == ".ele")
+    s.type = Shape::Type::TetFile;
+  else
+    r.fail("path", "must name a .stl or .obj surface or a .msh or .node/.ele tetrahedral mesh, got '" + rel + "'");
+  std::error_code ec;
+  if (s.type == Shape::Type::TetFile && ext != ".msh") p.replace_extension(".node");
+  if (!fs::is_regular_file(p, ec)) r.fail("path", "names a file that does not exist: " + p.string());
+  s.path = p.string();
+}
+
 Shape readShape(const std::string& file, const YAML::Node& node, const std::string& path, int depth,
                 std::size_t& shapes) {
   if (depth > kMaxShapeDepth)
@@ -85,21 +104,7 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
       s.children.push_back(
           readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]", depth + 1, shapes));
   } else if (type == "mesh") {
-    const std::string rel = r.string("path");
-    s.scale = r.positive("scale", 1.0);
-    fs::path p = fs::path(file).parent_path() / rel;
-    if (fs::path(rel).is_absolute()) p = rel;
-    const std::string ext = p.extension().string();
-    if (ext == ".stl" || ext == ".STL" || ext == ".obj" || ext == ".OBJ")
-      s.type = Shape::Type::SurfaceFile;
-    else if (ext == ".msh" || ext == ".node" || ext == ".ele")
-      s.type = Shape::Type::TetFile;
-    else
-      r.fail("path", "must name a .stl or .obj surface or a .msh or .node/.ele tetrahedral mesh, got '" + rel + "'");
-    std::error_code ec;
-    if (s.type == Shape::Type::TetFile && ext != ".msh") p.replace_extension(".node");
-    if (!fs::is_regular_file(p, ec)) r.fail("path", "names a file that does not exist: " + p.string());
-    s.path = p.string();
+    readMeshFile(r, file, s);
   } else {
     r.fail("type", "must be one of box, sphere, cylinder, bowl, union, difference, intersection, mesh; got '" +
                        type + "'");
@@ -167,17 +172,19 @@ Scene loadScene(const std::string& path) {
   return parseScene(text.str(), path);
 }
 
-Scene parseScene(const std::string& text, const std::string& path) {
-  YAML::Node root;
+namespace {
+
+YAML::Node parseYaml(const std::string& text, const std::string& path) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  MapReader r(path, root, "");
-  Scene s;
-  s.file = path;
+}
+
+// name, duration, frame_rate, output, gravity: the top-level scalars.
+void readTiming(MapReader& r, const std::string& path, Scene& s) {
   s.name = r.string("name", fs::path(path).stem().string());
   s.duration = r.positive("duration", 1.0);
   s.frameRate = r.positive("frame_rate", 30.0);
@@ -185,26 +192,30 @@ Scene parseScene(const std::string& text, const std::string& path) {
   if (!(s.duration * s.frameRate <= 1000000)) r.fail("duration", "times frame_rate gives more than a million frames");
   s.output = r.string("output", (fs::path("out") / s.name).string());
   s.gravity = r.vec3("gravity", s.gravity);
+}
 
-  if (r.has("integrator")) {
-    MapReader ir = r.map("integrator");
-    const std::string method = ir.string("method", "symplectic_euler");
-    if (!sim::parseIntegrator(method, s.integrator))
-      ir.fail("method", "must be " + sim::integratorNames() + ", got '" + method + "'");
-    if (ir.has("time_step") && ir.node()["time_step"].IsScalar() && ir.node()["time_step"].Scalar() == "auto")
-      ir.string("time_step");
-    else
-      s.timeStep = ir.positive("time_step", 0.0);
-    if (s.timeStep > 0 && !(s.duration / s.timeStep <= kMaxSteps))
-      ir.fail("time_step", "gives more than a billion steps for the duration " + std::to_string(s.duration) +
-                               " s, got " + ir.node()["time_step"].Scalar());
-    s.safety = ir.positive("safety", 0.0);
-    if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
-    ir.finish();
-  } else {
+void readIntegrator(MapReader& r, Scene& s) {
+  if (!r.has("integrator")) {
     r.allow("integrator");
+    return;
   }
+  MapReader ir = r.map("integrator");
+  const std::string method = ir.string("method", "symplectic_euler");
+  if (!sim::parseIntegrator(method, s.integrator))
+    ir.fail("method", "must be " + sim::integratorNames() + ", got '" + method + "'");
+  if (ir.has("time_step") && ir.node()["time_step"].IsScalar() && ir.node()["time_step"].Scalar() == "auto")
+    ir.string("time_step");
+  else
+    s.timeStep = ir.positive("time_step", 0.0);
+  if (s.timeStep > 0 && !(s.duration / s.timeStep <= kMaxSteps))
+    ir.fail("time_step", "gives more than a billion steps for the duration " + std::to_string(s.duration) +
+                             " s, got " + ir.node()["time_step"].Scalar());
+  s.safety = ir.positive("safety", 0.0);
+  if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
+  ir.finish();
+}
 
+void readMaterials(MapReader& r, Scene& s) {
   MapReader mats = r.map("materials");
   for (auto it = mats.node().begin(); it != mats.node().end(); ++it) {
     const std::string name = it->first.Scalar();
@@ -212,57 +223,70 @@ Scene parseScene(const std::string& text, const std::string& path) {
     s.materials[name] = readMaterial(mr, name);
   }
   mats.finish();
+}
 
+sim::FixedRegion readFixedRegion(const std::string& path, const YAML::Node& node, const std::string& rp) {
+  MapReader fr(path, node, rp);
+  sim::FixedRegion f;
+  if (fr.has("box")) {
+    MapReader bx = fr.map("box");
+    f.kind = sim::FixedRegion::Kind::Box;
+    f.boxMin = bx.vec3("min");
+    f.boxMax = bx.vec3("max");
+    if ((f.boxMax.array() < f.boxMin.array()).any()) bx.fail("max", "must be >= min in every coordinate");
+    bx.finish();
+  } else if (fr.has("below")) {
+    MapReader bl = fr.map("below");
+    f.kind = sim::FixedRegion::Kind::BelowPlane;
+    f.planeNormal = bl.vec3("normal", Vec3::UnitZ());
+    if (f.planeNormal.norm() == 0) bl.fail("normal", "must not be the zero vector");
+    f.planeNormal.normalize();
+    f.planeOffset = bl.number("offset");
+    bl.finish();
+  } else {
+    failAt(path, node, rp + " must have a box: {min, max} or a below: {normal, offset} region");
+  }
+  fr.finish();
+  return f;
+}
+
+BodySpec readBody(const std::string& path, const YAML::Node& node, std::size_t i, const Scene& s,
+                  std::size_t& shapes, std::set<std::string>& bodyNames) {
+  MapReader br(path, node, "bodies[" + std::to_string(i) + "]");
+  BodySpec b;
+  b.where = br.where();
+  b.name = br.string("name", "body" + std::to_string(i));
+  if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
+  b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
+  b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
+  b.material = br.string("material");
+  if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
+  b.placement = readPlacement(br);
+  b.velocity = br.vec3("velocity", Vec3::Zero());
+  b.angularVelocity = br.vec3("angular_velocity", Vec3::Zero());
+  if (br.has("fixed")) {
+    const auto regions = br.sequence("fixed");
+    for (std::size_t k = 0; k < regions.size(); ++k)
+      b.fixed.push_back(readFixedRegion(path, regions[k], br.keyPath("fixed") + "[" + std::to_string(k) + "]"));
+  }
+  br.finish();
+  return b;
+}
+
+// Returns the body names (a set: a list of many aliased bodies must not cost n^2).
+std::set<std::string> readBodies(MapReader& r, const std::string& path, Scene& s) {
   const auto bodies = r.sequence("bodies");
   if (bodies.empty()) r.fail("bodies", "must list at least one body");
   std::size_t shapes = 0;
-  std::set<std::string> bodyNames;  // a set: a list of many aliased bodies must not cost n^2
+  std::set<std::string> bodyNames;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    MapReader br(path, bodies[i], "bodies[" + std::to_string(i) + "]");
-    BodySpec b;
-    b.where = br.where();
-    b.name = br.string("name", "body" + std::to_string(i));
-    if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
-    b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
-    b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
-    b.material = br.string("material");
-    if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
-    b.placement = readPlacement(br);
-    b.velocity = br.vec3("velocity", Vec3::Zero());
-    b.angularVelocity = br.vec3("angular_velocity", Vec3::Zero());
-    if (br.has("fixed")) {
-      const auto regions = br.sequence("fixed");
-      for (std::size_t k = 0; k < regions.size(); ++k) {
-        const std::string rp = br.keyPath("fixed") + "[" + std::to_string(k) + "]";
-        MapReader fr(path, regions[k], rp);
-        sim::FixedRegion f;
-        if (fr.has("box")) {
-          MapReader bx = fr.map("box");
-          f.kind = sim::FixedRegion::Kind::Box;
-          f.boxMin = bx.vec3("min");
-          f.boxMax = bx.vec3("max");
-          if ((f.boxMax.array() < f.boxMin.array()).any()) bx.fail("max", "must be >= min in every coordinate");
-          bx.finish();
-        } else if (fr.has("below")) {
-          MapReader bl = fr.map("below");
-          f.kind = sim::FixedRegion::Kind::BelowPlane;
-          f.planeNormal = bl.vec3("normal", Vec3::UnitZ());
-          if (f.planeNormal.norm() == 0) bl.fail("normal", "must not be the zero vector");
-          f.planeNormal.normalize();
-          f.planeOffset = bl.number("offset");
-          bl.finish();
-        } else {
-          failAt(path, regions[k], rp + " must have a box: {min, max} or a below: {normal, offset} region");
-        }
-        fr.finish();
-        b.fixed.push_back(f);
-      }
-    }
-    br.finish();
-    s.bodies.push_back(std::move(b));
+    s.bodies.push_back(readBody(path, bodies[i], i, s, shapes, bodyNames));
   }
+  return bodyNames;
+}
 
-  loadObstacles(r, s.gravity, s.obstacles, s.contact);
+void readRender(MapReader& r, const YAML::Node& root, const std::string& path, const std::set<std::string>& bodyNames,
+                Scene& s) {
   if (r.has("render")) {
     const YAML::Node renderNode = r.get("render");
     s.render = loadRenderSpec(path, &renderNode);
@@ -271,28 +295,54 @@ Scene parseScene(const std::string& text, const std::string& path) {
   }
   r.allow("render");
   for (const auto& [name, material] : s.render.bodyMaterials) {
-    if (!bodyNames.count(name)) failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
+    if (!bodyNames.count(name))
+      failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
   }
-  if (r.has("limits")) {
-    MapReader lr = r.map("limits");
-    s.maxElements = static_cast<std::size_t>(lr.integer("max_elements", 0, 0, 2000000000));
-    s.maxNodes = static_cast<std::size_t>(lr.integer("max_nodes", 0, 0, 2000000000));
-    lr.finish();
-  } else {
+}
+
+void readLimits(MapReader& r, Scene& s) {
+  if (!r.has("limits")) {
     r.allow("limits");
+    return;
   }
-  if (r.has("fracture")) {
-    MapReader fr = r.map("fracture");
-    s.fracture.remesh.snapDistance = fr.nonNegative("snap_distance", s.fracture.remesh.snapDistance);
-    s.fracture.remesh.snapAngle = fr.nonNegative("snap_angle", s.fracture.remesh.snapAngle);
-    s.fracture.remesh.minVolumeFraction = fr.nonNegative("min_volume_fraction", s.fracture.remesh.minVolumeFraction);
-    if (s.fracture.remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
-    s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
-    s.fracture.separatePinched = fr.boolean("separate_pinched", s.fracture.separatePinched);
-    fr.finish();
-  } else {
+  MapReader lr = r.map("limits");
+  s.maxElements = static_cast<std::size_t>(lr.integer("max_elements", 0, 0, 2000000000));
+  s.maxNodes = static_cast<std::size_t>(lr.integer("max_nodes", 0, 0, 2000000000));
+  lr.finish();
+}
+
+void readFracture(MapReader& r, Scene& s) {
+  if (!r.has("fracture")) {
     r.allow("fracture");
+    return;
   }
+  MapReader fr = r.map("fracture");
+  auto& remesh = s.fracture.remesh;
+  remesh.snapDistance = fr.nonNegative("snap_distance", remesh.snapDistance);
+  remesh.snapAngle = fr.nonNegative("snap_angle", remesh.snapAngle);
+  remesh.minVolumeFraction = fr.nonNegative("min_volume_fraction", remesh.minVolumeFraction);
+  if (remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
+  s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
+  s.fracture.separatePinched = fr.boolean("separate_pinched", s.fracture.separatePinched);
+  fr.finish();
+}
+
+}  // namespace
+
+// The sections in the order the README lists them; each reader names its own keys.
+Scene parseScene(const std::string& text, const std::string& path) {
+  const YAML::Node root = parseYaml(text, path);
+  MapReader r(path, root, "");
+  Scene s;
+  s.file = path;
+  readTiming(r, path, s);
+  readIntegrator(r, s);
+  readMaterials(r, s);
+  const std::set<std::string> bodyNames = readBodies(r, path, s);
+  loadObstacles(r, s.gravity, s.obstacles, s.contact);
+  readRender(r, root, path, bodyNames, s);
+  readLimits(r, s);
+  readFracture(r, s);
   s.measure = loadProbe(r);
   r.finish();
   return s;
