@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "app/scene/scalar_number.hpp"
@@ -36,6 +37,20 @@ MapReader::MapReader(const std::string& file, YAML::Node node, std::string path)
   if (!node_.IsMap()) {
     throw inputError(location(file_, node_) + ": " + (path_.empty() ? std::string("the scene") : path_) +
                      " must be a mapping of keys to values, got " + describe(node_));
+  }
+  refuseRepeatedKeys();
+}
+
+// yaml-cpp keeps every pair of a mapping but finds only the first of a repeated key,
+// so `density: 1000` then `density: 3000` would silently mean 1000.
+void MapReader::refuseRepeatedKeys() const {
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const auto [at, inserted] = seen.emplace(it->first.Scalar(), it->first.Mark());
+    if (!inserted)
+      failAt(file_, it->first, keyPath(it->first.Scalar()) + " is given twice (first on line " +
+                                   std::to_string(at->second.line + 1) + "); give each key once");
   }
 }
 

@@ -54,6 +54,7 @@ public:
 
 private:
   double parseNumber(const YAML::Node& n, const std::string& key, bool allowInfinity);
+  void refuseRepeatedKeys() const;
   std::string file_;
   YAML::Node node_;
   std::string path_;

@@ -31,6 +31,11 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/csg_billion_laughs.yaml", "the scene has more than 10000 shapes"},
     {"regressions/scene/frames_overflow.yaml", "times frame_rate gives more than a million frames"},
     {"regressions/scene/time_step_tiny.yaml", "integrator.time_step gives more than a billion steps"},
+    // issue 22: hostile inputs a new user wrote from the README
+    {"regressions/scene/duplicate_top_key.yaml", ".yaml:9:1: duration is given twice (first on line 2)"},
+    {"regressions/scene/duplicate_material_key.yaml", ":7:5: materials.m.density is given twice (first on line 6)"},
+    {"regressions/scene/duplicate_body_key.yaml", ":9:5: bodies[0].velocity is given twice (first on line 7)"},
+    {"regressions/scene/duplicate_material_name.yaml", ":4:3: materials.m is given twice (first on line 3)"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},
