@@ -13,6 +13,7 @@
 #include "app/run/checkpoint.hpp"
 #include "app/run/frame_output.hpp"
 #include "app/run/frame_outputs.hpp"
+#include "app/run/output_folder.hpp"
 #include "app/run/frame_renderer.hpp"
 #include "app/run/frame_surface.hpp"
 #include "app/run/mesh_check.hpp"
@@ -223,6 +224,7 @@ void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& re
     fs::remove(fs::path(scene.output) / kCheckpointFile);
     fs::remove(fs::path(scene.output) / kPreviousCheckpointFile);
     log.header(scene.name, world);
+    log.flush();  // before any frame: the mark that a run wrote this folder (app/run/output_folder.hpp)
   }
   removeTemporaries(scene.output);
 }
@@ -271,6 +273,7 @@ int runCommand(const RunOptions& o) {
   const CheckpointIdentity identity = identityFor(o.scene, world);
   ensureDirectory(scene.output);
   const OutputLock lock(scene.output);
+  checkOutputFolder(scene.output, !o.resume.empty());
   std::optional<LoadedCheckpoint> resumed;
   if (!o.resume.empty()) resumed = readCheckpoint(o.resume, identity);
   if (resumed)
@@ -286,7 +289,7 @@ int runCommand(const RunOptions& o) {
   }
   const InterruptGuard interrupt;
   world.interrupt = interrupt.flag();
-  RunLog log((fs::path(scene.output) / "run.jsonl").string());
+  RunLog log((fs::path(scene.output) / kRunLogFile).string());
   prepareFolder(scene, resumed, log, world);
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;

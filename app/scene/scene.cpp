@@ -186,6 +186,11 @@ YAML::Node parseYaml(const std::string& text, const std::string& path) {
 // name, duration, frame_rate, output, gravity: the top-level scalars.
 void readTiming(MapReader& r, const std::string& path, Scene& s) {
   s.name = r.string("name", fs::path(path).stem().string());
+  // The name is one folder under out/: it may not climb out of it or name another root.
+  const bool separator = s.name.find_first_of(std::string("/\\\0", 3)) != std::string::npos;
+  if (s.name.empty() || s.name == "." || s.name == ".." || separator)
+    r.fail("name", "must be a plain folder name under out/ (no /, \\ or NUL, not . or ..; the file's stem when not "
+                   "given), got '" + s.name + "'");
   s.duration = r.positive("duration", 1.0);
   s.frameRate = r.positive("frame_rate", 30.0);
   // Compared as doubles: 1e300 x 1e300 overflows the integer frameCount().

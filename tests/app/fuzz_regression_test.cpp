@@ -36,6 +36,9 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/duplicate_material_key.yaml", ":7:5: materials.m.density is given twice (first on line 6)"},
     {"regressions/scene/duplicate_body_key.yaml", ":9:5: bodies[0].velocity is given twice (first on line 7)"},
     {"regressions/scene/duplicate_material_name.yaml", ":4:3: materials.m is given twice (first on line 3)"},
+    {"regressions/scene/name_parent.yaml", ":2:7: name must be a plain folder name under out/"},
+    {"regressions/scene/name_absolute.yaml", "got '/tmp/absolute'"},
+    {"regressions/scene/name_backslash.yaml", "name must be a plain folder name under out/ (no /, \\ or NUL"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},

@@ -1,0 +1,87 @@
+// A run deletes only what runs wrote (app/run/output_folder.cpp): issue 22 items 8 and 13.
+// Each case runs the real executable on a one-frame, unrendered scene.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/run_fracture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using fracture::test::runFracture;
+
+const char* kScene = R"(duration: 0.01
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}
+bodies:
+  - shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m
+)";
+
+fs::path scratch(const std::string& what) {
+  const fs::path d = fs::temp_directory_path() / ("fracture_output_folder_" + what + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d / "out");
+  std::ofstream(d / "scene.yaml") << kScene;
+  return d;
+}
+
+fracture::test::CommandResult runOnce(const fs::path& d) {
+  return runFracture({"run", (d / "scene.yaml").string(), "-o", (d / "out").string(), "--frames", "0", "--no-render",
+                      "-q"});
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST(OutputFolder, ARunReplacesTheFramesOfTheRunBefore) {
+  const fs::path d = scratch("rerun");
+  ASSERT_EQ(runOnce(d).exitCode, 0);
+  const auto r = runOnce(d);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(d / "out" / "frame_00000.ply"));
+  fs::remove_all(d);
+}
+
+// Before: std::filesystem::remove threw on the non-empty folder, exit 70 "internal error".
+TEST(OutputFolder, AFolderNamedLikeAFrameIsRefusedWithExitTwoAndKept) {
+  for (const bool empty : {false, true}) {
+    const fs::path d = scratch(empty ? "emptydir" : "fulldir");
+    ASSERT_EQ(runOnce(d).exitCode, 0);  // a run's folder: it has run.jsonl
+    const fs::path folder = d / "out" / "frame_00001.png";
+    fs::create_directory(folder);
+    if (!empty) std::ofstream(folder / "keep.txt") << "mine";
+    const auto r = runOnce(d);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("frame_00001.png: is not a file but is named like a run's output"), std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fs::is_directory(folder)) << "empty " << empty << ": the folder was deleted";
+    if (!empty) {
+      EXPECT_EQ(slurp(folder / "keep.txt"), "mine");
+    }
+    fs::remove_all(d);
+  }
+}
+
+// Before: a new run deleted every frame_NNNNN.png in its output folder, whoever wrote it.
+TEST(OutputFolder, FramesNoRunWroteAreNotDeleted) {
+  const fs::path d = scratch("foreign");
+  std::ofstream(d / "out" / "frame_00003.png") << "a picture of mine";
+  const auto r = runOnce(d);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("holds frame_00003.png but no run.jsonl, so no fracture run wrote it"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(slurp(d / "out" / "frame_00003.png"), "a picture of mine");
+  fs::remove_all(d);
+}
