@@ -6,9 +6,11 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <new>
 
 #include "app/mesh_io/surface_file.hpp"
 #include "app/mesh_io/tet_file.hpp"
+#include "app/scene/scalar_number.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -81,10 +83,14 @@ DimTags buildOcc(const Shape& s) {
   return out;
 }
 
-// Surface triangles as a discrete gmsh surface, reclassified into a volume.
-void buildFromSurface(const Shape& s) {
+// Surface triangles as a discrete gmsh surface, reclassified into a volume; returns
+// the volume they enclose (the divergence theorem over the closed surface).
+double buildFromSurface(const Shape& s) {
   const TriangleSurface surf = readSurfaceFile(s.path, s.scale);
   requireClosedSurface(surf, s.path);
+  double volume = 0;
+  for (const auto& t : surf.triangles)
+    volume += surf.vertices[t[0]].dot(surf.vertices[t[1]].cross(surf.vertices[t[2]])) / 6;
   const int tag = gmsh::model::addDiscreteEntity(2);
   std::vector<std::size_t> nodeTags(surf.vertices.size());
   std::vector<double> coords;
@@ -108,11 +114,46 @@ void buildFromSurface(const Shape& s) {
   const int loop = gmsh::model::geo::addSurfaceLoop(tags);
   gmsh::model::geo::addVolume({loop});
   gmsh::model::geo::synchronize();
+  return std::abs(volume);
+}
+
+// The volume of the built OpenCASCADE shape (before any meshing).
+double occVolume(const DimTags& built) {
+  double volume = 0;
+  for (const auto& [dim, tag] : built) {
+    if (dim != 3) continue;
+    double mass = 0;
+    gmsh::model::occ::getMass(dim, tag, mass);
+    volume += mass;
+  }
+  return volume;
 }
 
 }  // namespace
 
-RawTetMesh meshShape(const Shape& shape, double meshSize) {
+void requireElementEstimate(const std::string& where, double volume, double meshSize, const MeshBudget& budget) {
+  const double estimate = kElementsPerCell * volume / (meshSize * meshSize * meshSize);
+  if (!(estimate > static_cast<double>(budget.maxElements))) return;
+  const double fits = std::cbrt(kElementsPerCell * volume / static_cast<double>(budget.maxElements));
+  throw inputError(where + ": body '" + budget.body + "': mesh_size " + shortNumber(meshSize) + " m on its volume of " +
+                   shortNumber(volume) + " m^3 makes about " + shortNumber(estimate) + " elements (" +
+                   shortNumber(kElementsPerCell) + " x volume / mesh_size^3), over " + budget.limitName + " of " +
+                   std::to_string(budget.maxElements) + " elements: give a mesh_size of at least " +
+                   shortNumber(fits) + " m or raise limits.max_elements");
+}
+
+MeshBudget meshBudget(const Scene& scene, const BodySpec& body, std::size_t elementsBefore) {
+  MeshBudget b;
+  b.body = body.name;
+  const std::size_t total = scene.maxElements > 0 ? scene.maxElements : kDefaultElementBudget;
+  b.maxElements = total > elementsBefore ? total - elementsBefore : 0;
+  if (scene.maxElements > 0) b.limitName = "limits.max_elements";
+  if (elementsBefore > 0)
+    b.limitName += " less the " + std::to_string(elementsBefore) + " elements of the bodies before it, that is";
+  return b;
+}
+
+RawTetMesh meshShape(const Shape& shape, double meshSize, const MeshBudget& budget) {
   if (shape.type == Shape::Type::TetFile) {
     RawTetMesh m = readTetFile(shape.path, shape.scale);
     for (Vec3& x : m.nodes) x = shape.placement.orientation * x + shape.placement.position;
@@ -125,28 +166,36 @@ RawTetMesh meshShape(const Shape& shape, double meshSize) {
   gmsh::clear();
   gmsh::model::add("body");
   RawTetMesh out;
+  const std::string who = shape.where + ": body '" + budget.body + "': ";
   try {
+    double volume = 0;
     if (shape.type == Shape::Type::SurfaceFile) {
-      buildFromSurface(shape);
+      volume = buildFromSurface(shape);
     } else {
-      buildOcc(shape);
+      const DimTags built = buildOcc(shape);
       gmsh::model::occ::synchronize();
+      volume = occVolume(built);
     }
+    requireElementEstimate(shape.where, volume, meshSize, budget);
     gmsh::option::setNumber("Mesh.MeshSizeMax", meshSize);
     gmsh::option::setNumber("Mesh.MeshSizeMin", 0.2 * meshSize);
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
     gmsh::model::mesh::generate(3);
   } catch (const Error&) {
+    gmsh::clear();
     throw;
+  } catch (const std::bad_alloc&) {
+    gmsh::clear();
+    throw inputError(who + "gmsh ran out of memory meshing this shape: give a larger mesh_size");
   } catch (...) {
-    throw inputError(shape.where + ": " + gmshError("gmsh could not mesh this shape (a self-intersecting or open "
-                                                    "surface, or a CSG result with no volume)"));
+    throw inputError(who + gmshError("gmsh could not mesh this shape (a self-intersecting or open "
+                                     "surface, or a CSG result with no volume)"));
   }
   std::vector<std::size_t> elementTags, nodeTags;
   gmsh::model::mesh::getElementsByType(4, elementTags, nodeTags);
   if (elementTags.empty())
-    throw inputError(shape.where + ": " + gmshError("gmsh produced no tetrahedra for this shape (is it closed and "
-                                                    "larger than mesh_size?)"));
+    throw inputError(who + gmshError("gmsh produced no tetrahedra for this shape (is it closed and "
+                                     "larger than mesh_size?)"));
   std::vector<std::size_t> allTags;
   std::vector<double> coords, param;
   gmsh::model::mesh::getNodes(allTags, coords, param, -1, -1, true, false);
@@ -191,7 +240,7 @@ void validateTetMesh(RawTetMesh& m, const std::string& source) {
     // sliver whose beta (eq. 16) is too ill-conditioned to simulate.
     if (!(std::abs(vol[e]) > 1e-6 * 0.118 * edge * edge * edge))
       throw inputError(source + ": element " + std::to_string(e + 1) + " is degenerate (volume " +
-                       std::to_string(vol[e]) + " m^3 for longest edge " + std::to_string(edge) + " m)");
+                       shortNumber(vol[e]) + " m^3 for longest edge " + shortNumber(edge) + " m)");
     if (vol[e] < 0) ++negative;
   }
   if (negative == m.elements.size()) {

@@ -8,10 +8,11 @@
 
 namespace fracture::app {
 
-RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize) {
+RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize, const MeshBudget& budget) {
   if (shape.type != Shape::Type::Box)
     throw inputError(shape.where + ": --structured meshes only box bodies; this shape is not a box");
   const Vec3 size = shape.size;
+  requireElementEstimate(shape.where, size.prod(), meshSize, budget);
   int n[3];
   for (int a = 0; a < 3; ++a) n[a] = std::max(1, int(std::lround(size[a] / meshSize)));
   const sim::TetMesh box = sim::structuredBox(n[0], n[1], n[2], size);

@@ -11,6 +11,6 @@ namespace fracture::app {
 
 // The box `shape` (type Box) in the body frame, its own placement applied, as
 // meshShape returns a mesh. Error(Input) naming the body's shape if it is not a box.
-RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize);
+RawTetMesh structuredBoxMesh(const Shape& shape, double meshSize, const MeshBudget& budget = {});
 
 }  // namespace fracture::app

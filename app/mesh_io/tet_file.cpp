@@ -70,7 +70,7 @@ public:
   // A coordinate times the scene's scale, which must stay finite (1e300 x 1e10 does not).
   double coordinate(const char* what, double scale) {
     const double v = number(what) * scale;
-    if (!std::isfinite(v)) failBack(std::string(what) + " times the scale " + std::to_string(scale) + " is not finite");
+    if (!std::isfinite(v)) failBack(std::string(what) + " times the scale " + shortNumber(scale) + " is not finite");
     return v;
   }
   long long integer(const char* what, long long min, long long max) {
@@ -183,7 +183,7 @@ RawTetMesh parseGmshMsh4(std::string_view text, const std::string& path, double 
     const std::string section = in.word();
     if (section == "$MeshFormat") {
       const double version = in.number("the format version");
-      if (version < 4 || version >= 5) in.failBack("only gmsh format 4 is read, got version " + std::to_string(version));
+      if (version < 4 || version >= 5) in.failBack("only gmsh format 4 is read, got version " + shortNumber(version));
       if (in.integer("the file type", 0, 1) != 0) in.failBack("only ASCII .msh files are read (file type 0), got binary");
       in.integer("the data size", 4, 16);
       in.expect("$EndMeshFormat");

@@ -103,9 +103,13 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   world.safetyFactor = scene.safety;
   world.maxElements = scene.maxElements;
   world.maxNodes = scene.maxNodes;
+  std::size_t elements = 0;  // so far: the initial meshes share one budget (app/mesh_io/meshing.hpp)
   for (const BodySpec& spec : scene.bodies) {
     const bool structured = options.structuredBoxes && spec.shape.type == Shape::Type::Box;
-    RawTetMesh raw = structured ? structuredBoxMesh(spec.shape, spec.meshSize) : meshShape(spec.shape, spec.meshSize);
+    const MeshBudget budget = meshBudget(scene, spec, elements);
+    RawTetMesh raw = structured ? structuredBoxMesh(spec.shape, spec.meshSize, budget)
+                                : meshShape(spec.shape, spec.meshSize, budget);
+    elements += raw.elements.size();
     std::size_t pinned = 0;
     world.bodies.push_back(placedBody(scene, spec, std::move(raw), pinned));
     parts.fixedNodes.push_back(pinned);

@@ -1,5 +1,7 @@
 #include "app/scene/probe_loader.hpp"
 
+#include "app/scene/scalar_number.hpp"
+
 namespace fracture::app {
 
 std::optional<ProbeSpec> loadProbe(MapReader& scene) {
@@ -28,12 +30,12 @@ std::optional<ProbeSpec> loadProbe(MapReader& scene) {
     p.type = ProbeSpec::Type::EnergyDrift;
     p.steps = r.integer("steps", 100000, 2000, 100000000);
     p.stretch = r.positive("stretch", p.stretch);
-    if (p.stretch > 0.1) r.fail("stretch", "must be at most 0.1 (a small-strain release), got " + std::to_string(p.stretch));
+    if (p.stretch > 0.1) r.fail("stretch", "must be at most 0.1 (a small-strain release), got " + shortNumber(p.stretch));
   } else {
     r.fail("type", "must be one of axial_frequency, cantilever, hertz_contact, energy_drift; got '" + type + "'");
   }
   // One periods bound for both vibration probes: two zero crossings need a period.
-  if (p.periods < 1) r.fail("periods", "must be at least 1, got " + std::to_string(p.periods));
+  if (p.periods < 1) r.fail("periods", "must be at least 1, got " + shortNumber(p.periods));
   r.finish();
   return p;
 }

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -24,6 +25,12 @@ bool parseScalarNumber(const std::string& text, double& out, bool allowInfinity)
   if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return false;
   out = v;
   return true;
+}
+
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
 }
 
 }  // namespace fracture::app

@@ -9,4 +9,8 @@ namespace fracture::app {
 // Parses a scalar as a number; false if it is not one. Accepts .inf/inf, rejects NaN.
 bool parseScalarNumber(const std::string& text, double& out, bool allowInfinity);
 
+// A number for a message: six significant digits, scientific when large or small
+// ("1.8e+308", "0.05", "2.5e-07"), where std::to_string gives 309 digits or "0.000000".
+std::string shortNumber(double v);
+
 }  // namespace fracture::app

@@ -11,6 +11,7 @@
 #include "app/scene/obstacle_loader.hpp"
 #include "app/scene/probe_loader.hpp"
 #include "app/scene/render_settings_loader.hpp"
+#include "app/scene/scalar_number.hpp"
 #include "app/scene/yaml_reader.hpp"
 #include "sim/error.hpp"
 
@@ -47,6 +48,7 @@ Placement readPlacement(MapReader& r) {
 // stack runs out, and lie far beyond any tree gmsh could mesh in useful time.
 constexpr int kMaxShapeDepth = 32;
 constexpr std::size_t kMaxShapes = 10000;  // in the whole scene
+constexpr double kMinMeshSize = 1e-9;       // m
 
 // A shape read from a surface or tetrahedral mesh file, relative to the scene file.
 void readMeshFile(MapReader& r, const std::string& file, Shape& s) {
@@ -94,7 +96,7 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
     s.type = Shape::Type::Bowl;
     s.radius = r.positive("radius");
     s.thickness = r.positive("thickness");
-    if (s.thickness >= s.radius) r.fail("thickness", "must be less than the radius " + std::to_string(s.radius));
+    if (s.thickness >= s.radius) r.fail("thickness", "must be less than the radius " + shortNumber(s.radius));
   } else if (type == "union" || type == "difference" || type == "intersection") {
     s.type = type == "union" ? Shape::Type::Union : type == "difference" ? Shape::Type::Difference
                                                                          : Shape::Type::Intersection;
@@ -120,7 +122,7 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
   if (young) {
     const double e = r.positive("youngs_modulus");
     const double nu = r.number("poisson_ratio");
-    if (!(nu > -1 && nu < 0.5)) r.fail("poisson_ratio", "must lie in (-1, 0.5), got " + std::to_string(nu));
+    if (!(nu > -1 && nu < 0.5)) r.fail("poisson_ratio", "must lie in (-1, 0.5), got " + shortNumber(nu));
     m = sim::Material::fromYoungPoisson(e, nu);
     r.allow("lambda");
     r.allow("mu");
@@ -130,14 +132,14 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
     m.mu = r.positive("mu");
     // Positive bulk modulus lambda + 2 mu / 3 keeps the energy positive definite.
     if (!(m.lambda + 2 * m.mu / 3 > 0))
-      r.fail("lambda", "must exceed -2 mu / 3 = " + std::to_string(-2 * m.mu / 3) + " (positive bulk modulus), got " +
-                           std::to_string(m.lambda));
+      r.fail("lambda", "must exceed -2 mu / 3 = " + shortNumber(-2 * m.mu / 3) + " (positive bulk modulus), got " +
+                           shortNumber(m.lambda));
   }
   m.name = name;
   m.psi = r.nonNegative("psi", 0);
   m.phi = r.number("phi", 0);
   if (m.phi + 2 * m.psi / 3 < 0)
-    r.fail("phi", "must be at least -2 psi / 3 (non-negative bulk viscosity), got " + std::to_string(m.phi));
+    r.fail("phi", "must be at least -2 psi / 3 (non-negative bulk viscosity), got " + shortNumber(m.phi));
   m.density = r.positive("density");
   // At most one of the paper's force, a strength or a fracture energy (docs/toughness.md).
   const char* kinds[] = {"toughness", "strength", "fracture_energy"};
@@ -213,10 +215,10 @@ void readIntegrator(MapReader& r, Scene& s) {
   else
     s.timeStep = ir.positive("time_step", 0.0);
   if (s.timeStep > 0 && !(s.duration / s.timeStep <= kMaxSteps))
-    ir.fail("time_step", "gives more than a billion steps for the duration " + std::to_string(s.duration) +
+    ir.fail("time_step", "gives more than a billion steps for the duration " + shortNumber(s.duration) +
                              " s, got " + ir.node()["time_step"].Scalar());
   s.safety = ir.positive("safety", 0.0);
-  if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + std::to_string(s.safety));
+  if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + shortNumber(s.safety));
   ir.finish();
 }
 
@@ -264,6 +266,10 @@ BodySpec readBody(const std::string& path, const YAML::Node& node, std::size_t i
   if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
   b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
   b.meshSize = b.shape.type == Shape::Type::TetFile ? br.nonNegative("mesh_size", 0) : br.positive("mesh_size");
+  // Far below any size a body can be meshed at (a 1e-8 m box already fails in
+  // OpenCASCADE, measured); gmsh ignored 1e-12 and made 24 elements of a 1 m box.
+  if (b.shape.type != Shape::Type::TetFile && b.meshSize < kMinMeshSize)
+    br.fail("mesh_size", "must be at least " + shortNumber(kMinMeshSize) + " m, got " + br.node()["mesh_size"].Scalar());
   b.material = br.string("material");
   if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
   b.placement = readPlacement(br);

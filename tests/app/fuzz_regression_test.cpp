@@ -39,6 +39,7 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/name_parent.yaml", ":2:7: name must be a plain folder name under out/"},
     {"regressions/scene/name_absolute.yaml", "got '/tmp/absolute'"},
     {"regressions/scene/name_backslash.yaml", "name must be a plain folder name under out/ (no /, \\ or NUL"},
+    {"regressions/scene/mesh_size_tiny.yaml", ":6:16: bodies[0].mesh_size must be at least 1e-09 m, got 1e-12"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},

@@ -102,3 +102,65 @@ TEST(TetFile, HugeCountIsRejectedBeforeAllocating) {
     EXPECT_NE(std::string(e.what()).find("huge.node:1: expected the number of points"), std::string::npos) << e.what();
   }
 }
+
+// Issue 22 items 1-3: the element count is estimated before gmsh meshes (a 1 m box at
+// mesh_size 1e-4 passed 2.45 GB and kept growing). The estimate, kElementsPerCell x
+// volume / mesh_size^3, must be a lower bound of what gmsh makes (so it refuses only
+// meshes surely over budget) and within a factor 2.5 of it (measured 4.5 to 9.0 per
+// cell, the worst on the thinnest shape, so 2 plus margin).
+TEST(Meshing, ElementEstimateIsALowerBoundWithinAFactorOfTwoAndAHalf) {
+  Shape box = primitive(Shape::Type::Box);
+  box.size = sim::Vec3(0.2, 0.2, 0.2);
+  Shape ball = primitive(Shape::Type::Sphere);
+  ball.radius = 0.1;
+  Shape slab = primitive(Shape::Type::Box);
+  slab.size = sim::Vec3(0.3, 0.3, 0.03);
+  for (const auto& [shape, h] : {std::pair{box, 0.02}, std::pair{ball, 0.02}, std::pair{slab, 0.03}}) {
+    const app::RawTetMesh m = app::meshShape(shape, h);
+    const double estimate = app::kElementsPerCell * volume(m) / (h * h * h);
+    const double count = static_cast<double>(m.elements.size());
+    EXPECT_LE(estimate, count) << "radius " << shape.radius;
+    EXPECT_GE(estimate, count / 2.5) << "radius " << shape.radius;
+  }
+}
+
+TEST(Meshing, AMeshOverTheBudgetIsRefusedBeforeMeshingNamingBodyAndBudget) {
+  Shape box = primitive(Shape::Type::Box);
+  box.size = sim::Vec3(1, 1, 1);
+  app::MeshBudget budget;
+  budget.body = "rock";
+  try {
+    app::meshShape(box, 1e-4, budget);  // 4.5e12 elements: terabytes
+    FAIL() << "the default budget must refuse 4.5e12 elements";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test: body 'rock': mesh_size 0.0001 m on its volume of 1 m^3 makes about 4.5e+12 elements"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("over the default budget (no limits.max_elements given) of 2000000 elements"), std::string::npos)
+        << m;
+    // The size that fits: (4.5 / 2e6)^(1/3) = 0.0131 m.
+    EXPECT_NE(m.find("give a mesh_size of at least 0.0131037 m"), std::string::npos) << m;
+  }
+  budget.maxElements = 100;  // limits.max_elements: 100; the box at 0.2 m would make ~560
+  budget.limitName = "limits.max_elements";
+  EXPECT_THROW(app::meshShape(box, 0.2, budget), Error);
+  budget.maxElements = 100000;
+  EXPECT_GT(app::meshShape(box, 0.2, budget).elements.size(), 100u);
+}
+
+// An exception from OpenCASCADE (a box below its tolerance) names the body.
+TEST(Meshing, AGmshFailureNamesTheBody) {
+  Shape tiny = primitive(Shape::Type::Box);
+  tiny.size = sim::Vec3(1e-8, 1e-8, 1e-8);
+  app::MeshBudget budget;
+  budget.body = "dust";
+  try {
+    app::meshShape(tiny, 1e-9, budget);
+    FAIL() << "a 1e-8 m box is expected to fail in gmsh";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_NE(std::string(e.what()).find("test: body 'dust': gmsh could not mesh this shape"), std::string::npos)
+        << e.what();
+  }
+}

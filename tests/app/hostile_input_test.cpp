@@ -1,0 +1,64 @@
+// Issue 22's hostile inputs through the real executable: each must end in exit 2 with
+// a message naming the file, line, key or body and what was expected, promptly (no
+// gmsh run of terabytes, no endless run). The scene-only ones are also kept under
+// tests/fuzz/regressions/ and replayed in-process by fuzz_regression_test.cpp.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/run_fracture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using fracture::test::runFracture;
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_hostile_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string scene(const std::string& body, const std::string& extra = "") {
+  return "duration: 0.01\n" + extra + "materials:\n  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}\nbodies:\n" + body;
+}
+
+struct Case {
+  const char* name;
+  std::string scene;
+  std::vector<std::string> args;  // after the scene path; empty: `check`
+  const char* expected;
+};
+
+}  // namespace
+
+TEST(HostileInput, EachEndsInExitTwoNamingItsCause) {
+  const fs::path dir = scratch();
+  const std::string rock = "  - name: rock\n    shape: {type: box, size: [1, 1, 1]}\n    mesh_size: MESH\n    material: m\n";
+  const auto withMesh = [&](const std::string& h) { return rock.substr(0, rock.find("MESH")) + h + "\n    material: m\n"; };
+  const std::vector<Case> cases = {
+      // items 1-2: 2.45 GB and growing at 120 s before; now refused before gmsh starts
+      {"mesh_size 1e-4 on a 1 m box", scene(withMesh("1e-4")), {},
+       "body 'rock': mesh_size 0.0001 m on its volume of 1 m^3 makes about 4.5e+12 elements"},
+      {"over limits.max_elements", scene(withMesh("0.05"), "limits: {max_elements: 1000}\n"), {},
+       "over limits.max_elements of 1000 elements: give a mesh_size of at least 0.165"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path file = dir / ("case" + std::to_string(i) + ".yaml");
+    std::ofstream(file) << cases[i].scene;
+    std::vector<std::string> args = {cases[i].args.empty() ? "check" : cases[i].args[0], file.string()};
+    if (!cases[i].args.empty()) args.insert(args.end(), cases[i].args.begin() + 1, cases[i].args.end());
+    const auto r = runFracture(args);
+    EXPECT_EQ(r.exitCode, 2) << cases[i].name << ": " << r.output;
+    EXPECT_NE(r.output.find(cases[i].expected), std::string::npos)
+        << cases[i].name << ": expected '" << cases[i].expected << "' in: " << r.output;
+    EXPECT_NE(r.output.find(file.string() + ":"), std::string::npos) << cases[i].name << ": names no file";
+  }
+  fs::remove_all(dir);
+}
