@@ -1,11 +1,15 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "app/run/atomic_file.hpp"
 #include "app/cli/commands.hpp"
+#include "app/scene/scalar_number.hpp"
 #include "app/run/frame_renderer.hpp"
 #include "app/run/obstacle_surface.hpp"
+#include "app/run/progress.hpp"
 #include "app/run/render_overrides.hpp"
 #include "app/run/world_builder.hpp"
 #include "render/contact_sheet.hpp"
@@ -16,13 +20,24 @@ namespace fracture::app {
 
 int turntableCommand(const TurntableOptions& o) {
   Scene scene = loadScene(o.scene);
+  // The scene's duration bounds its steps (kMaxSteps); a later time is not its run.
+  if (!(o.time <= scene.duration))
+    throw inputError("--time " + shortNumber(o.time) + " is past the duration of " + o.scene + ", " +
+                     shortNumber(scene.duration) + " s: give at most that (or raise duration in the scene)");
   if (!o.output.empty()) scene.output = o.output;
   applyRenderOverrides(scene.render.settings, o.width, o.height, o.spp, o.backend);
   BuiltWorld built = buildWorld(scene);
   sim::World& world = built.world;
   if (o.time > 0) {
-    if (!o.quiet) std::cerr << "simulating to t = " << o.time << " s\n";
-    world.advanceTo(o.time);
+    if (!o.quiet) std::cerr << "simulating to t = " << shortNumber(o.time) << " s\n";
+    // Frame by frame, as `fracture run` advances, with its progress lines.
+    const int frames = static_cast<int>(std::ceil(o.time * scene.frameRate - 1e-9));
+    Progress progress(frames, o.time, o.quiet);
+    for (int k = 1; k <= frames; ++k) {
+      world.advanceTo(std::min(k / scene.frameRate, o.time));
+      progress.update(k, world.time, world.steps);
+    }
+    progress.finish();
   }
   ensureDirectory(scene.output);
   FrameRenderer renderer(scene, scene.render.settings, false);

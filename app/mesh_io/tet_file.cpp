@@ -89,6 +89,17 @@ public:
     const std::string t = word();
     if (t != w) failBack("expected '" + w + "', got '" + t + "'");
   }
+  // Line-structured files (TetGen): the record begun on `line` must have ended on it,
+  // and nothing else may follow it there.
+  int nextLine() const { return done() ? lastLine_ + 1 : tokens_[pos_].line; }
+  void endRecord(int line, const std::string& record) const {
+    if (pos_ > 0 && tokens_[pos_ - 1].line != line)
+      throw inputError(path_ + ":" + std::to_string(line) + ": " + record + " is not complete on its line (it goes on "
+                       "to line " + std::to_string(tokens_[pos_ - 1].line) + "): give each record on one line");
+    if (!done() && tokens_[pos_].line == line)
+      throw inputError(path_ + ":" + std::to_string(line) + ": an extra value '" + std::string(tokens_[pos_].text) +
+                       "' after " + record + ": expected the end of the line");
+  }
   [[noreturn]] void fail(const std::string& m) const {
     const int line = done() ? lastLine_ : tokens_[pos_].line;
     throw inputError(path_ + ":" + std::to_string(line) + ": " + m);
@@ -227,12 +238,15 @@ RawTetMesh parseTetGen(std::string_view nodeText, const std::string& nodePath, s
                        const std::string& elePath, double scale) {
   RawTetMesh m;
   Tokens nodes(nodeText, nodePath, true);
+  int line = nodes.nextLine();
   const std::size_t count = nodes.count("the number of points", 4);
   if (nodes.integer("the dimension", 3, 3) != 3) nodes.failBack("the dimension must be 3");
   const long long attributes = nodes.integer("the number of attributes", 0, 1000);
   const long long markers = nodes.integer("the boundary-marker flag", 0, 1);
+  nodes.endRecord(line, "the header (points, dimension, attributes, boundary-marker flag)");
   long long first = 0;
   for (std::size_t i = 0; i < count; ++i) {
+    line = nodes.nextLine();
     const long long id = nodes.integer("a point index", 0, 1ll << 53);
     if (i == 0) first = id;
     if (id != first + static_cast<long long>(i))
@@ -241,24 +255,31 @@ RawTetMesh parseTetGen(std::string_view nodeText, const std::string& nodePath, s
     Vec3 x;
     for (int k = 0; k < 3; ++k) x[k] = nodes.coordinate("a point coordinate", scale);
     for (long long a = 0; a < attributes + markers; ++a) nodes.number("a point attribute or marker");
+    nodes.endRecord(line, "point " + std::to_string(id) + " (index, x, y, z, " + std::to_string(attributes + markers) +
+                              " attributes and markers)");
     m.nodes.push_back(x);
   }
   Tokens ele(eleText, elePath, true);
+  line = ele.nextLine();
   const std::size_t tets = ele.count("the number of tetrahedra", 5);
   const long long perTet = ele.integer("the nodes per tetrahedron", 4, 10);
   if (perTet != 4 && perTet != 10) ele.failBack("nodes per tetrahedron must be 4 or 10");
   const long long eattr = ele.integer("the number of region attributes", 0, 1000);
+  ele.endRecord(line, "the header (tetrahedra, nodes per tetrahedron, region attributes)");
   for (std::size_t e = 0; e < tets; ++e) {
-    ele.integer("a tetrahedron index", 0, 1ll << 53);
+    line = ele.nextLine();
+    const long long id = ele.integer("a tetrahedron index", 0, 1ll << 53);
     sim::Tet t;
     for (long long k = 0; k < perTet; ++k) {
       const long long n = ele.integer("a point index", -(1ll << 53), 1ll << 53) - first;
       if (n < 0 || n >= static_cast<long long>(count))
-        ele.failBack("tetrahedron " + std::to_string(e + 1) + " refers to point " + std::to_string(n + first) +
+        ele.failBack("tetrahedron " + std::to_string(id) + " refers to point " + std::to_string(n + first) +
                      ", outside the " + std::to_string(count) + " points of " + nodePath);
       if (k < 4) t[k] = static_cast<int32_t>(n);
     }
     for (long long a = 0; a < eattr; ++a) ele.number("a region attribute");
+    ele.endRecord(line, "tetrahedron " + std::to_string(id) + " (index, " + std::to_string(perTet) + " point indices, " +
+                            std::to_string(eattr) + " region attributes)");
     m.elements.push_back(t);
   }
   // TetGen orders tetrahedra with the fourth point on the negative side; validateTetMesh

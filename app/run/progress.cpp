@@ -21,13 +21,40 @@ std::string formatSeconds(double s) {
   return b;
 }
 
-Progress::Progress(int totalFrames, double duration, bool quiet)
+Progress::Progress(int totalFrames, double duration, bool quiet, double beatSeconds)
     : totalFrames_(totalFrames), duration_(duration), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), lastPrint_(start_) {}
+      beatSeconds_(beatSeconds), start_(std::chrono::steady_clock::now()), lastPrint_(start_), lastFrame_(start_) {
+  if (!quiet_ && !terminal_ && beatSeconds_ > 0) heartbeat_ = std::thread([this] { beat(); });
+}
+
+Progress::~Progress() { finish(); }
+
+void Progress::beat() {
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(beatSeconds_));
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stopping_) {
+    wake_.wait_until(lock, lastPrint_ + period);
+    const auto now = std::chrono::steady_clock::now();
+    if (stopping_ || now - lastPrint_ < period) continue;
+    const double inFrame = std::chrono::duration<double>(now - lastFrame_).count();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (frame_ < 0)
+      std::fprintf(stderr, "working on the first frame  elapsed %s\n", formatSeconds(elapsed).c_str());
+    else
+      std::fprintf(stderr, "frame %d/%d in progress  %s since frame %d  elapsed %s\n", frame_ + 1, totalFrames_,
+                   formatSeconds(inFrame).c_str(), frame_, formatSeconds(elapsed).c_str());
+    std::fflush(stderr);
+    lastPrint_ = now;
+  }
+}
 
 void Progress::update(int frame, double time, long long steps) {
   if (quiet_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
+  frame_ = frame;
+  lastFrame_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double fraction = totalFrames_ > 0 ? double(frame) / totalFrames_ : 1.0;
   const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
@@ -58,6 +85,13 @@ void Progress::update(int frame, double time, long long steps) {
 }
 
 void Progress::finish() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return;
+    finished_ = stopping_ = true;
+  }
+  wake_.notify_all();
+  if (heartbeat_.joinable()) heartbeat_.join();
   if (!quiet_ && terminal_) std::fprintf(stderr, "\n");
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace fracture::app {
 
@@ -166,17 +167,21 @@ void readContact(MapReader& r, ContactSpec& c) {
 
 }  // namespace
 
-void loadObstacles(MapReader& root, const Vec3& gravity, std::vector<ObstacleSpec>& obstacles,
-                   ContactSpec& contact) {
+void loadObstacles(MapReader& root, const Vec3& gravity, std::size_t maxObstacles,
+                   std::vector<ObstacleSpec>& obstacles, ContactSpec& contact) {
   if (root.has("obstacles")) {
     const auto items = root.sequence("obstacles");
+    if (items.size() > maxObstacles)
+      root.fail("obstacles", "lists " + std::to_string(items.size()) + " obstacles, more than limits.max_obstacles = " +
+                                 std::to_string(maxObstacles) + ": merge them or raise limits.max_obstacles");
+    std::set<std::string> rigidNames;  // a set: the check must not cost n^2 (200k planes took 129 s)
     for (std::size_t i = 0; i < items.size(); ++i) {
       MapReader r(root.file(), items[i], "obstacles[" + std::to_string(i) + "]");
       const std::string type = r.string("type");
       const std::string name = r.string("name", "obstacle" + std::to_string(i));
-      for (const ObstacleSpec& other : obstacles)
-        if (other.type != ObstacleSpec::Type::Plane && other.rigid.name == name)
-          r.fail("name", "repeats the name of another obstacle: '" + name + "'");
+      // Planes may share a name; no other obstacle may share one with any obstacle but a plane.
+      if (type == "plane" ? rigidNames.count(name) > 0 : !rigidNames.insert(name).second)
+        r.fail("name", "repeats the name of another obstacle: '" + name + "'");
       ObstacleSpec o;
       if (type == "plane")
         o = readPlane(r);

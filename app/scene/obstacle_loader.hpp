@@ -14,8 +14,10 @@ namespace fracture::app {
 
 // Reads `obstacles` (a sequence, optional) and `contact` (a mapping, optional) from the
 // scene's root mapping, marking both keys as read. `gravity` (the scene's, m/s^2) drives
-// dynamic obstacles and sets a pendulum's rate.
-void loadObstacles(MapReader& root, const sim::Vec3& gravity, std::vector<ObstacleSpec>& obstacles,
+// dynamic obstacles and sets a pendulum's rate. More than `maxObstacles` (limits.
+// max_obstacles) is refused before any is read: each is a contact stage of every step.
+void loadObstacles(MapReader& root, const sim::Vec3& gravity, std::size_t maxObstacles,
+                   std::vector<ObstacleSpec>& obstacles,
                    ContactSpec& contact);
 
 }  // namespace fracture::app

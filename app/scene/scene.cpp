@@ -319,6 +319,7 @@ void readLimits(MapReader& r, Scene& s) {
   MapReader lr = r.map("limits");
   s.maxElements = static_cast<std::size_t>(lr.integer("max_elements", 0, 0, 2000000000));
   s.maxNodes = static_cast<std::size_t>(lr.integer("max_nodes", 0, 0, 2000000000));
+  s.maxObstacles = static_cast<std::size_t>(lr.integer("max_obstacles", int(kDefaultMaxObstacles), 0, 1000000));
   lr.finish();
 }
 
@@ -350,9 +351,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
   readIntegrator(r, s);
   readMaterials(r, s);
   const std::set<std::string> bodyNames = readBodies(r, path, s);
-  loadObstacles(r, s.gravity, s.obstacles, s.contact);
+  readLimits(r, s);  // before the obstacles: their count is bounded by limits.max_obstacles
+  loadObstacles(r, s.gravity, s.maxObstacles, s.obstacles, s.contact);
   readRender(r, root, path, bodyNames, s);
-  readLimits(r, s);
   readFracture(r, s);
   s.measure = loadProbe(r);
   r.finish();

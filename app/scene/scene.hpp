@@ -52,6 +52,10 @@ struct BodySpec {
   std::string where;
 };
 
+// Obstacles a scene may list unless its limits say otherwise: each is tested against
+// every body every step, and 20,000 planes made one frame last over 150 s.
+inline constexpr std::size_t kDefaultMaxObstacles = 1000;
+
 struct Scene {
   std::string file;        // path of the scene file
   std::string name;        // defaults to the file's stem
@@ -67,6 +71,7 @@ struct Scene {
   std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_spec.hpp
   ContactSpec contact;                  // body-body contact settings
   std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
+  std::size_t maxObstacles = kDefaultMaxObstacles;  // limits.max_obstacles
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
   RenderSpec render;
   std::optional<ProbeSpec> measure;  // benchmark scenes: what to measure (app/probe_loader)

@@ -40,6 +40,14 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/name_absolute.yaml", "got '/tmp/absolute'"},
     {"regressions/scene/name_backslash.yaml", "name must be a plain folder name under out/ (no /, \\ or NUL"},
     {"regressions/scene/mesh_size_tiny.yaml", ":6:16: bodies[0].mesh_size must be at least 1e-09 m, got 1e-12"},
+    {"regressions/tetgen/extra_index.tet", "fuzz.ele:2: an extra value '6' after tetrahedron 0 (index, 4 point indices"},
+    {"regressions/tetgen/short_line.tet", "fuzz.ele:3: tetrahedron 1 (index, 4 point indices, 0 region attributes) is "
+                                          "not complete on its line (it goes on to line 4)"},
+    {"regressions/tetgen/node_extra_value.tet", "fuzz.node:4: an extra value '5' after point 1"},
+    {"regressions/scene/obstacles_too_many.yaml", ":9:3: obstacles lists 1001 obstacles, more than limits.max_obstacles = 1000"},
+    {"regressions/scene/obstacles_over_limit.yaml", "obstacles lists 3 obstacles, more than limits.max_obstacles = 2"},
+    {"regressions/scene/poisson_huge.yaml", "materials.m.poisson_ratio must lie in (-1, 0.5), got 1.7e+308"},
+    {"regressions/scene/bowl_huge.yaml", "thickness must be less than the radius 1.6e+308"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},
@@ -78,8 +86,8 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/tetgen/huge_attributes.tet", "expected the number of attributes (a whole number from 0 to 1000)"},
     {"seeds/tetgen/overflow_1e400.tet", "fuzz.node:10: expected a point coordinate (a finite number), got '1e400'"},
     {"seeds/tetgen/nan.tet", "fuzz.node:10: expected a point coordinate (a finite number), got 'nan'"},
-    {"seeds/tetgen/ten_node.tet", "fuzz.ele:7: unexpected end of file"},
-    {"seeds/tetgen/out_of_range.tet", "tetrahedron 1 refers to point -900000000000, outside the 8 points"},
+    {"seeds/tetgen/ten_node.tet", "fuzz.ele:2: tetrahedron 0 (index, 10 point indices, 0 region attributes) is not complete"},
+    {"seeds/tetgen/out_of_range.tet", "fuzz.ele:2: tetrahedron 0 refers to point -900000000000, outside the 8 points"},
     {"seeds/tetgen/garbage.bin", "fuzz.node:1: expected the number of points (a finite number)"},
     {"seeds/tetgen/count_nan.tet", "fuzz.node:2: expected the number of points (a finite number), got 'nan'"},
 };

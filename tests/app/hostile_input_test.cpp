@@ -48,6 +48,11 @@ TEST(HostileInput, EachEndsInExitTwoNamingItsCause) {
        "body 'rock': mesh_size 0.0001 m on its volume of 1 m^3 makes about 4.5e+12 elements"},
       {"over limits.max_elements", scene(withMesh("0.05"), "limits: {max_elements: 1000}\n"), {},
        "over limits.max_elements of 1000 elements: give a mesh_size of at least 0.165"},
+      // item 11: ran without limit and printed nothing
+      {"turntable --time 1e308", scene(withMesh("0.5")), {"turntable", "--time", "1e308"},
+       "--time 1e+308 is past the duration of "},
+      {"turntable --time past the duration", scene(withMesh("0.5")), {"turntable", "--time", "0.02"},
+       ".yaml, 0.01 s: give at most that"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path file = dir / ("case" + std::to_string(i) + ".yaml");
@@ -58,7 +63,7 @@ TEST(HostileInput, EachEndsInExitTwoNamingItsCause) {
     EXPECT_EQ(r.exitCode, 2) << cases[i].name << ": " << r.output;
     EXPECT_NE(r.output.find(cases[i].expected), std::string::npos)
         << cases[i].name << ": expected '" << cases[i].expected << "' in: " << r.output;
-    EXPECT_NE(r.output.find(file.string() + ":"), std::string::npos) << cases[i].name << ": names no file";
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << cases[i].name << ": names no file";
   }
   fs::remove_all(dir);
 }

@@ -105,9 +105,12 @@ TEST(RunGuard, SecondRunIntoTheSameFolderIsRefused) {
 TEST(RunGuard, ElementBudgetStopsTheRun) {
   const fs::path dir = scratch("budget");
   std::string scene = kLongScene;
-  scene.insert(scene.find("materials:"), "limits: {max_elements: 10}\n");
+  // Above the estimate made before meshing (4.5 x 1e-3 / 0.03^3 = 167 elements, which a
+  // budget of 10 refuses as an input error: app/mesh_io/meshing.hpp) and below gmsh's
+  // count, so the mesh is made and the world's budget stops the run.
+  scene.insert(scene.find("materials:"), "limits: {max_elements: 200}\n");
   std::ofstream(dir / "b.yaml") << scene;
   const auto [code, out] = fracture::test::runFracture("check " + (dir / "b.yaml").string());
   EXPECT_EQ(code, 5) << out;  // ErrorKind::Budget
-  EXPECT_NE(out.find("past the budget limits.max_elements = 10"), std::string::npos) << out;
+  EXPECT_NE(out.find("past the budget limits.max_elements = 200"), std::string::npos) << out;
 }
