@@ -5,6 +5,7 @@
 #include "app/mesh_io/meshing.hpp"
 #include "app/mesh_io/structured_box.hpp"
 #include "app/mesh_io/surface_file.hpp"
+#include "app/run/start_overlap.hpp"
 #include "sim/mesh_order.hpp"
 #include "sim/error.hpp"
 
@@ -124,6 +125,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   }
   addContacts(scene, breakable, world, parts);
   world.initialize();
+  requireContactFreeStart(scene, world);
   requireFiniteRun(scene, world);
   return built;
 }

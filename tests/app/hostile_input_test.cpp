@@ -53,6 +53,16 @@ TEST(HostileInput, EachEndsInExitTwoNamingItsCause) {
        "--time 1e+308 is past the duration of "},
       {"turntable --time past the duration", scene(withMesh("0.5")), {"turntable", "--time", "0.02"},
        ".yaml, 0.01 s: give at most that"},
+      // item 5: a slab 1.4 mm into the floor gained about 3 kJ; bodies inside each other
+      {"slab in the floor",
+       scene("  - name: slab\n    shape: {type: box, size: [0.2, 0.2, 0.02]}\n    position: [0, 0, 0.0086]\n"
+             "    mesh_size: 0.02\n    material: m\n", "obstacles:\n  - {type: plane}\n"),
+       {}, "body 'slab' starts 0.0014 m deep in the plane obstacles[0]"},
+      {"bodies inside each other",
+       scene("  - name: a\n    shape: {type: box, size: [0.1, 0.1, 0.1]}\n    mesh_size: 0.05\n    material: m\n"
+             "  - name: b\n    shape: {type: box, size: [0.1, 0.1, 0.1]}\n    position: [0.05, 0, 0]\n"
+             "    mesh_size: 0.05\n    material: m\n"),
+       {}, "body 'b' starts inside body 'a'"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path file = dir / ("case" + std::to_string(i) + ".yaml");
@@ -65,5 +75,23 @@ TEST(HostileInput, EachEndsInExitTwoNamingItsCause) {
         << cases[i].name << ": expected '" << cases[i].expected << "' in: " << r.output;
     EXPECT_NE(r.output.find(file.string()), std::string::npos) << cases[i].name << ": names no file";
   }
+  fs::remove_all(dir);
+}
+
+// Half of each box overlaps the other: 0.05 x 0.1 x 0.1 = 5e-4 m^3, 50% (the overlap of
+// two exact box meshes is exact to rounding). Stacked, touching boxes on the floor are
+// a contact-free start and check clean.
+TEST(HostileInput, OverlapIsMeasuredAndTouchingIsAllowed) {
+  const fs::path dir = scratch();
+  const std::string box = "    shape: {type: box, size: [0.1, 0.1, 0.1]}\n    mesh_size: 0.05\n    material: m\n";
+  std::ofstream(dir / "half.yaml") << scene("  - name: a\n" + box + "  - name: b\n    position: [0.05, 0, 0]\n" + box);
+  auto r = runFracture({"check", (dir / "half.yaml").string()});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("they overlap by 0.0005 m^3, 50% of the smaller"), std::string::npos) << r.output;
+  std::ofstream(dir / "stack.yaml") << scene("  - name: a\n    position: [0, 0, 0.05]\n" + box +
+                                                 "  - name: b\n    position: [0.02, 0, 0.15]\n" + box,
+                                             "obstacles:\n  - {type: plane}\n");
+  r = runFracture({"check", (dir / "stack.yaml").string()});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
   fs::remove_all(dir);
 }
