@@ -138,9 +138,11 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
 
 TEST(ObstacleWiring, BroadPhaseOnlyWhenBodiesCanMeet) {
   // Pay for use: one unbreakable body over a plane and beside a rigid ball gets no
-  // tet-tet contact; a second body brings it in.
+  // tet-tet contact; a second body brings it in. The plane is under the box's bottom
+  // face: a body starting in the floor is refused (app/run/start_overlap.hpp).
   const std::string obstacles = R"(obstacles:
   - type: plane
+    point: [0, 0, -0.05]
   - type: sphere
     radius: 0.05
     position: [1, 0, 0]

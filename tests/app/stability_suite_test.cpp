@@ -128,3 +128,12 @@ TEST(StabilitySuite, StepAboveTheBoundStopsNamingAStepThatWorks) {
   EXPECT_LT(o.growth, 2.0);
   EXPECT_LT(o.drift, 0.1);
 }
+
+// A body starting in the floor stops before the first step with its cause (the body,
+// the plane, the depth: 0.01 - 0.0086 = 0.0014 m), not with a step advice.
+TEST(StabilitySuite, StartInTheFloorStopsBeforeTheFirstStepNamingTheDepth) {
+  const Outcome o = run("start_in_floor");
+  EXPECT_EQ(o.kind, ErrorKind::Input) << o.error;
+  EXPECT_EQ(o.steps, 0);
+  EXPECT_NE(o.error.find("body 'slab' starts 0.0014 m deep in the plane obstacles[0]"), std::string::npos) << o.error;
+}
