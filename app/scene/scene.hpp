@@ -53,8 +53,10 @@ struct BodySpec {
 };
 
 // Obstacles a scene may list unless its limits say otherwise: each is tested against
-// every body every step, and 20,000 planes made one frame last over 150 s.
-inline constexpr std::size_t kDefaultMaxObstacles = 1000;
+// every body every step and each plane adds its stiffness to the step bound, so the
+// cost grows as n^1.5. One frame of a 0.1 m box took 1.0 s with 1 plane, 6.5 s with
+// 100 and 134 s with 1000 (848, 4866 and 15244 steps).
+inline constexpr std::size_t kDefaultMaxObstacles = 100;
 
 struct Scene {
   std::string file;        // path of the scene file

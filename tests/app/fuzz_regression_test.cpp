@@ -44,7 +44,7 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/tetgen/short_line.tet", "fuzz.ele:3: tetrahedron 1 (index, 4 point indices, 0 region attributes) is "
                                           "not complete on its line (it goes on to line 4)"},
     {"regressions/tetgen/node_extra_value.tet", "fuzz.node:4: an extra value '5' after point 1"},
-    {"regressions/scene/obstacles_too_many.yaml", ":9:3: obstacles lists 1001 obstacles, more than limits.max_obstacles = 1000"},
+    {"regressions/scene/obstacles_too_many.yaml", ":9:3: obstacles lists 101 obstacles, more than limits.max_obstacles = 100"},
     {"regressions/scene/obstacles_over_limit.yaml", "obstacles lists 3 obstacles, more than limits.max_obstacles = 2"},
     {"regressions/scene/poisson_huge.yaml", "materials.m.poisson_ratio must lie in (-1, 0.5), got 1.7e+308"},
     {"regressions/scene/bowl_huge.yaml", "thickness must be less than the radius 1.6e+308"},
