@@ -129,6 +129,32 @@ double occVolume(const DimTags& built) {
   return volume;
 }
 
+// The tetrahedra of gmsh's current mesh, with the nodes they use, in tag order.
+RawTetMesh generatedTetrahedra(const std::string& who) {
+  RawTetMesh out;
+  std::vector<std::size_t> elementTags, nodeTags;
+  gmsh::model::mesh::getElementsByType(4, elementTags, nodeTags);
+  if (elementTags.empty())
+    throw inputError(who + gmshError("gmsh produced no tetrahedra for this shape (is it closed and "
+                                     "larger than mesh_size?)"));
+  std::vector<std::size_t> allTags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(allTags, coords, param, -1, -1, true, false);
+  std::map<std::size_t, Vec3> position;
+  for (std::size_t i = 0; i < allTags.size(); ++i)
+    position[allTags[i]] = Vec3(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
+  std::map<std::size_t, int32_t> index;
+  for (std::size_t t : nodeTags) index.emplace(t, 0);
+  for (auto& [tag, i] : index) {
+    i = static_cast<int32_t>(out.nodes.size());
+    out.nodes.push_back(position.at(tag));
+  }
+  for (std::size_t e = 0; e < elementTags.size(); ++e)
+    out.elements.push_back({index[nodeTags[4 * e]], index[nodeTags[4 * e + 1]], index[nodeTags[4 * e + 2]],
+                            index[nodeTags[4 * e + 3]]});
+  return out;
+}
+
 }  // namespace
 
 void requireElementEstimate(const std::string& where, double volume, double meshSize, const MeshBudget& budget) {
@@ -165,7 +191,6 @@ RawTetMesh meshShape(const Shape& shape, double meshSize, const MeshBudget& budg
   ensureGmsh();
   gmsh::clear();
   gmsh::model::add("body");
-  RawTetMesh out;
   const std::string who = shape.where + ": body '" + budget.body + "': ";
   try {
     double volume = 0;
@@ -191,26 +216,7 @@ RawTetMesh meshShape(const Shape& shape, double meshSize, const MeshBudget& budg
     throw inputError(who + gmshError("gmsh could not mesh this shape (a self-intersecting or open "
                                      "surface, or a CSG result with no volume)"));
   }
-  std::vector<std::size_t> elementTags, nodeTags;
-  gmsh::model::mesh::getElementsByType(4, elementTags, nodeTags);
-  if (elementTags.empty())
-    throw inputError(who + gmshError("gmsh produced no tetrahedra for this shape (is it closed and "
-                                     "larger than mesh_size?)"));
-  std::vector<std::size_t> allTags;
-  std::vector<double> coords, param;
-  gmsh::model::mesh::getNodes(allTags, coords, param, -1, -1, true, false);
-  std::map<std::size_t, Vec3> position;
-  for (std::size_t i = 0; i < allTags.size(); ++i)
-    position[allTags[i]] = Vec3(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
-  std::map<std::size_t, int32_t> index;
-  for (std::size_t t : nodeTags) index.emplace(t, 0);
-  for (auto& [tag, i] : index) {
-    i = static_cast<int32_t>(out.nodes.size());
-    out.nodes.push_back(position.at(tag));
-  }
-  for (std::size_t e = 0; e < elementTags.size(); ++e)
-    out.elements.push_back({index[nodeTags[4 * e]], index[nodeTags[4 * e + 1]], index[nodeTags[4 * e + 2]],
-                            index[nodeTags[4 * e + 3]]});
+  RawTetMesh out = generatedTetrahedra(who);
   gmsh::clear();
   validateTetMesh(out, shape.where);
   return out;

@@ -174,7 +174,7 @@ void loadObstacles(MapReader& root, const Vec3& gravity, std::size_t maxObstacle
     if (items.size() > maxObstacles)
       root.fail("obstacles", "lists " + std::to_string(items.size()) + " obstacles, more than limits.max_obstacles = " +
                                  std::to_string(maxObstacles) + ": merge them or raise limits.max_obstacles");
-    std::set<std::string> rigidNames;  // a set: the check must not cost n^2 (200k planes took 129 s)
+    std::set<std::string> rigidNames;  // a set: a long obstacle list must not cost n^2
     for (std::size_t i = 0; i < items.size(); ++i) {
       MapReader r(root.file(), items[i], "obstacles[" + std::to_string(i) + "]");
       const std::string type = r.string("type");
