@@ -54,6 +54,12 @@ struct BodySpec {
   std::string where;
 };
 
+// Obstacles a scene may list unless its limits say otherwise: each is tested against
+// every body every step and each plane adds its stiffness to the step bound, so the
+// cost grows as n^1.5. One frame of a 0.1 m box took 1.0 s with 1 plane, 6.5 s with
+// 100 and 134 s with 1000 (848, 4866 and 15244 steps).
+inline constexpr std::size_t kDefaultMaxObstacles = 100;
+
 struct Scene {
   std::string file;        // path of the scene file
   std::string name;        // defaults to the file's stem
@@ -71,6 +77,7 @@ struct Scene {
   std::vector<ObstacleSpec> obstacles;  // app/scene/obstacle_spec.hpp
   ContactSpec contact;                  // body-body contact settings
   std::size_t maxElements = 0, maxNodes = 0;  // limits: budget on mesh growth; 0 = none
+  std::size_t maxObstacles = kDefaultMaxObstacles;  // limits.max_obstacles
   sim::FractureSettings fracture;  // remeshing thresholds (used when a body can break)
   RenderSpec render;
   std::optional<ProbeSpec> measure;  // benchmark scenes: what to measure (app/probe_loader)
