@@ -1,18 +1,10 @@
 #include "app/run/obj_writer.hpp"
 
-#include <charconv>
+#include "app/run/text_number.hpp"
 
 namespace fracture::app {
 
 namespace {
-
-template <class T>
-void put(std::string& out, T value, char after) {
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, value);  // shortest round-trip text
-  out.append(b, r.ptr);
-  out += after;
-}
 
 std::string objName(std::string name) {
   for (char& c : name)
@@ -34,16 +26,16 @@ std::string objBytes(const std::vector<BodySurface>& surfaces, const std::vector
     out += "o " + name + "\n";
     for (const auto& v : s.vertices) {
       out += "v ";
-      put(out, v.x(), ' ');
-      put(out, v.y(), ' ');
-      put(out, v.z(), '\n');
+      appendNumber(out, v.x(), ' ');
+      appendNumber(out, v.y(), ' ');
+      appendNumber(out, v.z(), '\n');
     }
     for (const uint8_t crack : {uint8_t(0), uint8_t(1)}) {
       out += crack ? "g " + name + "_fracture\nusemtl fracture\n" : "g " + name + "_outer\nusemtl outer\n";
       for (std::size_t f = 0; f < s.triangles.size(); ++f) {
         if (s.fracture[f] != crack) continue;
         out += "f ";
-        for (int k = 0; k < 3; ++k) put(out, base + s.triangles[f][k], k == 2 ? '\n' : ' ');
+        for (int k = 0; k < 3; ++k) appendNumber(out, base + s.triangles[f][k], k == 2 ? '\n' : ' ');
       }
     }
     base += s.vertices.size();

@@ -1,20 +1,9 @@
 #include "app/run/ply_writer.hpp"
 
-#include <charconv>
-
 #include "app/run/atomic_file.hpp"
+#include "app/run/text_number.hpp"
 
 namespace fracture::app {
-
-namespace {
-template <class T>
-void put(std::string& out, T value, char after) {
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, value);  // shortest round-trip text
-  out.append(b, r.ptr);
-  out += after;
-}
-}  // namespace
 
 std::string plyBytes(const std::vector<BodySurface>& surfaces) {
   std::size_t nv = 0, nf = 0;
@@ -31,18 +20,18 @@ std::string plyBytes(const std::vector<BodySurface>& surfaces) {
   out.reserve(out.size() + nv * 36 + nf * 24);
   for (const auto& s : surfaces)
     for (const auto& v : s.vertices) {
-      put(out, v.x(), ' ');
-      put(out, v.y(), ' ');
-      put(out, v.z(), '\n');
+      appendNumber(out, v.x(), ' ');
+      appendNumber(out, v.y(), ' ');
+      appendNumber(out, v.z(), '\n');
     }
   int32_t base = 0;
   for (std::size_t b = 0; b < surfaces.size(); ++b) {
     const auto& s = surfaces[b];
     for (std::size_t f = 0; f < s.triangles.size(); ++f) {
       out += "3 ";
-      for (uint32_t i : s.triangles[f]) put(out, int32_t(base + int32_t(i)), ' ');
-      put(out, int32_t(b), ' ');
-      put(out, int(s.fracture[f]), '\n');
+      for (uint32_t i : s.triangles[f]) appendNumber(out, int32_t(base + int32_t(i)), ' ');
+      appendNumber(out, int32_t(b), ' ');
+      appendNumber(out, int(s.fracture[f]), '\n');
     }
     base += static_cast<int32_t>(s.vertices.size());
   }

@@ -1,6 +1,8 @@
 #include "app/run/vtu_writer.hpp"
 
 #include <charconv>
+
+#include "app/run/text_number.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -11,14 +13,6 @@
 namespace fracture::app {
 
 namespace {
-
-template <class T>
-void put(std::string& out, T value) {
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, value);  // shortest round-trip text
-  out.append(b, r.ptr);
-  out += ' ';
-}
 
 void open(std::string& out, const char* type, const char* name, int components) {
   out += "<DataArray type=\"";
@@ -62,16 +56,16 @@ std::string vtuBytes(const sim::World& world) {
   open(out, "Float64", "velocity", 3);
   for (const sim::Body& b : world.bodies)
     for (const sim::Vec3& v : b.mesh.velocity)
-      for (int k = 0; k < 3; ++k) put(out, v[k]);
+      for (int k = 0; k < 3; ++k) appendNumber(out, v[k]);
   close(out);
   open(out, "Float64", "displacement", 3);
   for (const sim::Body& b : world.bodies)
     for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n)
-      for (int k = 0; k < 3; ++k) put(out, b.mesh.world[n][k] - b.mesh.material[n][k]);
+      for (int k = 0; k < 3; ++k) appendNumber(out, b.mesh.world[n][k] - b.mesh.material[n][k]);
   close(out);
   open(out, "Float64", "separation_over_threshold", 1);
   for (const sim::Body& b : world.bodies)
-    for (double r : separationRatio(b)) put(out, r);
+    for (double r : separationRatio(b)) appendNumber(out, r);
   close(out);
   out += "</PointData>\n<CellData Tensors=\"stress\" Scalars=\"fragment\">\n";
 
@@ -80,7 +74,7 @@ std::string vtuBytes(const sim::World& world) {
     for (std::size_t e = 0; e < b.mesh.elementCount(); ++e) {
       const sim::Mat3 s = sim::paperStress(b.mesh, b.material, e);
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) put(out, s(i, j));
+        for (int j = 0; j < 3; ++j) appendNumber(out, s(i, j));
     }
   close(out);
   open(out, "Int32", "fragment", 1);
@@ -88,32 +82,32 @@ std::string vtuBytes(const sim::World& world) {
   for (const sim::Body& b : world.bodies) {
     std::vector<int32_t> piece;
     const std::size_t count = sim::fragments(b.mesh, &piece).size();
-    for (int32_t p : piece) put(out, firstFragment + p);
+    for (int32_t p : piece) appendNumber(out, firstFragment + p);
     firstFragment += int32_t(count);
   }
   close(out);
   open(out, "Int32", "body", 1);
   for (std::size_t i = 0; i < world.bodies.size(); ++i)
-    for (std::size_t e = 0; e < world.bodies[i].mesh.elementCount(); ++e) put(out, int32_t(i));
+    for (std::size_t e = 0; e < world.bodies[i].mesh.elementCount(); ++e) appendNumber(out, int32_t(i));
   close(out);
   out += "</CellData>\n<Points>\n";
 
   open(out, "Float64", "Points", 3);
   for (const sim::Body& b : world.bodies)
     for (const sim::Vec3& x : b.mesh.world)
-      for (int k = 0; k < 3; ++k) put(out, x[k]);
+      for (int k = 0; k < 3; ++k) appendNumber(out, x[k]);
   close(out);
   out += "</Points>\n<Cells>\n";
   open(out, "Int64", "connectivity", 1);
   int64_t base = 0;
   for (const sim::Body& b : world.bodies) {
     for (const sim::Tet& t : b.mesh.elements)
-      for (int32_t n : t) put(out, base + n);
+      for (int32_t n : t) appendNumber(out, base + n);
     base += int64_t(b.mesh.nodeCount());
   }
   close(out);
   open(out, "Int64", "offsets", 1);
-  for (std::size_t e = 1; e <= elements; ++e) put(out, int64_t(4 * e));
+  for (std::size_t e = 1; e <= elements; ++e) appendNumber(out, int64_t(4 * e));
   close(out);
   open(out, "UInt8", "types", 1);
   for (std::size_t e = 0; e < elements; ++e) out += "10 ";  // VTK_TETRA
