@@ -279,6 +279,14 @@ void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, in
   }
 }
 
+// --video: the frames as video.mp4, when the run rendered them.
+void videoOf(const Scene& scene, const RunOptions& o, bool rendered) {
+  if (rendered)
+    encodeVideo(scene.output, scene.frameRate, o.videoFps, o.quiet);
+  else
+    std::cerr << "fracture: --video needs rendered frames: drop --no-render, and keep png in the outputs\n";
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& o) {
@@ -357,9 +365,7 @@ int runCommand(const RunOptions& o) {
   }
   progress.finish();
   report(o, scene, built, resumed ? resumed->run.lastFrame + 1 : 0, plan.frames, wallStart);
-  if (o.video && renderer) encodeVideo(scene.output, scene.frameRate, o.videoFps, o.quiet);
-  if (o.video && !renderer)
-    std::cerr << "fracture: --video needs rendered frames: drop --no-render, and keep png in the outputs\n";
+  if (o.video) videoOf(scene, o, renderer.has_value());
   return 0;
 }
 
