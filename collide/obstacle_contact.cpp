@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "collide/halfspace_overlap.hpp"
 #include "collide/kuhn_tets.hpp"
@@ -10,7 +11,7 @@ namespace fracture::collide {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kFrequencyPerStep = 0.2;  // omega h of the stiffest contact, see the header
 
 // The cap of a sphere of radius r cut off by a plane at depth d below the sphere's
@@ -163,9 +164,8 @@ void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_fri
   const Vec3 v = velocityAt(&a, p) - velocityAt(b, p);
   const Vec3 slip = v - v.dot(overlap.normal) * overlap.normal;
   const double wn = inverseMassAlong(&a, p, overlap.normal) + inverseMassAlong(b, p, overlap.normal);
-  const double wt = slip.squaredNorm() > 0
-                        ? inverseMassAlong(&a, p, slip.normalized()) + inverseMassAlong(b, p, slip.normalized())
-                        : wn;
+  const Vec3 along = slip.squaredNorm() > 0 ? Vec3(slip.normalized()) : Vec3::Zero();
+  const double wt = slip.squaredNorm() > 0 ? inverseMassAlong(&a, p, along) + inverseMassAlong(b, p, along) : wn;
   const double translation = (a.dynamic() ? 1.0 / a.state().mass : 0.0) +
                              (b != nullptr && b->dynamic() ? 1.0 / b->state().mass : 0.0);
   if (!(translation > 0) || !(largest_section > 0)) return;

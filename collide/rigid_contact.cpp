@@ -49,8 +49,7 @@ void RigidContact::refreshBoundaries(std::span<const Body> bodies) {
 }
 
 void RigidContact::react(const Vec3& f, const Vec3& point) {
-  force_ -= f;
-  torque_ -= (point - pose_.position).cross(f);
+  addLoad(-f, point);
   power_ += f.dot(pose_.velocityAt(point));
 }
 

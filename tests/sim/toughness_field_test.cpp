@@ -24,11 +24,13 @@ ToughnessFieldSettings randomField(double spread, double length, std::uint64_t s
 }
 
 // Spatial statistics of one field over a cube 100 correlation lengths wide, 20,000
-// points: the modes' own sums set them, Var g = (2/M) sum_i 1/2 = 1 exactly as the box
-// grows, and the lag correlation (1/M) sum_i cos(k_i . r) is a mean of M = 256 draws
-// of cos(k . r), whose standard deviation is at most sqrt(1/(2M)) = 0.044, so 0.15
-// (3.4 sigma) for it; the factor's mean and spread, through the lognormal, within 5%
-// and 10% of theirs (one realization, 20,000 points of which ~100^3 / 1 are independent).
+// points: the modes' own sums set them. Var g = (2/M) sum_i 1/2 = 1 as the box grows,
+// and the lag correlation (1/M) sum_i cos(k_i . r) is a mean of M = 256 draws of
+// cos(k . r), whose standard deviation is at most sqrt(1/(2M)) = 0.044, so 0.15
+// (3.4 sigma) for it. The factor's mean and spread: the sampling error of a mean of
+// 20,000 points of spread 0.2 is 0.0014, so 0.01 for both (about 7 of it); Var g within
+// 0.05 likewise. The field and the points are seeded: the numbers are deterministic
+// (measured 1.0003, 0.2001, 1.0020, 0.612).
 TEST(ToughnessField, RandomFactorHasItsMeanSpreadAndCorrelation) {
   const double l = 0.01;
   const ToughnessField field(randomField(0.2, l, 7));
@@ -49,9 +51,9 @@ TEST(ToughnessField, RandomFactorHasItsMeanSpreadAndCorrelation) {
   const double mean = sum / n, spread = std::sqrt(sum2 / n - mean * mean) / mean;
   std::printf("field: mean %.4f, spread %.4f, Var g %.4f, correlation at l %.4f (exp(-1/2) = %.4f)\n", mean, spread,
               g2 / n, lag / g2, std::exp(-0.5));
-  EXPECT_NEAR(mean, 1.0, 0.05);
-  EXPECT_NEAR(spread, 0.2, 0.02);
-  EXPECT_NEAR(g2 / n, 1.0, 0.1);
+  EXPECT_NEAR(mean, 1.0, 0.01);
+  EXPECT_NEAR(spread, 0.2, 0.01);
+  EXPECT_NEAR(g2 / n, 1.0, 0.05);
   EXPECT_NEAR(lag / g2, std::exp(-0.5), 0.15);
 }
 
