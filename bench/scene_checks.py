@@ -89,7 +89,8 @@ def walk(obj, prefix=""):
 # ---------------------------------------------------------------- PLY fragments
 
 def read_ply(path):
-    """Vertices [(x, y, z)] and faces [(a, b, c, body, fracture)] of the writer's binary PLY."""
+    """Vertices [(x, y, z)] and faces [(a, b, c, body, fracture)] of the writer's PLY
+    (ASCII since the outputs issue; binary little-endian before it)."""
     with open(path, "rb") as f:
         data = f.read()
     end = data.index(b"end_header\n") + len(b"end_header\n")
@@ -98,14 +99,19 @@ def read_ply(path):
     nf = int(re.search(r"element face (\d+)", header).group(1))
     if "property list uchar int vertex_indices\nproperty int body\nproperty uchar fracture" not in header:
         raise ValueError("%s: unexpected PLY face layout" % path)
-    verts = list(struct.iter_unpack("<3f", data[end:end + 12 * nv]))
+    if "format ascii 1.0" in header:
+        lines = data[end:].decode("ascii").split("\n")
+        verts = [tuple(float(t) for t in lines[i].split()) for i in range(nv)]
+        rows = [lines[nv + i].split() for i in range(nf)]
+    else:
+        verts = list(struct.iter_unpack("<3f", data[end:end + 12 * nv]))
+        rows = [struct.unpack_from("<B3iiB", data, end + 12 * nv + 18 * i) for i in range(nf)]
     faces = []
-    off = end + 12 * nv
-    for i in range(nf):
-        n, a, b, c, body, _frac = struct.unpack_from("<B3iiB", data, off + 18 * i)
+    for i, row in enumerate(rows):
+        n, a, b, c, body, frac = (int(t) for t in row)
         if n != 3:
             raise ValueError("%s: face %d is not a triangle" % (path, i))
-        faces.append((a, b, c, body, _frac))
+        faces.append((a, b, c, body, frac))
     return verts, faces
 
 

@@ -5,15 +5,17 @@
 # Material: Table 1's wall #1 values unchanged (lambda 6.03e8, mu 1.21e8, phi 3015,
 # psi 6030, rho 2309, tau 6030); with 0.15 m elements tau = 6030 N is a stress of about
 # 6030 / 0.15^2 = 270 kPa, an adobe-like tensile strength.
-# Step: automatic (an earlier build's fell from 4.3e-6 s to 1.7e-7 s within 0.03 s and
-# the scene fixed it at 1.2e-6 s). Measured 2026-12-18 with mass scaling on (the
-# default, docs/integrators.md), `nice -n 10 fracture run <this scene> --no-render
-# --frames 5` (the first 0.033 s, the impact and the crack network; load 7 to 9): first
-# step 3.51e-6 s, smallest 1.29e-6 s (0.37 of the first, from 0.013 s on; dt at frame
-# ends), 20,554 steps, 75 fragments, 1253 -> 1804 elements, no mass added (every
-# element's own step stayed above the 1.75e-6 s target: what sets the step is the
-# contact bound at light nodes, which mass scaling does not yet cover). The whole run
-# was not repeated at the automatic step.
+# Step: automatic, with the viscous stress implicit (`method: imex`, docs/integrators.md):
+# with symplectic Euler Table 1's psi 6030 bounds the step at 3.5e-6 s and it fell to
+# 1.29e-6 s within 0.013 s (83,340 steps for the run). Measured 2026-12-18, `nice -n 5
+# fracture run <this scene> --no-render --profile` (load 11 to 12): first step 1.80e-5 s,
+# smallest 1.21e-5 s (0.67 of the first), 7,894 steps, 85 fragments, 1253 -> 1755
+# elements, no mass added, total energy falling every frame (bench/scene_checks.py);
+# 69 s, 70% of it fragment contact. `fracture check` prints what sets the step (here
+# the elements 40%, fragment contact 41%, the ground 16%, the ball 3% of omega^2).
+# Crack growth is one element per node per step, so 10x fewer steps grow cracks
+# differently: 85 fragments, the largest 16% of the wall, against 70 and 30% at the
+# 83,340 symplectic steps.
 # Departures: snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
 # 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Fragment contact is on
 # (an earlier build, before contact allowances, ran away at 9.4 ms with it).
@@ -25,7 +27,7 @@ name: wall
 duration: 0.1
 frame_rate: 150
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md
   time_step: auto
 materials:
   adobe:

@@ -6,15 +6,17 @@
 # Departures, as in wall.yaml: snapping scaled to the coarse mesh (snap_distance 0.05 m,
 # paper 5 mm; snap_angle 0.3 rad, paper 0.1; min_volume_fraction 0.3); fragment contact
 # on, as in wall.yaml.
-# Step: automatic. It was fixed at 1.2e-6 s, a marginal step here (the same scene at
-# duration 0.12 s, 125 frames/s stopped at t = 16.5 ms with an inverted element, an
-# earlier build). Measured 2026-12-18 with mass scaling on (the default), `nice -n 10
-# fracture run <this scene> --no-render --frames 4` (the first 0.027 s; load 6 to 7):
-# first step 4.16e-6 s, smallest 1.12e-6 s (0.27 of the first, below issue 15's one
-# third; dt at frame ends), 17,951 steps, 104 fragments, 1253 -> 1946 elements, added
-# mass 5.5e-6 of the wall's. The elements were held at the 2.08e-6 s target; the step
-# below it is the contact bound at light nodes (not covered by mass scaling yet). The
-# whole run was not repeated at the automatic step.
+# Step: automatic, with the viscous stress implicit (`method: imex`, docs/integrators.md):
+# with symplectic Euler Table 1's psi 18090 bounds the step at 4.2e-6 s and it fell to
+# 1.12e-6 s (0.27 of the first) within 0.027 s. Measured 2026-12-18, `nice -n 5 fracture
+# run <this scene> --no-render --profile` (load 11): first step 2.77e-5 s, smallest
+# 1.46e-5 s (0.53 of the first), 6,250 steps (83,340 with symplectic Euler), 101
+# fragments (the largest 16% of the wall), 1253 -> 1867 elements, no mass added, total
+# energy falling every frame (bench/scene_checks.py: more fragments and more crack
+# surface than wall, 16.2 against 15.8 m^2); 70 s, 67% of it fragment contact.
+# With symplectic Euler's 13x more steps it gave 124 fragments (crack growth is one
+# element per node per step).
+# Before (symplectic Euler):
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
 # 1% of the wall (largest 19%); 169 s with --no-render (81% of it fragment contact),
@@ -23,7 +25,7 @@ name: wall_heavy
 duration: 0.1
 frame_rate: 150
 integrator:
-  method: symplectic_euler
+  method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md
   time_step: auto
 materials:
   adobe:

@@ -44,21 +44,31 @@ void World::initialize() {
   monitor.arm(*this);
 }
 
+std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b) const {
+  const Body& body = bodies[b];
+  std::vector<StepBoundTerm> terms;
+  if (body.mesh.elementCount() == 0) return terms;
+  terms.push_back({"elements", *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end()), 0.0});
+  for (const auto& ext : externalForces)
+    terms.push_back({std::string(ext->name()), ext->omegaSqBound(body), ext->dampingRateBound(body)});
+  return terms;
+}
+
 StepBound World::stableStepBound() const {
   StepBound best;
   best.step = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     if (body.mesh.elementCount() == 0) continue;
-    double omegaSq = *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end());
+    double omegaSq = 0;  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
+    double dampingRate = 0;
+    for (const StepBoundTerm& t : stepBoundTerms(b)) {
+      omegaSq += t.omegaSq;
+      dampingRate += t.dampingRate;
+    }
     // The imex step takes the viscous stress implicitly: only the explicit (contact)
     // damping enters its bound.
     double dampingTime = integrator == Integrator::Imex ? 0.0 : body.material.dampingTime();
-    double dampingRate = 0;
-    for (const auto& ext : externalForces) {
-      omegaSq += ext->omegaSqBound(body);  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
-      dampingRate += ext->dampingRateBound(body);
-    }
     // A damper of rate g = c/m on a mode of frequency w has damping ratio g / (2 w),
     // the same as stiffness-proportional damping with time g / w^2 at that mode.
     if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);

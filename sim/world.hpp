@@ -33,6 +33,14 @@ struct StepBound {
   std::size_t body = 0;   // body holding the stiffest element
 };
 
+// One term of a body's step bound: the elements' or one external force's share of
+// omega_max^2 (Gershgorin: the bound is their sum) and of the explicit damping rate.
+struct StepBoundTerm {
+  std::string name;        // "elements" or the external force's name
+  double omegaSq = 0;      // 1/s^2
+  double dampingRate = 0;  // 1/s
+};
+
 class World {
 public:
   std::vector<Body> bodies;
@@ -68,6 +76,9 @@ public:
   void advanceTo(double t);
   double timeStep() const { return dt_; }
   StepBound stableStepBound() const;
+  // What a body's bound is made of, in the order stableStepBound adds it: the elements
+  // first, then each external force (`fracture check` prints it: what sets the step).
+  std::vector<StepBoundTerm> stepBoundTerms(std::size_t body) const;
   // The automatic step: safety factor times the stable bound (0 if none exists).
   double automaticStep() const;
   Energies energies() const;

@@ -35,6 +35,31 @@ std::string toughnessText(const sim::Material& m) {
   }
   return s.str();
 }
+
+// What sets the step of the body that binds it: each term's share of omega_max^2, and
+// the damping (the material's viscosity explicit or implicit, the contacts' dampers).
+void printStepBoundTerms(std::ostream& out, const sim::World& world, std::size_t b) {
+  if (b >= world.bodies.size()) return;
+  const std::vector<sim::StepBoundTerm> terms = world.stepBoundTerms(b);
+  double total = 0, rate = 0;
+  for (const auto& t : terms) {
+    total += t.omegaSq;
+    rate += t.dampingRate;
+  }
+  if (!(total > 0)) return;
+  out << "    what sets it (body " << world.bodies[b].name << ", omega^2 in 1/s^2, Gershgorin: the sum):";
+  for (const auto& t : terms)
+    if (t.omegaSq > 0) out << " " << t.name << " " << t.omegaSq << " (" << std::lround(100 * t.omegaSq / total) << "%)";
+  const sim::Material& m = world.bodies[b].material;
+  out << "; damping: viscosity ";
+  if (!(m.dampingTime() > 0))
+    out << "none";
+  else
+    out << m.dampingTime() << " s, "
+        << (world.integrator == sim::Integrator::Imex ? "implicit (not in the bound)" : "explicit (in the bound)");
+  if (rate > 0) out << ", contact dampers " << rate << " 1/s";
+  out << "\n";
+}
 }  // namespace
 
 int checkCommand(const std::string& path, std::ostream& out) {
@@ -65,6 +90,7 @@ int checkCommand(const std::string& path, std::ostream& out) {
   out << "  integrator " << sim::integratorName(world.integrator) << ": stable step bound " << bound.step
       << " s (omega_max " << bound.omegaMax << " 1/s), step " << dt << " s"
       << (scene.timeStep > 0 ? " (requested)" : " (automatic)") << "\n";
+  printStepBoundTerms(out, world, bound.body);
   if (scene.timeStep > 0 && dt > bound.step)
     out << "  warning: the requested step exceeds the stable bound; the run will likely stop as unstable\n";
   if (world.massScalingTarget() > 0)

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
 
 #include "sim/fixed_region.hpp"
+#include "sim/time_step.hpp"
 #include "sim/world.hpp"
 #include "support/box_mesh.hpp"
 
@@ -214,6 +216,40 @@ TEST(Imex, StepIsTheUndampedElasticBound) {
   const sim::StepBound b = im.stableStepBound();
   EXPECT_NEAR(b.step, 2 / b.omegaMax, 1e-9 * b.step);
   EXPECT_GT(im.timeStep(), 2 * se.timeStep());
+}
+
+// A source of stiffness and damping with fixed bounds, to see them in the step bound.
+struct FixedBoundForce : sim::ExternalForce {
+  double omegaSq = 0, rate = 0;
+  std::string_view name() const override { return "fixed"; }
+  void addForces(std::span<const sim::Body>, double, sim::NodeForces&) override {}
+  double omegaSqBound(const sim::Body&) const override { return omegaSq; }
+  double dampingRateBound(const sim::Body&) const override { return rate; }
+};
+
+TEST(Imex, StepBoundTermsAreWhatTheBoundAdds) {
+  // `fracture check` prints stepBoundTerms as what sets the step; the bound must be
+  // made of exactly those terms: omega_max^2 their sum (to rounding), the elements'
+  // term the stiffest element's bound, and a contact damper's rate in the damping time.
+  const sim::Material m = clay();
+  sim::World w = worldWith(deformedBlock(m), m, sim::Integrator::Imex);
+  auto contact = std::make_unique<FixedBoundForce>();
+  FixedBoundForce& c = *contact;
+  w.externalForces.push_back(std::move(contact));
+  w.initialize();
+  const double elements = *std::max_element(w.bodies[0].mesh.omegaSqBound.begin(), w.bodies[0].mesh.omegaSqBound.end());
+  c.omegaSq = 3 * elements, c.rate = 0.1 * std::sqrt(elements);
+  const auto terms = w.stepBoundTerms(0);
+  ASSERT_EQ(terms.size(), 2u);
+  EXPECT_EQ(terms[0].name, "elements");
+  EXPECT_EQ(terms[0].omegaSq, elements);
+  EXPECT_EQ(terms[1].name, "fixed");
+  const sim::StepBound b = w.stableStepBound();
+  EXPECT_NEAR(b.omegaMax * b.omegaMax, 4 * elements, 1e-12 * elements);
+  EXPECT_NEAR(b.dampingTime, c.rate / (4 * elements), 1e-12 * b.dampingTime);
+  // The contact term quadruples omega^2: the undamped-like step halves (2 / omega).
+  EXPECT_NEAR(b.step, sim::systemStableStep(sim::Integrator::Imex, b.omegaMax, b.dampingTime), 1e-15);
+  EXPECT_LT(b.step, 2 / std::sqrt(4 * elements));
 }
 
 TEST(Imex, MatchesSymplecticEulerAtASmallStepOnTheDampedBar) {
