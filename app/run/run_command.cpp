@@ -275,7 +275,8 @@ void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, in
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
     const sim::FractureStage* fracture = built.parts.fracture;
     printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements, fracture ? &fracture->total() : nullptr);
+                 world.steps, elements, fracture ? &fracture->total() : nullptr,
+                 built.parts.tetContact ? &built.parts.tetContact->statistics() : nullptr);
   }
 }
 

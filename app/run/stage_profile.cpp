@@ -62,7 +62,7 @@ void StagePartRecorder::addContact(sim::World& world) {
 }
 
 void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements,
-                  const sim::FractureStatistics* fracture) {
+                  const sim::FractureStatistics* fracture, const collide::TetContactStatistics* contact) {
   const auto& s = times.seconds();
   std::fprintf(stderr, "\n%-38s %10s %8s %12s\n", "stage", "seconds", "share", "us/step");
   auto line = [&](const std::string& label, double sec) {
@@ -98,6 +98,13 @@ void printProfile(const sim::StageTimes& times, double wall, long long steps, st
                  100.0 * double(fracture->elementsChecked) / double(fracture->elementsScreened), fracture->nodesFailed,
                  fracture->nodesSplit, fracture->splitsRejected, fracture->pinchesSeparated,
                  fracture->peakSeparationRatio);
+  if (contact && contact->steps > 0)
+    std::fprintf(stderr,
+                 "body-body contact: %.0f candidate pairs tested per step, %.1f%% of them overlapping; %lld list "
+                 "rebuilds, %lld local patches after remeshes (%zu candidates at the end)\n",
+                 double(contact->pairTests) / double(contact->steps),
+                 contact->pairTests > 0 ? 100.0 * double(contact->contacts) / double(contact->pairTests) : 0.0,
+                 contact->rebuilds, contact->patches, contact->candidatePairs);
 }
 
 }  // namespace fracture::app

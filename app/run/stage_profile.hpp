@@ -31,8 +31,10 @@ private:
 
 // The table, in pipeline order with parts indented under their stage; `elements` is
 // the element count at the end, for the force pass's element-steps per second.
-// `fracture`, if given, adds how much of the fracture test the screen skipped.
+// `fracture`, if given, adds how much of the fracture test the screen skipped;
+// `contact`, how many candidate pairs body-body contact tested and how many touched.
 void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements,
-                  const sim::FractureStatistics* fracture = nullptr);
+                  const sim::FractureStatistics* fracture = nullptr,
+                  const collide::TetContactStatistics* contact = nullptr);
 
 }  // namespace fracture::app
