@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <numeric>
 
 #include "app/scene/scalar_number.hpp"
 #include "collide/broad_phase.hpp"
 #include "collide/overlap_volume.hpp"
+#include "collide/triangle_mesh_distance.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::app {
@@ -35,6 +37,51 @@ void requireAbovePlanes(const Scene& scene, const sim::World& world) {
         throw inputError(scene.bodies[b].where + ": body '" + scene.bodies[b].name + "' starts " +
                          shortNumber(depth) + " m deep in the plane obstacles[" + std::to_string(o) + "] (" +
                          plane.where + "): place it on or above the plane (its position)");
+    }
+  }
+}
+
+// How deep a point (shape frame) lies inside a rigid shape, m (<= 0: outside or on it).
+double depthInside(const collide::RigidShape& shape, const collide::TriangleMeshDistance* surface, const Vec3& y) {
+  switch (shape.type) {
+    case collide::RigidShape::Type::Sphere:
+      return shape.radius - y.norm();
+    case collide::RigidShape::Type::Box:
+      return (shape.halfExtents - y.cwiseAbs()).minCoeff();
+    case collide::RigidShape::Type::Mesh: {
+      collide::TriangleMeshDistance::Hit hit;
+      return surface && surface->nearest(y, hit) ? -hit.signedDistance : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+// Depth of each body's deepest node inside each rigid obstacle, at its pose at t = 0
+// (the world is initialized, so each contact has placed its obstacle).
+void requireOutsideObstacles(const Scene& scene, const sim::World& world,
+                             const std::vector<collide::RigidContact*>& obstacles) {
+  std::vector<std::size_t> specOf;  // scene.obstacles index of each rigid obstacle
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o)
+    if (scene.obstacles[o].type != ObstacleSpec::Type::Plane) specOf.push_back(o);
+  for (std::size_t k = 0; k < obstacles.size() && k < specOf.size(); ++k) {
+    const collide::RigidShape& shape = obstacles[k]->settings().shape;
+    const collide::RigidPose& pose = obstacles[k]->pose();
+    std::unique_ptr<collide::TriangleMeshDistance> surface;
+    if (shape.type == collide::RigidShape::Type::Mesh && shape.surface)  // reach: the whole shape
+      surface = std::make_unique<collide::TriangleMeshDistance>(shape.surface->vertices, shape.surface->triangles,
+                                                                2 * shape.radius);
+    const Eigen::Matrix3d toShape = pose.orientation.toRotationMatrix().transpose();
+    for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+      const sim::TetMesh& m = world.bodies[b].mesh;
+      double depth = 0;
+      for (const Vec3& x : m.world) depth = std::max(depth, depthInside(shape, surface.get(), toShape * (x - pose.position)));
+      if (depth > 1e-9 * extent(m)) {
+        const ObstacleSpec& o = scene.obstacles[specOf[k]];
+        throw inputError(scene.bodies[b].where + ": body '" + scene.bodies[b].name + "' starts " +
+                         shortNumber(depth) + " m deep in the obstacle '" + obstacles[k]->settings().name +
+                         "' (obstacles[" + std::to_string(specOf[k]) + "], " + o.where +
+                         "): place them apart (their positions)");
+      }
     }
   }
 }
@@ -74,8 +121,10 @@ void requireApart(const Scene& scene, const sim::World& world) {
 
 }  // namespace
 
-void requireContactFreeStart(const Scene& scene, const sim::World& world) {
+void requireContactFreeStart(const Scene& scene, const sim::World& world,
+                             const std::vector<collide::RigidContact*>& obstacles) {
   requireAbovePlanes(scene, world);
+  requireOutsideObstacles(scene, world, obstacles);
   requireApart(scene, world);
 }
 

@@ -139,7 +139,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   }
   addContacts(scene, breakable, world, parts);
   world.initialize();
-  requireContactFreeStart(scene, world);
+  requireContactFreeStart(scene, world, parts.obstacles);
   requireFiniteRun(scene, world);
   return built;
 }

@@ -77,7 +77,7 @@ obstacles:
     radius: 0.03
     motion: dynamic
     density: 2000
-    position: [-0.075, 0, 0.03]
+    position: [-0.085, 0, 0.03]  # 5 mm from the low box (it started 5 mm inside before the start check covered spheres)
     velocity: [3, 0, 0]
     friction: 0.2
 )";

@@ -48,6 +48,7 @@ const std::map<std::string, std::string> kExpected = {
     {"regressions/scene/obstacles_over_limit.yaml", "obstacles lists 3 obstacles, more than limits.max_obstacles = 2"},
     {"regressions/scene/poisson_huge.yaml", "materials.m.poisson_ratio must lie in (-1, 0.5), got 1.7e+308"},
     {"regressions/scene/bowl_huge.yaml", "thickness must be less than the radius 1.6e+308"},
+    {"regressions/world/start_in_turned_box.yaml", "m deep in the obstacle 'turned' (obstacles[0]"},
     {"regressions/tetgen/huge_index.tet", "expected a tetrahedron index (a whole number from 0 to"},
     // hostile seeds: already handled, kept so they stay handled
     {"seeds/scene/yaml_billion_laughs.yaml", "unknown key lol0"},
@@ -89,6 +90,7 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/tetgen/ten_node.tet", "fuzz.ele:2: tetrahedron 0 (index, 10 point indices, 0 region attributes) is not complete"},
     {"seeds/tetgen/out_of_range.tet", "fuzz.ele:2: tetrahedron 0 refers to point -900000000000, outside the 8 points"},
     {"seeds/tetgen/garbage.bin", "fuzz.node:1: expected the number of points (a finite number)"},
+    {"seeds/world/start_in_obstacle.yaml", ":6:5: body 'sliver' starts 0.0299688 m deep in the obstacle 'inside' (obstacles[0]"},
     {"seeds/tetgen/count_nan.tet", "fuzz.node:2: expected the number of points (a finite number), got 'nan'"},
 };
 
@@ -102,6 +104,7 @@ const std::map<std::string, Loader> kLoaders = {
     {"scene", fracture::fuzz::loadSceneText},
     {"msh", fracture::fuzz::loadMshText},
     {"tetgen", fracture::fuzz::loadTetGenText},
+    {"world", fracture::fuzz::buildAndStepSceneText},
 };
 
 // The input error's message, or "" if the input loaded; any other outcome fails.
@@ -180,7 +183,7 @@ TEST(FuzzRegression, HostileScenesExitTwoFromTheCli) {
   for (const char* folder : {"regressions", "seeds"})
     for (const auto& [target, file] : inputs(folder)) {
       const auto it = kExpected.find(key(file));
-      if (target != "scene" || it == kExpected.end()) continue;
+      if ((target != "scene" && target != "world") || it == kExpected.end()) continue;
       const fs::path copy = dir / file.filename();
       fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
       const auto r = fracture::test::runFracture("check " + copy.string());
@@ -210,7 +213,7 @@ TEST(FuzzRegression, HostileMeshesExitTwoFromTheCli) {
   for (const char* folder : {"regressions", "seeds"})
     for (const auto& [target, file] : inputs(folder)) {
       const auto it = kExpected.find(key(file));
-      if (target == "scene" || it == kExpected.end()) continue;
+      if (target == "scene" || target == "world" || it == kExpected.end()) continue;
       const std::string stem = std::string(folder) + "_" + file.stem().string();
       std::string expected = it->second, mesh;
       // Through the CLI a .msh of format 2 or binary goes to gmsh's own reader

@@ -11,6 +11,7 @@
 #include "app/mesh_io/meshing.hpp"
 #include "app/scene/scene.hpp"
 #include "app/mesh_io/tet_file.hpp"
+#include "app/run/world_builder.hpp"
 #include "sim/error.hpp"
 
 namespace fracture::fuzz {
@@ -25,6 +26,25 @@ inline void loadSceneText(std::string_view text) {
   const app::Scene scene = app::parseScene(std::string(text), scenePath());
   for (const app::BodySpec& b : scene.bodies)
     if (b.shape.type == app::Shape::Type::TetFile) app::meshShape(b.shape, b.meshSize);
+}
+
+// A scene built into a world and stepped a little: the obstacle list, the start-overlap
+// check, the contacts and the first steps, which loading alone does not reach. Only
+// scenes whose bodies are tetrahedral files (no gmsh) of at most kWorldElements elements
+// are built; the rest only load. The run may stop as unstable (a stop with its cause,
+// exit 3): that is an outcome a user can see, not a crash.
+inline constexpr std::size_t kWorldElements = 2000;
+inline constexpr int kWorldSteps = 20;
+inline void buildAndStepSceneText(std::string_view text) {
+  app::Scene scene = app::parseScene(std::string(text), scenePath());
+  std::size_t elements = 0;
+  for (const app::BodySpec& b : scene.bodies) {
+    if (b.shape.type != app::Shape::Type::TetFile) return;
+    elements += app::meshShape(b.shape, b.meshSize).elements.size();
+  }
+  if (elements > kWorldElements) return;
+  app::BuiltWorld built = app::buildWorld(scene);
+  for (int i = 0; i < kWorldSteps && built.world.time < scene.duration; ++i) built.world.step();
 }
 
 // A gmsh .msh file, read and validated as a body's mesh would be.
@@ -48,11 +68,12 @@ inline void loadTetGenText(std::string_view text) {
 // message. Anything else (another exception, another error kind, an empty message)
 // aborts, which libFuzzer reports as a crash and saves the input.
 template <class Load>
-void expectLoadOrInputError(Load&& load) {
+void expectLoadOrInputError(Load&& load, bool unstableAllowed = false) {
   try {
     load();
   } catch (const Error& e) {
-    if (e.kind() == ErrorKind::Input && e.what()[0] != '\0') return;
+    const bool allowed = e.kind() == ErrorKind::Input || (unstableAllowed && e.kind() == ErrorKind::Unstable);
+    if (allowed && e.what()[0] != '\0') return;
     std::fprintf(stderr, "fuzz: error of kind %d (not Input) or without a message: '%s'\n", e.exitCode(), e.what());
     std::abort();
   } catch (const std::exception& e) {
