@@ -13,9 +13,8 @@
 # elements, no mass added, total energy falling every frame (bench/scene_checks.py);
 # 69 s, 70% of it fragment contact. `fracture check` prints what sets the step (here
 # the elements 40%, fragment contact 41%, the ground 16%, the ball 3% of omega^2).
-# Crack growth is one element per node per step, so 10x fewer steps grow cracks
-# differently: 85 fragments, the largest 16% of the wall, against 70 and 30% at the
-# 83,340 symplectic steps.
+# The cracks differ from the symplectic run's: 85 fragments, the largest 16% of the
+# wall, against 70 and 30% at its 83,340 steps (the cause is not isolated).
 # Departures: snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
 # 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Fragment contact is on
 # (an earlier build, before contact allowances, ran away at 9.4 ms with it).

@@ -14,8 +14,8 @@
 # fragments (the largest 16% of the wall), 1253 -> 1867 elements, no mass added, total
 # energy falling every frame (bench/scene_checks.py: more fragments and more crack
 # surface than wall, 16.2 against 15.8 m^2); 70 s, 67% of it fragment contact.
-# With symplectic Euler's 13x more steps it gave 124 fragments (crack growth is one
-# element per node per step).
+# With symplectic Euler's 13x more steps it gave 124 fragments (the cause of the
+# difference is not isolated).
 # Before (symplectic Euler):
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
