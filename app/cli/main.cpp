@@ -11,6 +11,7 @@
 #include "app/cli/commands.hpp"
 #include "app/run/plot_command.hpp"
 #include "app/run/render_overrides.hpp"
+#include "app/sweep/sweep_command.hpp"
 #include "render/image_diff.hpp"
 #include "sim/error.hpp"
 
@@ -253,6 +254,8 @@ int main(int argc, char** argv) {
   CLI::App* plotCmd =
       cli.add_subcommand("plot", "DIR/run.png: energies, fragment count and time step against time (gnuplot)");
   plotCmd->add_option("folder", plotFolder, "a run's output folder (holding run.jsonl)")->required();
+  app::SweepOptions sweep;
+  CLI::App* sweepCmd = app::addSweepCommand(cli, sweep);
 
   if (const std::string unknown = unknownCommandMessage(cli, argc, argv); !unknown.empty()) {
     std::cerr << "fracture: " << unknown << "\n";
@@ -277,6 +280,7 @@ int main(int argc, char** argv) {
     if (*sheetCmd) return app::contactSheetCommand(sheet);
     if (*studyCmd) return app::studyCommand(study);
     if (*plotCmd) return app::plotCommand(plotFolder);
+    if (*sweepCmd) return app::sweepCommand(sweep);
     if (*diffCmd) return render::printDiffReport(render::diffPaths(diffA, diffB, diff), std::cout);
   } catch (const Error& e) {
     std::cerr << "fracture: " << e.what() << "\n";

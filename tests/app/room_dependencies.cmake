@@ -1,9 +1,9 @@
 # The rooms of app/ depend downward only (docs/design.md, Dependency rules):
-#   cli -> study -> run -> mesh_io -> scene
+#   cli -> sweep -> study -> run -> mesh_io -> scene
 # Run as `cmake -DSOURCE_DIR=<repo> -P room_dependencies.cmake`: reads every
 # `#include "app/<room>/..."` in app/ and fails on one that points up or sideways, and
 # on a spec header (scene.hpp, probe.hpp, *_spec.hpp) that includes yaml-cpp or a loader.
-set(ROOMS scene mesh_io run study cli)  # lowest first
+set(ROOMS scene mesh_io run study sweep cli)  # lowest first
 file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/app/*.cpp ${SOURCE_DIR}/app/*.hpp)
 set(violations "")
 foreach(source IN LISTS sources)
@@ -34,7 +34,7 @@ foreach(source IN LISTS sources)
   endforeach()
 endforeach()
 if(violations)
-  message(FATAL_ERROR "app/ room rule broken (cli -> study -> run -> mesh_io -> scene):\n${violations}")
+  message(FATAL_ERROR "app/ room rule broken (cli -> sweep -> study -> run -> mesh_io -> scene):\n${violations}")
 endif()
 list(LENGTH sources count)
 message(STATUS "app/ rooms: ${count} files, every include points downward")

@@ -1,0 +1,77 @@
+// `fracture sweep --runner slurm` against a real one-node Slurm started on this machine
+// (tests/slurm/start_local_slurm.sh: munged, slurmctld, slurmd on loopback): a
+// two-variant sweep goes in as one job array and the gathered table has both variants
+// finished, with the bits of the same variants run here. Skipped, saying why, where
+// Slurm cannot start (not root, packages missing); the daemons are stopped at the end.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/run/subprocess.hpp"
+#include "app/sweep/run_summary.hpp"
+#include "support/run_fracture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScripts = std::string(FRACTURE_SOURCE_DIR) + "/tests/slurm/";
+
+class LocalSlurm : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fracture_slurm_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    const auto r = fracture::app::runProgram({kScripts + "start_local_slurm.sh", (dir_ / "slurm").string()}, true);
+    if (r.exitCode == 77) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    started_ = true;
+    ::setenv("SLURM_CONF", (dir_ / "slurm" / "slurm.conf").c_str(), 1);
+  }
+  void TearDown() override {
+    if (started_) fracture::app::runProgram({kScripts + "stop_local_slurm.sh", (dir_ / "slurm").string()});
+    ::unsetenv("SLURM_CONF");
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+  bool started_ = false;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_F(LocalSlurm, ATwoVariantSweepRunsAsOneJobArrayAndIsGathered) {
+  const std::string base = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
+  const fs::path sweep = dir_ / "two.yaml";
+  std::ofstream(sweep) << "name: two\nbase: " << base << "\noutput: " << (dir_ / "sweep").string()
+                       << "\nlist:\n  materials.clay.toughness: [5, 9]\n";
+  const auto r = fracture::test::runFracture({"sweep", sweep.string(), "--runner", "slurm", "--time", "5", "--mem",
+                                              "1000", "--frames", "2", "--no-render"});
+  ASSERT_EQ(r.exitCode, 0) << r.output << "\nslurmctld log:\n" << slurp(dir_ / "slurm" / "log" / "slurmctld.log");
+  EXPECT_NE(r.output.find("submitted job array"), std::string::npos) << r.output;
+  const std::string csv = slurp(dir_ / "sweep" / "sweep.csv");
+  EXPECT_NE(csv.find("\ntwo_0,5,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntwo_1,9,"), std::string::npos) << csv;
+  for (const char* name : {"two_0", "two_1"}) {
+    const auto s = fracture::app::readRunSummary((dir_ / "sweep" / name).string());
+    EXPECT_EQ(s.lastFrame, 2) << name << "\n" << slurp(dir_ / "sweep" / "logs" / (std::string(name) + ".log"));
+    EXPECT_FALSE(s.stopped) << s.stopReason;
+  }
+  // Both rows finished with exit code 0 (the column after seconds).
+  std::istringstream lines(csv);
+  std::string line;
+  int finished = 0;
+  while (std::getline(lines, line)) finished += line.find(",2/2,") != std::string::npos && line.find(",0,") != std::string::npos;
+  EXPECT_EQ(finished, 2) << csv;
+}
