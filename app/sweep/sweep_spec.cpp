@@ -236,7 +236,11 @@ SweepSpec loadSweep(const std::string& path, const std::string& output) {
                  .string();
   if (!output.empty()) r.allow("output");
   const std::vector<Parameter> list = readParameters(r, "list"), grid = readParameters(r, "grid");
-  if (list.empty() && grid.empty()) r.fail("list", "a sweep needs list: or grid: (the scene keys to vary)");
+  if (list.empty() && grid.empty()) {
+    r.allow("names");
+    r.finish();  // a misspelt section is named first
+    failAt(path, root, "a sweep needs list: or grid: (the scene keys to vary)");
+  }
   std::vector<Parameter> all = list;
   all.insert(all.end(), grid.begin(), grid.end());
   for (std::size_t i = 0; i < all.size(); ++i)

@@ -14,6 +14,7 @@
 
 #include "app/run/subprocess.hpp"
 #include "app/sweep/run_summary.hpp"
+#include "support/csv_table.hpp"
 #include "support/run_fracture.hpp"
 
 namespace fs = std::filesystem;
@@ -60,18 +61,18 @@ TEST_F(LocalSlurm, ATwoVariantSweepRunsAsOneJobArrayAndIsGathered) {
                                               "1000", "--frames", "2", "--no-render"});
   ASSERT_EQ(r.exitCode, 0) << r.output << "\nslurmctld log:\n" << slurp(dir_ / "slurm" / "log" / "slurmctld.log");
   EXPECT_NE(r.output.find("submitted job array"), std::string::npos) << r.output;
-  const std::string csv = slurp(dir_ / "sweep" / "sweep.csv");
-  EXPECT_NE(csv.find("\ntwo_0,5,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\ntwo_1,9,"), std::string::npos) << csv;
+  const auto rows = fracture::test::readCsv(slurp(dir_ / "sweep" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("materials.clay.toughness"), "5");
+  EXPECT_EQ(rows[1].at("materials.clay.toughness"), "9");
   for (const char* name : {"two_0", "two_1"}) {
     const auto s = fracture::app::readRunSummary((dir_ / "sweep" / name).string());
     EXPECT_EQ(s.lastFrame, 2) << name << "\n" << slurp(dir_ / "sweep" / "logs" / (std::string(name) + ".log"));
     EXPECT_FALSE(s.stopped) << s.stopReason;
   }
-  // Both rows finished with exit code 0 (the column after seconds).
-  std::istringstream lines(csv);
-  std::string line;
-  int finished = 0;
-  while (std::getline(lines, line)) finished += line.find(",2/2,") != std::string::npos && line.find(",0,") != std::string::npos;
-  EXPECT_EQ(finished, 2) << csv;
+  for (const auto& row : rows) {  // each task recorded its run: finished, exit code 0
+    EXPECT_EQ(row.at("frames"), "2/2") << row.at("variant");
+    EXPECT_EQ(row.at("exit_code"), "0") << row.at("variant") << ": " << row.at("message");
+    EXPECT_FALSE(row.at("steps").empty());
+  }
 }

@@ -15,6 +15,7 @@
 
 #include "app/sweep/child_process.hpp"
 #include "app/sweep/run_summary.hpp"
+#include "support/csv_table.hpp"
 #include "support/run_fracture.hpp"
 
 namespace fs = std::filesystem;
@@ -23,6 +24,13 @@ using fracture::app::readRunSummary;
 namespace {
 
 const std::string kBase = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
+// Frames per variant: fewer in the sanitizer build, which runs the simulation about ten
+// times slower (the tests stay under a minute there); the checks are the same.
+#if defined(__SANITIZE_ADDRESS__)
+const std::string kFrames = "1", kKilledFrames = "4";
+#else
+const std::string kFrames = "3", kKilledFrames = "12";
+#endif
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -65,49 +73,50 @@ protected:
 
 TEST_F(SweepRunTest, FourVariantsGiveTheBitsOfFourSeparateRuns) {
   const std::string sweep = sweepFile("list:\n  materials.clay.toughness: [5, 3, 8, 20]\n");
-  const auto r = fracture::test::runFracture({"sweep", sweep, "--frames", "3", "--no-render", "--jobs", "2"});
+  const auto r = fracture::test::runFracture({"sweep", sweep, "--frames", kFrames, "--no-render", "--jobs", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const char* toughness[] = {"5", "3", "8", "20"};
   for (int i = 0; i < 4; ++i) {
     const auto s = readRunSummary((dir_ / "sweep" / ("tiny_" + std::to_string(i))).string());
-    ASSERT_EQ(s.lastFrame, 3) << i;
+    ASSERT_EQ(s.lastFrame, std::stoi(kFrames)) << i;
     EXPECT_FALSE(s.state.empty());
-    EXPECT_EQ(s.state, separateRunState(toughness[i], "3")) << "variant " << i << " (toughness " << toughness[i] << ")";
+    EXPECT_EQ(s.state, separateRunState(toughness[i], kFrames)) << "variant " << i << " (toughness " << toughness[i] << ")";
   }
-  // The table: a header and one row per variant, each with exit code 0.
-  std::istringstream csv(slurp(dir_ / "sweep" / "sweep.csv"));
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line.rfind("variant,materials.clay.toughness,fragments,pieces_over_1pct,energy_J,steps,", 0), 0u) << line;
-  int rows = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
-    EXPECT_NE(line.find(",3/3,"), std::string::npos) << line;  // frames reached / planned
-    EXPECT_NE(line.find(",0,"), std::string::npos) << line;    // exit code
+  // The table: one row per variant, each finished with exit code 0.
+  const std::string csv = slurp(dir_ / "sweep" / "sweep.csv");
+  EXPECT_EQ(csv.rfind("variant,materials.clay.toughness,fragments,pieces_over_1pct,energy_J,steps,", 0), 0u) << csv;
+  const auto rows = fracture::test::readCsv(csv);
+  ASSERT_EQ(rows.size(), 4u) << csv;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(rows[i].at("variant"), "tiny_" + std::to_string(i));
+    EXPECT_EQ(rows[i].at("materials.clay.toughness"), toughness[i]);
+    EXPECT_EQ(rows[i].at("frames"), kFrames + "/" + kFrames);
+    EXPECT_EQ(rows[i].at("exit_code"), "0");
+    EXPECT_EQ(rows[i].at("fragments"), std::to_string(readRunSummary((dir_ / "sweep" / rows[i].at("variant")).string()).fragments));
   }
-  EXPECT_EQ(rows, 4);
   EXPECT_NE(r.output.find("| tiny_3 | 20 |"), std::string::npos) << "the table is printed too:\n" << r.output;
 }
 
 TEST_F(SweepRunTest, AFailingVariantIsReportedAndTheOthersFinish) {
   // A budget of 10 elements is refused before meshing (exit 2) at run time.
   const std::string sweep = sweepFile("list:\n  limits.max_elements: [100000, 10]\n");
-  const auto r = fracture::test::runFracture({"sweep", sweep, "--frames", "2", "--no-render"});
+  const auto r = fracture::test::runFracture({"sweep", sweep, "--frames", kFrames, "--no-render"});
   EXPECT_EQ(r.exitCode, 2) << "the sweep exits with the failed variant's code:\n" << r.output;
-  EXPECT_EQ(readRunSummary((dir_ / "sweep" / "tiny_0").string()).lastFrame, 2) << r.output;
-  const std::string csv = slurp(dir_ / "sweep" / "sweep.csv");
-  const std::size_t row = csv.find("\ntiny_1,10,");
-  ASSERT_NE(row, std::string::npos) << csv;
-  const std::string line = csv.substr(row + 1, csv.find('\n', row + 1) - row - 1);
-  EXPECT_NE(line.find(",2,"), std::string::npos) << line;             // its exit code
-  EXPECT_NE(line.find("max_elements"), std::string::npos) << line;   // and the run's own message
+  EXPECT_EQ(readRunSummary((dir_ / "sweep" / "tiny_0").string()).lastFrame, std::stoi(kFrames)) << r.output;
+  const auto rows = fracture::test::readCsv(slurp(dir_ / "sweep" / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("exit_code"), "0");
+  EXPECT_EQ(rows[0].at("frames"), kFrames + "/" + kFrames);
+  EXPECT_EQ(rows[1].at("limits.max_elements"), "10");
+  EXPECT_EQ(rows[1].at("exit_code"), "2");
+  EXPECT_NE(rows[1].at("message").find("max_elements"), std::string::npos) << "the run's own message";
 }
 
 TEST_F(SweepRunTest, AKilledSweepRunAgainFinishesOnlyTheUnfinishedVariants) {
   const std::string sweep = sweepFile("list:\n  materials.clay.toughness: [5, 6, 7]\n");
   const std::string log = (dir_ / "first.log").string();
   const pid_t pid = fracture::app::startChild(
-      {FRACTURE_BINARY, "sweep", sweep, "--jobs", "1", "--no-render", "--frames", "12"}, log);
+      {FRACTURE_BINARY, "sweep", sweep, "--jobs", "1", "--no-render", "--frames", kKilledFrames}, log);
   // Stop it once the first variant is done and the second has a checkpoint.
   const fs::path out = dir_ / "sweep";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -120,11 +129,11 @@ TEST_F(SweepRunTest, AKilledSweepRunAgainFinishesOnlyTheUnfinishedVariants) {
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 6) << "interrupted: " << slurp(log);
   const auto second = readRunSummary((out / "tiny_1").string());
-  ASSERT_LT(second.lastFrame, 12) << "the second variant was stopped before its end";
+  ASSERT_LT(second.lastFrame, std::stoi(kKilledFrames)) << "the second variant was stopped before its end";
   ASSERT_FALSE(fs::exists(out / "tiny_2" / "run.jsonl")) << "the third had not started";
   const std::string firstLog = slurp(out / "tiny_0" / "run.jsonl");
 
-  const auto again = fracture::test::runFracture({"sweep", sweep, "--jobs", "1", "--no-render", "--frames", "12"});
+  const auto again = fracture::test::runFracture({"sweep", sweep, "--jobs", "1", "--no-render", "--frames", kKilledFrames});
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_NE(again.output.find("done already, skipped: tiny_0\n"), std::string::npos) << again.output;
   EXPECT_NE(again.output.find("tiny_1: resuming from its checkpoint"), std::string::npos) << again.output;
@@ -132,5 +141,5 @@ TEST_F(SweepRunTest, AKilledSweepRunAgainFinishesOnlyTheUnfinishedVariants) {
   EXPECT_EQ(again.output.find("tiny_0: started"), std::string::npos) << again.output;
   EXPECT_EQ(slurp(out / "tiny_0" / "run.jsonl"), firstLog) << "the finished variant was not run again";
   // The resumed variant ends in the bits of one never stopped.
-  EXPECT_EQ(readRunSummary((out / "tiny_1").string()).state, separateRunState("6", "12"));
+  EXPECT_EQ(readRunSummary((out / "tiny_1").string()).state, separateRunState("6", kKilledFrames));
 }
