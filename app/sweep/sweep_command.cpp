@@ -102,14 +102,24 @@ std::vector<std::string> taskCommand(const SweepOptions& o, const SweepSpec& swe
   return c;
 }
 
+// The longest variant's last frame: every variant gets as many render chunks.
+int lastFrameOfAll(const SweepSpec& sweep, const VariantRunOptions& run) {
+  int last = 0;
+  for (const SweepVariant& v : sweep.variants) last = std::max(last, plannedFrames(v, run));
+  return last;
+}
+
 // A render task: `fracture render` of one chunk of one variant's frames (untested until
 // `fracture render` is merged: it is built on another branch).
 int renderTask(const SweepSpec& sweep, const VariantRunOptions& run, const SweepOptions& o) {
-  const int last = plannedFrames(sweep.variants.front(), run);
-  const RenderChunk c = renderChunk(o.renderTask, last, o.framesPerTask);
-  if (c.variant >= sweep.variants.size()) throw inputError("--render-task " + std::to_string(o.renderTask) + ": past the last chunk");
-  const std::vector<std::string> args = {run.program, "render", sweep.runFolder(sweep.variants[c.variant]), "--frames",
-                                         std::to_string(c.first) + ":" + std::to_string(c.last)};
+  const RenderChunk c = renderChunk(o.renderTask, lastFrameOfAll(sweep, run), o.framesPerTask);
+  if (c.variant >= sweep.variants.size())
+    throw inputError("--render-task " + std::to_string(o.renderTask) + ": past the last chunk");
+  const SweepVariant& v = sweep.variants[c.variant];
+  const int last = std::min(c.last, plannedFrames(v, run));  // variants may differ in length
+  if (c.first > last) return 0;
+  const std::vector<std::string> args = {run.program, "render", sweep.runFolder(v), "--frames",
+                                         std::to_string(c.first) + ":" + std::to_string(last)};
   const ProgramResult r = runProgram(args, true);
   std::cout << r.output;
   return r.exitCode < 0 ? 1 : r.exitCode;
@@ -117,8 +127,8 @@ int renderTask(const SweepSpec& sweep, const VariantRunOptions& run, const Sweep
 
 int slurmSweep(const SweepSpec& sweep, const VariantRunOptions& run, const SweepOptions& o) {
   const std::vector<std::size_t> todo = unfinished(sweep, run, std::cout);
-  const int last = plannedFrames(sweep.variants.front(), run);
-  const int renderTasks = int(sweep.variants.size()) * renderChunksPerVariant(last, o.framesPerTask);
+  const int renderTasks =
+      int(sweep.variants.size()) * renderChunksPerVariant(lastFrameOfAll(sweep, run), o.framesPerTask);
   SlurmOptions s{o.partition, o.time, o.mem, o.cpusPerTask, o.renderTasks, o.framesPerTask};
   const std::vector<std::string> ids = submitSweep(sweep, todo, taskCommand(o, sweep, run, "--task"),
                                                    taskCommand(o, sweep, run, "--render-task"), renderTasks, s,
