@@ -72,6 +72,7 @@ public:
     s.message = e.exitCode == 0 ? "" : message;
     s.seconds += std::chrono::duration<double>(Clock::now() - r.start).count();
     ++s.attempts;
+    s.scene = sceneHash(v);
     writeVariantStatus(statusPath(sweep_, v), s);
     codes_[r.attempt.slot] = e.exitCode;
     // A checkpoint of another build or scene is refused (exit 2): start the variant over.

@@ -11,6 +11,7 @@
 #include "app/run/run_log.hpp"
 #include "app/scene/scene.hpp"
 #include "app/sweep/run_summary.hpp"
+#include "sim/state_archive.hpp"
 
 namespace fracture::app {
 
@@ -35,6 +36,7 @@ VariantStatus readVariantStatus(const std::string& path) {
     s.message = n["message"].as<std::string>();
     s.seconds = n["seconds"].as<double>();
     s.attempts = n["attempts"].as<int>();
+    s.scene = n["scene"].as<std::string>();
     s.present = true;
   } catch (const YAML::Exception&) {
     s = VariantStatus{};
@@ -46,7 +48,7 @@ void writeVariantStatus(const std::string& path, const VariantStatus& s) {
   ensureDirectory(fs::path(path).parent_path().string());
   writeFileAtomically(path, "{\"exit_code\":" + std::to_string(s.exitCode) + ",\"message\":" + jsonString(s.message) +
                                 ",\"seconds\":" + jsonNumber(s.seconds) + ",\"attempts\":" +
-                                std::to_string(s.attempts) + "}\n");
+                                std::to_string(s.attempts) + ",\"scene\":" + jsonString(s.scene) + "}\n");
 }
 
 int plannedFrames(const SweepVariant& v, const VariantRunOptions& o) {
@@ -54,7 +56,11 @@ int plannedFrames(const SweepVariant& v, const VariantRunOptions& o) {
   return parseScene(v.sceneText, v.name + ".yaml").frameCount();
 }
 
+std::string sceneHash(const SweepVariant& v) { return hex(sim::fnv1a64(v.sceneText)); }
+
 bool variantDone(const SweepSpec& sweep, const SweepVariant& v, const VariantRunOptions& o) {
+  const VariantStatus status = readVariantStatus(statusPath(sweep, v));
+  if (!status.present || status.exitCode != 0 || status.scene != sceneHash(v)) return false;
   const RunSummary s = readRunSummary(sweep.runFolder(v));
   return s.present && !s.stopped && s.lastFrame >= plannedFrames(v, o);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // One variant of a sweep as a `fracture run` child: the argument list (a fresh run, or
 // --resume from the checkpoint in its folder), whether it is done, and the status file
-// the sweep keeps for it (DIR/status/<name>.json: exit code, message, seconds, attempts).
+// the sweep keeps for it (DIR/status/<name>.json: exit code, message, seconds, attempts,
+// and a hash of the scene it ran, so a variant whose scene has changed is not done).
 #include <string>
 #include <vector>
 
@@ -24,7 +25,11 @@ struct VariantStatus {
   std::string message;  // the last "fracture: ..." line of the last attempt, if any
   double seconds = 0;   // wall time over all attempts
   int attempts = 0;
+  std::string scene;    // sceneHash of the variant's scene text the last attempt ran
 };
+
+// FNV-1a of the variant's scene text, in hex.
+std::string sceneHash(const SweepVariant& v);
 
 std::string statusPath(const SweepSpec& sweep, const SweepVariant& v);  // DIR/status/<name>.json
 std::string logPath(const SweepSpec& sweep, const SweepVariant& v);     // DIR/logs/<name>.log
@@ -33,7 +38,8 @@ void writeVariantStatus(const std::string& path, const VariantStatus& status);
 
 // The variant's last frame: --frames, else its scene's duration times frame rate.
 int plannedFrames(const SweepVariant& v, const VariantRunOptions& o);
-// Its run log reaches the planned last frame and ends in no stop line.
+// Its last attempt ran its present scene and exited 0, and its run log reaches the
+// planned last frame and ends in no stop line.
 bool variantDone(const SweepSpec& sweep, const SweepVariant& v, const VariantRunOptions& o);
 // Its folder holds a checkpoint to go on from.
 bool hasCheckpoint(const SweepSpec& sweep, const SweepVariant& v);

@@ -1,6 +1,7 @@
 // `fracture sweep` on the local runner: each variant gives the same bits as its own
-// `fracture run`; a variant that fails is reported and the others finish; a sweep
-// stopped by SIGTERM and started again finishes only what was unfinished.
+// `fracture run`; a variant that fails is reported and the others finish, and once its
+// value is mended only it runs again; a sweep stopped by SIGTERM and started again
+// finishes only what was unfinished.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -110,6 +111,15 @@ TEST_F(SweepRunTest, AFailingVariantIsReportedAndTheOthersFinish) {
   EXPECT_EQ(rows[1].at("limits.max_elements"), "10");
   EXPECT_EQ(rows[1].at("exit_code"), "2");
   EXPECT_NE(rows[1].at("message").find("max_elements"), std::string::npos) << "the run's own message";
+
+  // Mend the failing value: run again, only that variant runs (its scene changed), and
+  // now it finishes.
+  sweepFile("list:\n  limits.max_elements: [100000, 20000]\n");
+  const auto again = fracture::test::runFracture({"sweep", sweep, "--frames", kFrames, "--no-render"});
+  EXPECT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_NE(again.output.find("done already, skipped: tiny_0\n"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("tiny_1: started"), std::string::npos) << again.output;
+  EXPECT_EQ(readRunSummary((dir_ / "sweep" / "tiny_1").string()).lastFrame, std::stoi(kFrames));
 }
 
 TEST_F(SweepRunTest, AKilledSweepRunAgainFinishesOnlyTheUnfinishedVariants) {
