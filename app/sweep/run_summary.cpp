@@ -33,7 +33,8 @@ RunSummary readRunSummary(const std::string& dir) {
       if (f["state"]) s.state = f["state"].as<std::string>();
       double total = 0;
       for (const YAML::Node& v : f["fragment_volumes"]) total += v.as<double>();
-      for (const YAML::Node& v : f["fragment_volumes"]) s.piecesOverOnePercent += total > 0 && v.as<double>() >= 0.01 * total;
+      for (const YAML::Node& v : f["fragment_volumes"])
+        s.piecesOverOnePercent += total > 0 && v.as<double>() >= 0.01 * total;
     }
     if (!stop.empty()) {
       const YAML::Node st = YAML::Load(stop);

@@ -35,11 +35,13 @@ std::string taskScript(const SweepSpec& sweep) {
 std::string submit(std::vector<std::string> args, const std::string& script, const std::vector<std::string>& command) {
   args.push_back(script);
   args.insert(args.end(), command.begin(), command.end());
-  if (!findProgram("sbatch")) throw inputError("--runner slurm: sbatch is not on PATH (install slurm-wlm, or run on a login node)");
+  if (!findProgram("sbatch"))
+    throw inputError("--runner slurm: sbatch is not on PATH (install slurm-wlm, or run on a login node)");
   const ProgramResult r = runProgram(args, true);
   std::string out = r.output;
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  if (r.exitCode != 0) throw inputError("sbatch refused the sweep's job array (exit " + std::to_string(r.exitCode) + "): " + out);
+  if (r.exitCode != 0)
+    throw inputError("sbatch refused the sweep's job array (exit " + std::to_string(r.exitCode) + "): " + out);
   const std::size_t line = out.rfind('\n');
   std::string id = line == std::string::npos ? out : out.substr(line + 1);
   id = id.substr(0, id.find(';'));  // --parsable: "ID" or "ID;cluster"
@@ -50,8 +52,9 @@ std::string submit(std::vector<std::string> args, const std::string& script, con
 
 std::vector<std::string> sbatchArguments(const SweepSpec& sweep, const SlurmOptions& o, const std::string& array,
                                          const std::string& what) {
+  const fs::path log = fs::path(sweep.output) / "logs" / ("slurm_%A_%a" + what + ".out");
   std::vector<std::string> args = {"sbatch", "--parsable", "--array=" + array, "--job-name=" + sweep.name + what,
-                                   "--output=" + (fs::path(sweep.output) / "logs" / ("slurm_%A_%a" + what + ".out")).string()};
+                                   "--output=" + log.string()};
   if (!o.partition.empty()) args.push_back("--partition=" + o.partition);
   if (!o.time.empty()) args.push_back("--time=" + o.time);
   if (!o.mem.empty()) args.push_back("--mem=" + o.mem);

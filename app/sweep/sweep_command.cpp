@@ -23,7 +23,8 @@ CLI::App* addSweepCommand(CLI::App& cli, SweepOptions& o) {
   cmd->add_option("--output,-o", o.output, "the sweep's folder (default: the sweep file's, out/<name>)");
   cmd->add_option("--runner", o.runner, "local (default) or slurm (one job array)")
       ->check(CLI::IsMember({"local", "slurm"}));
-  cmd->add_option("--jobs,-j", o.jobs, "local: variants run at once (default: the core count)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs,-j", o.jobs, "local: variants run at once (default: the core count)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--frames", o.frames, "simulate this many frames of every variant")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-render", [r = &o](std::size_t) { r->render = false; }, "no pictures (PLY and the log only)");
   cmd->add_option("--checkpoint-every", o.checkpointEvery, "checkpoint every N frames (default 1: a killed sweep "

@@ -212,6 +212,40 @@ std::vector<std::string> variantNames(MapReader& r, const std::string& sweepName
   return names;
 }
 
+// Variant `n`: the base scene with the values `index` picks (the list's index for
+// the list keys, then one per grid key), its name and folder, checked as a scene.
+SweepVariant expandVariant(const SweepSpec& s, const YAML::Node& baseScene, std::size_t listKeys,
+                           const std::vector<Parameter>& all, const std::vector<std::size_t>& index,
+                           const std::string& name, std::size_t n) {
+  SweepVariant v;
+  v.name = name;
+  YAML::Node scene = YAML::Clone(baseScene);
+  anchorPaths(scene, fs::absolute(s.base).parent_path());
+  std::string header = "# Written by fracture sweep from " + fs::absolute(s.file).lexically_normal().string() +
+                       " (variant " + std::to_string(n) + ", base " +
+                       fs::absolute(s.base).lexically_normal().string() + "):\n";
+  std::string values;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const YAML::Node& value = all[k].values[k < listKeys ? index[0] : index[1 + k - listKeys]];
+    setKey(scene, all[k], value, s.file);
+    v.values.push_back({all[k].key, flowText(value)});
+    header += "#   " + all[k].key + ": " + v.values.back().second + "\n";
+    values += (values.empty() ? "" : ", ") + all[k].key + ": " + v.values.back().second;
+  }
+  scene["name"] = v.name;
+  scene["output"] = s.runFolder(v);
+  YAML::Emitter e;
+  e << scene;
+  v.sceneText = header + e.c_str() + "\n";
+  try {
+    parseScene(v.sceneText, s.scenePath(v));
+  } catch (const Error& error) {
+    failAt(s.file, all.front().keyNode,
+           "variant " + v.name + " (" + values + ") is not a valid scene: " + error.what());
+  }
+  return v;
+}
+
 }  // namespace
 
 std::string SweepSpec::scenePath(const SweepVariant& v) const {
@@ -254,31 +288,8 @@ SweepSpec loadSweep(const std::string& path, const std::string& output) {
   const YAML::Node baseScene = readYamlFile(s.base, "base scene");
   if (!baseScene.IsMap()) failAt(s.base, baseScene, "the base scene is not a mapping");
   for (const Parameter& p : all) s.keys.push_back(p.key);
-  for (std::size_t n = 0; n < combos.size(); ++n) {
-    SweepVariant v;
-    v.name = names[n];
-    YAML::Node scene = YAML::Clone(baseScene);
-    anchorPaths(scene, fs::absolute(s.base).parent_path());
-    std::string header = "# Written by fracture sweep from " + fs::absolute(path).lexically_normal().string() + " (variant " + std::to_string(n) + " of " +
-                         std::to_string(combos.size()) + ", base " + fs::absolute(s.base).lexically_normal().string() + "):\n";
-    for (std::size_t k = 0; k < all.size(); ++k) {
-      const YAML::Node& value = all[k].values[k < list.size() ? combos[n][0] : combos[n][1 + k - list.size()]];
-      setKey(scene, all[k], value, path);
-      v.values.push_back({all[k].key, flowText(value)});
-      header += "#   " + all[k].key + ": " + v.values.back().second + "\n";
-    }
-    scene["name"] = v.name;
-    scene["output"] = s.runFolder(v);
-    YAML::Emitter e;
-    e << scene;
-    v.sceneText = header + e.c_str() + "\n";
-    try {
-      parseScene(v.sceneText, s.scenePath(v));
-    } catch (const Error& error) {
-      failAt(path, all.front().keyNode, "variant " + v.name + " is not a valid scene: " + error.what());
-    }
-    s.variants.push_back(std::move(v));
-  }
+  for (std::size_t n = 0; n < combos.size(); ++n)
+    s.variants.push_back(expandVariant(s, baseScene, list.size(), all, combos[n], names[n], n));
   return s;
 }
 

@@ -81,7 +81,7 @@ TEST_F(SweepRunTest, FourVariantsGiveTheBitsOfFourSeparateRuns) {
     const auto s = readRunSummary((dir_ / "sweep" / ("tiny_" + std::to_string(i))).string());
     ASSERT_EQ(s.lastFrame, std::stoi(kFrames)) << i;
     EXPECT_FALSE(s.state.empty());
-    EXPECT_EQ(s.state, separateRunState(toughness[i], kFrames)) << "variant " << i << " (toughness " << toughness[i] << ")";
+    EXPECT_EQ(s.state, separateRunState(toughness[i], kFrames)) << "variant " << i << ", toughness " << toughness[i];
   }
   // The table: one row per variant, each finished with exit code 0.
   const std::string csv = slurp(dir_ / "sweep" / "sweep.csv");
@@ -93,7 +93,8 @@ TEST_F(SweepRunTest, FourVariantsGiveTheBitsOfFourSeparateRuns) {
     EXPECT_EQ(rows[i].at("materials.clay.toughness"), toughness[i]);
     EXPECT_EQ(rows[i].at("frames"), kFrames + "/" + kFrames);
     EXPECT_EQ(rows[i].at("exit_code"), "0");
-    EXPECT_EQ(rows[i].at("fragments"), std::to_string(readRunSummary((dir_ / "sweep" / rows[i].at("variant")).string()).fragments));
+    const auto run = readRunSummary((dir_ / "sweep" / rows[i].at("variant")).string());
+    EXPECT_EQ(rows[i].at("fragments"), std::to_string(run.fragments));
   }
   EXPECT_NE(r.output.find("| tiny_3 | 20 |"), std::string::npos) << "the table is printed too:\n" << r.output;
 }
@@ -143,7 +144,8 @@ TEST_F(SweepRunTest, AKilledSweepRunAgainFinishesOnlyTheUnfinishedVariants) {
   ASSERT_FALSE(fs::exists(out / "tiny_2" / "run.jsonl")) << "the third had not started";
   const std::string firstLog = slurp(out / "tiny_0" / "run.jsonl");
 
-  const auto again = fracture::test::runFracture({"sweep", sweep, "--jobs", "1", "--no-render", "--frames", kKilledFrames});
+  const auto again =
+      fracture::test::runFracture({"sweep", sweep, "--jobs", "1", "--no-render", "--frames", kKilledFrames});
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_NE(again.output.find("done already, skipped: tiny_0\n"), std::string::npos) << again.output;
   EXPECT_NE(again.output.find("tiny_1: resuming from its checkpoint"), std::string::npos) << again.output;

@@ -112,7 +112,7 @@ TEST_F(SweepSpecTest, MistakesNameTheFileTheLineAndTheKey) {
 
   e = errorOf("list:\n  materials.clay.toughness: [1, -2]\n");  // the loader's own check, at the sweep's line
   EXPECT_NE(e.find("sweep.yaml:4:"), std::string::npos) << e;
-  EXPECT_NE(e.find("variant sweep_1 is not a valid scene"), std::string::npos) << e;
+  EXPECT_NE(e.find("variant sweep_1 (materials.clay.toughness: -2) is not a valid scene"), std::string::npos) << e;
   EXPECT_NE(e.find("toughness"), std::string::npos) << e;
 
   e = errorOf("list:\n  bodies.3.mesh_size: [0.01]\n");
