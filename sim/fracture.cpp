@@ -1,5 +1,6 @@
 #include "sim/fracture.hpp"
 
+#include "sim/crack_front.hpp"
 #include "sim/pinched_nodes.hpp"
 
 #include <tbb/blocked_range.h>
@@ -26,6 +27,60 @@ void accumulate(FractureStatistics& into, const FractureStatistics& add) {
   into.pinchesSeparated += add.pinchesSeparated;
   into.peakSeparationRatio = std::max(into.peakSeparationRatio, add.peakSeparationRatio);
   into.remeshSeconds += add.remeshSeconds;
+}
+
+// Deterministic order: largest eigenvalue first, node id breaking ties (docs/method.md sec. 6).
+bool largestFirst(const FractureCandidate& a, const FractureCandidate& b) {
+  return a.value != b.value ? a.value > b.value : a.node < b.node;
+}
+
+// One pass of splits over s.candidates (sorted), each tested against its threshold
+// first: tau_n, or initiationFactor tau_n off the crack fronts of a cracked body.
+bool splitPass(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
+               FractureScratch& s, FractureStatistics& stats, std::vector<FractureEvent>& events, int& splits) {
+  TetMesh& mesh = body.mesh;
+  const Material& mat = body.material;
+  NodeThresholds& tau = s.thresholds;
+  bool changed = false;
+  for (const FractureCandidate& c : s.candidates) {
+    if (settings.maxSplitsPerStep > 0 && splits >= settings.maxSplitsPerStep) break;
+    PrincipalValue p = s.principal[c.node];
+    if (s.dirty[c.node]) {  // its elements changed: recompute zeta before testing it
+      const Mat3 zeta = nodeSeparationTensor(mesh, mat, c.node);
+      stats.elementsChecked += mesh.incidenceStart[c.node + 1] - mesh.incidenceStart[c.node];
+      p = largestEigenpair(zeta);
+      if (!(p.value > tau[c.node])) continue;
+    }
+    // A new crack in a cracked body needs the higher initiation threshold.
+    if (settings.initiationFactor > 1 && s.hasCrack && !(p.value > settings.initiationFactor * tau[c.node]) &&
+        !onCrackFront(mesh, c.node))
+      continue;
+    ++stats.nodesFailed;
+    const std::size_t elementsBefore = mesh.elementCount();
+    const auto remeshStart = std::chrono::steady_clock::now();
+    const NodeSplit split = splitNode(mesh, mat, c.node, p.direction, settings.remesh);
+    stats.remeshSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - remeshStart).count();
+    if (!split.split) {
+      ++stats.splitsRejected;
+      continue;
+    }
+    changed = true;
+    s.hasCrack = true;
+    ++splits;
+    s.dirty.resize(mesh.nodeCount(), 0);
+    for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
+    tau.update(mesh, mat, split.touchedNodes);  // their elements changed: so did their share of area
+    if (settings.separatePinched)
+      s.pinchCandidates.insert(s.pinchCandidates.end(), split.touchedNodes.begin(), split.touchedNodes.end());
+    if (settings.regrowthPasses > 0) s.touched.insert(s.touched.end(), split.touchedNodes.begin(), split.touchedNodes.end());
+    const int added = static_cast<int>(mesh.elementCount() - elementsBefore);
+    ++stats.nodesSplit;
+    stats.elementsAdded += added;
+    stats.nodesAdded += static_cast<long long>(split.newNodes.size());
+    events.push_back({bodyIndex, time, c.node, split.nodeMinus, p.value, p.direction, mesh.world[c.node],
+                      split.bisections, added});
+  }
+  return changed;
 }
 
 }  // namespace
@@ -73,45 +128,32 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   }
   if (candidates.empty()) return false;
   // Deterministic order: largest eigenvalue first, node id breaking ties (docs/method.md sec. 6).
-  std::sort(candidates.begin(), candidates.end(), [](const FractureCandidate& a, const FractureCandidate& b) {
-    return a.value != b.value ? a.value > b.value : a.node < b.node;
-  });
+  std::sort(candidates.begin(), candidates.end(), largestFirst);
 
   s.dirty.assign(nn, 0);
   s.pinchCandidates.clear();
-  bool changed = false;
+  s.touched.clear();
+  const bool initiation = settings.initiationFactor > 1;
+  if (initiation && s.crackVersion != mesh.version) s.hasCrack = hasCrack(mesh);
   int splits = 0;
-  for (const FractureCandidate& c : candidates) {
-    if (settings.maxSplitsPerStep > 0 && splits >= settings.maxSplitsPerStep) break;
-    PrincipalValue p = s.principal[c.node];
-    if (s.dirty[c.node]) {  // its elements changed: recompute zeta before testing it
-      const Mat3 zeta = nodeSeparationTensor(mesh, mat, c.node);
-      stats.elementsChecked += mesh.incidenceStart[c.node + 1] - mesh.incidenceStart[c.node];
-      p = largestEigenpair(zeta);
-      if (!(p.value > tau[c.node])) continue;
+  bool changed = splitPass(body, bodyIndex, time, settings, s, stats, events, splits);
+  // Regrowth: the nodes the splits touched, tested again at the same state.
+  for (int pass = 1; pass <= settings.regrowthPasses && !s.touched.empty(); ++pass) {
+    std::sort(s.touched.begin(), s.touched.end());
+    s.touched.erase(std::unique(s.touched.begin(), s.touched.end()), s.touched.end());
+    s.principal.resize(mesh.nodeCount());
+    candidates.clear();
+    for (int32_t n : s.touched) {
+      const int32_t degree = mesh.incidenceStart[n + 1] - mesh.incidenceStart[n];
+      if (degree == 0) continue;
+      stats.elementsChecked += degree;
+      s.principal[n] = largestEigenpair(nodeSeparationTensor(mesh, mat, n));
+      if (s.principal[n].value > tau[n]) candidates.push_back({n, s.principal[n].value});
     }
-    ++stats.nodesFailed;
-    const std::size_t elementsBefore = mesh.elementCount();
-    const auto remeshStart = std::chrono::steady_clock::now();
-    const NodeSplit split = splitNode(mesh, mat, c.node, p.direction, settings.remesh);
-    stats.remeshSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - remeshStart).count();
-    if (!split.split) {
-      ++stats.splitsRejected;
-      continue;
-    }
-    changed = true;
-    ++splits;
-    s.dirty.resize(mesh.nodeCount(), 0);
-    for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
-    tau.update(mesh, mat, split.touchedNodes);  // their elements changed: so did their share of area
-    if (settings.separatePinched)
-      s.pinchCandidates.insert(s.pinchCandidates.end(), split.touchedNodes.begin(), split.touchedNodes.end());
-    const int added = static_cast<int>(mesh.elementCount() - elementsBefore);
-    ++stats.nodesSplit;
-    stats.elementsAdded += added;
-    stats.nodesAdded += static_cast<long long>(split.newNodes.size());
-    events.push_back({bodyIndex, time, c.node, split.nodeMinus, p.value, p.direction, mesh.world[c.node],
-                      split.bisections, added});
+    std::sort(candidates.begin(), candidates.end(), largestFirst);
+    s.touched.clear();
+    s.dirty.assign(mesh.nodeCount(), 0);
+    changed = splitPass(body, bodyIndex, time, settings, s, stats, events, splits) || changed;
   }
   if (changed && settings.separatePinched) {
     const auto start = std::chrono::steady_clock::now();
@@ -121,6 +163,8 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     tau.update(mesh, mat, pinches.touchedNodes);
     stats.nodesAdded += static_cast<long long>(pinches.newNodes.size());
   }
+  // hasCrack is current for this mesh (separating pinches opens no face).
+  if (initiation) s.crackVersion = mesh.version;
   return changed;
 }
 

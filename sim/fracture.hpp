@@ -14,10 +14,14 @@
 //    paper), node id breaking ties;
 //  - a node whose elements were changed by an earlier split this step has its zeta and
 //    its threshold recomputed from its current elements before it is tested;
-//  - each node fractures at most once per step, along the eigenvector of its largest
-//    eigenvalue. A node with a second eigenvalue above tau, and the nodes a split
-//    creates, are tested again at the next step (the paper's "repeat" is spread over
-//    steps; cracks advance at most one element per step anyway, sec. 5).
+//  - each node fractures at most once per pass, along the eigenvector of its largest
+//    eigenvalue. With the paper's one pass (regrowthPasses 0), a node with a second
+//    eigenvalue above tau, and the nodes a split creates, are tested again at the next
+//    step (the paper's "repeat" is spread over steps). With regrowthPasses k > 0 the
+//    nodes a pass's splits touched are tested again within the same step, up to k more
+//    passes, so a crack can run more than one element per step (docs/crack_fronts.md);
+//  - with initiationFactor f > 1, once the body has a crack a node off every crack
+//    front (crack_front.hpp) fails only when v+ > f tau_n; on a front, at tau_n.
 #include <span>
 #include <string_view>
 #include <vector>
@@ -36,6 +40,13 @@ struct FractureSettings {
   // After the splits of a step, give every pinched node near them one copy per
   // face-connected group of its elements (pinched_nodes.hpp; not in the paper).
   bool separatePinched = true;
+  // Crack fronts (docs/crack_fronts.md; not in the paper, which names them future work).
+  // Once a body has a crack, a node that is on no crack front must exceed this factor
+  // times tau_n to fail (a new crack); front nodes fail at tau_n. 1: the paper's rule.
+  double initiationFactor = 1;
+  // Extra passes of the failure test per step over the nodes the previous pass's splits
+  // touched, at the same state. 0: the paper's one pass per step.
+  int regrowthPasses = 0;
 };
 
 // One node split.
@@ -89,7 +100,10 @@ struct FractureScratch {
   std::vector<int32_t> pinchCandidates;  // nodes of the elements this step's splits touched
   std::vector<uint8_t> computed;       // #N: 1 where zeta was computed (bound above tau)
   std::vector<uint8_t> dirty;
-  std::vector<FractureCandidate> candidates;  // nodes with v+ > tau_n this step
+  std::vector<FractureCandidate> candidates;  // nodes with v+ > tau_n this pass
+  std::vector<int32_t> touched;        // nodes this pass's splits touched (regrowth)
+  bool hasCrack = false;               // the body has a fracture face (initiationFactor > 1)
+  std::uint64_t crackVersion = ~0ull;  // mesh version hasCrack was found at
   NodeThresholds thresholds;           // tau_n, a cache kept current with the mesh
 };
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,

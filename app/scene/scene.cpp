@@ -368,6 +368,9 @@ void readFracture(MapReader& r, Scene& s) {
   if (remesh.minVolumeFraction >= 0.5) fr.fail("min_volume_fraction", "must be below 0.5");
   s.fracture.maxSplitsPerStep = fr.integer("max_splits_per_step", 0, 0, 1000000);
   s.fracture.separatePinched = fr.boolean("separate_pinched", s.fracture.separatePinched);
+  s.fracture.initiationFactor = fr.number("initiation_factor", s.fracture.initiationFactor);
+  if (!(s.fracture.initiationFactor >= 1)) fr.fail("initiation_factor", "must be at least 1 (1: the paper's rule)");
+  s.fracture.regrowthPasses = fr.integer("regrowth_passes", 0, 0, 1000);
   fr.finish();
 }
 
