@@ -17,8 +17,8 @@
 # it, and the nodes a split touched are tested again up to 4 times in the same step
 # (regrowth_passes).
 name: scored_pane
-duration: 0.012
-frame_rate: 1000
+duration: 0.02
+frame_rate: 500
 integrator:
   method: symplectic_euler
   time_step: auto
@@ -27,7 +27,7 @@ materials:
     lambda: 1.04e8
     mu: 1.04e8
     phi: 0
-    psi: 676
+    psi: 67.6
     density: 2588
     strength: 4.5e5
     toughness_field:
@@ -39,7 +39,7 @@ fracture:
 bodies:
   - name: pane
     shape: {type: box, size: [0.3, 0.2, 0.012]}
-    mesh_size: 0.01
+    mesh_size: 0.015
     material: glass
     position: [0, 0, 0.106]
 obstacles:
@@ -63,10 +63,10 @@ obstacles:
     motion: dynamic
     density: 7800
     position: [0, 0, 0.1325]
-    velocity: [0, 0, -6]
+    velocity: [0, 0, -1.5]
 render:
   resolution: [640, 360]
   spp: 4
-  camera: {position: [0.3, -0.42, 0.42], look_at: [0, 0, 0.1], up: [0, 0, 1], fov_deg: 40}
+  camera: {position: [0.16, -0.3, 0.42], look_at: [0.02, 0, 0.09], up: [0, 0, 1], fov_deg: 38}
   bodies:
     pane: {color: [0.55, 0.75, 0.8], roughness: 0.2}
