@@ -1,21 +1,30 @@
 # A scored glass pane (issue 17): a pane on two supports, scored across its width off
-# the middle (x = +0.05 m), struck at its centre by a falling steel ball. Unscored it
-# would crack under the ball, where the bending is largest; scored, it breaks along the
-# score, where the toughness is a third of the rest.
+# the middle (x = +0.05 m), struck at its centre by a falling steel ball. Unscored, the
+# blow cracks it only under the ball in the first 4 ms (a crushed patch and two radial
+# splits at x = -0.002 m; tests/app/scored_pane_test.cpp); scored, it breaks along the
+# score, where the strength is 0.3 of the rest.
 # Material: Table 1's glass elasticity and density (lambda = mu = 1.04e8, rho 2588), but,
 # as scenes/glass_slab.yaml and for the same reasons (docs/toughness.md):
 # - a strength of 4.5e5 Pa instead of Table 1's toughness 10140 N: glass_slab's 200 N at
 #   3 cm elements (`fracture check scenes/glass_slab.yaml`: 4.53e5 Pa), given as a
-#   strength so the pane breaks alike at any mesh_size (10140 N at these 1 cm elements
-#   would be a strength of about 2e8 Pa, which Table 1's soft glass, E = 2.6e8 Pa, cannot
+#   strength so the pane breaks alike at any mesh_size (10140 N at these 1.5 cm elements
+#   would be a strength of about 1e8 Pa, which Table 1's soft glass, E = 2.6e8 Pa, cannot
 #   reach without inverting);
-# - psi 676 instead of 6760 (glass_slab's: the paper's viscosity cuts the step 3.6x);
+# - psi 67.6 instead of 6760 (a hundredth, as the bowls; 676 would set the step to
+#   2.6e-7 s against 1.3e-6 s, `fracture check`);
 # - the score is a weak plane (materials.glass.toughness_field.weak_planes) through the
 #   whole thickness, 1.2 cm wide, at 0.3 of the strength.
 # Crack fronts (docs/crack_fronts.md; not in the paper): once the pane has a crack, a
 # new one needs 1.5x the strength (initiation_factor) while the crack's front grows at
 # it, and the nodes a split touched are tested again up to 4 times in the same step
-# (regrowth_passes).
+# (regrowth_passes). Without them (the paper's rule) it also breaks along the score
+# first, but a second crack then splits the larger piece (docs/crack_fronts.md).
+# Measured 2026-12-18 (`fracture run scenes/scored_pane.yaml`, load 12 to 17): 2221 ->
+# 2539 elements, 19,423 steps, a crushed patch under the ball, then the crack along the
+# score: pieces of 32% and 62% of the pane and shards along the line (113 fragments),
+# total energy 2.57 -> 2.43 J, falling every frame. The mesh_size is 0.015 (one element
+# through the thickness): at 0.01 and 0.012 gmsh made slivers with a stable step of
+# 2e-11 and 5e-10 s (`fracture check`).
 name: scored_pane
 duration: 0.02
 frame_rate: 500

@@ -127,7 +127,6 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
     if (s.principal[n].value > tau[n]) candidates.push_back({static_cast<int32_t>(n), s.principal[n].value});
   }
   if (candidates.empty()) return false;
-  // Deterministic order: largest eigenvalue first, node id breaking ties (docs/method.md sec. 6).
   std::sort(candidates.begin(), candidates.end(), largestFirst);
 
   s.dirty.assign(nn, 0);

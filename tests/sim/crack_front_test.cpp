@@ -183,10 +183,11 @@ double elementLength(const TetMesh& mesh) {
 // The crack runs across the prestretched plate at the same pace at two step sizes
 // (safety 0.9 and 0.3 of the stable step: 2.2 to 3x apart), within one element (the
 // tip's height is quantized by the nodes, about one cube apart), and below the Rayleigh
-// speed. Measured (this test's output): 0.97 c_R, and the same tip history with and
-// without regrowth: in a crack the dynamics limit, no node a split touches is above
-// tau_n at the same state, so no regrowth pass splits anything (the split counts match),
-// and one element per step already allows h / dt > c_p > c_R at any stable step.
+// speed. Measured (this test's output, docs/crack_fronts.md): steps 2.44e-5 and
+// 8.14e-6 s, tip histories at most 0.60 element apart, 0.883 and 0.915 c_R, and the same
+// with and without regrowth: in a crack the dynamics drive, no node a split touches is
+// above tau_n at the same state, so no regrowth pass splits anything (the split counts
+// match), and one element per step already allows h / dt > c_p > c_R at a stable step.
 TEST(CrackSpeed, TipPositionDoesNotDependOnTheStepAndStaysBelowRayleigh) {
   const double tau = plateToughness();
   const double cR = rayleighSpeed(plateMaterial(tau));
