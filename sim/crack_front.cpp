@@ -33,4 +33,11 @@ bool hasCrack(const TetMesh& mesh) {
   return false;
 }
 
+bool hasFractureFace(const TetMesh& mesh, std::span<const int32_t> elements) {
+  for (int32_t e : elements)
+    for (int f = 0; f < 4; ++f)
+      if (isFractureFace(mesh, e, f)) return true;
+  return false;
+}
+
 }  // namespace fracture::sim

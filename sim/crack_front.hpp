@@ -16,6 +16,7 @@
 //    crack's faces are free, so a node there that fails is the crack turning or
 //    branching, which the paper's rule allows anyway.
 #include <cstdint>
+#include <span>
 
 #include "sim/tet_mesh.hpp"
 
@@ -29,5 +30,7 @@ bool isFractureFace(const TetMesh& mesh, int32_t element, int face);
 bool onCrackFront(const TetMesh& mesh, int32_t node);
 // True when any element has a fracture face (O(elements x degree)).
 bool hasCrack(const TetMesh& mesh);
+// True when one of `elements` has a fracture face (after a split: its touched elements).
+bool hasFractureFace(const TetMesh& mesh, std::span<const int32_t> elements);
 
 }  // namespace fracture::sim

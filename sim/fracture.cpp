@@ -65,7 +65,8 @@ bool splitPass(Body& body, std::size_t bodyIndex, double time, const FractureSet
       continue;
     }
     changed = true;
-    s.hasCrack = true;
+    // Kept equal to hasCrack(mesh), so a resumed run (which finds it from the mesh) agrees.
+    if (settings.initiationFactor > 1 && !s.hasCrack) s.hasCrack = hasFractureFace(mesh, split.touchedElements);
     ++splits;
     s.dirty.resize(mesh.nodeCount(), 0);
     for (int32_t v : split.touchedNodes) s.dirty[v] = 1;
