@@ -39,11 +39,21 @@ template <bool Viscous>
     }
 }
 
-// The material's constants in the form the lane math uses.
+// The material's constants in the form the lane math uses (lamNH: the stable
+// Neo-Hookean lambda' = lambda + mu, material.hpp).
 struct StressModuli {
-  double lam, twoMu, phi, twoPsi;
-  explicit StressModuli(const Material& m) : lam(m.lambda), twoMu(2 * m.mu), phi(m.phi), twoPsi(2 * m.psi) {}
+  double lam, twoMu, phi, twoPsi, mu, lamNH;
+  explicit StressModuli(const Material& m)
+      : lam(m.lambda), twoMu(2 * m.mu), phi(m.phi), twoPsi(2 * m.psi), mu(m.mu), lamNH(m.lambda + m.mu) {}
 };
+
+// The stable Neo-Hookean second Piola stress handed to the fracture test is
+// S = F^-1 P = mu I + (lambda' (J - 1) - mu) cof(F)^T cof(F) / J, exact for J >= this
+// floor; below it (a tet pressed to a hundredth of its volume, flat or inverted) J is
+// replaced by the floor, so S stays finite and the crushed direction reads compressive
+// (the exact S flips to tension for J < 0). The force pass never uses S: it takes P
+// directly, which needs no division.
+inline constexpr double kStressJacobianFloor = 0.01;
 
 // One lane's kinematics and stress. Symmetric tensors keep their six entries.
 struct LaneStress {
@@ -51,14 +61,18 @@ struct LaneStress {
   double e00, e11, e22, e01, e02, e12;                 // E = (F^T F - I) / 2
   double s00, s11, s22, s01, s02, s12;                 // S + Sv
   double rate2;                                        // |Fdot|_F^2 (0 without viscosity)
+  // Stable Neo-Hookean only: cof(F), J, the factor lambda' (J - 1) - mu of cof in P, and
+  // the size of the largest term summed into S (for rounding bounds); Sv alone.
+  double c00, c01, c02, c10, c11, c12, c20, c21, c22, j, coef, termScale;
+  double v00, v11, v22, v01, v02, v12;
 };
 
 // g: the block's shape gradients, g[(c * 3 + axis) * kBlock + lane].
-template <bool Viscous>
+template <bool Viscous, ElasticModel Model = ElasticModel::StVenantKirchhoff>
 [[gnu::always_inline]] inline LaneStress laneStress(const double* g, const BlockCorners& p, int l,
                                                     const StressModuli& k) {
   constexpr int L = kBlock;
-  LaneStress o;
+  LaneStress o{};
   // F = sum_c x_c g_c^T (eqs. 17-23), written out so the caller's lane loop vectorizes.
   double f00 = 0, f01 = 0, f02 = 0, f10 = 0, f11 = 0, f12 = 0, f20 = 0, f21 = 0, f22 = 0;
 #pragma GCC unroll 4
@@ -76,9 +90,32 @@ template <bool Viscous>
   const double e01 = 0.5 * (f00 * f01 + f10 * f11 + f20 * f21);
   const double e02 = 0.5 * (f00 * f02 + f10 * f12 + f20 * f22);
   const double e12 = 0.5 * (f01 * f02 + f11 * f12 + f21 * f22);
-  const double trE = e00 + e11 + e22;
-  double s00 = k.lam * trE + k.twoMu * e00, s11 = k.lam * trE + k.twoMu * e11, s22 = k.lam * trE + k.twoMu * e22;
-  double s01 = k.twoMu * e01, s02 = k.twoMu * e02, s12 = k.twoMu * e12;
+  double s00, s11, s22, s01, s02, s12;
+  if constexpr (Model == ElasticModel::StVenantKirchhoff) {
+    const double trE = e00 + e11 + e22;
+    s00 = k.lam * trE + k.twoMu * e00, s11 = k.lam * trE + k.twoMu * e11, s22 = k.lam * trE + k.twoMu * e22;
+    s01 = k.twoMu * e01, s02 = k.twoMu * e02, s12 = k.twoMu * e12;
+  } else {
+    // cof(F) = dJ/dF; P = mu F + (lambda' (J - 1) - mu) cof (material.hpp).
+    const double c00 = f11 * f22 - f12 * f21, c01 = f12 * f20 - f10 * f22, c02 = f10 * f21 - f11 * f20;
+    const double c10 = f02 * f21 - f01 * f22, c11 = f00 * f22 - f02 * f20, c12 = f01 * f20 - f00 * f21;
+    const double c20 = f01 * f12 - f02 * f11, c21 = f02 * f10 - f00 * f12, c22 = f00 * f11 - f01 * f10;
+    const double j = f00 * c00 + f01 * c01 + f02 * c02;
+    const double coef = k.lamNH * (j - 1) - k.mu;
+    // S = mu I + coef cof^T cof / max(J, floor) (kStressJacobianFloor).
+    const double q = coef / std::max(j, kStressJacobianFloor);
+    const double a00 = c00 * c00 + c10 * c10 + c20 * c20, a11 = c01 * c01 + c11 * c11 + c21 * c21,
+                 a22 = c02 * c02 + c12 * c12 + c22 * c22;
+    const double a01 = c00 * c01 + c10 * c11 + c20 * c21, a02 = c00 * c02 + c10 * c12 + c20 * c22,
+                 a12 = c01 * c02 + c11 * c12 + c21 * c22;
+    s00 = k.mu + q * a00, s11 = k.mu + q * a11, s22 = k.mu + q * a22;
+    s01 = q * a01, s02 = q * a02, s12 = q * a12;
+    o.c00 = c00, o.c01 = c01, o.c02 = c02, o.c10 = c10, o.c11 = c11, o.c12 = c12, o.c20 = c20, o.c21 = c21,
+    o.c22 = c22;
+    o.j = j, o.coef = coef;
+    o.termScale = k.mu + std::abs(q) * (a00 + a11 + a22);
+  }
+  double v00 = 0, v11 = 0, v22 = 0, v01 = 0, v02 = 0, v12 = 0;
   double rate2 = 0;
   if constexpr (Viscous) {
     // Fdot = sum_c v_c g_c^T; Edot = sym(F^T Fdot).
@@ -100,13 +137,15 @@ template <bool Viscous>
     const double r02 = f00 * d02 + f10 * d12 + f20 * d22, r20 = f02 * d00 + f12 * d10 + f22 * d20;
     const double r12 = f01 * d02 + f11 * d12 + f21 * d22, r21 = f02 * d01 + f12 * d11 + f22 * d21;
     const double trR = r00 + r11 + r22;
-    s00 += k.phi * trR + k.twoPsi * r00;
-    s11 += k.phi * trR + k.twoPsi * r11;
-    s22 += k.phi * trR + k.twoPsi * r22;
-    s01 += k.twoPsi * 0.5 * (r01 + r10);
-    s02 += k.twoPsi * 0.5 * (r02 + r20);
-    s12 += k.twoPsi * 0.5 * (r12 + r21);
+    v00 = k.phi * trR + k.twoPsi * r00;
+    v11 = k.phi * trR + k.twoPsi * r11;
+    v22 = k.phi * trR + k.twoPsi * r22;
+    v01 = k.twoPsi * 0.5 * (r01 + r10);
+    v02 = k.twoPsi * 0.5 * (r02 + r20);
+    v12 = k.twoPsi * 0.5 * (r12 + r21);
+    s00 += v00, s11 += v11, s22 += v22, s01 += v01, s02 += v02, s12 += v12;
   }
+  o.v00 = v00, o.v11 = v11, o.v22 = v22, o.v01 = v01, o.v02 = v02, o.v12 = v12;
   o.f00 = f00, o.f01 = f01, o.f02 = f02, o.f10 = f10, o.f11 = f11, o.f12 = f12, o.f20 = f20, o.f21 = f21, o.f22 = f22;
   o.e00 = e00, o.e11 = e11, o.e22 = e22, o.e01 = e01, o.e02 = e02, o.e12 = e12;
   o.s00 = s00, o.s11 = s11, o.s22 = s22, o.s01 = s01, o.s02 = s02, o.s12 = s12;

@@ -7,7 +7,7 @@ namespace fracture::sim {
 
 namespace {
 
-template <bool Viscous>
+template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockForces(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
                                                const Material& m, Vec3* cornerForce, double* jacobian) {
   constexpr int L = kBlock;
@@ -19,14 +19,30 @@ template <bool Viscous>
   const StressModuli k(m);
   alignas(64) double out[4][3][L], det[L];
   for (int l = 0; l < L; ++l) {
-    const LaneStress s = laneStress<Viscous>(g, p, l, k);
-    // P = F S, then f_c = -vol P g_c (eq. 27).
-    const double p00 = s.f00 * s.s00 + s.f01 * s.s01 + s.f02 * s.s02, p01 = s.f00 * s.s01 + s.f01 * s.s11 + s.f02 * s.s12,
-                 p02 = s.f00 * s.s02 + s.f01 * s.s12 + s.f02 * s.s22;
-    const double p10 = s.f10 * s.s00 + s.f11 * s.s01 + s.f12 * s.s02, p11 = s.f10 * s.s01 + s.f11 * s.s11 + s.f12 * s.s12,
-                 p12 = s.f10 * s.s02 + s.f11 * s.s12 + s.f12 * s.s22;
-    const double p20 = s.f20 * s.s00 + s.f21 * s.s01 + s.f22 * s.s02, p21 = s.f20 * s.s01 + s.f21 * s.s11 + s.f22 * s.s12,
-                 p22 = s.f20 * s.s02 + s.f21 * s.s12 + s.f22 * s.s22;
+    const LaneStress s = laneStress<Viscous, Model>(g, p, l, k);
+    double p00, p01, p02, p10, p11, p12, p20, p21, p22;
+    if constexpr (Model == ElasticModel::StVenantKirchhoff) {
+      // P = F S, then f_c = -vol P g_c (eq. 27).
+      p00 = s.f00 * s.s00 + s.f01 * s.s01 + s.f02 * s.s02, p01 = s.f00 * s.s01 + s.f01 * s.s11 + s.f02 * s.s12,
+      p02 = s.f00 * s.s02 + s.f01 * s.s12 + s.f02 * s.s22;
+      p10 = s.f10 * s.s00 + s.f11 * s.s01 + s.f12 * s.s02, p11 = s.f10 * s.s01 + s.f11 * s.s11 + s.f12 * s.s12,
+      p12 = s.f10 * s.s02 + s.f11 * s.s12 + s.f12 * s.s22;
+      p20 = s.f20 * s.s00 + s.f21 * s.s01 + s.f22 * s.s02, p21 = s.f20 * s.s01 + s.f21 * s.s11 + s.f22 * s.s12,
+      p22 = s.f20 * s.s02 + s.f21 * s.s12 + s.f22 * s.s22;
+    } else {
+      // P = mu F + (lambda' (J - 1) - mu) cof(F) + F Sv: no division, defined for any F.
+      p00 = k.mu * s.f00 + s.coef * s.c00, p01 = k.mu * s.f01 + s.coef * s.c01, p02 = k.mu * s.f02 + s.coef * s.c02;
+      p10 = k.mu * s.f10 + s.coef * s.c10, p11 = k.mu * s.f11 + s.coef * s.c11, p12 = k.mu * s.f12 + s.coef * s.c12;
+      p20 = k.mu * s.f20 + s.coef * s.c20, p21 = k.mu * s.f21 + s.coef * s.c21, p22 = k.mu * s.f22 + s.coef * s.c22;
+      if constexpr (Viscous) {
+        p00 += s.f00 * s.v00 + s.f01 * s.v01 + s.f02 * s.v02, p01 += s.f00 * s.v01 + s.f01 * s.v11 + s.f02 * s.v12,
+            p02 += s.f00 * s.v02 + s.f01 * s.v12 + s.f02 * s.v22;
+        p10 += s.f10 * s.v00 + s.f11 * s.v01 + s.f12 * s.v02, p11 += s.f10 * s.v01 + s.f11 * s.v11 + s.f12 * s.v12,
+            p12 += s.f10 * s.v02 + s.f11 * s.v12 + s.f12 * s.v22;
+        p20 += s.f20 * s.v00 + s.f21 * s.v01 + s.f22 * s.v02, p21 += s.f20 * s.v01 + s.f21 * s.v11 + s.f22 * s.v12,
+            p22 += s.f20 * s.v02 + s.f21 * s.v12 + s.f22 * s.v22;
+      }
+    }
     const double w = -vol[l];
     for (int c = 0; c < 4; ++c) {
       const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
@@ -46,24 +62,28 @@ template <bool Viscous>
   }
 }
 
-// One clone choice per range of blocks, not per block.
-FRACTURE_WIDE_CLONES void viscousForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                        const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
-  for (std::size_t b = begin; b < end; ++b) blockForces<true>(eb, b, x, v, m, cornerForce, jacobian);
-}
-FRACTURE_WIDE_CLONES void elasticForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                        const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
-  for (std::size_t b = begin; b < end; ++b) blockForces<false>(eb, b, x, v, m, cornerForce, jacobian);
-}
+// One clone choice per range of blocks, not per block (plain functions: GCC's
+// target_clones does not take templates).
+#define FRACTURE_RANGE_FORCES(name, viscous, model)                                                              \
+  FRACTURE_WIDE_CLONES void name(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,     \
+                                 const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {        \
+    for (std::size_t b = begin; b < end; ++b) blockForces<viscous, model>(eb, b, x, v, m, cornerForce, jacobian); \
+  }
+FRACTURE_RANGE_FORCES(viscousForces, true, ElasticModel::StVenantKirchhoff)
+FRACTURE_RANGE_FORCES(elasticForces, false, ElasticModel::StVenantKirchhoff)
+FRACTURE_RANGE_FORCES(viscousNeoHookeanForces, true, ElasticModel::StableNeoHookean)
+FRACTURE_RANGE_FORCES(elasticNeoHookeanForces, false, ElasticModel::StableNeoHookean)
+#undef FRACTURE_RANGE_FORCES
 
 }  // namespace
 
 void blockedElementForces(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                           const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
+  const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
-    viscousForces(eb, begin, end, x, v, m, cornerForce, jacobian);
+    (nh ? viscousNeoHookeanForces : viscousForces)(eb, begin, end, x, v, m, cornerForce, jacobian);
   else
-    elasticForces(eb, begin, end, x, v, m, cornerForce, jacobian);
+    (nh ? elasticNeoHookeanForces : elasticForces)(eb, begin, end, x, v, m, cornerForce, jacobian);
 }
 
 }  // namespace fracture::sim

@@ -3,8 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "sim/block_stress.hpp"
 #include "sim/blocked_force_kernel.hpp"
 
 namespace fracture::sim {
@@ -44,14 +46,50 @@ Mat3 deformationRate(const TetMesh& mesh, std::size_t e) {
   return gather3x4(mesh.velocity, mesh.elements[e], mesh.beta[e]);
 }
 
+Mat3 cofactor(const Mat3& F) {
+  Mat3 c;
+  c.col(0) = F.col(1).cross(F.col(2));
+  c.col(1) = F.col(2).cross(F.col(0));
+  c.col(2) = F.col(0).cross(F.col(1));
+  return c;
+}
+
+namespace {
+inline Mat3 viscousStress(const Mat3& F, const Mat3& Fdot, const Material& m) {
+  const Mat3 ftfd = F.transpose() * Fdot;
+  return isotropic(0.5 * (ftfd + ftfd.transpose()), m.phi, 2 * m.psi);
+}
+inline double neoHookeanLambda(const Material& m) { return m.lambda + m.mu; }
+}  // namespace
+
 Mat3 secondPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m) {
+  if (m.model == ElasticModel::StableNeoHookean) {
+    // S = F^-1 P with J floored (block_stress.hpp, kStressJacobianFloor).
+    const Mat3 c = cofactor(F);
+    const double j = F.determinant();
+    const double coef = neoHookeanLambda(m) * (j - 1) - m.mu;
+    Mat3 s = (coef / std::max(j, kStressJacobianFloor)) * (c.transpose() * c);
+    s.diagonal().array() += m.mu;
+    return s + viscousStress(F, Fdot, m);
+  }
   const Mat3 e = 0.5 * (F.transpose() * F - Mat3::Identity());
   const Mat3 ftfd = F.transpose() * Fdot;
   const Mat3 edot = 0.5 * (ftfd + ftfd.transpose());
   return isotropic(e, m.lambda, 2 * m.mu) + isotropic(edot, m.phi, 2 * m.psi);
 }
 
+Mat3 firstPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m) {
+  if (m.model == ElasticModel::StableNeoHookean)
+    return m.mu * F + (neoHookeanLambda(m) * (F.determinant() - 1) - m.mu) * cofactor(F) +
+           F * viscousStress(F, Fdot, m);
+  return F * secondPiolaStress(F, Fdot, m);
+}
+
 double elementEnergy(const Mat3& F, double volume, const Material& m) {
+  if (m.model == ElasticModel::StableNeoHookean) {
+    const double j1 = F.determinant() - 1;
+    return volume * (0.5 * m.mu * (F.squaredNorm() - 3) - m.mu * j1 + 0.5 * neoHookeanLambda(m) * j1 * j1);
+  }
   const Mat3 e = 0.5 * (F.transpose() * F - Mat3::Identity());
   const double tr = e.trace();
   return volume * (0.5 * m.lambda * tr * tr + m.mu * e.squaredNorm());
@@ -114,11 +152,8 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material&
       const ShapeGradients& g = mesh.beta[e];
       const Mat3 F = gather3x4(mesh.world, t, g);
       const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
-      const Mat3 green = 0.5 * (F.transpose() * F - Mat3::Identity());
-      const Mat3 ftfd = F.transpose() * Fdot;
-      const Mat3 S = isotropic(green, m.lambda, 2 * m.mu) + isotropic(0.5 * (ftfd + ftfd.transpose()), m.phi, 2 * m.psi);
-      // eq. 27: f_i = -vol F S beta_i
-      const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * (F * S) * g.transpose();
+      // eq. 27: f_i = -vol P beta_i, P = F S for St. Venant-Kirchhoff.
+      const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * firstPiolaStress(F, Fdot, m) * g.transpose();
       for (int c = 0; c < 4; ++c) s.cornerForce[e * 4 + c] = f.col(c);
       s.jacobian[e] = F.determinant();
     }
@@ -139,6 +174,20 @@ void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const 
       const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
       const Mat3 dF = gather3x4(dx, t, g);
       const Mat3 dFdot = gather3x4(dv, t, g);
+      if (m.model == ElasticModel::StableNeoHookean) {
+        // dP = mu dF + lambda' (cof : dF) cof + coef dcof + d(F Sv); cof is quadratic in
+        // F, so (cof(F + dF) - cof(F - dF)) / 2 is its differential exactly.
+        const Mat3 c = cofactor(F);
+        const Mat3 dc = 0.5 * (cofactor(F + dF) - cofactor(F - dF));
+        const double coef = neoHookeanLambda(m) * (F.determinant() - 1) - m.mu;
+        const Mat3 dRate = dF.transpose() * Fdot + F.transpose() * dFdot;
+        const Mat3 dSv = isotropic(0.5 * (dRate + dRate.transpose()), m.phi, 2 * m.psi);
+        const Mat3 dP = m.mu * dF + neoHookeanLambda(m) * c.cwiseProduct(dF).sum() * c + coef * dc +
+                        dF * viscousStress(F, Fdot, m) + F * dSv;
+        const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * dP * g.transpose();
+        for (int c4 = 0; c4 < 4; ++c4) s.cornerForce[e * 4 + c4] = f.col(c4);
+        continue;
+      }
       const Mat3 ftfd = F.transpose() * Fdot;
       const Mat3 S = isotropic(0.5 * (F.transpose() * F - Mat3::Identity()), m.lambda, 2 * m.mu) +
                      isotropic(0.5 * (ftfd + ftfd.transpose()), m.phi, 2 * m.psi);

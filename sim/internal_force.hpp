@@ -7,6 +7,10 @@
 // which is the negative gradient of the St. Venant-Kirchhoff energy
 //   W = vol (lambda/2 tr(E)^2 + mu E:E)
 // plus the viscous force. The paper's stress with doubled strain is 2 (S + Sv).
+// With `model: stable_neo_hookean` (material.hpp) the elastic part is P beta_i with
+//   P = mu F + (lambda' (J - 1) - mu) cof(F),  lambda' = lambda + mu,
+// the negative gradient of W = vol (mu/2 (|F|^2 - 3) - mu (J - 1) + lambda'/2 (J - 1)^2);
+// the viscous term F Sv is the same for both.
 #include <vector>
 
 #include "sim/element_blocks.hpp"
@@ -53,7 +57,14 @@ void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const 
 // Single-element kernels, for tests and for the fracture stage.
 Mat3 deformationGradient(const TetMesh& mesh, std::size_t e);       // F = P beta
 Mat3 deformationRate(const TetMesh& mesh, std::size_t e);           // Fdot = V beta
-Mat3 secondPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m);  // S + Sv
+// S + Sv: for St. Venant-Kirchhoff the S above; for the stable Neo-Hookean model
+// F^-1 P with J floored at kStressJacobianFloor (block_stress.hpp). What the fracture
+// test (separation_tensor.hpp) decomposes.
+Mat3 secondPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m);
+// P + F Sv, the stress of eq. 27's forces f_i = -vol P beta_i, for either model.
+Mat3 firstPiolaStress(const Mat3& F, const Mat3& Fdot, const Material& m);
+Mat3 cofactor(const Mat3& F);  // dJ/dF = det(F) F^-T, defined for any F
+// W of the material's model (material.hpp) times the rest volume.
 double elementEnergy(const Mat3& F, double volume, const Material& m);
 
 }  // namespace fracture::sim

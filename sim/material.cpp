@@ -5,6 +5,10 @@
 
 namespace fracture::sim {
 
+const char* elasticModelName(ElasticModel model) {
+  return model == ElasticModel::StableNeoHookean ? "stable_neo_hookean" : "stvk";
+}
+
 double Material::dilatationalWaveSpeed() const { return std::sqrt(pWaveModulus() / density); }
 
 double Material::youngsModulus() const { return mu * (3 * lambda + 2 * mu) / (lambda + mu); }

@@ -8,8 +8,20 @@ namespace fracture::sim {
 
 class ToughnessField;  // sim/toughness_field.hpp
 
+// The elastic law (docs/method.md section 2). Both take the same Lame constants and
+// agree to first order in the strain (the same rest stiffness, so the same wave speeds
+// and stable step):
+// - StVenantKirchhoff: the paper's, W = lambda/2 tr(E)^2 + mu E:E. It loses its
+//   resistance under strong compression (a tet pressed flat has zero restoring force).
+// - StableNeoHookean: Smith, de Goes and Kim 2018, in the form
+//   W = mu/2 (tr(F^T F) - 3) - mu (J - 1) + lambda'/2 (J - 1)^2, lambda' = lambda + mu,
+//   J = det F: defined for any F, pushes a flat or inverted tet back to J = 1.
+enum class ElasticModel { StVenantKirchhoff, StableNeoHookean };
+const char* elasticModelName(ElasticModel model);  // the scene's spelling: stvk, stable_neo_hookean
+
 struct Material {
   std::string name;
+  ElasticModel model = ElasticModel::StVenantKirchhoff;
   double lambda = 0;     // first Lame constant, N/m^2
   double mu = 0;         // shear modulus, N/m^2
   double phi = 0;        // viscous counterpart of lambda, N s/m^2

@@ -27,7 +27,7 @@ namespace {
   lo = std::max(p - r, gLo);
 }
 
-template <bool Viscous>
+template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
                                               const Material& m, double* cornerBound) {
   constexpr int L = kBlock;
@@ -42,7 +42,7 @@ template <bool Viscous>
   const double viscosity = 2 * (3 * std::abs(m.phi) + 2 * std::abs(m.psi));
   alignas(64) double out[4][L];
   for (int l = 0; l < L; ++l) {
-    const LaneStress st = laneStress<Viscous>(g, p, l, k);
+    const LaneStress st = laneStress<Viscous, Model>(g, p, l, k);
     const double e00 = st.e00, e11 = st.e11, e22 = st.e22, e01 = st.e01, e02 = st.e02, e12 = st.e12;
     const double s00 = st.s00, s11 = st.s11, s22 = st.s22, s01 = st.s01, s02 = st.s02, s12 = st.s12;
     [[maybe_unused]] const double rate2 = st.rate2;  // |Fdot|_F^2
@@ -57,6 +57,9 @@ template <bool Viscous>
     // can change (1e-12 is some 10^3 ulp), so the screen stays conservative for any strain.
     double slack = stiffness * (1 + normF2);
     if constexpr (Viscous) slack += viscosity * std::sqrt(normF2 * rate2);
+    // The stable Neo-Hookean S sums mu I and a cofactor term that may be far larger than
+    // either strain: its rounding is relative to that term (block_stress.hpp).
+    if constexpr (Model == ElasticModel::StableNeoHookean) slack += 2 * st.termScale;
     sHi += 1e-12 * slack;
     sLo -= 1e-12 * slack;
     const double normF = std::sqrt(normF2);  // |F|_2
@@ -85,24 +88,28 @@ template <bool Viscous>
     for (int c = 0; c < 4; ++c) cornerBound[(first + l) * 4 + c] = out[c][l];
 }
 
-// One clone choice per range of blocks, not per block.
-FRACTURE_WIDE_CLONES void viscousBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                       const Vec3* v, const Material& m, double* cornerBound) {
-  for (std::size_t b = begin; b < end; ++b) blockBound<true>(eb, b, x, v, m, cornerBound);
-}
-FRACTURE_WIDE_CLONES void elasticBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                       const Vec3* v, const Material& m, double* cornerBound) {
-  for (std::size_t b = begin; b < end; ++b) blockBound<false>(eb, b, x, v, m, cornerBound);
-}
+// One clone choice per range of blocks, not per block (plain functions: GCC's
+// target_clones does not take templates).
+#define FRACTURE_RANGE_BOUND(name, viscous, model)                                                           \
+  FRACTURE_WIDE_CLONES void name(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x, \
+                                 const Vec3* v, const Material& m, double* cornerBound) {                    \
+    for (std::size_t b = begin; b < end; ++b) blockBound<viscous, model>(eb, b, x, v, m, cornerBound);       \
+  }
+FRACTURE_RANGE_BOUND(viscousBound, true, ElasticModel::StVenantKirchhoff)
+FRACTURE_RANGE_BOUND(elasticBound, false, ElasticModel::StVenantKirchhoff)
+FRACTURE_RANGE_BOUND(viscousNeoHookeanBound, true, ElasticModel::StableNeoHookean)
+FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHookean)
+#undef FRACTURE_RANGE_BOUND
 
 }  // namespace
 
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                             const Vec3* v, const Material& m, double* cornerBound) {
+  const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
-    viscousBound(eb, begin, end, x, v, m, cornerBound);
+    (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound);
   else
-    elasticBound(eb, begin, end, x, v, m, cornerBound);
+    (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound);
 }
 
 }  // namespace fracture::sim

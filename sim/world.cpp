@@ -38,6 +38,7 @@ void World::initialize() {
   resizeLike(bodies, force_);
   lastPass_.assign(bodies.size(), ForcePassSummary{});
   checkBudget();
+  requireRepresentableGeometry(*this);  // before the step, which a degenerate mesh makes 0
   refreshStep();
   // Fill lastPass_ (elastic energy and Jacobians) for the initial state.
   computeForces(force_);
@@ -90,9 +91,13 @@ void World::refreshStep() {
   if (!(bound.step > 0) || !std::isfinite(bound.step)) {
     std::ostringstream s;
     s << "integrator " << integratorName(integrator) << " has no stable time step for body '"
-      << (bodies.empty() ? "" : bodies[bound.body].name)
-      << "': forward Euler and Taylor are unstable at any step without damping (phi, psi = 0). "
-         "Use integrator.method: symplectic_euler, add damping, or set integrator.time_step explicitly";
+      << (bodies.empty() ? "" : bodies[bound.body].name) << "': ";
+    if (integrator == Integrator::ForwardEuler || integrator == Integrator::Taylor2)
+      s << "forward Euler and Taylor are unstable at any step without damping (phi, psi = 0). "
+           "Use integrator.method: symplectic_euler, add damping, or set integrator.time_step explicitly";
+    else  // symplectic Euler and imex have a positive step for any finite stiffness
+      s << "its stable-step bound is " << bound.step << " s, which only a degenerate mesh or material gives "
+           "(check the mesh's scale and the material constants)";
     throw Error(ErrorKind::Unstable, s.str());
   }
   dt_ = safety * bound.step;  // = automaticStep()

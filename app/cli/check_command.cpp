@@ -50,7 +50,7 @@ int checkCommand(const std::string& path, std::ostream& out) {
     out << "  body " << body.name << ": " << body.mesh.nodeCount() << " nodes, " << body.mesh.elementCount()
         << " elements, volume " << body.mesh.totalVolume() << " m^3, mass " << body.mesh.totalMass() << " kg, "
         << built.parts.fixedNodes[b] << " fixed nodes\n";
-    out << "    material " << m.name << ": E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
+    out << "    material " << m.name << " (" << sim::elasticModelName(m.model) << "): E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
         << ", c = " << m.dilatationalWaveSpeed() << " m/s, " << toughnessText(m) << "\n";
     if (m.breakable()) {
       const sim::ThresholdSummary t = sim::summarizeThresholds(body.mesh, m);

@@ -138,6 +138,11 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
     world.postStepStages.push_back(std::move(fracture));
   }
   addContacts(scene, breakable, world, parts);
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) try {
+      sim::requireRepresentableGeometry(world.bodies[b]);  // World::initialize checks it too, without the file
+    } catch (const Error& e) {
+      throw inputError(scene.bodies[b].where + ": " + e.what());
+    }
   world.initialize();
   requireContactFreeStart(scene, world);
   requireFiniteRun(scene, world);

@@ -137,6 +137,12 @@ sim::Material readMaterial(MapReader& r, const std::string& name) {
                            shortNumber(m.lambda));
   }
   m.name = name;
+  // The elastic law (sim/material.hpp): the paper's St. Venant-Kirchhoff by default.
+  const std::string model = r.string("model", "stvk");
+  if (model == "stable_neo_hookean")
+    m.model = sim::ElasticModel::StableNeoHookean;
+  else if (model != "stvk")
+    r.fail("model", "must be stvk or stable_neo_hookean, got '" + model + "'");
   m.psi = r.nonNegative("psi", 0);
   m.phi = r.number("phi", 0);
   if (m.phi + 2 * m.psi / 3 < 0)

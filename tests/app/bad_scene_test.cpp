@@ -86,7 +86,7 @@ TEST(BadScene, EachMalformedInputNamesItsCauseAndExitsTwo) {
       {"time step too small", replace(kGood, "duration: 0.01", "duration: 0.01\nintegrator: {time_step: 1e-300}"),
        "integrator.time_step gives more than a billion steps"},
       {"mesh scaled too small", replace(tetBody, "PATH}", "cube.node, scale: 1e-100}"),
-       "needs a time step of 7.9"},
+       "the geometry is degenerate, not the time step or the integrator"},
       {"thin bowl wall", replace(kGood, "type: box, size: [0.1, 0.1, 0.1]", "type: bowl, radius: 0.1, thickness: 0.2"),
        "thickness must be less than the radius"},
   };

@@ -32,10 +32,13 @@ double diagonal(const sim::World& w) {
   return (hi - lo).norm();
 }
 
-// Runs the scene's duration headless; `step` > 0 replaces its time step.
-Outcome run(const std::string& name, double step = 0) {
+// Runs the scene's duration headless; `step` > 0 replaces its time step, `model`
+// every material's elastic law.
+Outcome run(const std::string& name, double step = 0,
+            sim::ElasticModel model = sim::ElasticModel::StVenantKirchhoff) {
   app::Scene scene = app::loadScene(std::string(FRACTURE_SOURCE_DIR) + "/scenes/stability/" + name + ".yaml");
   if (step > 0) scene.timeStep = step;
+  for (auto& [key, material] : scene.materials) material.model = model;
   Outcome o;
   sim::World w;
   try {
@@ -72,9 +75,9 @@ void printRow(const std::string& name, const Outcome& o) {
 // A stable case: no error, finite state, the geometry not exploded (a body that grows
 // past twice its start has blown up: these drops and impacts only compress), and the
 // energy not grown by more than a tenth of the scene's energy scale.
-void expectStable(const std::string& name) {
-  const Outcome o = run(name);
-  printRow(name, o);
+void expectStable(const std::string& name, sim::ElasticModel model = sim::ElasticModel::StVenantKirchhoff) {
+  const Outcome o = run(name, 0, model);
+  printRow(model == sim::ElasticModel::StVenantKirchhoff ? name : name + " with model: stable_neo_hookean", o);
   EXPECT_TRUE(o.error.empty()) << name << ": " << o.error;
   EXPECT_TRUE(o.finite) << name;
   EXPECT_GT(o.steps, 0) << name;
@@ -92,7 +95,37 @@ void expectStopped(const std::string& name, ErrorKind kind, const std::string& c
   EXPECT_TRUE(o.finite) << name;
 }
 
+// Issue 22's collapse cases: under St. Venant-Kirchhoff an element is crushed through
+// zero volume at a rate the step resolves. The monitor must say so and advise the
+// inversion-robust model, not a step; following that advice, the run completes. A half
+// step meets the same collapse (the advice not to shrink the step is right).
+void expectCollapseThatTheModelFixes(const std::string& name) {
+  const Outcome o = run(name);
+  printRow(name, o);
+  EXPECT_EQ(int(o.kind), int(ErrorKind::Unstable)) << name << ": " << o.error;
+  EXPECT_NE(o.error.find("crushed over many steps"), std::string::npos) << name << ": " << o.error;
+  EXPECT_NE(o.error.find("Use model: stable_neo_hookean"), std::string::npos) << name << ": " << o.error;
+  EXPECT_EQ(o.error.find("Try integrator.time_step"), std::string::npos) << name << ": " << o.error;
+  const Outcome half = run(name, 0.5 * o.step);
+  printRow(name + " at half the step", half);
+  EXPECT_NE(half.error.find("Use model: stable_neo_hookean"), std::string::npos) << name << ": " << half.error;
+  expectStable(name, sim::ElasticModel::StableNeoHookean);
+}
+
 }  // namespace
+
+TEST(StabilitySuite, TwoHundredMetresPerSecondImpactCollapsesUntilTheNeoHookeanModel) {
+  expectCollapseThatTheModelFixes("impact_200ms");
+}
+TEST(StabilitySuite, KilopascalCubeUnderGravityCollapsesUntilTheNeoHookeanModel) {
+  expectCollapseThatTheModelFixes("soft_1kpa");
+}
+// The issue's third case did not reproduce with these constants (scene header): both
+// laws run it to its end.
+TEST(StabilitySuite, TenMetreRockSphereRunsUnderEitherModel) {
+  expectStable("rock_sphere_10m");
+  expectStable("rock_sphere_10m", sim::ElasticModel::StableNeoHookean);
+}
 
 TEST(StabilitySuite, GlassStiffnessRunsStably) { expectStable("glass"); }
 TEST(StabilitySuite, NearlyIncompressibleRunsStably) { expectStable("nearly_incompressible"); }

@@ -52,6 +52,37 @@ TEST(SeparationBound, NeverBelowTheExactLargestEigenvalue) {
       {"uniaxial stretch", Vec3(1.02, 1, 1).asDiagonal(), 0.0, 0.0},
       {"rotated stretch with noise", Q * Vec3(1.03, 0.99, 1).asDiagonal(), 0.002, 0.05},
   };
+  // The stable Neo-Hookean stress (block_stress.hpp) too, also crushed past its
+  // Jacobian floor and inverted, where S holds terms far larger than the strain.
+  const Case crushed[] = {
+      {"crushed to J = 0.05", Vec3(1, 1, 0.05).asDiagonal(), 0.001, 0.0},
+      {"crushed to J = 0.002", Vec3(1.01, 1, 0.002).asDiagonal(), 0.0, 0.0},
+      {"inverted to J = -0.3", Q * Vec3(1, 1, -0.3).asDiagonal(), 0.001, 0.01},
+  };
+  for (ElasticModel model : {ElasticModel::StableNeoHookean})
+    for (double damping : {0.0, 1e-3}) {
+      Material m = testing::testMaterial(1e7, 0.3, 1000, 1.0, damping);
+      m.model = model;
+      testing::GridSpec g;
+      g.nx = 3, g.ny = 3, g.nz = 2;
+      g.jitter = 0.2;
+      g.seed = 5;
+      TetMesh mesh = testing::buildGridMesh(g, m);
+      for (const Case* list : {cases, crushed})
+        for (std::size_t k = 0; k < (list == cases ? std::size(cases) : std::size(crushed)); ++k) {
+          const Case& c = list[k];
+          deform(mesh, c, g.h);
+          SeparationScratch full, screened;
+          std::vector<Mat3> zeta, partial;
+          std::vector<uint8_t> computed;
+          separationTensors(mesh, m, full, zeta);
+          screenedSeparationTensors(mesh, m, 0.0, screened, partial, computed);
+          const std::vector<double> bound = nodeBounds(mesh, screened);
+          for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+            EXPECT_LE(largestEigenpair(zeta[n]).value * (1 - 1e-9), bound[n])
+                << "stable Neo-Hookean, " << c.name << ", damping " << damping << ", node " << n;
+        }
+    }
   for (double damping : {0.0, 1e-3}) {
     const Material m = testing::testMaterial(1e7, 0.3, 1000, 1.0, damping);
     testing::GridSpec g;
