@@ -41,6 +41,7 @@ std::string stepAdvice(const World& w) {
 
 double jacobianAfterTheStep(const World& w, std::size_t body, std::size_t element) {
   const TetMesh& m = w.bodies[body].mesh;
+  if (element >= m.elementCount()) return NAN;  // remeshed since the pass: unknown
   Mat3 F = Mat3::Zero();
   for (int c = 0; c < 4; ++c) F += m.world[m.elements[element][c]] * m.beta[element].row(c);
   return F.determinant();

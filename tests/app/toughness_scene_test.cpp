@@ -67,7 +67,7 @@ TEST(ToughnessScene, BadToughnessNamesFileLineKeyAndExitsTwo) {
            Bad{", strength: -2.0e5", "t.yaml:4:58: materials.m.strength must be > 0 (or .inf for unbreakable), got -2.0e5"},
            Bad{", fracture_energy: 0", "materials.m.fracture_energy must be > 0"},
            Bad{", strength: strong", "materials.m.strength must be a number or .inf, got 'strong'"},
-           Bad{", strenght: 2.0e5", "unknown key materials.m.strenght; expected one of: density fracture_energy lambda mu phi psi strength toughness toughness_field"},
+           Bad{", strenght: 2.0e5", "unknown key materials.m.strenght; expected one of: density fracture_energy lambda model mu phi psi strength toughness toughness_field"},
        }) {
     const Result r = check("t", scene(b.keys));
     EXPECT_EQ(r.exitCode, 2) << b.keys << ": " << r.output;
