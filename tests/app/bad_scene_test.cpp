@@ -70,6 +70,8 @@ TEST(BadScene, EachMalformedInputNamesItsCauseAndExitsTwo) {
   const std::vector<Case> cases = {
       {"syntax error", replace(kGood, "duration: 0.01", "duration: [0.01"), "YAML syntax error"},
       {"wrong type", replace(kGood, "duration: 0.01", "duration: soon"), "duration must be a finite number, got 'soon'"},
+      {"unknown elastic model", replace(kGood, "density: 1000", "density: 1000, model: neo"),
+       "materials.m.model must be stvk or stable_neo_hookean, got 'neo'"},
       {"negative density", replace(kGood, "density: 1000", "density: -3"), "materials.m.density must be > 0, got -3"},
       {"lambda below -2mu/3", replace(kGood, "lambda: 1.0e6", "lambda: -1.0e6"), "materials.m.lambda must exceed -2 mu / 3"},
       {"unknown key", replace(kGood, "duration: 0.01", "duraton: 0.01"), "unknown key duraton"},
