@@ -10,6 +10,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/run/plot_command.hpp"
+#include "app/run/render_command.hpp"
 #include "app/run/render_overrides.hpp"
 #include "render/image_diff.hpp"
 #include "sim/error.hpp"
@@ -205,6 +206,26 @@ CLI::App* addDiffCommand(CLI::App& cli, std::string& diffA, std::string& diffB, 
   return diffCmd;
 }
 
+CLI::App* addRenderCommand(CLI::App& cli, fracture::app::RenderOptions& r) {
+  CLI::App* cmd = cli.add_subcommand("render", "draw a run's frames again from what it saved, without simulating");
+  cmd->add_option("folder", r.folder, "a run's output folder (finished or still running)")->required();
+  cmd->add_option("--frames", r.frames, "A:B (frames A to B, both included), A: (A to the last so far) or N "
+                                        "(default: every frame so far)");
+  cmd->add_option("--camera", r.camera, "auto (frame frame 0 again) or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] "
+                                        "(default: the run's)");
+  addResolution(cmd, r.width, r.height);
+  cmd->add_option("--spp", r.spp, "samples per pixel (default: the run's)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--backend", r.backend, "embree or osmesa (default: the run's)")
+      ->check(CLI::IsMember({"embree", "osmesa"}));
+  cmd->add_option("--scene", r.scene, "draw with this scene file's render section instead of the run's")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--output,-o", r.output, "folder for the PNGs (default: the run's folder when nothing is "
+                                           "overridden, else <folder>/render)");
+  cmd->add_flag("--replace-frames", r.replaceFrames, "let overridden frames replace the run's own PNGs (-o <folder>)");
+  cmd->add_flag("--quiet,-q", r.quiet, "no progress output");
+  return cmd;
+}
+
 CLI::App* addStudyCommand(CLI::App& cli, fracture::app::StudyOptions& study) {
   CLI::App* studyCmd = cli.add_subcommand("study", "error against run time over integrators, steps and meshes");
   studyCmd->add_option("scene", study.scene, "scene or benchmark (scenes/benchmarks/*.yaml)")->required()->check(CLI::ExistingFile);
@@ -247,6 +268,8 @@ int main(int argc, char** argv) {
   std::string diffA, diffB;
   render::DiffOptions diff;
   CLI::App* diffCmd = addDiffCommand(cli, diffA, diffB, diff);
+  app::RenderOptions renderOptions;
+  CLI::App* renderCmd = addRenderCommand(cli, renderOptions);
   app::StudyOptions study;
   CLI::App* studyCmd = addStudyCommand(cli, study);
   std::string plotFolder;
@@ -274,6 +297,7 @@ int main(int argc, char** argv) {
     if (*runCmd) return app::runCommand(run);
     if (*checkCmd) return app::checkCommand(checkScene, std::cout);
     if (*turnCmd) return app::turntableCommand(turn);
+    if (*renderCmd) return app::renderCommand(renderOptions);
     if (*sheetCmd) return app::contactSheetCommand(sheet);
     if (*studyCmd) return app::studyCommand(study);
     if (*plotCmd) return app::plotCommand(plotFolder);

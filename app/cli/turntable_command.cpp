@@ -41,8 +41,7 @@ int turntableCommand(const TurntableOptions& o) {
   }
   ensureDirectory(scene.output);
   FrameRenderer renderer(scene, scene.render.settings, false);
-  auto meshes = toRenderMeshes(extractSurfaces(world));
-  for (auto& m : obstacleMeshes(built.parts.obstacles)) meshes.push_back(std::move(m));
+  const auto meshes = frameMeshes(extractSurfaces(world), obstacleMeshes(built.parts.obstacles));
   render::Bounds bounds = render::computeBounds(meshes);
   const render::RenderSettings& base = renderer.settings();
   if (base.ground.enabled) bounds.extend(Eigen::Vector3f(bounds.center().x(), bounds.center().y(), base.ground.height));

@@ -23,22 +23,45 @@ std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& 
   return out;
 }
 
-FrameRenderer::FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto)
-    : sceneName_(scene.name), settings_(std::move(settings)), cameraAuto_(cameraAuto) {
-  // Body materials in body order: a scene override, else the default outer look.
-  settings_.bodyMaterials.clear();
-  for (const BodySpec& b : scene.bodies) {
-    const auto it = scene.render.bodyMaterials.find(b.name);
-    settings_.bodyMaterials.push_back(it != scene.render.bodyMaterials.end() ? it->second : settings_.tagMaterials[0]);
-  }
-  // The floor is drawn at the first upward-facing ground plane; none, no floor.
-  settings_.ground.enabled = false;
+std::vector<render::SurfaceMesh> frameMeshes(const std::vector<BodySurface>& surfaces,
+                                             const std::vector<render::SurfaceMesh>& obstacles) {
+  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
+  meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
+  return meshes;
+}
+
+std::vector<std::string> bodyNames(const Scene& scene) {
+  std::vector<std::string> names;
+  for (const BodySpec& b : scene.bodies) names.push_back(b.name);
+  return names;
+}
+
+std::optional<float> floorHeight(const Scene& scene) {
   for (const ObstacleSpec& o : scene.obstacles)
-    if (o.type == ObstacleSpec::Type::Plane && o.ground.normal.z() > 0.999) {
-      settings_.ground.enabled = scene.render.settings.ground.enabled;
-      settings_.ground.height = static_cast<float>(o.ground.offset / o.ground.normal.z());
-      break;
-    }
+    if (o.type == ObstacleSpec::Type::Plane && o.ground.normal.z() > 0.999)
+      return static_cast<float>(o.ground.offset / o.ground.normal.z());
+  return std::nullopt;
+}
+
+render::RenderSettings frameSettings(render::RenderSettings settings, const RenderSpec& spec,
+                                     const std::vector<std::string>& bodies, std::optional<float> floor) {
+  // Body materials in body order: a scene override, else the default outer look.
+  settings.bodyMaterials.clear();
+  for (const std::string& name : bodies) {
+    const auto it = spec.bodyMaterials.find(name);
+    settings.bodyMaterials.push_back(it != spec.bodyMaterials.end() ? it->second : settings.tagMaterials[0]);
+  }
+  settings.ground.enabled = floor && spec.settings.ground.enabled;
+  if (floor) settings.ground.height = *floor;
+  return settings;
+}
+
+FrameRenderer::FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto)
+    : FrameRenderer(scene.name, frameSettings(std::move(settings), scene.render, bodyNames(scene), floorHeight(scene)),
+                    cameraAuto) {}
+
+FrameRenderer::FrameRenderer(std::string sceneName, render::RenderSettings settings, bool cameraAuto)
+    : sceneName_(std::move(sceneName)), settings_(std::move(settings)), cameraAuto_(cameraAuto) {
   try {
     renderer_ = render::makeRenderer(settings_.backend);
   } catch (const std::exception& e) {
@@ -72,9 +95,7 @@ FrameRenderer::Seconds FrameRenderer::renderFrame(const std::vector<BodySurface>
                                   const std::vector<render::SurfaceMesh>& obstacles, int frame, double time,
                                   const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
-  meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
-  const render::Rgb8Image image = renderImage(meshes);
+  const render::Rgb8Image image = renderImage(frameMeshes(surfaces, obstacles));
   const auto rendered = std::chrono::steady_clock::now();
   char t[32];
   std::snprintf(t, sizeof t, "%.6f", time);

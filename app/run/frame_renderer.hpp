@@ -3,6 +3,7 @@
 // once and reused, the camera fixed from the first frame (so the view does not chase
 // flying debris), the ground drawn where the scene's ground plane is.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/run/frame_surface.hpp"
@@ -16,9 +17,26 @@ namespace fracture::app {
 // its own material slot.
 std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces);
 
+// A frame's meshes in drawing order: the bodies' surfaces, then the obstacles.
+std::vector<render::SurfaceMesh> frameMeshes(const std::vector<BodySurface>& surfaces,
+                                             const std::vector<render::SurfaceMesh>& obstacles);
+
+// What the frames' look takes from the scene beyond its render section: the bodies'
+// names (their materials) and the height of the floor (the first upward ground plane;
+// none, no floor). `fracture render` reads these from the run's render manifest.
+std::vector<std::string> bodyNames(const Scene& scene);
+std::optional<float> floorHeight(const Scene& scene);
+// The settings every frame is drawn with: `settings` (the render section's, with any
+// command-line overrides) given each body's material from `spec` by name and the floor
+// at `floor` when `spec` shows the ground.
+render::RenderSettings frameSettings(render::RenderSettings settings, const RenderSpec& spec,
+                                     const std::vector<std::string>& bodies, std::optional<float> floor);
+
 class FrameRenderer {
 public:
   FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto);
+  // `settings` as frameSettings() made them.
+  FrameRenderer(std::string sceneName, render::RenderSettings settings, bool cameraAuto);
   // Renders and writes `path` atomically with scene, frame and time in text chunks.
   // Returns the seconds spent rendering (with the surface conversion) and writing the PNG.
   // `obstacles` are drawn as they are (tagged Obstacle).

@@ -46,27 +46,34 @@ void addSphere(SurfaceMesh& m, double r) {
 
 }  // namespace
 
+render::SurfaceMesh obstacleShape(const collide::RigidShape& shape) {
+  SurfaceMesh m;
+  m.material = -1;  // drawn by its tag
+  switch (shape.type) {
+    case collide::RigidShape::Type::Box: addBox(m, shape.halfExtents); break;
+    case collide::RigidShape::Type::Sphere: addSphere(m, shape.radius); break;
+    case collide::RigidShape::Type::Mesh:
+      for (const sim::Vec3& v : shape.surface->vertices) m.positions.push_back(v.cast<float>());
+      for (const auto& t : shape.surface->triangles) m.triangles.push_back({uint32_t(t[0]), uint32_t(t[1]), uint32_t(t[2])});
+      break;
+  }
+  m.tags.assign(m.triangles.size(), render::SurfaceTag::Obstacle);
+  return m;
+}
+
+render::SurfaceMesh placedObstacle(render::SurfaceMesh shape, const sim::Vec3& position,
+                                   const Eigen::Quaterniond& orientation) {
+  const Eigen::Matrix3f r = orientation.toRotationMatrix().cast<float>();
+  const Eigen::Vector3f p = position.cast<float>();
+  for (auto& x : shape.positions) x = r * x + p;
+  return shape;
+}
+
 std::vector<render::SurfaceMesh> obstacleMeshes(const std::vector<collide::RigidContact*>& obstacles) {
   std::vector<render::SurfaceMesh> out;
-  for (const collide::RigidContact* rigid : obstacles) {
-    const collide::RigidShape& shape = rigid->settings().shape;
-    SurfaceMesh m;
-    m.material = -1;  // drawn by its tag
-    switch (shape.type) {
-      case collide::RigidShape::Type::Box: addBox(m, shape.halfExtents); break;
-      case collide::RigidShape::Type::Sphere: addSphere(m, shape.radius); break;
-      case collide::RigidShape::Type::Mesh:
-        for (const sim::Vec3& v : shape.surface->vertices) m.positions.push_back(v.cast<float>());
-        for (const auto& t : shape.surface->triangles) m.triangles.push_back({uint32_t(t[0]), uint32_t(t[1]), uint32_t(t[2])});
-        break;
-    }
-    const collide::RigidPose& pose = rigid->pose();
-    const Eigen::Matrix3f r = pose.orientation.toRotationMatrix().cast<float>();
-    const Eigen::Vector3f p = pose.position.cast<float>();
-    for (auto& x : m.positions) x = r * x + p;
-    m.tags.assign(m.triangles.size(), render::SurfaceTag::Obstacle);
-    out.push_back(std::move(m));
-  }
+  for (const collide::RigidContact* rigid : obstacles)
+    out.push_back(placedObstacle(obstacleShape(rigid->settings().shape), rigid->pose().position,
+                                 rigid->pose().orientation));
   return out;
 }
 

@@ -8,6 +8,13 @@
 
 namespace fracture::app {
 
+// One obstacle's mesh in its own frame (tagged Obstacle); `fracture render` reads these
+// back from the run's obstacles.ply (app/run/render_manifest.hpp).
+render::SurfaceMesh obstacleShape(const collide::RigidShape& shape);
+// The shape moved to a pose (world from shape), in float as every frame draws it: the
+// one placement the run's frames and `fracture render` share.
+render::SurfaceMesh placedObstacle(render::SurfaceMesh shape, const sim::Vec3& position,
+                                   const Eigen::Quaterniond& orientation);
 // `obstacles`: the world's rigid obstacles (WorldParts::obstacles, app/run/world_builder.hpp).
 std::vector<render::SurfaceMesh> obstacleMeshes(const std::vector<collide::RigidContact*>& obstacles);
 

@@ -19,6 +19,7 @@
 #include "app/run/mesh_check.hpp"
 #include "app/run/obstacle_surface.hpp"
 #include "app/run/progress.hpp"
+#include "app/run/render_manifest.hpp"
 #include "app/run/render_overrides.hpp"
 #include "app/run/run_guard.hpp"
 #include "app/run/run_log.hpp"
@@ -227,9 +228,11 @@ Error interrupted(const Error& e, int written, const Scene& scene, const RunOpti
 }
 
 // A new run replaces the last one in its folder (stale frames past its end would be
-// mistaken for its own); a resumed one goes on from its checkpoint's log.
+// mistaken for its own); a resumed one goes on from its checkpoint's log. Either saves
+// what `fracture render` needs beside the frames (app/run/render_manifest.hpp).
 void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& resumed, RunLog& log,
-                   const sim::World& world) {
+                   const BuiltWorld& built) {
+  const sim::World& world = built.world;
   namespace fs = std::filesystem;
   if (resumed) {
     removeFramesAfter(scene.output, resumed->run.lastFrame);
@@ -243,6 +246,7 @@ void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& re
     log.flush();  // before any frame: the mark that a run wrote this folder (app/run/output_folder.hpp)
   }
   removeTemporaries(scene.output);
+  writeRenderManifest(scene.output, scene, scene.render.settings, built.parts.obstacles);
 }
 
 // Restores a checkpoint into the world; the automatic camera is framed on frame 0 first.
@@ -250,10 +254,7 @@ void resume(const LoadedCheckpoint& resumed, const Scene& scene, BuiltWorld& bui
             bool quiet) {
   sim::World& world = built.world;
   if (renderer && scene.render.cameraAuto) {
-    std::vector<render::SurfaceMesh> meshes = toRenderMeshes(extractSurfaces(world));
-    const std::vector<render::SurfaceMesh> obstacles = obstacleMeshes(built.parts.obstacles);
-    meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
-    renderer->frameCamera(meshes);
+    renderer->frameCamera(frameMeshes(extractSurfaces(world), obstacleMeshes(built.parts.obstacles)));
   }
   restoreWorld(resumed, world);
   if (!quiet)
@@ -317,7 +318,7 @@ int runCommand(const RunOptions& o) {
   const InterruptGuard interrupt;
   world.interrupt = interrupt.flag();
   RunLog log((fs::path(scene.output) / kRunLogFile).string());
-  prepareFolder(scene, resumed, log, world);
+  prepareFolder(scene, resumed, log, built);
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;
   if (plan.render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);

@@ -119,6 +119,7 @@ RenderSpec loadRenderSpec(const std::string& file, const YAML::Node* node) {
   s.height = 540;
   s.samplesPerPixel = 8;
   if (!node) return spec;
+  spec.section = YAML::Dump(*node);
   MapReader r(file, *node, "render");
   const std::string backend = r.string("backend", "embree");
   if (backend == "embree")

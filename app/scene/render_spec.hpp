@@ -13,6 +13,10 @@ struct RenderSpec {
   bool cameraAuto = true;           // frame the bodies once, from frame 0 and the ground
   // Per-body material overrides by body name; resolved against the bodies by the run.
   std::map<std::string, render::Material> bodyMaterials;
+  // The section's YAML text as written (empty: no section): a run saves it, with its
+  // command-line overrides, for `fracture render` (app/run/render_manifest.hpp), which
+  // reads it back through the same loader.
+  std::string section;
 };
 
 }  // namespace fracture::app
