@@ -120,7 +120,7 @@ std::vector<BodySurface> parsePly(const std::string& text, const std::string& pa
 
 std::vector<BodySurface> readPly(const std::string& path, std::size_t bodies) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw inputError(path + ": cannot read this frame's surfaces");
+  if (!file) throw inputError(path + ": missing or unreadable (a surface PLY written by fracture run)");
   std::stringstream text;
   text << file.rdbuf();
   return parsePly(text.str(), path, bodies);

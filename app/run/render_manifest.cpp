@@ -62,7 +62,12 @@ void writeRenderManifest(const std::string& dir, const Scene& scene, const rende
   }
   root["obstacles"] = names;
   root["render"] = renderSection(scene, settings);
-  writeFileAtomically((fs::path(dir) / kObstacleShapesFile).string(), plyBytes(shapes));
+  // No obstacles, no shapes file (an earlier run's in the folder would only mislead).
+  const fs::path shapesFile = fs::path(dir) / kObstacleShapesFile;
+  if (shapes.empty())
+    fs::remove(shapesFile);
+  else
+    writeFileAtomically(shapesFile.string(), plyBytes(shapes));
   writeFileAtomically((fs::path(dir) / kRenderManifestFile).string(),
                       "# What `fracture render` needs to draw this run's frames again (docs/render.md).\n" +
                           YAML::Dump(root) + "\n");
@@ -106,7 +111,8 @@ RenderManifest readRenderManifest(const std::string& dir) {
   const YAML::Node section = root["render"];
   m.render = loadRenderSpec(path, &section);
   const std::vector<BodySurface> shapes =
-      readPly((fs::path(dir) / kObstacleShapesFile).string(), m.obstacles.size());
+      m.obstacles.empty() ? std::vector<BodySurface>{}
+                          : readPly((fs::path(dir) / kObstacleShapesFile).string(), m.obstacles.size());
   for (const BodySurface& s : shapes) {
     render::SurfaceMesh mesh;
     mesh.positions = s.vertices;

@@ -7,8 +7,9 @@
 //                  height, the obstacles' names, and the render section the frames
 //                  were drawn with (the scene's text, with the run's --resolution,
 //                  --spp and --backend written in);
-//   obstacles.ply  every obstacle's mesh in its own frame (the face's body index is
-//                  the obstacle's index), in the frames' PLY format.
+//   obstacles.ply  every rigid obstacle's mesh in its own frame (the face's body index
+//                  is the obstacle's index), in the frames' PLY format; none without
+//                  rigid obstacles.
 #include <optional>
 #include <string>
 #include <vector>

@@ -392,6 +392,8 @@ TEST(Checkpoint, WhateverSigkillLeavesIsCompleteOrTemporaryAndResumes) {
         const auto lines = logLines(out);
         ASSERT_LE(lines.size(), refLines.size());
         for (std::size_t l = 0; l < lines.size(); ++l) EXPECT_EQ(lines[l], refLines[l]) << "line " << l;
+      } else if (name == "render.yaml" || name == "obstacles.ply") {  // the render manifest, whole
+        EXPECT_TRUE(bytes == slurp(dir / "ref" / name)) << name;
       } else if (name == "checkpoint.bin" || name == "checkpoint.prev.bin") {
         // It loads, and holds exactly the uninterrupted run's state at its frame.
         const auto [frame, state] = loadCheckpoint(e.path(), scene);

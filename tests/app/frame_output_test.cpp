@@ -82,7 +82,7 @@ TEST(OutputFormats, SceneListCommandLineAndResumeChooseTheFiles) {
   auto r = test::runFracture({"run", "-q", "--frames", "1", "--checkpoint-every", "1", scene, "-o", (dir / "a").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(namesIn(dir / "a"), (std::set<std::string>{"frame_00000.vtu", "frame_00001.vtu", "frames.pvd", "run.jsonl",
-                                                       "checkpoint.bin"}));
+                                                       "checkpoint.bin", "render.yaml"}));
   // Resumed: still only VTU, and the series lists all three frames.
   r = test::runFracture({"run", "-q", "--frames", "2", "--resume", (dir / "a").string(), scene});
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -95,7 +95,8 @@ TEST(OutputFormats, SceneListCommandLineAndResumeChooseTheFiles) {
   r = test::runFracture({"run", "-q", "--frames", "1", "--outputs", "obj,ply", scene, "-o", (dir / "a").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(namesIn(dir / "a"), (std::set<std::string>{"frame_00000.obj", "frame_00001.obj", "frame_00000.ply",
-                                                       "frame_00001.ply", "frames.mtl", "run.jsonl"}));
+                                                       "frame_00001.ply", "frames.mtl", "run.jsonl",
+                                                       "render.yaml"}));
   // Bad names: the scene's with file, line and key; the command line's with the option.
   std::ofstream(dir / "bad.yaml") << std::string(kSmallBox).replace(std::string(kSmallBox).find("[vtu]"), 5, "[png, gif]");
   r = test::runFracture({"run", "-q", (dir / "bad.yaml").string(), "-o", (dir / "b").string()});
