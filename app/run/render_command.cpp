@@ -1,5 +1,6 @@
 #include "app/run/render_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,20 @@ bool parseInt(std::string_view s, int& v) {
   return !s.empty() && std::from_chars(s.data(), s.data() + s.size(), v).ptr == s.data() + s.size();
 }
 
+// Comma-separated finite numbers; false if any is not one.
+bool parseNumbers(const std::string& text, std::vector<float>& out) {
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    float x = 0;
+    if (comma == at || std::from_chars(text.data() + at, text.data() + comma, x).ptr != text.data() + comma ||
+        !std::isfinite(x))
+      return false;
+    out.push_back(x);
+    at = comma + 1;
+  }
+  return true;
+}
+
 // --camera: "auto" frames frame 0 again (at the new size); six or seven numbers place
 // the camera at a position looking at a point, with a vertical field of view in degrees.
 void applyCamera(const std::string& text, render::RenderSettings& s, bool& cameraAuto) {
@@ -44,18 +59,9 @@ void applyCamera(const std::string& text, render::RenderSettings& s, bool& camer
     return;
   }
   std::vector<float> v;
-  for (std::size_t at = 0; at <= text.size();) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    float x = 0;
-    const char* begin = text.data() + at;
-    if (std::from_chars(begin, text.data() + comma, x).ptr != text.data() + comma || comma == at || !std::isfinite(x))
-      v.clear(), at = text.size() + 1;
-    else
-      v.push_back(x), at = comma + 1;
-  }
-  const std::string form = "must be auto or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] (position and look-at point in m, "
-                           "field of view in degrees), got '" + text + "'";
-  if (v.size() != 6 && v.size() != 7) throw inputError("--camera " + form);
+  if (!parseNumbers(text, v) || (v.size() != 6 && v.size() != 7))
+    throw inputError("--camera must be auto or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] (position and look-at point in m, field "
+                     "of view in degrees), got '" + text + "'");
   s.camera.position = Eigen::Vector3f(v[0], v[1], v[2]);
   s.camera.lookAt = Eigen::Vector3f(v[3], v[4], v[5]);
   if (v.size() == 7) s.camera.verticalFovDegrees = v[6];

@@ -197,3 +197,22 @@ TEST_F(RenderTest, SceneOverrideTakesThatScenesRenderSection) {
   EXPECT_EQ(2, r.exitCode);
   EXPECT_NE(r.output.find("render.bodies.other names no body of the run"), std::string::npos) << r.output;
 }
+
+// The regression tear: crack faces (their own colour) and a camera fixed in the scene.
+TEST(RenderOfATear, CrackFacesAndASceneCameraComeOutByteForByte) {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_render_tear_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string scene = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
+  ASSERT_EQ(0, fracture::test::runFracture({"run", "-q", scene, "-o", (dir / "run").string()}).exitCode);
+  // The last frame has crack surface (faces flagged 1), so the Fracture look is drawn.
+  const std::string ply = slurp(dir / "run" / "frame_00006.ply");
+  ASSERT_NE(ply.find(" 0 1\n"), std::string::npos) << "no crack face: the test would not cover them";
+  const auto r = render({(dir / "run").string(), "-q", "-o", (dir / "again").string()});
+  ASSERT_EQ(0, r.exitCode) << r.output;
+  for (int k = 0; k <= 6; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    EXPECT_TRUE(slurp(dir / "run" / name) == slurp(dir / "again" / name)) << name;
+  }
+  fs::remove_all(dir);
+}
