@@ -1,7 +1,8 @@
 // `fracture sweep --runner slurm` against a real one-node Slurm started on this machine
 // (tests/slurm/start_local_slurm.sh: munged, slurmctld, slurmd on loopback): a
 // two-variant sweep goes in as one job array and the gathered table has both variants
-// finished, with the bits of the same variants run here. Skipped, saying why, where
+// finished; with --render-tasks the frames come from a second array of `fracture
+// render` tasks, byte-identical to a rendered run of the same variant. Skipped, saying why, where
 // Slurm cannot start (not root, packages missing); the daemons are stopped at the end.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -74,5 +75,30 @@ TEST_F(LocalSlurm, ATwoVariantSweepRunsAsOneJobArrayAndIsGathered) {
     EXPECT_EQ(row.at("frames"), "2/2") << row.at("variant");
     EXPECT_EQ(row.at("exit_code"), "0") << row.at("variant") << ": " << row.at("message");
     EXPECT_FALSE(row.at("steps").empty());
+  }
+}
+
+TEST_F(LocalSlurm, RenderTasksDrawTheFramesARenderedRunWould) {
+  // Simulated without pictures by the first array, drawn by `fracture render DIR
+  // --frames A:B` tasks of the second (2 frames each: 0:1 and 2:2 per variant); every
+  // PNG must be the bytes `fracture run` writes for the same variant scene.
+  const std::string base = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
+  const fs::path sweep = dir_ / "pics.yaml";
+  std::ofstream(sweep) << "name: pics\nbase: " << base << "\noutput: " << (dir_ / "sweep").string()
+                       << "\nlist:\n  materials.clay.toughness: [5, 9]\n";
+  const auto r = fracture::test::runFracture({"sweep", sweep.string(), "--runner", "slurm", "--time", "5", "--frames",
+                                              "2", "--render-tasks", "--frames-per-task", "2"});
+  ASSERT_EQ(r.exitCode, 0) << r.output << "\nslurmctld log:\n" << slurp(dir_ / "slurm" / "log" / "slurmctld.log");
+  EXPECT_NE(r.output.find("submitted render array"), std::string::npos) << r.output;
+  for (const char* name : {"pics_0", "pics_1"}) {
+    const fs::path ref = dir_ / (std::string("ref_") + name);
+    const auto run = fracture::test::runFracture({"run", "-q", (dir_ / "sweep" / "variants" / (std::string(name) + ".yaml")).string(),
+                                                  "--frames", "2", "-o", ref.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    for (int f = 0; f <= 2; ++f) {
+      const std::string png = "frame_0000" + std::to_string(f) + ".png";
+      ASSERT_TRUE(fs::exists(dir_ / "sweep" / name / png)) << name << "/" << png << " was not rendered";
+      EXPECT_EQ(slurp(dir_ / "sweep" / name / png), slurp(ref / png)) << name << "/" << png;
+    }
   }
 }
