@@ -24,6 +24,7 @@
 #include "render/png_io.hpp"
 #include "sim/state_archive.hpp"
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 using fracture::test::runFracture;
@@ -91,12 +92,7 @@ fs::path scratch(const std::string& what) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 // run.jsonl without its timing fields (stage_seconds, the only wall-clock values).
 std::vector<std::string> logLines(const fs::path& dir) {

@@ -16,6 +16,7 @@
 
 #include "fuzz/fuzz_entry.hpp"
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -94,10 +95,7 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/tetgen/count_nan.tet", "fuzz.node:2: expected the number of points (a finite number), got 'nan'"},
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using fracture::test::slurp;
 
 using Loader = std::function<void(std::string_view)>;
 const std::map<std::string, Loader> kLoaders = {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,10 +39,7 @@ fracture::test::CommandResult runOnce(const fs::path& d) {
                       "-q"});
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using fracture::test::slurp;
 
 }  // namespace
 

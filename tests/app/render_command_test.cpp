@@ -11,17 +11,13 @@
 #include "app/run/render_command.hpp"
 #include "render/png_io.hpp"
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 // A block dropped on the floor beside a falling sphere (an obstacle that moves, so its
 // pose changes per frame), with a body colour by name: 4 frames at 64x48.

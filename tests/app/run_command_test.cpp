@@ -6,17 +6,13 @@
 #include <sstream>
 
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 const char* kScene = R"(name: drop
 duration: 0.02

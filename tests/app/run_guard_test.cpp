@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,10 +59,7 @@ int waitExit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using fracture::test::slurp;
 
 // Waits until the run has written its first frame (so it is inside the frame loop).
 void waitForFrame(const fs::path& dir) {

@@ -17,6 +17,7 @@
 #include "app/sweep/run_summary.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,12 +45,7 @@ protected:
   bool started_ = false;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 }  // namespace
 

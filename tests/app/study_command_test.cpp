@@ -9,17 +9,13 @@
 #include <unistd.h>
 
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 }  // namespace
 

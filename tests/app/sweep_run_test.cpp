@@ -18,6 +18,7 @@
 #include "app/sweep/run_summary.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_fracture.hpp"
+#include "support/file_text.hpp"
 
 namespace fs = std::filesystem;
 using fracture::app::readRunSummary;
@@ -33,12 +34,7 @@ const std::string kFrames = "1", kKilledFrames = "4";
 const std::string kFrames = "3", kKilledFrames = "12";
 #endif
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fracture::test::slurp;
 
 class SweepRunTest : public ::testing::Test {
 protected:
