@@ -25,7 +25,7 @@ CLI::App* addSweepCommand(CLI::App& cli, SweepOptions& o) {
       ->check(CLI::IsMember({"local", "slurm"}));
   cmd->add_option("--jobs,-j", o.jobs, "local: variants run at once (default: the core count)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--frames", o.frames, "simulate this many frames of every variant")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--frames", o.frames, "simulate this many frames of every variant")->check(CLI::Range(0, 2000000000));
   cmd->add_flag("--no-render", [r = &o](std::size_t) { r->render = false; }, "no pictures (PLY and the log only)");
   cmd->add_option("--checkpoint-every", o.checkpointEvery, "checkpoint every N frames (default 1: a killed sweep "
                                                            "loses at most a frame per variant)")
@@ -44,9 +44,9 @@ CLI::App* addSweepCommand(CLI::App& cli, SweepOptions& o) {
   cmd->add_option("--frames-per-task", o.framesPerTask, "slurm: frames per render task (default 10)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--task", o.task, "run one variant by index (what a Slurm array task runs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 2000000000));
   cmd->add_option("--render-task", o.renderTask, "render one chunk of frames by index (a Slurm render task)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 2000000000));
   return cmd;
 }
 

@@ -91,6 +91,15 @@ const std::map<std::string, std::string> kExpected = {
     {"seeds/tetgen/ten_node.tet", "fuzz.ele:2: tetrahedron 0 (index, 10 point indices, 0 region attributes) is not complete"},
     {"seeds/tetgen/out_of_range.tet", "fuzz.ele:2: tetrahedron 0 refers to point -900000000000, outside the 8 points"},
     {"seeds/tetgen/garbage.bin", "fuzz.node:1: expected the number of points (a finite number)"},
+    // command lines (one argument per line): option values; --threads -3 printed a 309-digit bound before
+    {"seeds/cli/run_negative_frames.txt", "scene: File does not exist: /nonexistent/scene.yaml"},
+    {"seeds/cli/diff_fail_nan.txt", "--fail: must be a number >= 0, got 'nan'"},
+    {"seeds/cli/render_huge_resolution.txt", "--resolution: must be WIDTHxHEIGHT, 16 to 8192 each, got 99999x1"},
+    {"seeds/cli/threads_negative.txt", "--threads: Value -3 not in range 0 to 2000000000"},
+    {"seeds/cli/sweep_zero_jobs.txt", "sweep: File does not exist: x.yaml"},
+    {"seeds/cli/render_spp_overflow.txt", "--spp: Value 1e400 not in range 1 to 1024"},
+    {"seeds/cli/sheet_frames_word.txt", "Could not convert: --frames = 1,-2,x"},
+    {"seeds/cli/misspelt.txt", "unknown command 'rnu' (did you mean 'run'?)"},
     {"seeds/world/start_in_obstacle.yaml", ":6:5: body 'sliver' starts 0.0299688 m deep in the obstacle 'inside' (obstacles[0]"},
     {"seeds/tetgen/count_nan.tet", "fuzz.node:2: expected the number of points (a finite number), got 'nan'"},
 };
@@ -103,6 +112,7 @@ const std::map<std::string, Loader> kLoaders = {
     {"msh", fracture::fuzz::loadMshText},
     {"tetgen", fracture::fuzz::loadTetGenText},
     {"world", fracture::fuzz::buildAndStepSceneText},
+    {"cli", fracture::fuzz::parseCommandLineText},
 };
 
 // The input error's message, or "" if the input loaded; any other outcome fails.
@@ -211,7 +221,7 @@ TEST(FuzzRegression, HostileMeshesExitTwoFromTheCli) {
   for (const char* folder : {"regressions", "seeds"})
     for (const auto& [target, file] : inputs(folder)) {
       const auto it = kExpected.find(key(file));
-      if (target == "scene" || target == "world" || it == kExpected.end()) continue;
+      if ((target != "msh" && target != "tetgen") || it == kExpected.end()) continue;
       const std::string stem = std::string(folder) + "_" + file.stem().string();
       std::string expected = it->second, mesh;
       // Through the CLI a .msh of format 2 or binary goes to gmsh's own reader

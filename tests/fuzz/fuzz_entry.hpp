@@ -2,12 +2,15 @@
 // What one fuzz input means to each loader. Shared by the libFuzzer targets in this
 // folder and by tests/app/fuzz_regression_test.cpp (built with g++ in the normal
 // suite), so a kept input replays exactly the code path that found it.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <sstream>
 #include <string>
 #include <string_view>
 
+#include "app/cli/command_line.hpp"
 #include "app/mesh_io/meshing.hpp"
 #include "app/scene/scene.hpp"
 #include "app/mesh_io/tet_file.hpp"
@@ -45,6 +48,22 @@ inline void buildAndStepSceneText(std::string_view text) {
   if (elements > kWorldElements) return;
   app::BuiltWorld built = app::buildWorld(scene);
   for (int i = 0; i < kWorldSteps && built.world.time < scene.duration; ++i) built.world.step();
+}
+
+// A command line: one argument per line of the input, after the program name; parsed,
+// never run. A refusal (exit 2) becomes the input error with the message it printed,
+// so a refusal that says nothing fails the contract below.
+inline void parseCommandLineText(std::string_view text) {
+  std::vector<std::string> args{"fracture"};
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    args.emplace_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  app::CommandLine line("fracture");
+  std::ostringstream out, err;
+  const auto code = line.parse(args, out, err);
+  if (code && *code != 0) throw Error(ErrorKind::Input, err.str());
 }
 
 // A gmsh .msh file, read and validated as a body's mesh would be.

@@ -17,7 +17,7 @@ src=$(cd "$here/../.." && pwd)
 secs=${1:-${FUZZ_SECONDS:-60}}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene msh tetgen world)
+[ ${#targets[@]} -gt 0 ] || targets=(scene msh tetgen world cli)
 build=${FUZZ_BUILD_DIR:-$src/build-fuzz}
 
 if ! command -v clang++ >/dev/null; then
