@@ -51,7 +51,7 @@ std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b) const {
   if (body.mesh.elementCount() == 0) return terms;
   terms.push_back({"elements", *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end()), 0.0});
   for (const auto& ext : externalForces)
-    terms.push_back({std::string(ext->name()), ext->omegaSqBound(body), ext->dampingRateBound(body)});
+    terms.push_back({ext->name(), ext->omegaSqBound(body), ext->dampingRateBound(body)});
   return terms;
 }
 

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/body.hpp"
@@ -36,7 +37,7 @@ struct StepBound {
 // One term of a body's step bound: the elements' or one external force's share of
 // omega_max^2 (Gershgorin: the bound is their sum) and of the explicit damping rate.
 struct StepBoundTerm {
-  std::string name;        // "elements" or the external force's name
+  std::string_view name;   // "elements" or the external force's name (valid while the world lives)
   double omegaSq = 0;      // 1/s^2
   double dampingRate = 0;  // 1/s
 };

@@ -49,6 +49,7 @@ double depthInside(const collide::RigidShape& shape, const collide::TriangleMesh
     case collide::RigidShape::Type::Box:
       return (shape.halfExtents - y.cwiseAbs()).minCoeff();
     case collide::RigidShape::Type::Mesh: {
+      if (y.norm() > shape.radius) return 0.0;  // outside its bounding sphere: no query
       collide::TriangleMeshDistance::Hit hit;
       return surface && surface->nearest(y, hit) ? -hit.signedDistance : 0.0;
     }

@@ -41,6 +41,14 @@ protected:
     ::unsetenv("SLURM_CONF");
     fs::remove_all(dir_);
   }
+  // tear_small at toughness 5 and 9, as DIR/NAME.yaml, running into DIR/sweep.
+  fs::path writeSweep(const std::string& name) const {
+    const std::string base = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
+    const fs::path sweep = dir_ / (name + ".yaml");
+    std::ofstream(sweep) << "name: " << name << "\nbase: " << base << "\noutput: " << (dir_ / "sweep").string()
+                         << "\nlist:\n  materials.clay.toughness: [5, 9]\n";
+    return sweep;
+  }
   fs::path dir_;
   bool started_ = false;
 };
@@ -50,10 +58,7 @@ using fracture::test::slurp;
 }  // namespace
 
 TEST_F(LocalSlurm, ATwoVariantSweepRunsAsOneJobArrayAndIsGathered) {
-  const std::string base = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
-  const fs::path sweep = dir_ / "two.yaml";
-  std::ofstream(sweep) << "name: two\nbase: " << base << "\noutput: " << (dir_ / "sweep").string()
-                       << "\nlist:\n  materials.clay.toughness: [5, 9]\n";
+  const fs::path sweep = writeSweep("two");
   const auto r = fracture::test::runFracture({"sweep", sweep.string(), "--runner", "slurm", "--time", "5", "--mem",
                                               "1000", "--frames", "2", "--no-render"});
   ASSERT_EQ(r.exitCode, 0) << r.output << "\nslurmctld log:\n" << slurp(dir_ / "slurm" / "log" / "slurmctld.log");
@@ -78,10 +83,7 @@ TEST_F(LocalSlurm, RenderTasksDrawTheFramesARenderedRunWould) {
   // Simulated without pictures by the first array, drawn by `fracture render DIR
   // --frames A:B` tasks of the second (2 frames each: 0:1 and 2:2 per variant); every
   // PNG must be the bytes `fracture run` writes for the same variant scene.
-  const std::string base = std::string(FRACTURE_SOURCE_DIR) + "/scenes/regression/tear_small.yaml";
-  const fs::path sweep = dir_ / "pics.yaml";
-  std::ofstream(sweep) << "name: pics\nbase: " << base << "\noutput: " << (dir_ / "sweep").string()
-                       << "\nlist:\n  materials.clay.toughness: [5, 9]\n";
+  const fs::path sweep = writeSweep("pics");
   const auto r = fracture::test::runFracture({"sweep", sweep.string(), "--runner", "slurm", "--time", "5", "--frames",
                                               "2", "--render-tasks", "--frames-per-task", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.output << "\nslurmctld log:\n" << slurp(dir_ / "slurm" / "log" / "slurmctld.log");

@@ -244,6 +244,8 @@ TEST(Imex, StepBoundTermsAreWhatTheBoundAdds) {
   EXPECT_EQ(terms[0].name, "elements");
   EXPECT_EQ(terms[0].omegaSq, elements);
   EXPECT_EQ(terms[1].name, "fixed");
+  EXPECT_EQ(terms[1].omegaSq, c.omegaSq);
+  EXPECT_EQ(terms[1].dampingRate, c.rate);
   const sim::StepBound b = w.stableStepBound();
   EXPECT_NEAR(b.omegaMax * b.omegaMax, 4 * elements, 1e-12 * elements);
   EXPECT_NEAR(b.dampingTime, c.rate / (4 * elements), 1e-12 * b.dampingTime);
