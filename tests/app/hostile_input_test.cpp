@@ -95,3 +95,30 @@ TEST(HostileInput, OverlapIsMeasuredAndTouchingIsAllowed) {
   EXPECT_EQ(r.exitCode, 0) << r.output;
   fs::remove_all(dir);
 }
+
+// Item 5 for a triangle-mesh obstacle (issue 22): a 0.2 m cube written as an OBJ, and a
+// 0.1 m box whose near face is 0.03 m inside it. The start check measures a node's depth
+// by the mesh's signed distance, so the deepest node (the near face, x = 0.07) is 0.03 m
+// deep, exact to rounding for a planar face. Moved 1 mm clear of the cube, it checks clean.
+TEST(HostileInput, BodyStartingInsideAMeshObstacleIsRefusedWithItsDepth) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "cube.obj") << "v -0.1 -0.1 -0.1\nv 0.1 -0.1 -0.1\nv 0.1 0.1 -0.1\nv -0.1 0.1 -0.1\n"
+                                     "v -0.1 -0.1 0.1\nv 0.1 -0.1 0.1\nv 0.1 0.1 0.1\nv -0.1 0.1 0.1\n"
+                                     "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                                     "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  const auto withBodyAt = [&](const std::string& x) {
+    return scene("  - name: rock\n    shape: {type: box, size: [0.1, 0.1, 0.1]}\n    position: [" + x +
+                     ", 0, 0]\n    mesh_size: 0.05\n    material: m\n",
+                 "gravity: [0, 0, 0]\nobstacles:\n  - {type: mesh, name: block, path: cube.obj, position: [0, 0, 0]}\n");
+  };
+  std::ofstream(dir / "inside.yaml") << withBodyAt("0.12");
+  auto r = runFracture({"check", (dir / "inside.yaml").string()});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("body 'rock' starts 0.03 m deep in the obstacle 'block' (obstacles[0]"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find((dir / "inside.yaml").string()), std::string::npos) << r.output;
+  std::ofstream(dir / "clear.yaml") << withBodyAt("0.151");
+  r = runFracture({"check", (dir / "clear.yaml").string()});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  fs::remove_all(dir);
+}
