@@ -90,6 +90,10 @@ int checkCommand(const std::string& path, std::ostream& out) {
   out << "  integrator " << sim::integratorName(world.integrator) << ": stable step bound " << bound.step
       << " s (omega_max " << bound.omegaMax << " 1/s), step " << dt << " s"
       << (scene.timeStep > 0 ? " (requested)" : " (automatic)") << "\n";
+  if (const auto& c = built.integratorChoice)
+    out << "    chosen by method auto (sim/integrator_choice.hpp): stable bound " << c->imexBound << " s with imex, "
+        << c->explicitBound << " s with symplectic_euler, " << c->imexBound / c->explicitBound << "x; imex when over "
+        << sim::kImexStepGain << "x\n";
   printStepBoundTerms(out, world, bound.body);
   if (scene.timeStep > 0 && dt > bound.step)
     out << "  warning: the requested step exceeds the stable bound; the run will likely stop as unstable\n";

@@ -112,7 +112,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   sim::World& world = built.world;
   WorldParts& parts = built.parts;
   world.gravity = scene.gravity;
-  world.integrator = scene.integrator;
+  if (scene.integrator) world.integrator = *scene.integrator;
   world.requestedStep = scene.timeStep;
   world.safetyFactor = scene.safety;
   world.massScaling = scene.massScaling;
@@ -143,6 +143,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
     } catch (const Error& e) {
       throw inputError(scene.bodies[b].where + ": " + e.what());
     }
+  if (!scene.integrator) built.integratorChoice = sim::chooseIntegrator(world);  // method: auto
   world.initialize();
   requireContactFreeStart(scene, world, parts.obstacles);
   requireFiniteRun(scene, world);

@@ -2,6 +2,7 @@
 // Scene -> sim::World: meshes every body, places it, sets its initial velocity field,
 // pins its fixed nodes and wires the obstacles in as external forces. It hands back,
 // typed, what it built (WorldParts), so no caller finds a part again by cast or name.
+#include <optional>
 #include <vector>
 
 #include "app/scene/scene.hpp"
@@ -10,6 +11,7 @@
 #include "collide/rigid_contact.hpp"
 #include "collide/tet_contact.hpp"
 #include "sim/fracture.hpp"
+#include "sim/integrator_choice.hpp"
 #include "sim/world.hpp"
 
 namespace fracture::app {
@@ -35,6 +37,8 @@ struct WorldParts {
 struct BuiltWorld {
   sim::World world;
   WorldParts parts;
+  // integrator.method: auto: what was chosen and why (empty when the scene names one).
+  std::optional<sim::IntegratorChoice> integratorChoice;
 };
 
 // A rigid obstacle's contact settings: the scene's gravity, and a mesh obstacle's

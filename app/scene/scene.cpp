@@ -242,9 +242,13 @@ void readIntegrator(MapReader& r, Scene& s) {
     return;
   }
   MapReader ir = r.map("integrator");
-  const std::string method = ir.string("method", "symplectic_euler");
-  if (!sim::parseIntegrator(method, s.integrator))
-    ir.fail("method", "must be " + sim::integratorNames() + ", got '" + method + "'");
+  const std::string method = ir.string("method", "auto");
+  sim::Integrator chosen;
+  if (method != "auto") {
+    if (!sim::parseIntegrator(method, chosen))
+      ir.fail("method", "must be auto, " + sim::integratorNames() + ", got '" + method + "'");
+    s.integrator = chosen;
+  }
   if (ir.has("time_step") && ir.node()["time_step"].IsScalar() && ir.node()["time_step"].Scalar() == "auto")
     ir.string("time_step");
   else

@@ -68,7 +68,8 @@ struct Scene {
   std::string output;      // output folder; default out/<name>
   OutputSpec outputs;      // files per frame (`outputs:`); default PNG and PLY
   Vec3 gravity = Vec3(0, 0, -9.81);
-  sim::Integrator integrator = sim::Integrator::SymplecticEuler;
+  // integrator.method; empty: auto, chosen when the world is built (sim/integrator_choice.hpp)
+  std::optional<sim::Integrator> integrator;
   double timeStep = 0;     // s; 0 = automatic
   double safety = 0;       // 0 = default safety factor
   sim::MassScalingSettings massScaling;  // integrator.mass_scaling

@@ -133,7 +133,9 @@ int studyCommand(const StudyOptions& o) {
       throw inputError("--integrators: must be " + sim::integratorNames() + ", got '" + name + "'");
     integrators.push_back(i);
   }
-  if (integrators.empty()) integrators.push_back(scene.integrator);
+  if (integrators.empty() && scene.integrator) integrators.push_back(*scene.integrator);
+  if (integrators.empty())  // method: auto: the two it chooses between
+    integrators = {sim::Integrator::SymplecticEuler, sim::Integrator::Imex};
   std::vector<double> meshSizes = o.meshSizes;
   if (meshSizes.empty()) meshSizes.push_back(0);
   const std::string dir = o.output.empty() ? (fs::path("out") / "study" / scene.name).string() : o.output;
