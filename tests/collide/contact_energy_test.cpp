@@ -86,8 +86,17 @@ sim::World cutBlock(ContactLaw law) {
 
 // Relative to the starting total E0 (gravity measured from the ground, so E0 is the
 // energy the bodies have above lying on it).
+// Two measures of the total energy E over the steps:
+//  - `peak` pairs each step's positions x_{n+1} with its velocities v_{n+1}, as
+//    World::energies does. Symplectic Euler's velocities live at half steps (leapfrog:
+//    v_{n+1} = v_{n+1/2}), so this mixes two instants and oscillates by order h omega of
+//    the contact energy at every impact.
+//  - `instantPeak` takes the energy at one instant t_n: the potential energies at x_n
+//    and the kinetic energy at the leapfrog's synchronized velocity (v_{n-1/2} +
+//    v_{n+1/2}) / 2, second-order accurate. This is the total energy the issue bounds.
 struct Drift {
   double peak = 0;         // max |E - E0| / E0 over the steps
+  double instantPeak = 0;  // max |E(t_n) - E0| / E0, at one instant
   double drift = 0;        // max |mean of E over a window of kWindow steps - E0| / E0
   long long touching = 0;  // steps with body-body contact
 };
@@ -102,7 +111,17 @@ Drift run(sim::World& w) {
   const auto& contact = static_cast<const TetContact&>(*w.externalForces[1]);
   double window = 0;
   for (int i = 1; i <= kSteps; ++i) {
+    const sim::Energies before = w.energies();  // potential energies at x_n
+    std::vector<std::vector<Vec3>> halfBefore;  // v_{n-1/2}
+    for (const auto& b : w.bodies) halfBefore.push_back(b.mesh.velocity);
     w.step();
+    double kinetic = 0;
+    for (std::size_t b = 0; b < w.bodies.size(); ++b)
+      for (std::size_t n = 0; n < w.bodies[b].mesh.nodeCount(); ++n)
+        kinetic += 0.5 * w.bodies[b].mesh.mass[n] *
+                   (0.5 * (halfBefore[b][n] + w.bodies[b].mesh.velocity[n])).squaredNorm();
+    // At n = 0 the start velocity is not a half-step one: the pairing starts at n = 1.
+    if (i > 1) d.instantPeak = std::max(d.instantPeak, std::abs(before.total() - before.kinetic + kinetic - e0) / e0);
     d.touching += contact.statistics().lastContacts > 0;
     const double e = w.energies().total();
     d.peak = std::max(d.peak, std::abs(e - e0) / e0);
@@ -116,19 +135,21 @@ Drift run(sim::World& w) {
 }
 
 void report(const char* what, const sim::World& w, const Drift& d) {
-  std::printf("%s: %d steps of %.3g s, body contact on %lld, energy drift (window mean) %.3e, peak %.3e\n", what,
-              kSteps, w.timeStep(), d.touching, d.drift, d.peak);
+  std::printf("%s: %d steps of %.3g s, body contact on %lld, energy drift (window mean) %.3e, peak %.3e, "
+              "peak at one instant %.3e\n",
+              what, kSteps, w.timeStep(), d.touching, d.drift, d.peak, d.instantPeak);
 }
 
-// Asserted: the drift (window mean) within the issue's 0.5%; the instantaneous peak,
-// which includes the integrator's oscillation at impacts, within 4% (measured 1.1% and
-// 2.9%; it varies with rounding-level changes of the trajectory: above the issue's
-// 0.5%, see docs/contact.md).
+// Asserted: the total energy at one instant within the issue's 0.5% of its start at
+// every step (measured 0.020% and 0.25%), and the drift (window mean) within 0.5%. The
+// peak of World::energies' pairing, which includes the half-step staggering at impacts,
+// within 4% (measured 1.1% and 2.9%; docs/contact.md).
 TEST(ContactEnergy, BouncingBlocksKeepTheirEnergy) {
   sim::World w = stackedBlocks(ContactLaw::Potential);
   const Drift d = run(w);
   report("bouncing blocks, potential law", w, d);
   EXPECT_GT(d.touching, 500);  // the blocks did meet, for many steps (879 measured)
+  EXPECT_LT(d.instantPeak, 0.005);
   EXPECT_LT(d.drift, 0.005);
   EXPECT_LT(d.peak, 0.04);
 }
@@ -138,6 +159,7 @@ TEST(ContactEnergy, CutBlockPressedTogetherKeepsItsEnergy) {
   const Drift d = run(w);
   report("cut block, potential law", w, d);
   EXPECT_GT(d.touching, 1000);  // 5238 measured
+  EXPECT_LT(d.instantPeak, 0.005);
   EXPECT_LT(d.drift, 0.005);
   EXPECT_LT(d.peak, 0.04);
 }
