@@ -6,18 +6,19 @@
 # degrees the spherical wall, not the rim, touches first: at 75 degrees the contact is
 # 15 degrees of arc, 2.6 cm, short of the rim.) It starts 3 mm above the floor at
 # 4.43 m/s, the speed of a 1 m fall (sqrt(2 g h)).
-# Material: the bowls' (Table 1 bowl elasticity, density and viscosity, phi 264, psi 397,
-# toughness 33.1 = Table 1's bowl #3), integrated with imex as bowl_*.yaml (since
-# 2026-12-18; symplectic Euler would need a ~1.3e-7 s step). Measured at Table 1's
-# viscosity (`nice -n 10 fracture run scenes/bowl_edge.yaml --no-render`, load 7 to 8):
-# runs to its end, 21,621 steps, 60 s; step 4.72e-6 s at the start, smallest 4.62e-6 s
-# (0.98; dt at frame ends), no mass added; 1916 -> 2035 elements, 6 fragments, 3 over 1%
-# (50.4, 43.5, 6.0%): it splits into two large pieces and a chip; energy 8.91 -> 1.55 J,
-# falling at every frame. The measurements further below are at viscosity / 100 with
-# symplectic Euler. Table 1's own Fig. 13 row (comparison bowl: lambda 0,
-# mu 5.29e7, phi 0, psi 198, tau 106) is not used: with it `fracture check` gives a
-# 3.2e-7 s step (309,186 steps for this duration, 9x this scene's at the start), and
-# this scene is meant to sit beside the four Fig. 11 bowls.
+# Material: Table 1's own Fig. 13 row, unchanged (comparison bowl: lambda 0, mu 5.29e7,
+# phi 0, psi 198, rho 1013, tau 106), integrated with imex (docs/integrators.md; the
+# default, auto, chooses imex too). Measured 2026-12-18 (`nice -n 10 fracture run
+# scenes/bowl_edge.yaml --profile`, rendered, load 7 to 9): runs to its end, 71,867 steps
+# of 1.39e-6 s (the step never fell: the stiffer row's wave speed, 323 m/s against the
+# bowls' 102, makes it 3.4x smaller than theirs), no mass added, 218 s (viscous solve 57%,
+# fracture test 22%); 1916 -> 2064 elements, 10 fragments, 7 over 1% (58.6, 29.8, 3.7,
+# 2.6, 2.0, 1.9, 1.3%); energy 8.91 -> 2.72 J, falling at every frame. Sequence (its
+# contact sheet in the README): chips fly from the struck rim by 5 ms, a crack then runs
+# across the wall and by 25 ms the bowl is two large pieces and chips, which part and
+# slide apart, the larger rocking on its rim. Largest v+/tau seen 1.37.
+# Until 2026-12-18 this scene used the bowls' material (Table 1's bowl row, tau 33.1);
+# the measurements further below are from then.
 # snap_angle 0.25 and min_volume_fraction 0.25 as in bowl_*.yaml (fewer slivers).
 # Measured (2026-12-15, the shared 2-core machine, load average 4.3-5.2):
 #   fracture run scenes/bowl_edge.yaml --no-render --profile
@@ -60,12 +61,12 @@ integrator:
   time_step: auto
 materials:
   clay:
-    lambda: 2.65e6
-    mu: 3.97e6
-    phi: 264               # Table 1
-    psi: 397               # Table 1
+    lambda: 0               # Table 1, Fig. 13 (comparison bowl)
+    mu: 5.29e7
+    phi: 0
+    psi: 198
     density: 1013
-    toughness: 33.1         # Table 1 bowl #3; Fig. 13's row: 106 with mu 5.29e7
+    toughness: 106
 fracture:
   snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
   min_volume_fraction: 0.25
