@@ -1,10 +1,10 @@
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <regex>
 
 #include "app/cli/commands.hpp"
+#include "app/run/sheet_frames.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/png_io.hpp"
 #include "sim/error.hpp"
@@ -33,8 +33,7 @@ int contactSheetCommand(const ContactSheetCommandOptions& o) {
       chosen.push_back(*it);
     }
   } else {
-    const int n = std::min<int>(std::max(o.count, 1), int(frames.size()));
-    for (int i = 0; i < n; ++i) chosen.push_back(frames[n == 1 ? 0 : std::size_t(i) * (frames.size() - 1) / (n - 1)]);
+    for (int i : evenlySpacedFrames(o.count, int(frames.size()) - 1)) chosen.push_back(frames[std::size_t(i)]);
   }
   std::vector<render::Rgb8Image> images;
   std::vector<std::string> labels;
@@ -45,15 +44,8 @@ int contactSheetCommand(const ContactSheetCommandOptions& o) {
     } catch (const std::exception& e) {
       throw inputError(e.what());
     }
-    std::string label = "frame " + std::to_string(frame);
-    for (const auto& [key, value] : png.text)
-      if (key == "Time") {
-        char b[48];
-        std::snprintf(b, sizeof b, "t = %.3f s", std::atof(value.c_str()));
-        label = b;
-      }
     images.push_back(render::downscale(png.image, o.downscale));
-    labels.push_back(label);
+    labels.push_back(frameLabel(png, frame));
   }
   render::ContactSheetOptions options;
   options.columns = o.columns;

@@ -1,12 +1,11 @@
 #include "app/sweep/sweep_sheet.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 
 #include "app/run/frame_output.hpp"
+#include "app/run/sheet_frames.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/png_io.hpp"
 #include "sim/error.hpp"
@@ -27,16 +26,6 @@ std::optional<render::PngFile> readFrame(const std::string& path) {
   }
 }
 
-std::string timeLabel(const render::PngFile& png, int frame) {
-  for (const auto& [key, value] : png.text)
-    if (key == "Time") {
-      char b[48];
-      std::snprintf(b, sizeof b, "t = %.3f s", std::atof(value.c_str()));
-      return b;
-    }
-  return "frame " + std::to_string(frame);
-}
-
 // "bowl_1 toughness=52.9": the name and each key's last part with its value.
 std::string variantLabel(const SweepSpec& sweep, const SweepVariant& v) {
   std::string label = v.name;
@@ -50,9 +39,7 @@ bool writeSweepSheet(const SweepSpec& sweep, const VariantRunOptions& run, const
                      std::ostream& out) {
   if (sweep.variants.empty()) return false;
   const int last = plannedFrames(sweep.variants.front(), run);
-  const int n = std::max(1, std::min(o.frames, last + 1));
-  std::vector<int> frames;
-  for (int i = 0; i < n; ++i) frames.push_back(n == 1 ? last : i * last / (n - 1));
+  const std::vector<int> frames = evenlySpacedFrames(o.frames, last);
   std::vector<render::Rgb8Image> images;
   std::vector<std::string> labels;
   int width = 0, height = 0, found = 0;
@@ -67,7 +54,7 @@ bool writeSweepSheet(const SweepSpec& sweep, const VariantRunOptions& run, const
       } else {
         images.emplace_back();  // sized below, once a frame's size is known
       }
-      const std::string when = png ? timeLabel(*png, frames[c]) : "no frame " + std::to_string(frames[c]);
+      const std::string when = png ? frameLabel(*png, frames[c]) : "no frame " + std::to_string(frames[c]);
       labels.push_back(c == 0 ? variantLabel(sweep, v) + (png ? "" : " (no frame)") : when);
     }
   if (found == 0) {
