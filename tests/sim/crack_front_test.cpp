@@ -15,6 +15,8 @@
 #include "sim/mesh_invariants.hpp"
 #include "sim/remesh.hpp"
 #include "sim/world.hpp"
+#include "support/flying_apart_bar.hpp"
+#include "support/uniform_stretch_separation.hpp"
 #include "test_fracture_meshes.hpp"
 
 namespace fracture::sim {
@@ -292,38 +294,20 @@ TEST(CrackFront, InitiationFactorKeepsOneCrack) {
   g.h = 0.04;
   g.jitter = 0.2;
   g.seed = 17;
-  const double length = g.nx * g.h;
   // 8/s: the middle reaches the 1% stretch of the toughness at about 1.3 ms, and the
   // loading goes on past it (the unloading waves from the free ends meet later).
   constexpr double kRate = 8.0, kDuration = 0.004;
   auto crackPlaces = [&](double factor) {
-    Material m = testing::testMaterial(1e7, 0.25, 1000, 1, 2e-5);
-    TetMesh probe = testing::buildGridMesh(g, m);
-    for (std::size_t n = 0; n < probe.nodeCount(); ++n) probe.world[n].x() += 0.01 * probe.material[n].x();
-    SeparationScratch sc;
-    std::vector<Mat3> zeta;
-    separationTensors(probe, m, sc, zeta);
-    double tau = 0;
-    for (const Mat3& z : zeta) tau = std::max(tau, largestEigenpair(z).value);
-    m.toughness = tau;  // a 1% stretch reaches it
-    World world;
-    Body body;
-    body.material = m;
-    body.mesh = testing::buildGridMesh(g, m);
-    for (std::size_t n = 0; n < body.mesh.nodeCount(); ++n)
-      body.mesh.velocity[n] = kRate * (body.mesh.material[n].x() - length / 2) * Vec3::UnitX();
-    world.bodies.push_back(std::move(body));
-    world.gravity = Vec3::Zero();
+    auto material = [](double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); };
+    const double tau = test::uniformStretchSeparation(g, material(1), 0.01);  // a 1% stretch reaches it
     FractureSettings s;
     s.initiationFactor = factor;
-    auto stage = std::make_unique<FractureStage>(s);
-    FractureStage* st = stage.get();
-    world.postStepStages.push_back(std::move(stage));
-    world.initialize();
+    test::FlyingApartBar bar(g, material(tau), kRate, s);
     std::vector<double> where;
-    while (world.time < kDuration) {
-      world.step();
-      for (const FractureEvent& e : st->takeFrame().events) where.push_back(world.bodies[0].mesh.material[e.node].x());
+    while (bar.world.time < kDuration) {
+      bar.world.step();
+      for (const FractureEvent& e : bar.stage->takeFrame().events)
+        where.push_back(bar.world.bodies[0].mesh.material[e.node].x());
     }
     // Crack places: the split positions along the bar, grouped where they lie within a cell.
     std::sort(where.begin(), where.end());

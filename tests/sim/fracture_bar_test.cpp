@@ -13,12 +13,16 @@
 #include "sim/mesh_invariants.hpp"
 #include "sim/toughness_field.hpp"
 #include "sim/world.hpp"
+#include "support/flying_apart_bar.hpp"
+#include "support/uniform_stretch_separation.hpp"
 #include "test_fracture_meshes.hpp"
 
 namespace fracture::sim {
 namespace {
 
 using testing::GridSpec;
+using test::FlyingApartBar;
+using test::uniformStretchSeparation;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -73,21 +77,6 @@ struct PulledBar {
   double strain() const { return speed * world.time / length; }
 };
 
-// Largest separation eigenvalue over the nodes of the bar stretched statically and
-// uniformly along its axis by `strain`: the scale toughness is set against.
-double uniformStretchSeparation(const GridSpec& g, const Material& m, double strain) {
-  TetMesh mesh = testing::buildGridMesh(g, m);
-  const Vec3 axis = g.rotation * Vec3::UnitX();
-  for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
-    mesh.world[n] += strain * axis * axis.dot(mesh.material[n] - g.offset);
-  SeparationScratch scratch;
-  std::vector<Mat3> zeta;
-  separationTensors(mesh, m, scratch, zeta);
-  double best = 0;
-  for (const Mat3& z : zeta) best = std::max(best, largestEigenpair(z).value);
-  return best;
-}
-
 GridSpec irregularBar() {
   GridSpec g;
   g.nx = 12, g.ny = 3, g.nz = 3;
@@ -104,37 +93,6 @@ Material barMaterial(double toughness) { return testing::testMaterial(1e7, 0.25,
 double angleToAxisDegrees(const Vec3& normal, const Vec3& axis) {
   return std::acos(std::min(1.0, std::abs(normal.normalized().dot(axis)))) * 180 / kPi;
 }
-
-// A free bar set in motion with the velocity field v = rate (s - L/2) axis (its halves
-// flying apart). Tension builds everywhere until unloading waves from the free ends meet
-// in the middle, so the middle is loaded the most.
-struct FlyingApartBar {
-  World world;
-  FractureStage* stage = nullptr;
-  Vec3 axis;
-  double length;
-  MeshReference reference;
-  GridSpec grid;
-
-  FlyingApartBar(const GridSpec& g, const Material& m, double rate, const FractureSettings& settings) : grid(g) {
-    axis = g.rotation * Vec3::UnitX();
-    length = g.nx * g.h;
-    Body body;
-    body.name = "bar";
-    body.material = m;
-    body.mesh = testing::buildGridMesh(g, m);
-    for (std::size_t n = 0; n < body.mesh.nodeCount(); ++n)
-      body.mesh.velocity[n] = rate * (alongAxis(body.mesh.material[n]) - length / 2) * axis;
-    reference = referenceOf(body.mesh, m.density);
-    world.bodies.push_back(std::move(body));
-    world.gravity = Vec3::Zero();
-    auto s = std::make_unique<FractureStage>(settings);
-    stage = s.get();
-    world.postStepStages.push_back(std::move(s));
-    world.initialize();
-  }
-  double alongAxis(const Vec3& materialPosition) const { return axis.dot(materialPosition - grid.offset); }
-};
 
 TEST(FractureStage, BarPulledApartCracksAcrossItsAxis) {
   const GridSpec g = irregularBar();

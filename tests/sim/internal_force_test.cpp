@@ -6,26 +6,13 @@
 
 #include "sim/internal_force.hpp"
 #include "support/box_mesh.hpp"
+#include "support/elastic_energy.hpp"
 
 using namespace fracture;
 using sim::Mat3;
 using sim::Vec3;
 
 namespace {
-
-double totalEnergy(const sim::TetMesh& m, const sim::Material& mat) {
-  double e = 0;
-  for (std::size_t i = 0; i < m.elementCount(); ++i)
-    e += sim::elementEnergy(sim::deformationGradient(m, i), m.volume[i], mat);
-  return e;
-}
-
-std::vector<Vec3> forces(const sim::TetMesh& m, const sim::Material& mat) {
-  sim::ForceScratch s;
-  std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
-  sim::addInternalForces(m, mat, s, f);
-  return f;
-}
 
 Mat3 randomRotation(std::mt19937& rng) {
   std::normal_distribution<double> n;
@@ -41,23 +28,9 @@ TEST(InternalForce, IsNegativeGradientOfEnergy) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.01, 0.01);  // 10% strains: far from linear
   for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
-  const auto f = forces(m, mat);
   // Central differences have error O(h^2) f''' and rounding O(eps E / h): with E ~ 1 J
   // and coordinates ~0.1 m, h = 1e-6 m balances them near 1e-9 relative.
-  const double h = 1e-6;
-  double worst = 0, scale = 0;
-  for (const Vec3& v : f) scale = std::max(scale, v.norm());
-  for (std::size_t n = 0; n < m.nodeCount(); ++n)
-    for (int a = 0; a < 3; ++a) {
-      const double x0 = m.world[n][a];
-      m.world[n][a] = x0 + h;
-      const double ep = totalEnergy(m, mat);
-      m.world[n][a] = x0 - h;
-      const double em = totalEnergy(m, mat);
-      m.world[n][a] = x0;
-      worst = std::max(worst, std::abs(-(ep - em) / (2 * h) - f[n][a]));
-    }
-  EXPECT_LT(worst / scale, 1e-6);
+  EXPECT_LT(test::forceGradientError(m, mat, 1e-6), 1e-6);
 }
 
 TEST(InternalForce, VanishesUnderRigidMotion) {
@@ -78,7 +51,7 @@ TEST(InternalForce, VanishesUnderRigidMotion) {
     damped.phi = 50;
     damped.psi = 80;
     double worst = 0;
-    for (const Vec3& f : forces(m, damped)) worst = std::max(worst, f.norm());
+    for (const Vec3& f : test::internalForces(m, damped)) worst = std::max(worst, f.norm());
     // Rounding of a 3x3 product on O(1) entries: F^T F - I ~ 1e-16, times E h^2.
     EXPECT_LT(worst, 1e-9 * unitStrainForce) << "trial " << trial;
   }

@@ -12,6 +12,7 @@
 #include "sim/internal_force.hpp"
 #include "sim/separation_tensor.hpp"
 #include "support/box_mesh.hpp"
+#include "support/elastic_energy.hpp"
 
 using namespace fracture;
 using sim::Mat3;
@@ -23,20 +24,6 @@ sim::Material neoHookean(double dampingTime = 0) {
   sim::Material m = test::testMaterial(1e6, 0.3, 1000, std::numeric_limits<double>::infinity(), dampingTime);
   m.model = sim::ElasticModel::StableNeoHookean;
   return m;
-}
-
-double totalEnergy(const sim::TetMesh& m, const sim::Material& mat) {
-  double e = 0;
-  for (std::size_t i = 0; i < m.elementCount(); ++i)
-    e += sim::elementEnergy(sim::deformationGradient(m, i), m.volume[i], mat);
-  return e;
-}
-
-std::vector<Vec3> forces(const sim::TetMesh& m, const sim::Material& mat) {
-  sim::ForceScratch s;
-  std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
-  sim::addInternalForces(m, mat, s, f);
-  return f;
 }
 
 double maxNorm(const std::vector<Vec3>& f) {
@@ -64,24 +51,9 @@ sim::TetMesh oneTet(const sim::Material& mat, double h = 0.1) {
   return mesh;
 }
 
-double worstGradientError(sim::TetMesh& m, const sim::Material& mat) {
-  const auto f = forces(m, mat);
-  // Central differences: error O(h^2 f''') + O(eps W / h); W ~ 1e2 J at these strains
-  // and coordinates ~0.1 m, so h = 1e-6 m puts both near 1e-8 of the largest force.
-  const double h = 1e-6;
-  double worst = 0;
-  for (std::size_t n = 0; n < m.nodeCount(); ++n)
-    for (int a = 0; a < 3; ++a) {
-      const double x0 = m.world[n][a];
-      m.world[n][a] = x0 + h;
-      const double ep = totalEnergy(m, mat);
-      m.world[n][a] = x0 - h;
-      const double em = totalEnergy(m, mat);
-      m.world[n][a] = x0;
-      worst = std::max(worst, std::abs(-(ep - em) / (2 * h) - f[n][a]));
-    }
-  return worst / maxNorm(f);
-}
+// Central differences: error O(h^2 f''') + O(eps W / h); W ~ 1e2 J at these strains
+// and coordinates ~0.1 m, so h = 1e-6 m puts both near 1e-8 of the largest force.
+double worstGradientError(sim::TetMesh& m, const sim::Material& mat) { return test::forceGradientError(m, mat, 1e-6); }
 
 }  // namespace
 
@@ -125,7 +97,7 @@ TEST(NeoHookean, AgreesWithStVenantKirchhoffToSecondOrderInTheStrain) {
   for (int k = 0; k < 3; ++k) {
     // Node moves of amplitude strain * 0.05 m (the element size): strains ~ `strain`.
     const sim::TetMesh m = jiggledBox(nh, strains[k] * 0.05, 11);
-    const auto a = forces(m, nh), b = forces(m, stvk);
+    const auto a = test::internalForces(m, nh), b = test::internalForces(m, stvk);
     double d = 0;
     for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
     rel[k] = d / maxNorm(b);
@@ -171,9 +143,9 @@ TEST(NeoHookean, ForceDifferentialMatchesFiniteDifferences) {
   const double h = 1e-7;  // m per unit dx: O(h^2) truncation, O(eps f / h) rounding
   const auto x0 = m.world;
   for (std::size_t i = 0; i < x0.size(); ++i) m.world[i] = x0[i] + h * dx[i];
-  const auto fp = forces(m, mat);
+  const auto fp = test::internalForces(m, mat);
   for (std::size_t i = 0; i < x0.size(); ++i) m.world[i] = x0[i] - h * dx[i];
-  const auto fm = forces(m, mat);
+  const auto fm = test::internalForces(m, mat);
   double d = 0;
   for (std::size_t i = 0; i < df.size(); ++i) d = std::max(d, ((fp[i] - fm[i]) / (2 * h) - df[i]).norm());
   EXPECT_LT(d / maxNorm(df), 1e-6);
@@ -188,25 +160,27 @@ TEST(NeoHookean, PushesAFlatOrInvertedTetBack) {
   for (double j : {0.5, 0.1, 0.0, -0.5, -1.0}) {
     sim::TetMesh m = oneTet(nh, h);
     m.world[3] = Vec3(0, 0, j * h);
-    const Vec3 f = forces(m, nh)[3];
+    const Vec3 f = test::internalForces(m, nh)[3];
     const double lamNH = nh.lambda + nh.mu;
     const double expected = m.volume[0] * (lamNH + nh.mu) * (1 - j) / h;
     EXPECT_GT(f[2], 0) << "J = " << j;
     EXPECT_NEAR(f[2], expected, 1e-12 * expected) << "J = " << j;
     EXPECT_LT(Vec3(f[0], f[1], 0).norm(), 1e-12 * expected) << "J = " << j;
-    if (j == 0.0) EXPECT_LT(std::abs(forces(m, stvk)[3][2]), 1e-12 * expected);  // the paper's law gives none
+    if (j == 0.0) {
+      EXPECT_LT(std::abs(test::internalForces(m, stvk)[3][2]), 1e-12 * expected);  // the paper's law gives none
+    }
   }
 }
 
 TEST(NeoHookean, RotationInvariant) {
   const sim::Material mat = neoHookean();
   sim::TetMesh m = jiggledBox(mat, 0.03, 23);
-  const auto f = forces(m, mat);
-  const double w = totalEnergy(m, mat);
+  const auto f = test::internalForces(m, mat);
+  const double w = test::elasticEnergy(m, mat);
   const Mat3 r = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   for (auto& x : m.world) x = r * x;
-  const auto fr = forces(m, mat);
-  EXPECT_NEAR(totalEnergy(m, mat), w, 1e-13 * w);
+  const auto fr = test::internalForces(m, mat);
+  EXPECT_NEAR(test::elasticEnergy(m, mat), w, 1e-13 * w);
   double d = 0;
   for (std::size_t i = 0; i < f.size(); ++i) d = std::max(d, (fr[i] - r * f[i]).norm());
   EXPECT_LT(d / maxNorm(f), 1e-13);
@@ -221,7 +195,7 @@ TEST(NeoHookean, ConservesMomentumToRounding) {
   std::mt19937 rng(31);
   std::normal_distribution<double> n;
   for (auto& v : m.velocity) v = Vec3(n(rng), n(rng), n(rng));
-  const auto f = forces(m, mat);
+  const auto f = test::internalForces(m, mat);
   Vec3 sum = Vec3::Zero(), moment = Vec3::Zero();
   double scale = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -274,9 +248,9 @@ TEST(NeoHookean, CompressedStiffnessStaysNearTheRestBound) {
     for (int col = 0; col < 12; ++col) {
       const Vec3 x0 = m.world[col / 3];
       m.world[col / 3][col % 3] = x0[col % 3] + h;
-      const auto fp = forces(m, mat);
+      const auto fp = test::internalForces(m, mat);
       m.world[col / 3][col % 3] = x0[col % 3] - h;
-      const auto fm = forces(m, mat);
+      const auto fm = test::internalForces(m, mat);
       m.world[col / 3] = x0;
       for (int row = 0; row < 12; ++row) k(row, col) = -(fp[row / 3][row % 3] - fm[row / 3][row % 3]) / (2 * h);
     }
