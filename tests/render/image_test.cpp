@@ -1,4 +1,4 @@
-// Thumbnails for contact sheets: block averages in linear light.
+// render/image.hpp's downscale, the thumbnails for contact sheets: block averages in linear light.
 #include <gtest/gtest.h>
 
 #include <cmath>

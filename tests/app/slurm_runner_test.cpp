@@ -1,9 +1,10 @@
-// `fracture sweep --runner slurm` against a real one-node Slurm started on this machine
-// (tests/slurm/start_local_slurm.sh: munged, slurmctld, slurmd on loopback): a
-// two-variant sweep goes in as one job array and the gathered table has both variants
-// finished; with --render-tasks the frames come from a second array of `fracture
-// render` tasks, byte-identical to a rendered run of the same variant. Skipped, saying why, where
-// Slurm cannot start (not root, packages missing); the daemons are stopped at the end.
+// `fracture sweep --runner slurm` (app/sweep/slurm_runner.cpp) against a real one-node
+// Slurm started on this machine (tests/slurm/start_local_slurm.sh: munged, slurmctld,
+// slurmd on loopback): a two-variant sweep goes in as one job array and the gathered
+// table has both variants finished; with --render-tasks the frames come from a second
+// array of `fracture render` tasks, byte-identical to a rendered run of the same
+// variant. Skipped, saying why, where Slurm cannot start (not root, packages missing);
+// the daemons are stopped at the end.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// The command line's conventions: an unknown command is named as such, and the global
+// The command line (app/cli/command_line.cpp) and its conventions: an unknown command is named as such, and the global
 // --threads may also follow the command.
 #include <gtest/gtest.h>
 

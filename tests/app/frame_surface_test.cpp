@@ -1,7 +1,8 @@
-// Every frame's surface is closed 2-manifolds (sim/surface.hpp, whose constructed case is
-// tests/sim/surface_test.cpp): on the tearing slab the extracted surface has every edge
-// in exactly two faces, once in each direction, and the faces around every vertex form
-// one closed fan, in every frame as it tears.
+// Every frame's surface (app/run/frame_surface.hpp) is closed 2-manifolds
+// (sim/surface.hpp, whose constructed case is tests/sim/surface_test.cpp): on the
+// tearing slab the extracted surface has every edge in exactly two faces, once in each
+// direction, and the faces around every vertex form one closed fan, in every frame as it
+// tears.
 #include <gtest/gtest.h>
 
 #include <map>

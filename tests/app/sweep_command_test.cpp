@@ -1,4 +1,4 @@
-// `fracture sweep` on the local runner: each variant gives the same bits as its own
+// `fracture sweep` (app/sweep/sweep_command.cpp) on the local runner: each variant gives the same bits as its own
 // `fracture run`; a variant that fails is reported and the others finish, and once its
 // value is mended only it runs again; a sweep stopped by SIGTERM and started again
 // finishes only what was unfinished.

@@ -1,4 +1,4 @@
-// Whole-world dynamics: axial vibration against c / (4 L), energy conservation of
+// Whole-world dynamics (sim/world.cpp): axial vibration against c / (4 L), energy conservation of
 // symplectic Euler, bit-identical results for any thread count.
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
