@@ -18,7 +18,9 @@ int contactSheetCommand(const ContactSheetCommandOptions& o) {
   if (!fs::is_directory(o.folder, ec)) throw inputError(o.folder + ": not a folder of frames");
   std::vector<std::pair<int, fs::path>> frames;
   const std::regex name("frame_([0-9]{5})\\.png");
-  for (const auto& entry : fs::directory_iterator(o.folder)) {
+  fs::directory_iterator entries(o.folder, ec);
+  if (ec) throw inputError(o.folder + ": cannot read the folder: " + ec.message());
+  for (const auto& entry : entries) {
     std::smatch m;
     const std::string file = entry.path().filename().string();
     if (std::regex_match(file, m, name)) frames.push_back({std::stoi(m[1]), entry.path()});

@@ -7,6 +7,7 @@
 #include "app/run/atomic_file.hpp"
 #include "app/run/obj_writer.hpp"
 #include "app/run/obstacle_surface.hpp"
+#include "app/run/output_folder.hpp"
 #include "app/run/ply_writer.hpp"
 #include "app/run/vtu_writer.hpp"
 
@@ -100,7 +101,7 @@ void removeFramesAfter(const std::string& dir, int last) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     const bool runFile = name == "video.mp4" || (last < 0 && (name == kPvdFile || name == kObjMaterialFile));
-    if (frameNumber(name, frameExtensions()) > last || runFile) std::filesystem::remove(entry.path());
+    if (frameNumber(name, frameExtensions()) > last || runFile) removeRunFile(entry.path());
   }
 }
 

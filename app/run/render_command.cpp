@@ -99,7 +99,10 @@ std::string outputFolder(const RenderOptions& o, bool overridden) {
     return out;
   }
   const bool ours = fs::exists(fs::path(out) / kRenderMarkFile);
-  for (const auto& entry : fs::directory_iterator(out)) {
+  std::error_code ec;
+  fs::directory_iterator entries(out, ec);
+  if (ec) throw Error(ErrorKind::Output, out + ": cannot read the folder: " + ec.message());
+  for (const auto& entry : entries) {
     const std::string name = entry.path().filename().string();
     if (frameNumber(name, frameExtensions()) < 0) continue;
     if (!entry.is_regular_file() || entry.is_symlink())

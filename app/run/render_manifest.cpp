@@ -65,7 +65,7 @@ void writeRenderManifest(const std::string& dir, const Scene& scene, const rende
   // No obstacles, no shapes file (an earlier run's in the folder would only mislead).
   const fs::path shapesFile = fs::path(dir) / kObstacleShapesFile;
   if (shapes.empty())
-    fs::remove(shapesFile);
+    removeRunFile(shapesFile);
   else
     writeFileAtomically(shapesFile.string(), plyBytes(shapes));
   writeFileAtomically((fs::path(dir) / kRenderManifestFile).string(),

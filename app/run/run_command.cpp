@@ -67,13 +67,16 @@ void encodeVideo(const std::string& dir, double frameRate, double videoRate, boo
 }
 
 // Temporary files of a killed run (the atomic writers' NAME.tmp<pid> and
-// .NAME.tmp<pid>_<n>): never output, removed once this run holds the folder's lock.
+// .NAME.tmp<pid>_<n>, files): never output, removed once this run holds the folder's
+// lock. Anything else so named is not the writers' and stays.
 void removeTemporaries(const std::string& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     const std::size_t at = name.rfind(".tmp");
     if (at == std::string::npos || at + 4 == name.size()) continue;
-    if (name.find_first_not_of("0123456789_", at + 4) == std::string::npos) std::filesystem::remove(entry.path());
+    std::error_code ec;
+    if (name.find_first_not_of("0123456789_", at + 4) == std::string::npos && entry.is_regular_file(ec))
+      removeRunFile(entry.path());
   }
 }
 
@@ -240,8 +243,8 @@ void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& re
     log.flush();
   } else {
     removeFramesAfter(scene.output, -1);
-    fs::remove(fs::path(scene.output) / kCheckpointFile);
-    fs::remove(fs::path(scene.output) / kPreviousCheckpointFile);
+    removeRunFile(fs::path(scene.output) / kCheckpointFile);
+    removeRunFile(fs::path(scene.output) / kPreviousCheckpointFile);
     log.header(scene.name, world);
     log.flush();  // before any frame: the mark that a run wrote this folder (app/run/output_folder.hpp)
   }

@@ -83,3 +83,35 @@ TEST(OutputFolder, FramesNoRunWroteAreNotDeleted) {
   EXPECT_EQ(slurp(d / "out" / "frame_00003.png"), "a picture of mine");
   fs::remove_all(d);
 }
+
+// Before: a folder named like a file a run removes (checkpoint.bin, obstacles.ply,
+// frames.pvd) made std::filesystem::remove throw, exit 70 "internal error". Now exit 4
+// naming the path and the reason, and the folder is kept.
+TEST(OutputFolder, AFolderNamedLikeARunFileEndsInExitFourAndIsKept) {
+  for (const char* name : {"checkpoint.bin", "checkpoint.prev.bin", "obstacles.ply", "frames.pvd"}) {
+    const fs::path d = scratch("runfile");
+    const fs::path folder = d / "out" / name;
+    fs::create_directories(folder);
+    std::ofstream(folder / "keep.txt") << "mine";
+    const auto r = runOnce(d);
+    EXPECT_EQ(r.exitCode, 4) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string(name) + ": cannot remove the last run's file"), std::string::npos) << r.output;
+    EXPECT_EQ(slurp(folder / "keep.txt"), "mine") << name;
+    fs::remove_all(d);
+  }
+}
+
+// A folder named like an atomic writer's temporary (NAME.tmp<pid>) is not one: kept,
+// and the run goes on (before: exit 70 trying to remove it).
+TEST(OutputFolder, AFolderNamedLikeATemporaryIsNotRemoved) {
+  const fs::path d = scratch("tmpdir");
+  const fs::path folder = d / "out" / "notes.tmp123";
+  fs::create_directories(folder);
+  std::ofstream(folder / "keep.txt") << "mine";
+  std::ofstream(d / "out" / "run.jsonl.tmp456") << "a killed run's temporary";
+  const auto r = runOnce(d);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(slurp(folder / "keep.txt"), "mine");
+  EXPECT_FALSE(fs::exists(d / "out" / "run.jsonl.tmp456"));
+  fs::remove_all(d);
+}
