@@ -29,3 +29,6 @@ set_tests_properties(Install.InstalledExecutableRuns PROPERTIES FIXTURES_REQUIRE
 # The rooms of app/ depend downward only (docs/design.md, Dependency rules).
 add_test(NAME app_room_dependencies
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/room_dependencies.cmake)
+# No function in app/ over 80 lines (issue 20).
+add_test(NAME app_function_lengths
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/function_lengths.py --max 80 ${PROJECT_SOURCE_DIR}/app)

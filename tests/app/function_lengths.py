@@ -2,15 +2,25 @@
 """Lengths of the function definitions in C++ sources: from the line that opens a
 definition at namespace level (a line ending in '{' that is not a namespace, class,
 struct, enum or initializer) to its closing '}' at the same indentation.
-Usage: function_lengths.py [--over N] FILE..."""
-import re, sys
+Usage: function_lengths.py [--over N | --max N] FILE_OR_FOLDER...
+--over N lists the functions longer than N lines; --max N lists them too and fails
+(exit 1) when there is one (the ctest app_function_lengths: no function in app/ over 80).
+A folder stands for every .cpp and .hpp below it."""
+import os, re, sys
+def sources(args):
+    for a in args:
+        if os.path.isdir(a):
+            for root, _, files in sorted(os.walk(a)):
+                yield from (os.path.join(root, f) for f in sorted(files) if f.endswith(('.cpp', '.hpp')))
+        else:
+            yield a
 def main():
     args = sys.argv[1:]
-    over = 0
-    if args[:1] == ['--over']:
-        over = int(args[1]); args = args[2:]
+    over, fail = 0, False
+    if args[:1] in (['--over'], ['--max']):
+        over, fail = int(args[1]), args[0] == '--max'; args = args[2:]
     rows = []
-    for path in args:
+    for path in sources(args):
         lines = open(path).read().split('\n')
         i = 0
         while i < len(lines):
@@ -34,6 +44,10 @@ def main():
                 i = j
             i += 1
     rows.sort(reverse=True)
-    for n, path, line, name in rows:
-        if n > over: print(f'{n:5d}  {path}:{line}  {name}')
+    long = [r for r in rows if r[0] > over]
+    for n, path, line, name in long:
+        print(f'{n:5d}  {path}:{line}  {name}')
+    if fail:
+        print(f'{len(rows)} functions read, {len(long)} over {over} lines')
+        sys.exit(1 if long else 0)
 main()
