@@ -13,6 +13,7 @@
 #include "sim/time_step.hpp"
 #include "sim/world.hpp"
 #include "support/box_mesh.hpp"
+#include "support/one_body_world.hpp"
 
 using namespace fracture;
 using sim::Vec3;
@@ -29,13 +30,7 @@ sim::Material clay() {
 
 sim::World worldWith(sim::TetMesh mesh, const sim::Material& m, sim::Integrator integrator,
                      Vec3 gravity = Vec3::Zero()) {
-  sim::World w;
-  sim::Body b;
-  b.name = "test";
-  b.material = m;
-  b.mesh = std::move(mesh);
-  w.bodies.push_back(std::move(b));
-  w.gravity = gravity;
+  sim::World w = test::oneBodyWorld(std::move(mesh), m, gravity);
   w.integrator = integrator;
   return w;
 }

@@ -10,24 +10,10 @@
 #include "sim/fixed_region.hpp"
 #include "sim/world.hpp"
 #include "support/box_mesh.hpp"
+#include "support/one_body_world.hpp"
 
 using namespace fracture;
 using sim::Vec3;
-
-namespace {
-
-sim::World worldWith(sim::TetMesh mesh, const sim::Material& m, Vec3 gravity = Vec3::Zero()) {
-  sim::World w;
-  sim::Body b;
-  b.name = "test";
-  b.material = m;
-  b.mesh = std::move(mesh);
-  w.bodies.push_back(std::move(b));
-  w.gravity = gravity;
-  return w;
-}
-
-}  // namespace
 
 TEST(AxialVibration, ClampedFreeBarMatchesQuarterWaveFrequency) {
   // Bar of length L = 1 m and 0.1 m square section, 20 x 2 x 2 cubes of six tets.
@@ -46,7 +32,7 @@ TEST(AxialVibration, ClampedFreeBarMatchesQuarterWaveFrequency) {
   const double amplitude = 1e-4;
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
     mesh.world[n].x() += amplitude * std::sin(M_PI * mesh.material[n].x() / (2 * L));
-  sim::World w = worldWith(std::move(mesh), mat);
+  sim::World w = test::oneBodyWorld(std::move(mesh), mat);
   w.initialize();
   std::size_t tip = 0;
   for (std::size_t n = 0; n < w.bodies[0].mesh.nodeCount(); ++n)
@@ -79,7 +65,7 @@ TEST(EnergyConservation, SymplecticEulerDriftsLessThanHalfPercent) {
   const sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
   sim::TetMesh mesh = test::boxMesh(2, 2, 2, Vec3(0.1, 0.1, 0.1), mat);
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) mesh.world[n].x() *= 1.001;
-  sim::World w = worldWith(std::move(mesh), mat);
+  sim::World w = test::oneBodyWorld(std::move(mesh), mat);
   w.initialize();
   const int steps = 100000, window = 1000;
   double first = 0, last = 0, naiveFirst = 0, naiveLast = 0;
@@ -115,7 +101,7 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1e-3, 1e-3);
     for (auto& x : mesh.world) x += Vec3(u(rng), u(rng), u(rng));
-    sim::World w = worldWith(std::move(mesh), mat, Vec3(0, 0, -9.81));
+    sim::World w = test::oneBodyWorld(std::move(mesh), mat, Vec3(0, 0, -9.81));
     tbb::task_arena arena(threads);
     arena.execute([&] {
       w.initialize();
