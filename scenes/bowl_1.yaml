@@ -3,8 +3,14 @@
 # The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
 # Elasticity, density, toughness and viscosity are Table 1's (phi 264, psi 397, since
 # 2026-12-18), integrated with `imex` (docs/integrators.md: the viscous stress implicit,
-# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping
-# angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
+# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
+# the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
+# 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
+# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# fracture run <this scene> --no-render --profile`, load 9 to 14): it stays whole,
+# 1 fragment; 31,785 steps, 57 s; smallest step 1.00 of the first
+# 4.72e-6 s; no mass added; total energy 5.49 -> 4.40 J, falling at every frame.
+# The paragraph below was measured with snap_angle 0.25 and min_volume_fraction 0.25.
 # Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
 # --no-render`, 2 cores at load 6 to 8): intact: 1 fragment; 1916 -> 1916 elements;
 # 31,785 steps; 28.9 s; automatic step 4.72e-06 s at the start, smallest 4.72e-06 s
@@ -33,9 +39,6 @@ materials:
     psi: 397               # Table 1
     density: 1013
     toughness: 52.9
-fracture:
-  snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
-  min_volume_fraction: 0.25
 bodies:
   - name: bowl
     shape: {type: bowl, radius: 0.1, thickness: 0.015}

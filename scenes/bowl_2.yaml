@@ -3,8 +3,16 @@
 # The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
 # Elasticity, density, toughness and viscosity are Table 1's (phi 264, psi 397, since
 # 2026-12-18), integrated with `imex` (docs/integrators.md: the viscous stress implicit,
-# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping
-# angle 0.25 rad (paper 0.1) and min_volume_fraction 0.25 keep remeshing slivers down.
+# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
+# the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
+# 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
+# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# fracture run <this scene> --no-render --profile`, load 9 to 14): a chip of under 1%
+# comes off: 2 fragments, 1 over 1% of the bowl; 67,794 steps, 219 s; the step fell to
+# 2.13e-6 s, 0.45 of the first 4.72e-6 s and below mass scaling's target 2.36e-6 s with
+# only 1.0e-5 kg (0.0012%) added, so a contact term, not an element, set it there;
+# total energy 5.49 -> 3.19 J, falling at every frame.
+# The paragraph below was measured with snap_angle 0.25 and min_volume_fraction 0.25.
 # Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
 # --no-render`, 2 cores at load 6 to 8): it breaks in two (52% and 48%) and sheds a
 # crumb: 3 fragments, 2 over 1%; 1916 -> 1959 elements; 32,598 steps; 58.2 s; automatic
@@ -41,9 +49,6 @@ materials:
     psi: 397               # Table 1
     density: 1013
     toughness: 39.6
-fracture:
-  snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
-  min_volume_fraction: 0.25
 bodies:
   - name: bowl
     shape: {type: bowl, radius: 0.1, thickness: 0.015}
