@@ -8,18 +8,20 @@
 # 4.43 m/s, the speed of a 1 m fall (sqrt(2 g h)).
 # Material: Table 1's own Fig. 13 row, unchanged (comparison bowl: lambda 0, mu 5.29e7,
 # phi 0, psi 198, rho 1013, tau 106), integrated with imex (docs/integrators.md; the
-# default, auto, chooses imex too). Measured 2026-12-18 (`nice -n 10 fracture run
-# scenes/bowl_edge.yaml --profile`, rendered, load 7 to 9): runs to its end, 71,867 steps
-# of 1.39e-6 s (the step never fell: the stiffer row's wave speed, 323 m/s against the
-# bowls' 102, makes it 3.4x smaller than theirs), no mass added, 218 s (viscous solve 57%,
-# fracture test 22%); 1916 -> 2064 elements, 10 fragments, 7 over 1% (58.6, 29.8, 3.7,
-# 2.6, 2.0, 1.9, 1.3%); energy 8.91 -> 2.72 J, falling at every frame. Sequence (its
-# contact sheet in the README): chips fly from the struck rim by 5 ms, a crack then runs
-# across the wall and by 25 ms the bowl is two large pieces and chips, which part and
-# slide apart, the larger rocking on its rim. Largest v+/tau seen 1.37.
+# default, auto, chooses imex too), with the paper's snapping (5 mm, 0.1 rad, the
+# defaults). Measured 2026-12-18 (`nice -n 10 fracture run scenes/bowl_edge.yaml
+# --no-render --profile`, load 9 to 14; frames drawn after by `fracture render`): runs
+# to its end, 69,801 steps, the step 1.49e-6 s at the start and never below 1.43e-6 s
+# (0.96; the stiffer row's wave speed, 323 m/s against the bowls' 102, makes it 3.2x
+# smaller than theirs), no mass added, 392 s; 1916 -> 2184 elements, 13 fragments, 5 over
+# 1% (59.1, 32.5, 3.4, 2.3, 1.4%); energy 8.91 -> 1.83 J, falling at every frame.
+# Sequence (its contact sheet in the README): chips fly from the struck rim by 10 ms, a
+# crack runs across the wall and by 25 ms the bowl is two large pieces and chips, which
+# settle against each other on the floor. With snap_angle 0.25 and min_volume_fraction
+# 0.25 (this scene's until then; rendered, 218 s at load 7 to 9): 71,867 steps, 10
+# fragments, 7 over 1% (58.6, 29.8, 3.7, 2.6, 2.0, 1.9, 1.3%), energy 8.91 -> 2.72 J.
 # Until 2026-12-18 this scene used the bowls' material (Table 1's bowl row, tau 33.1);
 # the measurements further below are from then.
-# snap_angle 0.25 and min_volume_fraction 0.25 as in bowl_*.yaml (fewer slivers).
 # Measured (2026-12-15, the shared 2-core machine, load average 4.3-5.2):
 #   fracture run scenes/bowl_edge.yaml --no-render --profile
 #  - elements 1916 -> 2132, nodes 665 -> 1129; 82,188 steps (automatic step 2.95e-6 s,
@@ -67,9 +69,6 @@ materials:
     psi: 198
     density: 1013
     toughness: 106
-fracture:
-  snap_angle: 0.25          # rad (default 0.1): fewer slivers from remeshing
-  min_volume_fraction: 0.25
 bodies:
   - name: bowl
     shape: {type: bowl, radius: 0.1, thickness: 0.015}
