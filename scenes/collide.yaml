@@ -15,7 +15,12 @@
 # to its end, 32,809 steps, 139 s; step 4.72e-6 s at the start, smallest 4.56e-6 s (0.97;
 # dt at frame ends), no mass added; 3832 -> 3933 elements, 6 fragments in all, 5 over 1%
 # of the two bowls (31.1, 25.7, 18.9, 16.0, 8.2%); energy 13.18 -> 5.54 J, falling at
-# every frame. Everything below is at viscosity / 100 with symplectic Euler.
+# every frame. With the paper's snapping (5 mm, 0.1 rad, the defaults; this scene had
+# snap_angle 0.25 and min_volume_fraction 0.25 until 2026-12-18), same command, load 9
+# to 14: runs to its end, 48,841 steps, 171 s; smallest step 2.89e-6 s (0.61 of the
+# first), no mass added; 3832 -> 4061 elements, 5 fragments, 4 over 1% (31.4, 25.5,
+# 24.5, 18.5%); energy 13.18 -> 6.11 J, falling at every frame.
+# Everything below is at viscosity / 100 with symplectic Euler.
 # Step: automatic. Measured 2026-12-18 (this scene, mass scaling on by default,
 # `nice -n 10 fracture run scenes/collide.yaml --no-render`, 2 cores at load 7): ran to
 # its end, 68,085 steps (150,000 at the old fixed step), 106 s; first step 3.90e-6 s,
@@ -60,9 +65,6 @@ materials:
     psi: 397               # Table 1
     density: 1013
     toughness: 33.1
-fracture:
-  snap_angle: 0.25
-  min_volume_fraction: 0.25
 bodies:
   - name: bowl_a
     shape: {type: bowl, radius: 0.1, thickness: 0.015}
