@@ -16,7 +16,13 @@
 # The cracks differ from the symplectic run's: 85 fragments, the largest 16% of the
 # wall, against 70 and 30% at its 83,340 steps (the cause is not isolated).
 # Departures: snapping is scaled to the coarse mesh (snap_distance 0.05 m, paper 5 mm; snap_angle
-# 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Fragment contact is on
+# 0.3 rad, paper 0.1; min_volume_fraction 0.3) to avoid slivers. Measured with the
+# paper's snapping (5 mm, 0.1 rad, min_volume_fraction 0.1; 2026-12-18, `nice -n 10
+# fracture run` of a copy without those keys, --no-render, load 9 to 10): by 13.3 ms the
+# mesh had grown from 1253 to 12,744 elements (the paper's wall ended with 8,275) in 54
+# fragments, mass scaling's 1% budget ran out at 9.0 ms and the step fell from 1.80e-5
+# to 3.65e-7 s (0.02 of the first): 13,502 steps for 14.6 ms, stopped there. At this
+# mesh size 5 mm is a tenth of an element. Fragment contact is on
 # (an earlier build, before contact allowances, ran away at 9.4 ms with it).
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 1838
 # elements, 422 -> 1426 nodes, 83,340 steps; the wall stands with a network of cracks
