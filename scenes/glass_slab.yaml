@@ -18,7 +18,12 @@
 #   135 s, 44% of it the viscous solve and 39% fragment contact. Table 1's tau at this
 #   step gave no crack in 15 ms (largest v+/tau 0.315);
 # - snapping scaled to the mesh (snap_distance 8 mm, paper 5 mm; snap_angle 0.3 rad,
-#   paper 0.1; min_volume_fraction 0.3).
+#   paper 0.1; min_volume_fraction 0.3). Measured with the paper's snapping (5 mm,
+#   0.1 rad, min_volume_fraction 0.1; 2026-12-18, `nice -n 10 fracture run` of a copy
+#   without those keys, --no-render, load 9 to 12): the step fell to 1.84e-6 s (0.36 of
+#   the first) by 5 ms, the mesh grew to 5,862 elements in 95 fragments by 17.5 ms, and at
+#   18.2 ms (9,724 steps) an element crushed over many steps inverted: St. Venant-
+#   Kirchhoff's collapse (the monitor advised model: stable_neo_hookean, not tried).
 # Fragment-fragment contact is on (contact.self: auto) under the potential contact law
 # (docs/contact.md); with the paper's k V law it stopped for runaway energy at 0.9 ms,
 # at this step and at 3.9e-7 s, and the scene had to turn it off (self: never).
