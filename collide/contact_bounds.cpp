@@ -74,7 +74,7 @@ double meanMinimumAltitude(const sim::TetMesh& m) {
 
 double automaticStiffness(const sim::Body& body) {
   const double h = meanMinimumAltitude(body.mesh);
-  return h > 0 ? body.material.pWaveModulus() / h : 0.0;
+  return h > 0 ? body.materials().maxPWaveModulus() / h : 0.0;  // the stiffest material
 }
 
 namespace {
@@ -127,7 +127,7 @@ double maxElementSurface(const sim::TetMesh& m) {
 }
 
 double impedance(const sim::Body& body) {
-  return body.material.density * body.material.dilatationalWaveSpeed();
+  return body.materials().maxImpedance();
 }
 
 }  // namespace fracture::collide

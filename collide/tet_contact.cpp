@@ -37,7 +37,7 @@ bool TetContact::selfContact(const Body& body) const {
   switch (settings_.self) {
     case TetContactSettings::Self::All: return true;
     case TetContactSettings::Self::None: return false;
-    default: return body.material.breakable();
+    default: return body.materials().anyBreakable();
   }
 }
 

@@ -9,7 +9,8 @@ namespace {
 
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockForces(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
-                                               const Material& m, Vec3* cornerForce, double* jacobian) {
+                                               const Material& m, Vec3* cornerForce, double* jacobian,
+                                               int onlyMaterial = -1) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -56,7 +57,9 @@ template <bool Viscous, ElasticModel Model>
 
   const std::size_t first = b * L;
   const int real = realLanes(eb, b);
+  const uint8_t* laneMaterial = &eb.material[b * L];
   for (int l = 0; l < real; ++l) {
+    if (onlyMaterial >= 0 && laneMaterial[l] != onlyMaterial) continue;
     for (int c = 0; c < 4; ++c) cornerForce[(first + l) * 4 + c] = Vec3(out[c][0][l], out[c][1][l], out[c][2][l]);
     jacobian[first + l] = det[l];
   }
@@ -75,10 +78,51 @@ FRACTURE_RANGE_FORCES(viscousNeoHookeanForces, true, ElasticModel::StableNeoHook
 FRACTURE_RANGE_FORCES(elasticNeoHookeanForces, false, ElasticModel::StableNeoHookean)
 #undef FRACTURE_RANGE_FORCES
 
+// Several materials: each block once per distinct material of its lanes (one run for
+// the blocks inside one material, which the locality order makes most of them).
+template <bool Viscous>
+[[gnu::always_inline]] inline void mixedRange(const ElementBlocks& eb, std::size_t begin, std::size_t end,
+                                              const Vec3* x, const Vec3* v, const Materials& m, Vec3* cornerForce,
+                                              double* jacobian) {
+  for (std::size_t b = begin; b < end; ++b) {
+    const uint8_t* lane = &eb.material[b * kBlock];
+    const int real = realLanes(eb, b);
+    for (int l = 0; l < real; ++l) {
+      bool first = true;  // the first lane of its material in this block runs it
+      for (int k = 0; k < l; ++k) first = first && lane[k] != lane[l];
+      if (!first) continue;
+      const Material& mat = m[lane[l]];
+      const bool uniform = [&] {
+        for (int k = 0; k < real; ++k)
+          if (lane[k] != lane[l]) return false;
+        return true;
+      }();
+      const int only = uniform ? -1 : lane[l];
+      if (mat.model == ElasticModel::StableNeoHookean)
+        blockForces<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerForce, jacobian, only);
+      else
+        blockForces<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerForce, jacobian, only);
+    }
+  }
+}
+FRACTURE_WIDE_CLONES void viscousMixedForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                             const Vec3* v, const Materials& m, Vec3* cornerForce, double* jacobian) {
+  mixedRange<true>(eb, begin, end, x, v, m, cornerForce, jacobian);
+}
+FRACTURE_WIDE_CLONES void elasticMixedForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                             const Vec3* v, const Materials& m, Vec3* cornerForce, double* jacobian) {
+  mixedRange<false>(eb, begin, end, x, v, m, cornerForce, jacobian);
+}
+
 }  // namespace
 
 void blockedElementForces(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                          const Vec3* v, const Material& m, Vec3* cornerForce, double* jacobian) {
+                          const Vec3* v, const Materials& mats, Vec3* cornerForce, double* jacobian) {
+  if (!mats.single()) {
+    (viscous ? viscousMixedForces : elasticMixedForces)(eb, begin, end, x, v, mats, cornerForce, jacobian);
+    return;
+  }
+  const Material& m = mats[0];
   const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
     (nh ? viscousNeoHookeanForces : viscousForces)(eb, begin, end, x, v, m, cornerForce, jacobian);

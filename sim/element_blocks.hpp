@@ -18,6 +18,7 @@ struct ElementBlocks {
   std::vector<int32_t> node;      // [block][corner 4][lane]
   std::vector<double> grad;       // [block][corner 4][axis 3][lane]: beta rows
   std::vector<double> volume;     // [block][lane]; 0 in padding lanes
+  std::vector<uint8_t> material;  // [block][lane]: TetMesh::elementMaterial; 0 in padding
 
   // Padding lanes point at node 0 with zero gradients and volume: zero force.
   void build(const TetMesh& mesh);

@@ -39,7 +39,7 @@ bool largestFirst(const FractureCandidate& a, const FractureCandidate& b) {
 bool splitPass(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
                FractureScratch& s, FractureStatistics& stats, std::vector<FractureEvent>& events, int& splits) {
   TetMesh& mesh = body.mesh;
-  const Material& mat = body.material;
+  const Materials mat = body.materials();
   NodeThresholds& tau = s.thresholds;
   bool changed = false;
   for (const FractureCandidate& c : s.candidates) {
@@ -89,8 +89,8 @@ bool splitPass(Body& body, std::size_t bodyIndex, double time, const FractureSet
 bool fractureBody(Body& body, std::size_t bodyIndex, double time, const FractureSettings& settings,
                   FractureScratch& s, FractureStatistics& stats, std::vector<FractureEvent>& events) {
   TetMesh& mesh = body.mesh;
-  const Material& mat = body.material;
-  if (!mat.breakable() || mesh.elementCount() == 0) return false;
+  const Materials mat = body.materials();
+  if (!mat.anyBreakable() || mesh.elementCount() == 0) return false;
   NodeThresholds& tau = s.thresholds;
   tau.refresh(mesh, mat);
 

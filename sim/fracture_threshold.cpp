@@ -48,6 +48,26 @@ double nodeThreshold(const TetMesh& mesh, const Material& m, int32_t node) {
   return m.toughnessField ? tau * m.toughnessField->factor(mesh.material[node]) : tau;
 }
 
+double nodeThreshold(const TetMesh& mesh, const Materials& m, int32_t node) {
+  if (m.single() || mesh.materialIndex.empty()) return nodeThreshold(mesh, m[0], node);
+  // The smallest of its elements' materials' thresholds (fracture_threshold.hpp).
+  double tau = std::numeric_limits<double>::infinity();
+  uint64_t seen[4] = {0, 0, 0, 0};  // one bit per material index (uint8_t: at most 256)
+  for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {
+    const std::size_t i = mesh.elementMaterial(static_cast<std::size_t>(mesh.incidence[k] / 4));
+    if (seen[i / 64] >> (i % 64) & 1u) continue;
+    seen[i / 64] |= uint64_t{1} << (i % 64);
+    tau = std::min(tau, nodeThreshold(mesh, m[i], node));
+  }
+  return tau;
+}
+
+bool uniformThreshold(const Materials& m) {
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (!uniformThreshold(m[i]) || !(m[i].toughness == m[0].toughness)) return false;
+  return true;
+}
+
 namespace {
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -57,14 +77,15 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m) {
+ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Materials& mats) {
+  const Material& m = mats[0];
   std::vector<double> area, length, tau;
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
     const auto node = static_cast<int32_t>(n);
     if (mesh.incidenceStart[n + 1] == mesh.incidenceStart[n]) continue;
     area.push_back(nodeCrossSection(mesh, node));
     length.push_back(nodeVolume(mesh, node) / area.back());
-    tau.push_back(nodeThreshold(mesh, m, node));
+    tau.push_back(nodeThreshold(mesh, mats, node));
   }
   ThresholdSummary s;
   s.nodes = area.size();
@@ -80,23 +101,30 @@ ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m) {
   return s;
 }
 
-bool NodeThresholds::current(const TetMesh& mesh, const Material& m) const {
-  if (m.toughness != toughness_ || m.strength != strength_ || m.fractureEnergy != fractureEnergy_ ||
-      m.toughnessField != field_)
-    return false;
-  if (uniformThreshold(m)) return true;  // no per-node data to keep up
-  return youngs_ == m.youngsModulus() && version_ == mesh.version && nodes_ == mesh.nodeCount();
+std::vector<NodeThresholds::Inputs> NodeThresholds::inputsOf(const Materials& m) {
+  std::vector<Inputs> in;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    in.push_back({m[i].toughness, m[i].strength, m[i].fractureEnergy, m[i].youngsModulus(), m[i].toughnessField});
+  return in;
 }
 
-void NodeThresholds::refresh(const TetMesh& mesh, const Material& m) {
+bool NodeThresholds::current(const TetMesh& mesh, const Materials& m) const {
+  if (inputs_.size() != m.size()) return false;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const Inputs& was = inputs_[i];
+    if (m[i].toughness != was.toughness || m[i].strength != was.strength ||
+        m[i].fractureEnergy != was.fractureEnergy || m[i].toughnessField != was.field)
+      return false;
+  }
+  if (uniformThreshold(m)) return true;  // no per-node data to keep up
+  return inputs_ == inputsOf(m) && version_ == mesh.version && nodes_ == mesh.nodeCount();
+}
+
+void NodeThresholds::refresh(const TetMesh& mesh, const Materials& m) {
   if (current(mesh, m)) return;
-  toughness_ = m.toughness;
-  strength_ = m.strength;
-  fractureEnergy_ = m.fractureEnergy;
-  field_ = m.toughnessField;
-  youngs_ = m.youngsModulus();
+  inputs_ = inputsOf(m);
   uniform_ = uniformThreshold(m);
-  uniformValue_ = m.toughness;
+  uniformValue_ = m[0].toughness;
   if (uniform_) {
     tau_.clear();
     return;
@@ -107,7 +135,7 @@ void NodeThresholds::refresh(const TetMesh& mesh, const Material& m) {
   nodes_ = mesh.nodeCount();
 }
 
-void NodeThresholds::update(const TetMesh& mesh, const Material& m, const std::vector<int32_t>& nodes) {
+void NodeThresholds::update(const TetMesh& mesh, const Materials& m, const std::vector<int32_t>& nodes) {
   if (uniform_) return;
   tau_.resize(mesh.nodeCount(), std::numeric_limits<double>::infinity());
   for (int32_t n : nodes) tau_[n] = nodeThreshold(mesh, m, n);

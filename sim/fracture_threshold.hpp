@@ -21,6 +21,10 @@
 //   toughness tau (paper):   tau_n = tau;
 // each times the material's toughness field at the node's rest position, if it has one
 // (sim/toughness_field.hpp).
+// A body of several materials (sim/material.hpp Materials): the equations hold per
+// element, and a node whose elements are of different materials takes the smallest of
+// the thresholds its elements' materials give it (a crack runs along the weaker side of
+// an interface; docs/toughness.md).
 #include <cstdint>
 #include <vector>
 
@@ -36,11 +40,14 @@ double nodeVolume(const TetMesh& mesh, int32_t node);
 // tau_n, N, for a node of cross-section `area` and volume `volume`, before any toughness
 // field; infinite for a material that cannot break, and for a node with no elements.
 double nodeThreshold(const Material& m, double area, double volume);
-// The same for a node of a mesh, with the toughness field.
+// The same for a node of a mesh, with the toughness field; with several materials, the
+// smallest over its elements' materials.
 double nodeThreshold(const TetMesh& mesh, const Material& m, int32_t node);
+double nodeThreshold(const TetMesh& mesh, const Materials& m, int32_t node);
 // True when tau_n is the same at every node (the paper's toughness without a field, or
-// unbreakable).
+// unbreakable; with several materials, the same such toughness in all).
 bool uniformThreshold(const Material& m);
+bool uniformThreshold(const Materials& m);
 
 // The numbers that map one way of giving the toughness to the others on a given mesh
 // (docs/toughness.md): medians over the nodes that have elements.
@@ -54,7 +61,7 @@ struct ThresholdSummary {
   double equivalentStrength = 0;        // Pa
   double equivalentFractureEnergy = 0;  // J/m^2
 };
-ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m);
+ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Materials& m);
 
 // tau_n of every node of one body, kept between steps: rebuilt when the mesh's version
 // or the material changed since, and updated node by node after a local remesh (the
@@ -62,10 +69,10 @@ ThresholdSummary summarizeThresholds(const TetMesh& mesh, const Material& m);
 class NodeThresholds {
 public:
   // Makes tau() current for `mesh` and `m` (a full rebuild unless already current).
-  void refresh(const TetMesh& mesh, const Material& m);
+  void refresh(const TetMesh& mesh, const Materials& m);
   // Recomputes the listed nodes (and sizes for appended ones) after a local change, and
   // marks the result current for the mesh's present version.
-  void update(const TetMesh& mesh, const Material& m, const std::vector<int32_t>& nodes);
+  void update(const TetMesh& mesh, const Materials& m, const std::vector<int32_t>& nodes);
   // Threshold of node n, N.
   double operator[](std::size_t n) const { return uniform_ ? uniformValue_ : tau_[n]; }
   // #N thresholds, or null when every node has the same one (uniformValue()).
@@ -73,12 +80,18 @@ public:
   double uniformValue() const { return uniformValue_; }
 
 private:
-  bool current(const TetMesh& mesh, const Material& m) const;
+  bool current(const TetMesh& mesh, const Materials& m) const;
   std::vector<double> tau_;
   std::uint64_t version_ = ~0ull;
   std::size_t nodes_ = 0;
-  double toughness_ = 0, strength_ = 0, fractureEnergy_ = 0, youngs_ = 0;
-  std::shared_ptr<const ToughnessField> field_;
+  // What the thresholds were computed from, per material.
+  struct Inputs {
+    double toughness, strength, fractureEnergy, youngs;
+    std::shared_ptr<const ToughnessField> field;
+    bool operator==(const Inputs&) const = default;
+  };
+  static std::vector<Inputs> inputsOf(const Materials& m);
+  std::vector<Inputs> inputs_;
   bool uniform_ = true;
   double uniformValue_ = 0;
 };

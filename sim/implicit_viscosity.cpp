@@ -38,13 +38,14 @@ std::array<double, K> chunkedSums(std::size_t n, std::vector<double>& partial, F
 
 // Block-Jacobi preconditioner: the inverse of each free node's 3x3 diagonal block of
 // M + h D (implicit_viscosity.hpp), summed over its elements in incidence order.
-void buildPreconditioner(const TetMesh& mesh, const Material& m, double h, ViscousSolveScratch& ws) {
+void buildPreconditioner(const TetMesh& mesh, const Materials& mats, double h, ViscousSolveScratch& ws) {
   const std::size_t ne = mesh.elementCount(), nn = mesh.nodeCount();
   ws.cornerBlock.resize(ne * 4 * 6);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Mat3 F = deformationGradient(mesh, e);
       const Mat3 FFt = F * F.transpose();
+      const Material& m = mats[mesh.elementMaterial(e)];
       for (int c = 0; c < 4; ++c) {
         const Vec3 g = mesh.beta[e].row(c).transpose();
         const Vec3 w = F * g;
@@ -76,7 +77,7 @@ void buildPreconditioner(const TetMesh& mesh, const Material& m, double h, Visco
 }
 
 // q = (M + h D) p on free nodes, 0 on fixed ones; returns p . q.
-double applySystem(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& p, ForceScratch& scratch,
+double applySystem(const TetMesh& mesh, const Materials& m, double h, const std::vector<Vec3>& p, ForceScratch& scratch,
                    ViscousSolveScratch& ws) {
   std::fill(ws.q.begin(), ws.q.end(), Vec3::Zero());
   addViscousForces(mesh, m, p, scratch, ws.q);  // q = -D p
@@ -92,7 +93,7 @@ double applySystem(const TetMesh& mesh, const Material& m, double h, const std::
 
 }  // namespace
 
-ViscousSolve solveViscousStep(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& hf,
+ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h, const std::vector<Vec3>& hf,
                               ForceScratch& scratch, ViscousSolveScratch& ws, std::vector<Vec3>& dv, double tolerance,
                               int maxIterations) {
   const std::size_t nn = mesh.nodeCount();

@@ -47,7 +47,7 @@ inline constexpr int kViscousSolveMaxIterations = 1000;
 // Solves (M + h D(mesh.world)) dv = hf for dv (#N), dv = 0 at fixed nodes (hf there is
 // ignored). `scratch` must hold the blocks of the step's force pass (a fresh
 // addInternalForces on this mesh). Reports convergence; does not throw.
-ViscousSolve solveViscousStep(const TetMesh& mesh, const Material& m, double h, const std::vector<Vec3>& hf,
+ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h, const std::vector<Vec3>& hf,
                               ForceScratch& scratch, ViscousSolveScratch& ws, std::vector<Vec3>& dv,
                               double tolerance = kViscousSolveTolerance,
                               int maxIterations = kViscousSolveMaxIterations);

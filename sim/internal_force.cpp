@@ -110,13 +110,13 @@ ForcePassSummary summarize(const std::vector<double>& jacobian, std::size_t ne) 
 
 }  // namespace
 
-ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& s,
+ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, ForceScratch& s,
                                    std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
   s.blocks.refresh(mesh);
-  const bool viscous = m.phi != 0 || m.psi != 0;
+  const bool viscous = m.anyViscous();
   // 32 blocks of 8 elements per task: large enough to amortize scheduling.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
@@ -126,22 +126,27 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, Force
   return summarize(s.jacobian, ne);
 }
 
-void addViscousForces(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& v, ForceScratch& s,
+void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector<Vec3>& v, ForceScratch& s,
                       std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);  // rewritten with the same det F values
   s.blocks.refresh(mesh);
-  Material viscous = m;
-  viscous.lambda = viscous.mu = 0;
+  std::vector<Material> viscous;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    viscous.push_back(m[i]);
+    viscous.back().lambda = viscous.back().mu = 0;
+  }
+  const std::vector<Material> rest(viscous.begin() + 1, viscous.end());
+  const Materials view(viscous[0], rest);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
-    blockedElementForces(true, s.blocks, r.begin(), r.end(), mesh.world.data(), v.data(), viscous, s.cornerForce.data(),
+    blockedElementForces(true, s.blocks, r.begin(), r.end(), mesh.world.data(), v.data(), view, s.cornerForce.data(),
                          s.jacobian.data());
   });
   gatherCorners(mesh, s.cornerForce, force);
 }
 
-ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& s,
+ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials& mats, ForceScratch& s,
                                             std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
@@ -153,7 +158,8 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material&
       const Mat3 F = gather3x4(mesh.world, t, g);
       const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
       // eq. 27: f_i = -vol P beta_i, P = F S for St. Venant-Kirchhoff.
-      const Eigen::Matrix<double, 3, 4> f = -mesh.volume[e] * firstPiolaStress(F, Fdot, m) * g.transpose();
+      const Eigen::Matrix<double, 3, 4> f =
+          -mesh.volume[e] * firstPiolaStress(F, Fdot, mats[mesh.elementMaterial(e)]) * g.transpose();
       for (int c = 0; c < 4; ++c) s.cornerForce[e * 4 + c] = f.col(c);
       s.jacobian[e] = F.determinant();
     }
@@ -162,7 +168,7 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material&
   return summarize(s.jacobian, ne);
 }
 
-void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,
+void addInternalForceDifferential(const TetMesh& mesh, const Materials& mats, const std::vector<Vec3>& dx,
                                   const std::vector<Vec3>& dv, ForceScratch& s, std::vector<Vec3>& df) {
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
@@ -174,6 +180,7 @@ void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const 
       const Mat3 Fdot = gather3x4(mesh.velocity, t, g);
       const Mat3 dF = gather3x4(dx, t, g);
       const Mat3 dFdot = gather3x4(dv, t, g);
+      const Material& m = mats[mesh.elementMaterial(e)];
       if (m.model == ElasticModel::StableNeoHookean) {
         // dP = mu dF + lambda' (cof : dF) cof + coef dcof + d(F Sv); cof is quadratic in
         // F, so (cof(F + dF) - cof(F - dF)) / 2 is its differential exactly.

@@ -35,23 +35,23 @@ struct ForcePassSummary {
 // Adds each node's internal force (elastic + viscous) to `force` (#N, N), gathering
 // per-element contributions in the mesh's fixed incidence order, so the result is
 // bit-identical for any number of threads. Runs the blocked, vectorized kernel; the
-// viscous terms are skipped when phi = psi = 0.
-ForcePassSummary addInternalForces(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
+// viscous terms are skipped when phi = psi = 0. Element e takes m[mesh.elementMaterial(e)].
+ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, ForceScratch& scratch,
                                    std::vector<Vec3>& force);
 // The same with plain per-element Eigen code: the reference the blocked kernel is
 // tested against.
-ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Material& m, ForceScratch& scratch,
+ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials& m, ForceScratch& scratch,
                                             std::vector<Vec3>& force);
 
 // Adds the viscous force alone at velocities v (#N) and the mesh's positions:
 // -D(x) v, linear in v (implicit_viscosity.hpp). The blocked kernel with the elastic
 // moduli zeroed; uses the blocks `scratch` holds (refreshed here if stale).
-void addViscousForces(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& v, ForceScratch& scratch,
+void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector<Vec3>& v, ForceScratch& scratch,
                       std::vector<Vec3>& force);
 
 // Directional derivative of the internal force: df = (df/dx) dx + (df/dv) dv, added to
 // `df` (#N). Used by the Taylor scheme's jerk.
-void addInternalForceDifferential(const TetMesh& mesh, const Material& m, const std::vector<Vec3>& dx,
+void addInternalForceDifferential(const TetMesh& mesh, const Materials& m, const std::vector<Vec3>& dx,
                                   const std::vector<Vec3>& dv, ForceScratch& scratch, std::vector<Vec3>& df);
 
 // Single-element kernels, for tests and for the fracture stage.

@@ -28,7 +28,7 @@ double omegaSqForStep(Integrator integrator, double dampingTime, double safety, 
   return lo * lo;
 }
 
-MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCap, double budget) {
+MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget) {
   MassScalingResult result;
   if (!(omegaSqCap > 0)) return result;
   // Candidates with their exact unscaled bound lambda_max(K_e) / (rho vol / 4): stored
@@ -40,7 +40,7 @@ MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCa
   std::vector<Candidate> candidates;
   for (std::size_t e = 0; e < mesh.elementCount(); ++e) {
     if (!(mesh.omegaSqBound[e] > omegaSqCap)) continue;
-    const double unscaled = elementOmegaSqBound(mesh.beta[e], mesh.volume[e], m);
+    const double unscaled = elementOmegaSqBound(mesh.beta[e], mesh.volume[e], m[mesh.elementMaterial(e)]);
     if (!std::isfinite(unscaled)) continue;  // a degenerate element: the monitor reports it
     mesh.omegaSqBound[e] = unscaled / mesh.elementMassScale(e);  // exact now, as settleOmegaSqBounds
     if (mesh.omegaSqBound[e] > omegaSqCap) candidates.push_back({static_cast<int32_t>(e), unscaled});
@@ -52,7 +52,7 @@ MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCa
     double sum = 0;
     for (const Candidate& c : candidates) {
       const double s = mesh.elementMassScale(c.element), scaled = c.unscaled / cap;
-      if (scaled > s) sum += (scaled - s) * m.density * mesh.volume[c.element];
+      if (scaled > s) sum += (scaled - s) * m[mesh.elementMaterial(c.element)].density * mesh.volume[c.element];
     }
     return sum;
   };
@@ -75,7 +75,7 @@ MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCa
   for (const Candidate& c : candidates) {
     const double s = mesh.massScale[c.element], scaled = c.unscaled / cap;
     if (!(scaled > s)) continue;
-    result.addedMass += (scaled - s) * m.density * mesh.volume[c.element];
+    result.addedMass += (scaled - s) * m[mesh.elementMaterial(c.element)].density * mesh.volume[c.element];
     mesh.massScale[c.element] = scaled;
     mesh.omegaSqBound[c.element] = c.unscaled / scaled;  // = cap, to rounding
     ++result.elementsScaled;
@@ -85,7 +85,7 @@ MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCa
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   for (int32_t n : nodes) {
     const double before = mesh.mass[n];
-    mesh.mass[n] = mesh.lumpedMass(n, m.density);
+    mesh.mass[n] = mesh.lumpedMass(n, m);
     // m v = (m + dm) v': momentum kept, kinetic energy scaled by m / (m + dm) < 1.
     if (!mesh.fixed[n] && mesh.mass[n] > 0) mesh.velocity[n] *= before / mesh.mass[n];
   }

@@ -16,7 +16,7 @@
 
 namespace fracture::sim {
 
-struct Material;
+class Materials;
 
 struct MassScalingSettings {
   bool enabled = true;
@@ -47,6 +47,6 @@ struct MassScalingResult {
 // scaled to the lowest common cap that fits the budget. Recomputes the masses of the
 // corners it touched and scales their velocities so momentum is conserved. Sequential,
 // in element order: the same bits for any thread count.
-MassScalingResult scaleMasses(TetMesh& mesh, const Material& m, double omegaSqCap, double budget);
+MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget);
 
 }  // namespace fracture::sim

@@ -28,4 +28,35 @@ Material Material::fromYoungPoisson(double youngs, double poisson) {
   return m;
 }
 
+bool Materials::anyBreakable() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if ((*this)[i].breakable()) return true;
+  return false;
+}
+
+bool Materials::anyViscous() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if ((*this)[i].phi != 0 || (*this)[i].psi != 0) return true;
+  return false;
+}
+
+double Materials::maxDampingTime() const {
+  double t = (*this)[0].dampingTime();
+  for (std::size_t i = 1; i < size(); ++i) t = std::max(t, (*this)[i].dampingTime());
+  return t;
+}
+
+double Materials::maxPWaveModulus() const {
+  double k = (*this)[0].pWaveModulus();
+  for (std::size_t i = 1; i < size(); ++i) k = std::max(k, (*this)[i].pWaveModulus());
+  return k;
+}
+
+double Materials::maxImpedance() const {
+  auto z = [](const Material& m) { return m.density * m.dilatationalWaveSpeed(); };
+  double best = z((*this)[0]);
+  for (std::size_t i = 1; i < size(); ++i) best = std::max(best, z((*this)[i]));
+  return best;
+}
+
 }  // namespace fracture::sim

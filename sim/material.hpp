@@ -3,6 +3,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fracture::sim {
 
@@ -54,6 +55,31 @@ struct Material {
   double dampingTime() const;
 
   static Material fromYoungPoisson(double youngs, double poisson);
+};
+
+// The materials of one body, indexed by TetMesh::materialIndex (element e has material
+// materials[mesh.elementMaterial(e)]): index 0 is the body's own material, 1.. the ones
+// its regions name (sim/body.hpp). A view: it refers to, and must not outlive, the
+// materials it was made from. A lone Material converts to a one-material view, so code
+// that knows one material passes it as before.
+class Materials {
+public:
+  Materials(const Material& only) : first_(&only) {}  // NOLINT: implicit on purpose
+  Materials(const Material& first, const std::vector<Material>& more) : first_(&first), more_(&more) {}
+  std::size_t size() const { return 1 + (more_ ? more_->size() : 0); }
+  bool single() const { return size() == 1; }
+  // A one-material view answers every index with its material.
+  const Material& operator[](std::size_t i) const { return i == 0 || !more_ ? *first_ : (*more_)[i - 1]; }
+  // Body-wide summaries (the largest or any over the materials).
+  bool anyBreakable() const;
+  bool anyViscous() const;
+  double maxDampingTime() const;
+  double maxPWaveModulus() const;
+  double maxImpedance() const;  // rho c, kg/(m^2 s)
+
+private:
+  const Material* first_;
+  const std::vector<Material>* more_ = nullptr;
 };
 
 }  // namespace fracture::sim

@@ -34,8 +34,19 @@ bool closeRelative(double a, double b, double tol) { return std::abs(a - b) <= t
 MeshReference referenceOf(const TetMesh& mesh, double density) {
   MeshReference r;
   r.totalVolume = mesh.totalVolume();
-  r.totalMass = mesh.totalMass() - mesh.addedMass(density);  // the physical mass
+  Material only;
+  only.density = density;
+  r.totalMass = mesh.totalMass() - mesh.addedMass(only);  // the physical mass
   r.density = density;
+  return r;
+}
+
+MeshReference referenceOf(const TetMesh& mesh, const Materials& materials) {
+  MeshReference r;
+  r.totalVolume = mesh.totalVolume();
+  r.totalMass = mesh.totalMass() - mesh.addedMass(materials);
+  r.density = materials[0].density;
+  for (std::size_t i = 0; i < materials.size() && !materials.single(); ++i) r.densities.push_back(materials[i].density);
   return r;
 }
 
@@ -49,7 +60,8 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
   if (mesh.world.size() != nn || mesh.velocity.size() != nn || mesh.mass.size() != nn || mesh.fixed.size() != nn)
     out.push_back("per-node arrays differ in size");
   if (mesh.beta.size() != ne || mesh.volume.size() != ne || mesh.omegaSqBound.size() != ne ||
-      mesh.originalFaces.size() != ne || (!mesh.massScale.empty() && mesh.massScale.size() != ne))
+      mesh.originalFaces.size() != ne || (!mesh.massScale.empty() && mesh.massScale.size() != ne) ||
+      (!mesh.materialIndex.empty() && mesh.materialIndex.size() != ne))
     out.push_back("per-element arrays differ in size");
   if (!out.empty()) return out;
 
@@ -90,7 +102,10 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
     out.push_back(s.str());
   }
   // Mass scaling adds mass on purpose (sim/mass_scaling.hpp): compare the physical mass.
-  const double physicalMass = mesh.totalMass() - mesh.addedMass(ref.density);
+  double added = 0;
+  for (std::size_t e = 0; e < mesh.massScale.size(); ++e)
+    added += (mesh.massScale[e] - 1.0) * ref.densityOf(mesh, e) * mesh.volume[e];
+  const double physicalMass = mesh.totalMass() - added;
   if (ref.totalMass > 0 && !closeRelative(physicalMass, ref.totalMass, ref.relativeTolerance)) {
     std::ostringstream s;
     s.precision(17);
@@ -134,7 +149,7 @@ std::vector<std::string> checkMeshInvariants(const TetMesh& mesh, const MeshRefe
     int badMass = 0;
     std::vector<double> expect(nn, 0.0);
     for (std::size_t e = 0; e < ne; ++e)
-      for (int32_t v : mesh.elements[e]) expect[v] += ref.density * mesh.volume[e] * mesh.elementMassScale(e) / 4.0;
+      for (int32_t v : mesh.elements[e]) expect[v] += ref.densityOf(mesh, e) * mesh.volume[e] * mesh.elementMassScale(e) / 4.0;
     for (std::size_t n = 0; n < nn; ++n)
       if (!closeRelative(mesh.mass[n], expect[n], ref.relativeTolerance)) {
         std::ostringstream s;

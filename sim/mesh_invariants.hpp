@@ -13,11 +13,18 @@ struct MeshReference {
   double totalVolume = 0;  // m^3, material volume before any fracture
   double totalMass = 0;    // kg
   double density = 0;      // kg/m^3; > 0 also checks each node's lumped mass (eq. 25)
+  // Per material index (TetMesh::materialIndex) when the body has several: replaces
+  // `density` for the element's material.
+  std::vector<double> densities;
+  double densityOf(const TetMesh& mesh, std::size_t e) const {
+    return densities.empty() ? density : densities[mesh.elementMaterial(e)];
+  }
   double relativeTolerance = 1e-12;  // for the conserved totals and per-node masses
   double volumeFloor = 0;  // m^3: every element's material volume must exceed it
 };
 
 MeshReference referenceOf(const TetMesh& mesh, double density);
+MeshReference referenceOf(const TetMesh& mesh, const Materials& materials);
 
 // Checks: array sizes agree; node indices in range; finite positions and velocities;
 // every element positively oriented with volume above the floor, and its cached volume

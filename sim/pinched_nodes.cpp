@@ -45,7 +45,7 @@ int starGroups(const TetMesh& mesh, int32_t node) {
   return labelStar(mesh, node, star, label);
 }
 
-PinchSeparation separatePinchedNodes(TetMesh& mesh, const Material& material, std::vector<int32_t> candidates) {
+PinchSeparation separatePinchedNodes(TetMesh& mesh, const Materials& material, std::vector<int32_t> candidates) {
   PinchSeparation out;
   // Smallest node first, each node queued at most once at a time: the result does not
   // depend on the order of `candidates`.
@@ -96,7 +96,7 @@ PinchSeparation separatePinchedNodes(TetMesh& mesh, const Material& material, st
     }
     mesh.updateIncidence(changed, oldNodes);  // `changed` is ascending: star is
     for (int32_t v : massNodes) {  // the node and its copies
-      mesh.mass[v] = mesh.lumpedMass(v, material.density);
+      mesh.mass[v] = mesh.lumpedMass(v, material);
       out.touchedNodes.push_back(v);
     }
     // A neighbour that shared only an edge through this node with another group is

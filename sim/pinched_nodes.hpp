@@ -35,6 +35,6 @@ struct PinchSeparation {
 // then the nodes of the elements it rewrote (separating one node can pinch a neighbour
 // that shared an edge with it), until none is left. Masses of the touched nodes are
 // recomputed (eq. 25); element caches are unchanged since material positions are.
-PinchSeparation separatePinchedNodes(TetMesh& mesh, const Material& material, std::vector<int32_t> candidates);
+PinchSeparation separatePinchedNodes(TetMesh& mesh, const Materials& material, std::vector<int32_t> candidates);
 
 }  // namespace fracture::sim

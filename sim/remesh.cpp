@@ -99,7 +99,7 @@ public:
     return {};
   }
 
-  void commit(TetMesh& mesh, const Material& m, NodeSplit& out) const;
+  void commit(TetMesh& mesh, const Materials& m, NodeSplit& out) const;
 
   int bisections() const { return static_cast<int>(cuts_.size()); }
   int snapped() const { return snapped_; }
@@ -235,7 +235,7 @@ private:
   int snapped_ = 0;
 };
 
-void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
+void Patch::commit(TetMesh& mesh, const Materials& m, NodeSplit& out) const {
   const int32_t nn = static_cast<int32_t>(mesh.nodeCount());
   auto pushNode = [&](Vec3 u, Vec3 x, Vec3 v, uint8_t fixed) {  // by value: push_back may reallocate
     mesh.material.push_back(u);
@@ -288,6 +288,8 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
       mesh.originalFaces.push_back(0);
       // The parent's mass scale: the children's scaled masses sum to the parent's.
       if (!mesh.massScale.empty()) mesh.massScale.push_back(mesh.massScale[pt.parent]);
+      // And its material: a crack never changes what a piece is made of.
+      if (!mesh.materialIndex.empty()) mesh.materialIndex.push_back(mesh.materialIndex[pt.parent]);
     }
     mesh.elements[e] = t;
     mesh.originalFaces[e] = pt.faces;
@@ -320,7 +322,7 @@ void Patch::commit(TetMesh& mesh, const Material& m, NodeSplit& out) const {
     for (int32_t v : mesh.elements[e]) out.touchedNodes.push_back(v);
   std::sort(out.touchedNodes.begin(), out.touchedNodes.end());
   out.touchedNodes.erase(std::unique(out.touchedNodes.begin(), out.touchedNodes.end()), out.touchedNodes.end());
-  for (int32_t v : out.touchedNodes) mesh.mass[v] = mesh.lumpedMass(v, m.density);
+  for (int32_t v : out.touchedNodes) mesh.mass[v] = mesh.lumpedMass(v, m);
   out.nodePlus = node_;
   out.nodeMinus = minus;
 }
@@ -334,7 +336,7 @@ std::vector<int32_t> elementsOfNode(const TetMesh& mesh, int32_t node) {
   return out;  // incidence is sorted by element, and a node appears once per element
 }
 
-NodeSplit splitNode(TetMesh& mesh, const Material& material, int32_t node, const Vec3& planeNormal,
+NodeSplit splitNode(TetMesh& mesh, const Materials& material, int32_t node, const Vec3& planeNormal,
                     const RemeshSettings& settings) {
   NodeSplit out;
   const double len = planeNormal.norm();

@@ -52,7 +52,7 @@ struct NodeSplit {
 // Splits `node` along the plane through its world position with unit normal
 // `planeNormal` (world frame). Leaves the mesh unchanged (split == false) when the
 // plane does not separate the node's elements or the result would be degenerate.
-NodeSplit splitNode(TetMesh& mesh, const Material& material, int32_t node, const Vec3& planeNormal,
+NodeSplit splitNode(TetMesh& mesh, const Materials& material, int32_t node, const Vec3& planeNormal,
                     const RemeshSettings& settings = {});
 
 // Elements incident to a node, ascending (from the incidence arrays).

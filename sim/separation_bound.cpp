@@ -29,7 +29,7 @@ namespace {
 
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
-                                              const Material& m, double* cornerBound) {
+                                              const Material& m, double* cornerBound, int onlyMaterial = -1) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -84,8 +84,11 @@ template <bool Viscous, ElasticModel Model>
 
   const std::size_t first = b * L;
   const int real = realLanes(eb, b);
-  for (int l = 0; l < real; ++l)
+  const uint8_t* laneMaterial = &eb.material[b * L];
+  for (int l = 0; l < real; ++l) {
+    if (onlyMaterial >= 0 && laneMaterial[l] != onlyMaterial) continue;
     for (int c = 0; c < 4; ++c) cornerBound[(first + l) * 4 + c] = out[c][l];
+  }
 }
 
 // One clone choice per range of blocks, not per block (plain functions: GCC's
@@ -101,10 +104,46 @@ FRACTURE_RANGE_BOUND(viscousNeoHookeanBound, true, ElasticModel::StableNeoHookea
 FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHookean)
 #undef FRACTURE_RANGE_BOUND
 
+// Several materials: each block once per distinct material of its lanes, keeping that
+// material's lanes (as the force kernel, blocked_force_kernel.cpp).
+template <bool Viscous>
+[[gnu::always_inline]] inline void mixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end,
+                                              const Vec3* x, const Vec3* v, const Materials& m, double* cornerBound) {
+  for (std::size_t b = begin; b < end; ++b) {
+    const uint8_t* lane = &eb.material[b * kBlock];
+    const int real = realLanes(eb, b);
+    for (int l = 0; l < real; ++l) {
+      bool first = true, uniform = true;
+      for (int k = 0; k < l; ++k) first = first && lane[k] != lane[l];
+      if (!first) continue;
+      for (int k = 0; k < real; ++k) uniform = uniform && lane[k] == lane[l];
+      const Material& mat = m[lane[l]];
+      const int only = uniform ? -1 : lane[l];
+      if (mat.model == ElasticModel::StableNeoHookean)
+        blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, only);
+      else
+        blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, only);
+    }
+  }
+}
+FRACTURE_WIDE_CLONES void viscousMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                            const Vec3* v, const Materials& m, double* cornerBound) {
+  mixedBound<true>(eb, begin, end, x, v, m, cornerBound);
+}
+FRACTURE_WIDE_CLONES void elasticMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
+                                            const Vec3* v, const Materials& m, double* cornerBound) {
+  mixedBound<false>(eb, begin, end, x, v, m, cornerBound);
+}
+
 }  // namespace
 
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Material& m, double* cornerBound) {
+                            const Vec3* v, const Materials& mats, double* cornerBound) {
+  if (!mats.single()) {
+    (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound);
+    return;
+  }
+  const Material& m = mats[0];
   const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
     (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound);

@@ -27,6 +27,6 @@ namespace fracture::sim {
 // Writes cornerBound[e * 4 + c] (N) for the real elements of blocks [begin, end).
 // `viscous` false skips the viscous terms (phi = psi = 0).
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Material& m, double* cornerBound);
+                            const Vec3* v, const Materials& m, double* cornerBound);  // per element its material
 
 }  // namespace fracture::sim

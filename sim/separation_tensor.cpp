@@ -5,7 +5,9 @@
 #include <tbb/parallel_reduce.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <atomic>
+#include <limits>
 #include <cmath>
 #include <functional>
 
@@ -32,7 +34,7 @@ void outerDifference(const Vec3& t, const Vec3& c, double* out) {
 // The corner contributions of element e (the one kernel every pass shares); only the
 // corners whose node is wanted (all when `wanted` is null).
 // `outer` false leaves outerDifference for the node pass to compute where needed.
-void elementCornerSeparation(const TetMesh& mesh, const Material& m, std::size_t e, CornerSeparation* out,
+void elementCornerSeparation(const TetMesh& mesh, const Materials& m, std::size_t e, CornerSeparation* out,
                              const uint8_t* wanted = nullptr, bool outer = true) {
   const ElementForceSplit split = elementForceSplit(mesh, m, e);
   for (int c = 0; c < 4; ++c) {
@@ -69,9 +71,9 @@ Mat3 outerOverNorm(const Vec3& a) {
   return (a * a.transpose()) / n;
 }
 
-Mat3 paperStress(const TetMesh& mesh, const Material& m, std::size_t e) {
+Mat3 paperStress(const TetMesh& mesh, const Materials& m, std::size_t e) {
   // sigma = 2 (S + Sv): the paper's strain has no 1/2 (docs/method.md sec. 2).
-  return 2.0 * secondPiolaStress(deformationGradient(mesh, e), deformationRate(mesh, e), m);
+  return 2.0 * secondPiolaStress(deformationGradient(mesh, e), deformationRate(mesh, e), m[mesh.elementMaterial(e)]);
 }
 
 StressSplit splitStress(const Mat3& sigma) {
@@ -111,9 +113,9 @@ Mat3 tensileStress(const Mat3& sigma) {
 }
 }  // namespace
 
-ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e) {
+ElementForceSplit elementForceSplit(const TetMesh& mesh, const Materials& m, std::size_t e) {
   const Mat3 F = deformationGradient(mesh, e);
-  const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m);
+  const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m[mesh.elementMaterial(e)]);
   const Mat3 tensile = tensileStress(sigma);
   const ShapeGradients& beta = mesh.beta[e];
   const double halfVol = 0.5 * mesh.volume[e];
@@ -125,7 +127,7 @@ ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std:
   return out;
 }
 
-void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch& scratch,
+void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratch& scratch,
                        std::vector<Mat3>& zeta) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
@@ -145,19 +147,19 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
   });
 }
 
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, double threshold,
                                       SeparationScratch& scratch, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed) {
   return screenedSeparationTensors(mesh, m, threshold, scratch, scratch.blocks, zeta, computed);
 }
 
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, double threshold,
                                       SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed) {
   return screenedSeparationTensors(mesh, m, nullptr, threshold, scratch, blocks, zeta, computed);
 }
 
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, const double* perNodeThreshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
                                       double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
                                       std::vector<Mat3>& zeta, std::vector<uint8_t>& computed) {
   const std::size_t ne = mesh.elementCount();
@@ -168,7 +170,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, co
   zeta.resize(nn);
   computed.resize(nn);
   blocks.refresh(mesh);
-  const bool viscous = m.phi != 0 || m.psi != 0;
+  const bool viscous = m.anyViscous();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedSeparationBound(viscous, blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
                            scratch.cornerBound.data());
@@ -239,7 +241,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, co
   return decomposed;
 }
 
-Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node) {
+Mat3 nodeSeparationTensor(const TetMesh& mesh, const Materials& m, int32_t node) {
   NodeSums sums;
   CornerSeparation corners[4];
   for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {

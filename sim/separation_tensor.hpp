@@ -24,7 +24,7 @@ Mat3 outerOverNorm(const Vec3& a);
 
 // The paper's stress sigma = 2 (S + Sv), N/m^2, of element e at the mesh's current
 // world positions and velocities.
-Mat3 paperStress(const TetMesh& mesh, const Material& m, std::size_t e);
+Mat3 paperStress(const TetMesh& mesh, const Materials& m, std::size_t e);
 
 // sigma = sigma+ + sigma-: tensile and compressive parts of a symmetric stress.
 struct StressSplit {
@@ -38,7 +38,7 @@ struct ElementForceSplit {
   Eigen::Matrix<double, 3, 4> tensile;      // f+ (eq. 27 with sigma+)
   Eigen::Matrix<double, 3, 4> compressive;  // f- = f - f+
 };
-ElementForceSplit elementForceSplit(const TetMesh& mesh, const Material& m, std::size_t e);
+ElementForceSplit elementForceSplit(const TetMesh& mesh, const Materials& m, std::size_t e);
 
 // What one element corner contributes to its node's separation tensor: f+, f-, and
 // m(f+) - m(f-) (its share of eq. 32's sums), symmetric, so kept as its six entries
@@ -60,7 +60,7 @@ struct SeparationScratch {
 
 // The separation tensor of every node (#N, N), computed in parallel per element and
 // gathered per node in the mesh's incidence order: bit-identical for any thread count.
-void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch& scratch,
+void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratch& scratch,
                        std::vector<Mat3>& zeta);
 
 // The same, screened: a node's zeta is computed only when a cheap bound on its largest
@@ -74,22 +74,22 @@ void separationTensors(const TetMesh& mesh, const Material& m, SeparationScratch
 // elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
 // `blocks` is the body's blocked element data (rebuilt here if stale; the force pass
 // keeps the same one current). Returns the number of elements decomposed.
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, double threshold,
                                       SeparationScratch& scratch, ElementBlocks& blocks, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed);
 // The same with a threshold per node (#N, N; sim/fracture_threshold.hpp), or, when
 // `perNodeThreshold` is null, `threshold` at every node.
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, const double* perNodeThreshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
                                       double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
                                       std::vector<Mat3>& zeta, std::vector<uint8_t>& computed);
 // The same with blocks of its own (scratch.blocks).
-std::size_t screenedSeparationTensors(const TetMesh& mesh, const Material& m, double threshold,
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, double threshold,
                                       SeparationScratch& scratch, std::vector<Mat3>& zeta,
                                       std::vector<uint8_t>& computed);
 
 // The separation tensor of one node from its incident elements only (after a local
 // remesh). Same arithmetic and order as separationTensors(), so the same bits.
-Mat3 nodeSeparationTensor(const TetMesh& mesh, const Material& m, int32_t node);
+Mat3 nodeSeparationTensor(const TetMesh& mesh, const Materials& m, int32_t node);
 
 // Largest eigenvalue of a symmetric 3x3 tensor and its unit eigenvector.
 struct PrincipalValue {

@@ -95,7 +95,11 @@ void StabilityMonitor::check(const World& w) const {
     if (!pass.finite) stop(w, "non-finite force or energy in body '" + body.name + "'");
     // The stable Neo-Hookean law pushes an inverted element back (its energy is defined
     // for any F), so only St. Venant-Kirchhoff stops here.
-    if (pass.minJacobian <= 0 && body.material.model == ElasticModel::StVenantKirchhoff) {
+    const Material& inverted =
+        body.materials()[pass.minJacobianElement < body.mesh.elementCount()
+                             ? body.mesh.elementMaterial(pass.minJacobianElement)
+                             : 0];
+    if (pass.minJacobian <= 0 && inverted.model == ElasticModel::StVenantKirchhoff) {
       // The pass saw the step's start; the positions now are one step on.
       const double after = jacobianAfterTheStep(w, b, pass.minJacobianElement);
       std::ostringstream s;
@@ -107,7 +111,7 @@ void StabilityMonitor::check(const World& w) const {
       s << ": the element was crushed over many steps, which a smaller step only repeats; St. Venant-Kirchhoff "
            "(the paper's law) stops resisting when strongly compressed";
       stop(w, s.str(),
-           "Use model: stable_neo_hookean in material '" + body.material.name +
+           "Use model: stable_neo_hookean in material '" + inverted.name +
                "' (inversion-robust, docs/method.md), or a stiffer material");
     }
     const ViscousSolve solve = w.lastViscousSolve(b);

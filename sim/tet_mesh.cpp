@@ -53,7 +53,8 @@ int32_t TetMesh::addNode(const Vec3& materialPosition) {
   return static_cast<int32_t>(material.size() - 1);
 }
 
-void TetMesh::updateElement(std::size_t e, const Material& m) {
+void TetMesh::updateElement(std::size_t e, const Materials& mats) {
+  const Material& m = mats[elementMaterial(e)];
   const Tet& t = elements[e];
   for (int32_t n : t) FRACTURE_CHECK(n >= 0 && std::size_t(n) < material.size(), "element " + std::to_string(e));
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
@@ -63,7 +64,8 @@ void TetMesh::updateElement(std::size_t e, const Material& m) {
   noteElementChanged(e);
 }
 
-void TetMesh::updateElementCheaply(std::size_t e, const Material& m) {
+void TetMesh::updateElementCheaply(std::size_t e, const Materials& mats) {
+  const Material& m = mats[elementMaterial(e)];
   const Tet& t = elements[e];
   for (int32_t n : t) FRACTURE_CHECK(n >= 0 && std::size_t(n) < material.size(), "element " + std::to_string(e));
   const std::array<Vec3, 4> corners = {material[t[0]], material[t[1]], material[t[2]], material[t[3]]};
@@ -73,12 +75,12 @@ void TetMesh::updateElementCheaply(std::size_t e, const Material& m) {
   noteElementChanged(e);
 }
 
-int TetMesh::settleOmegaSqBounds(const Material& m) {
+int TetMesh::settleOmegaSqBounds(const Materials& m) {
   int computed = 0;
   while (!omegaSqBound.empty()) {
     const std::size_t e = static_cast<std::size_t>(
         std::max_element(omegaSqBound.begin(), omegaSqBound.end()) - omegaSqBound.begin());
-    const double exact = elementOmegaSqBound(beta[e], volume[e], m) / elementMassScale(e);
+    const double exact = elementOmegaSqBound(beta[e], volume[e], m[elementMaterial(e)]) / elementMassScale(e);
     ++computed;
     // Equal bits: it was exact already (the same arithmetic on the same data). A NaN
     // bound (a degenerate element) ends it too: the monitor reports those.
@@ -102,14 +104,15 @@ void TetMesh::noteElementChanged(std::size_t e) {
   changeLogEnd = version;
 }
 
-void TetMesh::initialize(const Material& m) {
+void TetMesh::initialize(const Materials& m) {
   const std::size_t ne = elements.size();
+  if (materialIndex.size() != ne) materialIndex.clear();  // elements edited by hand: material 0
   beta.resize(ne);
   volume.resize(ne);
   omegaSqBound.resize(ne);
   if (massScale.size() != ne) massScale.clear();  // elements edited by hand: unscaled
   for (std::size_t e = 0; e < ne; ++e) updateElement(e, m);
-  recomputeMasses(m.density);
+  recomputeMasses(m);
   buildIncidence();
   markBoundaryAsOriginal();
   FRACTURE_CHECK(world.size() == material.size() && velocity.size() == material.size() &&
@@ -117,23 +120,28 @@ void TetMesh::initialize(const Material& m) {
                  "per-node arrays of different lengths");
 }
 
-void TetMesh::recomputeMasses(double density) {
+void TetMesh::recomputeMasses(const Materials& m) {
   mass.assign(material.size(), 0.0);
   // Sequential over elements in index order: the same sum for any thread count.
-  for (std::size_t e = 0; e < elements.size(); ++e)
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    const double density = m[elementMaterial(e)].density;
     for (int32_t n : elements[e]) mass[n] += density * volume[e] * elementMassScale(e) / 4.0;
+  }
 }
 
-double TetMesh::lumpedMass(int32_t node, double density) const {
+double TetMesh::lumpedMass(int32_t node, const Materials& m) const {
   double sum = 0.0;
-  for (int32_t k = incidenceStart[node]; k < incidenceStart[node + 1]; ++k)
-    sum += density * volume[incidence[k] / 4] * elementMassScale(incidence[k] / 4) / 4.0;
+  for (int32_t k = incidenceStart[node]; k < incidenceStart[node + 1]; ++k) {
+    const std::size_t e = static_cast<std::size_t>(incidence[k] / 4);
+    sum += m[elementMaterial(e)].density * volume[e] * elementMassScale(e) / 4.0;
+  }
   return sum;
 }
 
-double TetMesh::addedMass(double density) const {
+double TetMesh::addedMass(const Materials& m) const {
   double sum = 0.0;
-  for (std::size_t e = 0; e < massScale.size(); ++e) sum += (massScale[e] - 1.0) * density * volume[e];
+  for (std::size_t e = 0; e < massScale.size(); ++e)
+    sum += (massScale[e] - 1.0) * m[elementMaterial(e)].density * volume[e];
   return sum;
 }
 

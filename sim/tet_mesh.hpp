@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/material.hpp"
+
 namespace fracture::sim {
 
 using Vec3 = Eigen::Vector3d;
@@ -18,8 +20,6 @@ using ShapeGradients = Eigen::Matrix<double, 4, 3>;
 // Local face f is the one opposite local node f; these orders make every face's
 // normal point out of a positively oriented element.
 inline constexpr std::array<std::array<int, 3>, 4> kTetFaces = {{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
-
-struct Material;
 
 struct TetMesh {
   // Per node (#N):
@@ -38,6 +38,10 @@ struct TetMesh {
   // this factor (>= 1), split over its corners like eq. 25. Empty: every factor is 1,
   // the paper's masses. Children of a remeshed element inherit their parent's factor.
   std::vector<double> massScale;
+  // The element's material, an index into its body's Materials (sim/material.hpp). Empty:
+  // every element has material 0. Elements made by a split or a local remesh inherit
+  // their parent's index; checkpoints and mesh reordering carry it.
+  std::vector<uint8_t> materialIndex;
   // Bit f set: local face f lies on the body's original (meshed) surface. Boundary
   // faces without the bit are fracture surface.
   std::vector<uint8_t> originalFaces;
@@ -65,8 +69,9 @@ struct TetMesh {
 
   std::size_t nodeCount() const { return material.size(); }
   double elementMassScale(std::size_t e) const { return massScale.empty() ? 1.0 : massScale[e]; }
-  // Mass added by scaling, sum over elements of (factor - 1) rho vol, kg.
-  double addedMass(double density) const;
+  std::size_t elementMaterial(std::size_t e) const { return materialIndex.empty() ? 0 : materialIndex[e]; }
+  // Mass added by scaling, sum over elements of (factor - 1) rho_e vol, kg.
+  double addedMass(const Materials& m) const;
   std::size_t elementCount() const { return elements.size(); }
 
   // Adds a node at rest (world = material, zero velocity); returns its index.
@@ -74,25 +79,25 @@ struct TetMesh {
 
   // Recomputes beta, volume and the frequency bound of element e (after its nodes
   // or material positions changed). Does not touch masses.
-  void updateElement(std::size_t e, const Material& m);
+  void updateElement(std::size_t e, const Materials& m);
   // Records that element e was rewritten (its nodes, or what updateElement caches).
   void noteElementChanged(std::size_t e);
   // As updateElement, but with the cheap frequency bound (time_step.hpp), which skips
   // the 12x12 eigen-solve; settleOmegaSqBounds() must follow before the step is taken.
-  void updateElementCheaply(std::size_t e, const Material& m);
+  void updateElementCheaply(std::size_t e, const Materials& m);
   // Replaces the largest stored frequency bounds by exact ones until the largest is
   // exact. Every stored bound is at least its exact value, so max(omegaSqBound), which
   // sets the time step, is then the same number as if every bound were exact.
   // Returns the number of exact bounds computed.
-  int settleOmegaSqBounds(const Material& m);
+  int settleOmegaSqBounds(const Materials& m);
   // Everything cached, from scratch: beta, volumes, bounds, masses, incidence,
   // and originalFaces from the current boundary.
-  void initialize(const Material& m);
-  void recomputeMasses(double density);
-  // One node's lumped mass (eq. 25: rho vol / 4 from each of its elements, times the
+  void initialize(const Materials& m);
+  void recomputeMasses(const Materials& m);
+  // One node's lumped mass (eq. 25: rho_e vol / 4 from each of its elements, times the
   // element's mass scale), summed in
   // incidence (element) order like recomputeMasses(), for nodes a local change touched.
-  double lumpedMass(int32_t node, double density) const;
+  double lumpedMass(int32_t node, const Materials& m) const;
   void buildIncidence();
   // The same result as buildIncidence() after the elements in `changed` (sorted,
   // unique: every element whose nodes differ from the last incidence build, including

@@ -69,7 +69,7 @@ StepBound World::stableStepBound() const {
     }
     // The imex step takes the viscous stress implicitly: only the explicit (contact)
     // damping enters its bound.
-    double dampingTime = integrator == Integrator::Imex ? 0.0 : body.material.dampingTime();
+    double dampingTime = integrator == Integrator::Imex ? 0.0 : body.materials().maxDampingTime();
     // A damper of rate g = c/m on a mode of frequency w has damping ratio g / (2 w),
     // the same as stiffness-proportional damping with time g / w^2 at that mode.
     if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);
@@ -124,14 +124,14 @@ bool World::applyMassScaling() {
     if (omegaSqCap_[b] < 0) {
       // An element's own step: its mode with the body's viscous damping (none for imex,
       // whose viscous stress is implicit), contact left out.
-      const double dampingTime = integrator == Integrator::Imex ? 0.0 : body.material.dampingTime();
+      const double dampingTime = integrator == Integrator::Imex ? 0.0 : body.materials().maxDampingTime();
       omegaSqCap_[b] = omegaSqForStep(integrator, dampingTime, safety, massTarget_);
     }
     const double cap = omegaSqCap_[b];
     if (!(cap > 0) || !(*std::max_element(mesh.omegaSqBound.begin(), mesh.omegaSqBound.end()) > cap)) continue;
-    const double added = mesh.addedMass(body.material.density);
+    const double added = mesh.addedMass(body.materials());
     const double budget = std::max(0.0, massScaling.maxAddedMassFraction * (mesh.totalMass() - added) - added);
-    const MassScalingResult r = scaleMasses(mesh, body.material, cap, budget);
+    const MassScalingResult r = scaleMasses(mesh, body.materials(), cap, budget);
     scaled = scaled || r.elementsScaled > 0;
     if (r.budgetExhausted && massScalingWarning.empty()) {
       std::ostringstream s;
@@ -146,7 +146,7 @@ bool World::applyMassScaling() {
 
 double World::addedMass() const {
   double sum = 0;
-  for (const Body& b : bodies) sum += b.mesh.addedMass(b.material.density);
+  for (const Body& b : bodies) sum += b.mesh.addedMass(b.materials());
   return sum;
 }
 
@@ -163,7 +163,7 @@ void World::computeForces(NodeForces& force) {
     ScopedStage t(times, "forces");
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       Body& body = bodies[b];
-      lastPass_[b] = addInternalForces(body.mesh, body.material, body.scratch, force[b]);
+      lastPass_[b] = addInternalForces(body.mesh, body.materials(), body.scratch, force[b]);
       const Vec3 g = gravity;
       forEachNode(body.mesh.nodeCount(), [&](std::size_t n) { force[b][n] += body.mesh.mass[n] * g; });
     }
@@ -205,7 +205,7 @@ void World::stepBy(double h) {
       forEachNode(m.nodeCount(), [&](std::size_t n) {
         accel_[b][n] = m.fixed[n] ? Vec3::Zero() : Vec3(force_[b][n] / m.mass[n]);
       });
-      addInternalForceDifferential(m, bodies[b].material, m.velocity, accel_[b], bodies[b].scratch, jerkForce_[b]);
+      addInternalForceDifferential(m, bodies[b].materials(), m.velocity, accel_[b], bodies[b].scratch, jerkForce_[b]);
     }
     for (auto& ext : externalForces) ext->addForceDifferential(bodies, time, velocity, accel_, jerkForce_);
   }
@@ -273,9 +273,9 @@ void World::integrateImex(double h) {
   solveScratch_.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     TetMesh& m = bodies[b].mesh;
-    const Material& material = bodies[b].material;
+    const Materials material = bodies[b].materials();
     const std::vector<Vec3>& f = force_[b];
-    if (material.phi == 0 && material.psi == 0) {
+    if (!material.anyViscous()) {
       // No viscosity: D = 0 and the step is symplectic Euler's.
       forEachNode(m.nodeCount(), [&](std::size_t n) {
         if (m.fixed[n]) return;
@@ -324,8 +324,9 @@ Energies World::energies() const {
     }
     // Evaluated at the current positions, not taken from the last force pass (which saw
     // the state before the step), so kinetic and elastic energy refer to one instant.
+    const Materials materials = bodies[b].materials();
     for (std::size_t el = 0; el < m.elementCount(); ++el)
-      e.elastic += elementEnergy(deformationGradient(m, el), m.volume[el], bodies[b].material);
+      e.elastic += elementEnergy(deformationGradient(m, el), m.volume[el], materials[m.elementMaterial(el)]);
   }
   for (const auto& ext : externalForces) {
     e.contact += ext->potentialEnergy(bodies) + ext->rigidEnergy();

@@ -21,7 +21,10 @@ static_assert(sizeof(Tet) == 4 * sizeof(int32_t));
 constexpr std::uint32_t kWorldTag = 0x444c5257;  // "WRLD"
 constexpr std::uint32_t kBodyTag = 0x59444f42;   // "BODY"
 
-void saveMesh(const TetMesh& m, StateWriter& out) {
+// `materials`: the body has several (Body::regionMaterials), so its elements' material
+// indices are kept too; a one-material body writes the same bytes as before they existed
+// (the scene, which a resume reads again, says which).
+void saveMesh(const TetMesh& m, StateWriter& out, bool materials) {
   out.value(kBodyTag);
   out.array(m.material);
   out.array(m.world);
@@ -34,12 +37,14 @@ void saveMesh(const TetMesh& m, StateWriter& out) {
   out.array(m.omegaSqBound);
   out.array(m.originalFaces);
   out.array(m.massScale);
+  if (materials) out.array(m.materialIndex);
   out.array(m.incidenceStart);
   out.array(m.incidence);
   out.value(m.version);
 }
 
-void loadMesh(TetMesh& m, StateReader& in, const std::string& body) {
+void loadMesh(TetMesh& m, StateReader& in, const std::string& body, std::size_t materialCount) {
+  const bool materials = materialCount > 1;
   in.expect(in.value<std::uint32_t>() == kBodyTag, "body '" + body + "' does not start where expected");
   in.array(m.material);
   in.array(m.world);
@@ -52,6 +57,10 @@ void loadMesh(TetMesh& m, StateReader& in, const std::string& body) {
   in.array(m.omegaSqBound);
   in.array(m.originalFaces);
   in.array(m.massScale);
+  if (materials)
+    in.array(m.materialIndex);
+  else
+    m.materialIndex.clear();
   in.array(m.incidenceStart);
   in.array(m.incidence);
   in.value(m.version);
@@ -59,9 +68,11 @@ void loadMesh(TetMesh& m, StateReader& in, const std::string& body) {
   bool ok = m.world.size() == nn && m.velocity.size() == nn && m.mass.size() == nn && m.fixed.size() == nn &&
             m.beta.size() == ne && m.volume.size() == ne && m.omegaSqBound.size() == ne &&
             m.originalFaces.size() == ne && (m.massScale.empty() || m.massScale.size() == ne) &&
+            (m.materialIndex.empty() || m.materialIndex.size() == ne) &&
             m.incidenceStart.size() == nn + 1 && m.incidence.size() == 4 * ne;
   for (std::size_t e = 0; ok && e < ne; ++e)
     for (int32_t n : m.elements[e]) ok = ok && n >= 0 && std::size_t(n) < nn;
+  for (uint8_t k : m.materialIndex) ok = ok && k < materialCount;
   in.expect(ok, "the mesh of body '" + body + "' is inconsistent");
 }
 
@@ -176,7 +187,7 @@ void World::saveState(StateWriter& out) const {
   out.value<std::uint64_t>(bodies.size());
   for (const Body& b : bodies) {
     out.string(b.name);
-    saveMesh(b.mesh, out);
+    saveMesh(b.mesh, out, !b.regionMaterials.empty());
   }
   out.value<std::uint64_t>(externalForces.size());
   for (const auto& f : externalForces) saveBlob(*f, out, bodies);
@@ -194,7 +205,7 @@ void World::loadState(StateReader& in) {
   for (Body& b : bodies) {
     const std::string name = in.string();
     in.expect(name == b.name, "it holds body '" + name + "' where the scene has '" + b.name + "'");
-    loadMesh(b.mesh, in, b.name);
+    loadMesh(b.mesh, in, b.name, b.materials().size());
     b.scratch = ForceScratch{};  // rebuilt from the restored mesh at the next force pass
   }
   in.expect(in.value<std::uint64_t>() == externalForces.size(), "it holds a different set of contact forces");

@@ -77,8 +77,10 @@ int checkCommand(const std::string& path, std::ostream& out) {
         << built.parts.fixedNodes[b] << " fixed nodes\n";
     out << "    material " << m.name << " (" << sim::elasticModelName(m.model) << "): E = " << m.youngsModulus() << " Pa, nu = " << m.poissonRatio()
         << ", c = " << m.dilatationalWaveSpeed() << " m/s, " << toughnessText(m) << "\n";
-    if (m.breakable()) {
-      const sim::ThresholdSummary t = sim::summarizeThresholds(body.mesh, m);
+    for (const sim::Material& r : body.regionMaterials)
+      out << "    region material " << r.name << ": E = " << r.youngsModulus() << " Pa, " << toughnessText(r) << "\n";
+    if (body.materials().anyBreakable()) {
+      const sim::ThresholdSummary t = sim::summarizeThresholds(body.mesh, body.materials());
       out << "    node thresholds tau_n " << t.medianThreshold << " N median (" << t.minThreshold << " to "
           << t.maxThreshold << "); node cross-section " << t.medianArea << " m^2 and crack length "
           << t.medianCrackLength << " m median: like strength " << t.equivalentStrength << " Pa, fracture_energy "

@@ -7,7 +7,7 @@
 namespace fracture::app {
 
 MeshCheck::MeshCheck(const sim::World& world) {
-  for (const auto& b : world.bodies) reference_.push_back(sim::referenceOf(b.mesh, b.material.density));
+  for (const auto& b : world.bodies) reference_.push_back(sim::referenceOf(b.mesh, b.materials()));
 }
 
 void MeshCheck::check(const sim::World& world, int frame) const {

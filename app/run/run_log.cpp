@@ -42,7 +42,7 @@ void RunLog::header(const std::string& scene, const sim::World& world) {
              ",\"nodes\":" + std::to_string(body.mesh.nodeCount()) +
              ",\"elements\":" + std::to_string(body.mesh.elementCount()) +
              ",\"volume\":" + jsonNumber(body.mesh.totalVolume()) + ",\"mass\":" + jsonNumber(body.mesh.totalMass()) +
-             ",\"breakable\":" + (body.material.breakable() ? "true" : "false") + "}";
+             ",\"breakable\":" + (body.materials().anyBreakable() ? "true" : "false") + "}";
   }
   text_ += "]}\n";
 }

@@ -27,12 +27,12 @@ void close(std::string& out) { out += "\n</DataArray>\n"; }
 std::vector<double> separationRatio(const sim::Body& body) {
   const sim::TetMesh& mesh = body.mesh;
   std::vector<double> ratio(mesh.nodeCount(), 0.0);
-  if (!body.material.breakable() || mesh.elementCount() == 0) return ratio;
+  if (!body.materials().anyBreakable() || mesh.elementCount() == 0) return ratio;
   sim::SeparationScratch scratch;
   std::vector<sim::Mat3> zeta;
-  sim::separationTensors(mesh, body.material, scratch, zeta);
+  sim::separationTensors(mesh, body.materials(), scratch, zeta);
   for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
-    const double tau = sim::nodeThreshold(mesh, body.material, int32_t(n));
+    const double tau = sim::nodeThreshold(mesh, body.materials(), int32_t(n));
     if (std::isfinite(tau) && tau > 0) ratio[n] = sim::largestEigenpair(zeta[n]).value / tau;
   }
   return ratio;
@@ -72,7 +72,7 @@ std::string vtuBytes(const sim::World& world) {
   open(out, "Float64", "stress", 9);
   for (const sim::Body& b : world.bodies)
     for (std::size_t e = 0; e < b.mesh.elementCount(); ++e) {
-      const sim::Mat3 s = sim::paperStress(b.mesh, b.material, e);
+      const sim::Mat3 s = sim::paperStress(b.mesh, b.materials(), e);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) appendNumber(out, s(i, j));
     }

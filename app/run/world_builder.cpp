@@ -7,6 +7,7 @@
 #include "app/mesh_io/structured_box.hpp"
 #include "app/mesh_io/surface_file.hpp"
 #include "app/run/start_overlap.hpp"
+#include "app/scene/material_regions.hpp"
 #include "sim/mesh_order.hpp"
 #include "sim/error.hpp"
 
@@ -21,7 +22,12 @@ sim::Body placedBody(const Scene& scene, const BodySpec& spec, RawTetMesh raw, s
   sim::reorderForLocality(raw.nodes, raw.elements);
   sim::Body body;
   body.name = spec.name;
-  body.material = scene.materials.at(spec.material);
+  // Each element's material from the regions and CSG operands (after the reordering:
+  // the indices follow the final element order).
+  const ElementMaterials materials = assignElementMaterials(spec, raw.nodes, raw.elements);
+  body.material = scene.materials.at(materials.names[0]);
+  for (std::size_t k = 1; k < materials.names.size(); ++k)
+    body.regionMaterials.push_back(scene.materials.at(materials.names[k]));
   sim::TetMesh& m = body.mesh;
   for (const Vec3& u : raw.nodes) {
     const Vec3 x = spec.placement.orientation * u + spec.placement.position;
@@ -29,7 +35,8 @@ sim::Body placedBody(const Scene& scene, const BodySpec& spec, RawTetMesh raw, s
     m.velocity[n] = spec.velocity + spec.angularVelocity.cross(x - spec.placement.position);
   }
   m.elements = std::move(raw.elements);
-  m.initialize(body.material);
+  m.materialIndex = materials.index;
+  m.initialize(body.materials());
   pinned = 0;
   for (const sim::FixedRegion& f : spec.fixed) pinned += sim::fixNodes(m, f);
   if (!spec.fixed.empty() && pinned == 0)
@@ -131,7 +138,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   }
   // Pay for use: the fracture stage exists only if some body can break.
   bool breakable = false;
-  for (const sim::Body& b : world.bodies) breakable = breakable || b.material.breakable();
+  for (const sim::Body& b : world.bodies) breakable = breakable || b.materials().anyBreakable();
   if (breakable) {
     auto fracture = std::make_unique<sim::FractureStage>(scene.fracture);
     parts.fracture = fracture.get();

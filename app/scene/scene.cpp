@@ -12,6 +12,7 @@
 #include "app/scene/probe_loader.hpp"
 #include "app/scene/render_settings_loader.hpp"
 #include "app/scene/scalar_number.hpp"
+#include "app/scene/material_regions.hpp"
 #include "app/scene/toughness_field_loader.hpp"
 #include "app/scene/yaml_reader.hpp"
 #include "sim/error.hpp"
@@ -71,7 +72,7 @@ void readMeshFile(MapReader& r, const std::string& file, Shape& s) {
 }
 
 Shape readShape(const std::string& file, const YAML::Node& node, const std::string& path, int depth,
-                std::size_t& shapes) {
+                std::size_t& shapes, const Scene& scene) {
   if (depth > kMaxShapeDepth)
     failAt(file, node, path + ": shapes nest deeper than " + std::to_string(kMaxShapeDepth) +
                            " levels (does a YAML alias refer to the shape that contains it?)");
@@ -105,7 +106,7 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
     if (items.size() < 2) r.fail("shapes", "must list at least two shapes, got " + std::to_string(items.size()));
     for (std::size_t i = 0; i < items.size(); ++i)
       s.children.push_back(
-          readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]", depth + 1, shapes));
+          readShape(file, items[i], r.keyPath("shapes") + "[" + std::to_string(i) + "]", depth + 1, shapes, scene));
   } else if (type == "mesh") {
     readMeshFile(r, file, s);
   } else {
@@ -113,8 +114,38 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
                        type + "'");
   }
   s.placement = readPlacement(r);
+  if (r.has("material")) {
+    if (depth == 0) r.fail("material", "belongs on the body or the region, not on its shape");
+    s.material = r.string("material");
+    if (!scene.materials.count(s.material))
+      r.fail("material", "names no material under materials: '" + s.material + "'");
+    if (!containmentDefined(s))
+      r.fail("material", "is supported on box, sphere and cylinder operands and on CSG operands made of them");
+  }
   r.finish();
   return s;
+}
+
+// `regions:` of a body: each {shape: {type: box|sphere|cylinder, ...}, material: NAME}.
+std::vector<MaterialRegion> readRegions(MapReader& body, const Scene& scene, std::size_t& shapes) {
+  std::vector<MaterialRegion> out;
+  const auto items = body.sequence("regions");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    MapReader rr(body.file(), items[k], body.keyPath("regions") + "[" + std::to_string(k) + "]");
+    MaterialRegion region;
+    region.where = rr.where();
+    if (!rr.has("shape")) rr.fail("shape", "is required: a region is a shape {type: box|sphere|cylinder, ...}");
+    region.shape = readShape(body.file(), rr.get("shape"), rr.keyPath("shape"), 0, shapes, scene);
+    const Shape::Type t = region.shape.type;
+    if (t != Shape::Type::Box && t != Shape::Type::Sphere && t != Shape::Type::Cylinder)
+      rr.fail("shape", "must be a box, sphere or cylinder");
+    region.material = rr.string("material");
+    if (!scene.materials.count(region.material))
+      rr.fail("material", "names no material under materials: '" + region.material + "'");
+    rr.finish();
+    out.push_back(std::move(region));
+  }
+  return out;
 }
 
 sim::Material readMaterial(MapReader& r, const std::string& name) {
@@ -300,7 +331,7 @@ BodySpec readBody(const std::string& path, const YAML::Node& node, std::size_t i
   b.where = br.where();
   b.name = br.string("name", "body" + std::to_string(i));
   if (!bodyNames.insert(b.name).second) br.fail("name", "repeats the name of another body: '" + b.name + "'");
-  b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes);
+  b.shape = readShape(path, br.get("shape"), br.keyPath("shape"), 0, shapes, s);
   if (b.shape.type == Shape::Type::TetFile && br.has("mesh_size"))
     br.fail("mesh_size", "is not used for a tetrahedral mesh file (its elements are the file's): remove it");
   b.meshSize = b.shape.type == Shape::Type::TetFile ? 0 : br.positive("mesh_size");
@@ -310,6 +341,7 @@ BodySpec readBody(const std::string& path, const YAML::Node& node, std::size_t i
     br.fail("mesh_size", "must be at least " + shortNumber(kMinMeshSize) + " m, got " + br.node()["mesh_size"].Scalar());
   b.material = br.string("material");
   if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
+  if (br.has("regions")) b.regions = readRegions(br, s, shapes);
   b.placement = readPlacement(br);
   b.velocity = br.vec3("velocity", Vec3::Zero());
   b.angularVelocity = br.vec3("angular_velocity", Vec3::Zero());

@@ -39,6 +39,18 @@ struct Shape {
   double scale = 1;           // files: factor applied to coordinates (e.g. 0.001 for mm)
   std::vector<Shape> children;  // CSG operands, the first one is the base
   Placement placement;        // relative to the parent (CSG) or to the body
+  // A CSG operand's own material (a name under materials:), empty: the body's. Elements
+  // whose centroid lies in the operand take it (app/scene/material_regions.hpp).
+  std::string material;
+  std::string where;
+};
+
+// A part of a body made of another material: elements whose centroid lies in `shape`
+// (a box, sphere or cylinder placed in the body's frame, like the body's shape) take
+// `material`; the first region that contains a centroid decides.
+struct MaterialRegion {
+  Shape shape;
+  std::string material;
   std::string where;
 };
 
@@ -47,6 +59,7 @@ struct BodySpec {
   Shape shape;
   double meshSize = 0;        // target element size, m
   std::string material;
+  std::vector<MaterialRegion> regions;  // `regions:`, in the order given
   Placement placement;        // world from body
   Vec3 velocity = Vec3::Zero();         // m/s, of the body's origin
   Vec3 angularVelocity = Vec3::Zero();  // rad/s, about the body's origin

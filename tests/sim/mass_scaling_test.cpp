@@ -129,7 +129,7 @@ TEST(MassScaling, SliversGetMassAndReachTheTargetWithMomentumKept) {
   const std::vector<std::string> bad = checkMeshInvariants(s.after, ref);
   EXPECT_TRUE(bad.empty()) << bad.front();
   EXPECT_NEAR(s.after.totalMass() - s.before.totalMass(), s.result.addedMass, 1e-12 * s.before.totalMass());
-  EXPECT_NEAR(s.after.addedMass(m.density), s.result.addedMass, 1e-12 * s.before.totalMass());
+  EXPECT_NEAR(s.after.addedMass(m), s.result.addedMass, 1e-12 * s.before.totalMass());
 }
 
 TEST(MassScaling, TheBudgetIsRespectedAndTheRestOfTheStepFallsEvenly) {
@@ -240,7 +240,7 @@ TEST(MassScaling, ScaledRunsAreBitIdenticalForOneAndTwoThreads) {
       return runCutWorld(true, 1.0, integrator).world.bodies[0].mesh;
     };
     const TetMesh one = run(1), two = run(2);
-    ASSERT_GT(one.addedMass(clay().density), 0);  // something was scaled
+    ASSERT_GT(one.addedMass(clay()), 0);  // something was scaled
     ASSERT_EQ(one.elements, two.elements);
     EXPECT_EQ(one.massScale, two.massScale);
     EXPECT_EQ(one.mass, two.mass);

@@ -1,0 +1,32 @@
+#pragma once
+// Which material each element of a body is made of (issue 17's bodies of several
+// materials): the first of the body's `regions:` that contains the element's centroid,
+// else the innermost CSG operand naming a `material:` that contains it, else the
+// body's `material:`. Centroids decide, in the body's frame, before placement.
+// The mesh follows region boundaries only where the mesher puts element faces there:
+// gmsh's union (a fuse) removes the faces between operands, so an interface is as
+// jagged as the elements that straddle it (README, scene format).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/scene/scene.hpp"
+
+namespace fracture::app {
+
+// True when shapeContains() can answer for `shape`: boxes, spheres, cylinders and CSG
+// trees of them (not bowls or mesh files).
+bool containmentDefined(const Shape& shape);
+// Whether point p, given in the frame `shape` is placed in (its parent's, or the
+// body's), lies in the shape (boundary included).
+bool shapeContains(const Shape& shape, const Vec3& p);
+
+struct ElementMaterials {
+  std::vector<std::string> names;  // [0] the body's material, then the others in order of first use
+  std::vector<uint8_t> index;      // per element into `names`; empty when all are names[0]
+};
+// `nodes` in the body's frame (as meshed, before the body's placement).
+ElementMaterials assignElementMaterials(const BodySpec& body, const std::vector<Vec3>& nodes,
+                                        const std::vector<std::array<int32_t, 4>>& elements);
+
+}  // namespace fracture::app
