@@ -276,4 +276,68 @@ ContactResponse rigidResponse(const RigidLawSettings& settings, const RigidOverl
   return out;
 }
 
+namespace {
+double inverseMassAlong(const RigidSide& side, const Vec3& arm, const Vec3& direction) {
+  const Vec3 r = arm.cross(direction);
+  return side.inverseMass + r.dot(side.inverseInertia * r);
+}
+}  // namespace
+
+RigidWrench rigidFieldResponse(const RigidLawSettings& settings, const RigidFieldOverlap& overlap,
+                               const std::array<RigidSide, 2>& sides, double step) {
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+  RigidWrench out;
+  if (!(overlap.volume > 0)) return out;
+  const double k = settings.stiffness;
+  for (int s = 0; s < 2; ++s) {
+    out.force[s] = -k * overlap.dPsidx[s];
+    out.torque[s] = -k * overlap.dPsidtheta[s];
+  }
+  out.energy = k * overlap.psi;
+  const double area = overlap.section.norm();
+  if (!(area > 0)) return out;  // one inside the other: no normal, the elastic push only
+  const Vec3 n = -overlap.section / area, at = overlap.centroid;
+  const std::array<Vec3, 2> arm{at - overlap.centre[0], at - overlap.centre[1]};
+  const double wn = inverseMassAlong(sides[0], arm[0], n) + inverseMassAlong(sides[1], arm[1], n);
+  if (!(wn > 0)) return out;
+  // Side 1 seen from c_0: a wrench (F, T) about c_0 is (F, T + r x F) about c_1, r = c_0 - c_1.
+  const Vec3 r = overlap.centre[0] - overlap.centre[1];
+  Mat6 x = Mat6::Identity();
+  x.block<3, 3>(3, 0) << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  Mat6 w0 = Mat6::Zero(), w1 = Mat6::Zero();
+  w0.block<3, 3>(0, 0) = sides[0].inverseMass * Eigen::Matrix3d::Identity();
+  w0.block<3, 3>(3, 3) = sides[0].inverseInertia;
+  w1.block<3, 3>(0, 0) = sides[1].inverseMass * Eigen::Matrix3d::Identity();
+  w1.block<3, 3>(3, 3) = sides[1].inverseInertia;
+  const Mat6 w = w0 + x.transpose() * w1 * x;
+  Vec6 u0, u1;
+  u0 << sides[0].velocity, sides[0].angularVelocity;
+  u1 << sides[1].velocity, sides[1].angularVelocity;
+  const Vec6 u = u0 - x.transpose() * u1;  // the relative twist about c_0
+  double z = 0;  // N s/m^3
+  const double trace = (w * overlap.damping).trace();
+  if (step > 0 && settings.dampingRatio > 0 && trace > 0)
+    z = std::min(2 * settings.dampingRatio * std::sqrt(k * area / wn) / area, 0.5 / (step * trace));
+  Vec6 wrench = -z * (overlap.damping * u);  // on side 0, about c_0
+  const double elastic = out.force[0].dot(n), damper = wrench.head<3>().dot(n);
+  if (elastic + damper < 0) wrench *= damper < 0 ? std::max(0.0, -elastic) / -damper : 0.0;  // never pull
+  out.normalForce = std::max(0.0, elastic + wrench.head<3>().dot(n));
+  Vec3 friction = Vec3::Zero();
+  const Vec3 v = (sides[0].velocity + sides[0].angularVelocity.cross(arm[0])) -
+                 (sides[1].velocity + sides[1].angularVelocity.cross(arm[1]));
+  const Vec3 slip = v - v.dot(n) * n;
+  if (settings.friction.coefficient > 0 && out.normalForce > 0 && slip.squaredNorm() > 0) {
+    const Vec3 t = slip.normalized();
+    const double wt = inverseMassAlong(sides[0], arm[0], t) + inverseMassAlong(sides[1], arm[1], t);
+    friction = frictionForce(settings.friction, out.normalForce, slip, wt, step);
+  }
+  const Vec3 f = wrench.head<3>() + friction, torque = wrench.tail<3>() + arm[0].cross(friction);
+  out.force[0] += f;
+  out.torque[0] += torque;
+  out.force[1] -= f;
+  out.torque[1] -= torque + r.cross(f);
+  return out;
+}
+
 }  // namespace fracture::collide

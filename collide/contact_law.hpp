@@ -34,7 +34,9 @@
 //  - Rigid against rigid (a dynamic obstacle on the ground or on another obstacle,
 //    obstacle_contact.hpp): the hydrostatic energy E = k psi of the overlap, k V along
 //    the contact normal through the overlap's centre of buoyancy (rigidResponse), with a
-//    damper of ratio zeta to critical and the same friction.
+//    damper of ratio zeta to critical and the same friction. Where two rigid shapes have
+//    no contact plane (box against box) psi integrates one box's depth field over the exact
+//    overlap, its gradient as force and moment (rigidFieldResponse).
 //  - Node contacts (sphere and mesh obstacles, the node_penetration method) push a node
 //    at depth d over its area A with the pressure k d - z v_n (nodePressure): not an
 //    overlap, and not changed by `contact.law`, except that the potential law caps its
@@ -163,5 +165,55 @@ struct RigidLawSettings {
 ContactResponse rigidResponse(const RigidLawSettings& settings, const RigidOverlap& overlap,
                               const Eigen::Vector3d& relative_velocity, double normal_inverse_mass,
                               double tangent_inverse_mass, double step);
+
+/// Two rigid bodies whose overlap has no contact plane (a box against a box,
+/// box_box_overlap.hpp): the hydrostatic potential psi = integral over the overlap of
+/// one body's depth field phi (the distance to its surface), and its gradient with
+/// respect to each side's rigid motion, translation and rotation about the side's
+/// centre. Side 1's gradient is side 0's carried over by the invariance of psi under a
+/// motion of both (d/dx_1 = -d/dx_0, d/dtheta_1 = -d/dtheta_0 - (c_0 - c_1) x d/dx_0),
+/// so the two sides' loads balance, force and moment, to rounding.
+struct RigidFieldOverlap {
+  double volume = 0;  ///< V, m^3
+  double psi = 0;     ///< m^4
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< of the overlap, m: where damping and friction act
+  Eigen::Vector3d section = Eigen::Vector3d::Zero();   ///< dV/dx_0, m^2: -section / |section| pushes side 0 out
+  std::array<Eigen::Vector3d, 2> centre{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< each side's, m
+  std::array<Eigen::Vector3d, 2> dPsidx{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m^3
+  std::array<Eigen::Vector3d, 2> dPsidtheta{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m^4, world axes
+  /// The damper's shape: integral of g g^T dA over side 0's surface inside side 1,
+  /// g = (N, (x - c_0) x N): a pressure z v_n on that surface, v_n the relative normal
+  /// speed there, gives side 0 the wrench -z D u (u the relative twist about c_0).
+  Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+/// How one rigid side moves and responds (inverse mass and inertia 0: static or scripted).
+struct RigidSide {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();         ///< of the centre, m/s
+  Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();  ///< rad/s
+  double inverseMass = 0;                                     ///< 1/kg
+  Eigen::Matrix3d inverseInertia = Eigen::Matrix3d::Zero();   ///< world frame, 1/(kg m^2)
+};
+
+/// Loads on the two sides of a RigidFieldOverlap: force, and torque about each side's centre.
+struct RigidWrench {
+  std::array<Eigen::Vector3d, 2> force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};   ///< N
+  std::array<Eigen::Vector3d, 2> torque{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< N m
+  double energy = 0;       ///< J
+  double normalForce = 0;  ///< along the normal, N: the friction's bound is mu times it
+};
+
+/// The hydrostatic rule where the contact plane is a depth field: E = k psi, the elastic
+/// loads -k dpsi/d(x, theta), its exact gradient (conservative; the pressure k phi on
+/// side 0's surface inside side 1, k V on a flat patch as rigidResponse). Damping as a
+/// pressure z v_n on the same surface (overlap.damping), so it also damps rocking:
+/// z = 2 zeta sqrt(k a / w_n) / a (a ratio zeta of critical for the normal motion,
+/// a = |section|, w_n the pair's inverse mass along the normal at the centroid), capped
+/// at 0.5 / (h trace(W D)) (W the pair's inverse mass for a wrench about c_0: one step
+/// removes at most half of any motion), and scaled down where it would pull along the
+/// normal n = -section / a; its power -z u^T D u is never positive. Friction at the
+/// centroid, bounded by mu times the normal force. `step`: the largest so far.
+RigidWrench rigidFieldResponse(const RigidLawSettings& settings, const RigidFieldOverlap& overlap,
+                               const std::array<RigidSide, 2>& sides, double step);
 
 }  // namespace fracture::collide

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "collide/box_box_overlap.hpp"
 #include "collide/halfspace_overlap.hpp"
 #include "collide/kuhn_tets.hpp"
+#include "collide/mesh_obstacle_overlap.hpp"
 
 namespace fracture::collide {
 
@@ -155,7 +157,24 @@ RigidOverlap boxPlaneOverlap(const RigidPose& box, const Vec3& half_extents, con
 }
 
 ObstacleContact::ObstacleContact(std::vector<RigidContact*> obstacles, std::vector<GroundSettings> planes)
-    : obstacles_(std::move(obstacles)), planes_(std::move(planes)) {}
+    : obstacles_(std::move(obstacles)), planes_(std::move(planes)) {
+  // Mesh obstacles' distance fields, reaching as deep as a dynamic sphere's radius or a
+  // dynamic box's smallest half extent (mesh_obstacle_overlap.hpp).
+  double reach = 0;
+  for (const RigidContact* o : obstacles_) {
+    if (!o->dynamic()) continue;
+    const RigidShape& s = o->settings().shape;
+    reach = std::max(reach, s.type == RigidShape::Type::Box ? s.halfExtents.minCoeff() : s.radius);
+  }
+  meshDistance_.resize(obstacles_.size());
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const RigidShape& s = obstacles_[i]->settings().shape;
+    if (s.type == RigidShape::Type::Mesh && s.surface && reach > 0)
+      meshDistance_[i] = std::make_unique<TriangleMeshDistance>(s.surface->vertices, s.surface->triangles, reach);
+  }
+}
+
+ObstacleContact::~ObstacleContact() = default;
 
 void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_friction, double largest_section,
                               const RigidOverlap& overlap) {
@@ -203,25 +222,70 @@ void ObstacleContact::addForces(std::span<const sim::Body>, double, sim::NodeFor
                   boxPlaneOverlap(a.pose(), shape_a.halfExtents, plane.normal, plane.offset));
       }
     }
-    // Each pair once: a sphere against a later obstacle, a box against a later sphere;
-    // at least one of the two must respond.
-    for (std::size_t j = i + 1; j < obstacles_.size(); ++j) {
-      RigidContact& b = *obstacles_[j];
-      if (!a.dynamic() && !b.dynamic()) continue;
-      const RigidShape& shape_b = b.settings().shape;
-      if (shape_a.type == Type::Sphere && shape_b.type == Type::Sphere) {
-        const double r = std::min(shape_a.radius, shape_b.radius);
-        respond(a, &b, 0, kPi * r * r,
-                sphereSphereOverlap(a.pose().position, shape_a.radius, b.pose().position, shape_b.radius));
-      } else if (shape_a.type == Type::Sphere && shape_b.type == Type::Box) {
-        respond(a, &b, 0, kPi * shape_a.radius * shape_a.radius,
-                sphereBoxOverlap(a.pose().position, shape_a.radius, b.pose(), shape_b.halfExtents));
-      } else if (shape_a.type == Type::Box && shape_b.type == Type::Sphere) {
-        respond(b, &a, 0, kPi * shape_b.radius * shape_b.radius,
-                sphereBoxOverlap(b.pose().position, shape_b.radius, a.pose(), shape_a.halfExtents));
-      }
+    // Each pair once; at least one of the two must respond.
+    for (std::size_t j = i + 1; j < obstacles_.size(); ++j)
+      if (a.dynamic() || obstacles_[j]->dynamic()) touch(i, j);
+  }
+}
+
+void ObstacleContact::touch(std::size_t i, std::size_t j) {
+  using Type = RigidShape::Type;
+  if (obstacles_[i]->settings().shape.type > obstacles_[j]->settings().shape.type) std::swap(i, j);
+  // Now the types are in the order Box, Sphere, Mesh.
+  RigidContact &a = *obstacles_[i], &b = *obstacles_[j];
+  const RigidShape &sa = a.settings().shape, &sb = b.settings().shape;
+  if (sa.type == Type::Sphere && sb.type == Type::Sphere) {
+    const double r = std::min(sa.radius, sb.radius);
+    respond(a, &b, 0, kPi * r * r, sphereSphereOverlap(a.pose().position, sa.radius, b.pose().position, sb.radius));
+  } else if (sa.type == Type::Box && sb.type == Type::Sphere) {
+    respond(b, &a, 0, kPi * sb.radius * sb.radius,
+            sphereBoxOverlap(b.pose().position, sb.radius, a.pose(), sa.halfExtents));
+  } else if (sa.type == Type::Box && sb.type == Type::Box) {
+    respondField(a, b, 0.5 * std::min(sa.surfaceArea(), sb.surfaceArea()),
+                  boxBoxOverlap(a.pose(), sa.halfExtents, b.pose(), sb.halfExtents));
+  } else if (sb.type == Type::Mesh && meshDistance_[j] && a.dynamic()) {
+    const TriangleMeshDistance& field = *meshDistance_[j];
+    if ((a.pose().position - b.pose().position).norm() >
+        field.boundingRadius() + field.reach() + (sa.type == Type::Box ? sa.halfExtents.norm() : sa.radius))
+      return;  // bounding spheres apart
+    if (sa.type == Type::Sphere) {
+      respond(a, &b, 0, kPi * sa.radius * sa.radius, sphereMeshOverlap(a.pose().position, sa.radius, b.pose(), field));
+    } else if (sa.type == Type::Box) {
+      // Eight corner springs of k d: all pressed at once they ring at the contact frequency.
+      for (const RigidOverlap& corner : boxMeshCorners(a.pose(), sa.halfExtents, b.pose(), field))
+        respond(a, &b, 0, 8.0, corner);
     }
   }
+}
+
+void ObstacleContact::respondField(RigidContact& a, RigidContact& b, double largest_section,
+                                    const RigidFieldOverlap& overlap) {
+  if (!(overlap.volume > 0) || !(lastStep_ > 0)) return;
+  const double translation = (a.dynamic() ? 1.0 / a.state().mass : 0.0) + (b.dynamic() ? 1.0 / b.state().mass : 0.0);
+  if (!(translation > 0) || !(largest_section > 0)) return;
+  std::array<RigidContact*, 2> side{&a, &b};
+  std::array<RigidSide, 2> sides;
+  for (int s = 0; s < 2; ++s) {
+    sides[s].velocity = side[s]->pose().velocity;
+    sides[s].angularVelocity = side[s]->pose().angularVelocity;
+    if (!side[s]->dynamic()) continue;
+    const RigidBodyState& st = side[s]->state();
+    const Mat3 r = st.pose.orientation.toRotationMatrix();
+    sides[s].inverseMass = 1.0 / st.mass;
+    sides[s].inverseInertia = r * st.inertiaBody.inverse() * r.transpose();
+  }
+  const double omega = kFrequencyPerStep / lastStep_;
+  RigidLawSettings law;
+  law.stiffness = omega * omega / (translation * largest_section);
+  law.dampingRatio = b.dynamic() && !a.dynamic() ? b.settings().damping : a.settings().damping;
+  law.friction = {std::max(a.settings().friction, b.settings().friction), a.settings().frictionVelocity};
+  const RigidWrench r = rigidFieldResponse(law, overlap, sides, lastStep_);
+  for (int s = 0; s < 2; ++s) {
+    if (side[s]->dynamic()) side[s]->addWrench(r.force[s], r.torque[s]);
+    if (scripted(side[s])) power_ -= r.force[s].dot(sides[s].velocity) + r.torque[s].dot(sides[s].angularVelocity);
+  }
+  energy_ += r.energy;
+  ++contacts_;
 }
 
 void ObstacleContact::advance(std::span<const sim::Body>, double, double h) {

@@ -85,6 +85,11 @@ public:
     force_ += f;
     torque_ += (point - pose_.position).cross(f);
   }
+  /// The same for a force and a torque about the centre.
+  void addWrench(const Vec3& f, const Vec3& torque) {
+    force_ += f;
+    torque_ += torque;
+  }
 
 private:
   double stiffnessFor(const sim::Body& body) const;

@@ -3,7 +3,9 @@
 // E = k psi), a dropped ball that comes to rest, an undamped bounce that keeps its
 // energy, a sliding ball that ends rolling at 5/7 of its speed, and two balls that
 // exchange their velocities with momentum conserved to rounding.
+#include "collide/mesh_obstacle_overlap.hpp"
 #include "collide/obstacle_contact.hpp"
+#include "support/rigid_world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,48 +19,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-RigidObstacleSettings dynamicSphere(double radius, double density, const Vec3& at, const Vec3& velocity) {
-  RigidObstacleSettings s;
-  s.name = "ball";
-  s.shape.type = RigidShape::Type::Sphere;
-  s.shape.radius = radius;
-  s.motion.type = RigidMotion::Type::Dynamic;
-  s.motion.mass = density * s.shape.volume();
-  s.motion.initial.position = at;
-  s.motion.initial.velocity = velocity;
-  return s;
-}
-
-// Steps the obstacles and their mutual contact as sim::World does (every addForces,
-// then every advance), without deformable bodies.
-struct RigidWorld {
-  std::vector<std::unique_ptr<RigidContact>> obstacles;
-  std::unique_ptr<ObstacleContact> contact;
-  double h = 1e-5, t = 0;
-  RigidWorld(std::vector<RigidObstacleSettings> settings, std::vector<GroundSettings> planes) {
-    std::vector<RigidContact*> raw;
-    for (auto& s : settings) {
-      obstacles.push_back(std::make_unique<RigidContact>(s));
-      raw.push_back(obstacles.back().get());
-    }
-    contact = std::make_unique<ObstacleContact>(raw, std::move(planes));
-  }
-  void step() {
-    sim::NodeForces none;
-    const std::span<const sim::Body> bodies;
-    for (auto& o : obstacles) o->addForces(bodies, t, none);
-    contact->addForces(bodies, t, none);
-    for (auto& o : obstacles) o->advance(bodies, t, h);
-    contact->advance(bodies, t, h);
-    t += h;
-  }
-  double energy() const {  // kinetic + gravity of every obstacle + contact, J
-    double e = contact->potentialEnergy({});
-    for (const auto& o : obstacles) e += o->rigidEnergy();
-    return e;
-  }
-  const RigidBodyState& body(int i) const { return obstacles[i]->state(); }
-};
+using test::dynamicSphere;
+using test::RigidWorld;
 
 // Central differences of psi and V under a rigid motion of one side. psi and V are C^1
 // and piecewise smooth in the pose; the stencil step 1e-6 of the size, tolerance 1e-6 of
@@ -122,6 +84,58 @@ TEST(ObstacleContact, OverlapsAreTheGradientOfTheirPotential) {
   for (const double offset : {-0.3, 0.0}) {
     expectGradient([&](const Vec3& m, const Vec3& w) { return boxPlaneOverlap(turned(box, m, w), half, up, offset); },
                    0.4, box.position, 1);
+  }
+}
+
+TEST(ObstacleContact, MeshObstacleOverlapsAreTheGradientOfTheirPotential) {
+  // A turned ramp (test::rampSurface: 1 m long, rising 0.36 m) and its signed distance.
+  const auto ramp = test::rampSurface(0.5, 0.3, 0.36);
+  const TriangleMeshDistance field(ramp->vertices, ramp->triangles, 0.1);
+  RigidPose mesh;
+  mesh.position = Vec3(0.1, -0.2, 0.05);
+  mesh.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec3(1, -1, 2).normalized()));
+  const Mat3 r = mesh.orientation.toRotationMatrix();
+  const Vec3 slope = Vec3(0.36, 0, 1).normalized();  // the slope's outward normal, mesh frame
+  // A sphere over the slope (shallow, and with its centre inside), beyond the top edge
+  // (the nearest point on the edge) and beyond the corner (0.5, -0.3, 0). Both sides:
+  // the sphere's translation, and the mesh's motion (its pose's gradient is what a
+  // scripted mesh's injected work uses).
+  for (const Vec3& local : {Vec3(Vec3(0.1, 0.05, 0.144) + 0.09 * slope), Vec3(Vec3(0.1, 0.05, 0.144) - 0.02 * slope),
+                            Vec3(-0.53, 0.1, 0.4), Vec3(0.53, -0.33, -0.03)}) {
+    const Vec3 c = mesh.position + r * local;
+    expectGradient([&](const Vec3& m, const Vec3&) { return sphereMeshOverlap(c + m, 0.1, mesh, field); }, 0.1, c, 1);
+    expectGradient([&](const Vec3& m, const Vec3& w) { return sphereMeshOverlap(c, 0.1, turned(mesh, m, w), field); },
+                   0.5, mesh.position, -1);
+  }
+  // A turned box with two corners below the slope: E / k = sum over the corners of
+  // d^2 / 2, force sum d n at the corners.
+  RigidPose box;
+  box.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Vec3(0.3, 1, 0.1).normalized())) *
+                    Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), r * slope);
+  box.position = mesh.position + r * (Vec3(0, 0, 0.18) + 0.047 * slope);
+  const Vec3 half(0.06, 0.04, 0.05);
+  const auto psi = [&](const RigidPose& b) {
+    double sum = 0;
+    for (const RigidOverlap& o : boxMeshCorners(b, half, mesh, field)) sum += o.psi;
+    return sum;
+  };
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+  int corners = 0;
+  for (const RigidOverlap& o : boxMeshCorners(box, half, mesh, field)) {
+    if (!(o.volume > 0)) continue;
+    ++corners;
+    force += o.volume * o.normal;
+    torque += (o.point - box.position).cross(o.volume * o.normal);
+  }
+  ASSERT_GE(corners, 2);
+  const double h = 1e-7, size = 0.1;  // psi is quadratic in the pose: truncation ~ h^2
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 e = Vec3::Unit(axis);
+    const double dx = (psi(turned(box, h * e, Vec3::Zero())) - psi(turned(box, -h * e, Vec3::Zero()))) / (2 * h);
+    EXPECT_NEAR(-dx, force[axis], 1e-6 * force.norm()) << "translation " << axis;
+    const double dt = (psi(turned(box, Vec3::Zero(), h / size * e)) - psi(turned(box, Vec3::Zero(), -h / size * e))) /
+                      (2 * h / size);
+    EXPECT_NEAR(-dt, torque[axis], 1e-6 * force.norm() * size) << "rotation " << axis;
   }
 }
 
