@@ -146,7 +146,16 @@ TEST(BoxBoxContact, BoxDroppedOnAStaticBoxRestsAtThePredictedSink) {
   const Vec3 half(0.05, 0.06, 0.04);
   RigidWorld w({dynamicBox(half, 2000, Vec3(0.1, -0.05, 0.1 + 0.04 + 0.005), Vec3::Zero()), slab}, {});
   w.h = 2e-5;
-  for (int i = 0; i < 15000; ++i) w.step();  // 0.3 s
+  // Out of contact the energy never rises (1e-9 of the drop energy: rounding).
+  const double scale = w.body(0).mass * 9.81 * 0.005;
+  double last = w.energy(), rise = 0;
+  for (int i = 0; i < 15000; ++i) {  // 0.3 s
+    w.step();
+    if (w.contact->lastContacts() > 0) continue;
+    rise = std::max(rise, w.energy() - last);
+    last = w.energy();
+  }
+  EXPECT_LT(rise, 1e-9 * scale);
   const double area = 4 * half.x() * half.y(), largest = 0.5 * w.obstacles[0]->settings().shape.surfaceArea();
   const double omega = 0.2 / w.h, predicted = 9.81 * largest / (area * omega * omega);
   const RigidPose& p = w.body(0).pose;
@@ -214,6 +223,35 @@ TEST(BoxBoxContact, HeadOnTurnedBoxesConserveMomentumAndEnergy) {
   EXPECT_LT(after, 0.01 * relative);
   EXPECT_GT(w.body(1).pose.velocity.x(), 0.5);     // struck
   EXPECT_GT(w.body(1).pose.angularVelocity.norm(), 0.1);  // off centre: spun
+}
+
+TEST(BoxBoxContact, ScriptedBoxPushesABoxAndReportsItsWork) {
+  // A scripted box moving at 1 m/s strikes a free box at rest (undamped, frictionless, no
+  // gravity), flat face on flat face: an elastic collision with an infinite mass sends it
+  // off at 2 m/s, and the work the script did, 2 m V^2, is reported as injected (summed
+  // as h x the power at the step's start): the energy balance E - E0 - injected holds
+  // after the contact to O((omega h)^2) = 1% of it (8e-4 measured, the speed 8e-4 high).
+  RigidObstacleSettings pusher;
+  pusher.name = "pusher";
+  pusher.shape.type = RigidShape::Type::Box;
+  pusher.shape.halfExtents = Vec3(0.1, 0.2, 0.2);
+  pusher.motion.type = RigidMotion::Type::Linear;
+  pusher.motion.initial.position = Vec3(-0.2, 0, 0);
+  pusher.motion.initial.velocity = Vec3(1, 0, 0);
+  pusher.gravity = Vec3::Zero();
+  RigidObstacleSettings free = dynamicBox(Vec3(0.05, 0.06, 0.04), 2000, Vec3(-0.05 + 0.001, 0.02, 0.01), Vec3::Zero());
+  free.gravity = Vec3::Zero();
+  free.damping = 0;
+  RigidWorld w({free, pusher}, {});
+  const double e0 = w.energy(), m = w.body(0).mass;
+  for (int i = 0; i < 5000; ++i) w.step();  // 0.05 s: apart again after ~1 ms
+  const double work = w.contact->injectedWork(), balance = w.energy() - e0 - work;
+  std::printf("scripted pusher: box at %.6f m/s, injected %.6f J (2 m V^2 = %.6f), balance %.2e J\n",
+              w.body(0).pose.velocity.x(), work, 2 * m, balance);
+  EXPECT_EQ(w.contact->lastContacts(), 0u);
+  EXPECT_NEAR(w.body(0).pose.velocity.x(), 2.0, 0.01 * 2.0);
+  EXPECT_NEAR(work, 2 * m, 0.01 * 2 * m);
+  EXPECT_LT(std::abs(balance), 0.01 * 2 * m);
 }
 
 }  // namespace
