@@ -181,9 +181,10 @@ struct RigidFieldOverlap {
   std::array<Eigen::Vector3d, 2> centre{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< each side's, m
   std::array<Eigen::Vector3d, 2> dPsidx{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m^3
   std::array<Eigen::Vector3d, 2> dPsidtheta{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< m^4, world axes
-  /// The damper's shape: integral of g g^T dA over side 0's surface inside side 1,
-  /// g = (N, (x - c_0) x N): a pressure z v_n on that surface, v_n the relative normal
-  /// speed there, gives side 0 the wrench -z D u (u the relative twist about c_0).
+  /// The damper's shape: integral of g g^T dA over the surface the field pushes on (the
+  /// moving side's inside the other), g = (N, (x - c_0) x N): a pressure z v_n there,
+  /// v_n the relative normal speed, gives side 0 the wrench -z D u (u the relative
+  /// twist about c_0).
   Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
