@@ -144,33 +144,42 @@ TEST(BoxBoxContact, BoxDroppedOnAStaticBoxRestsAtThePredictedSink) {
   // leaves ~1e-5 N of sideways force out of the ~19 N that carries the box.
   slab.friction = 0.3;
   const Vec3 half(0.05, 0.06, 0.04);
-  RigidWorld w({dynamicBox(half, 2000, Vec3(0.1, -0.05, 0.1 + 0.04 + 0.005), Vec3::Zero()), slab}, {});
-  w.h = 2e-5;
-  // Out of contact the energy never rises (1e-9 of the drop energy: rounding).
-  const double scale = w.body(0).mass * 9.81 * 0.005;
-  double last = w.energy(), rise = 0;
-  for (int i = 0; i < 15000; ++i) {  // 0.3 s
-    w.step();
-    if (w.contact->lastContacts() > 0) continue;
-    rise = std::max(rise, w.energy() - last);
-    last = w.energy();
+  // Either order: the slab first makes the box side 1 of the pair, and its field, the
+  // slab's, comes from side 0 (boxBoxOverlap's swapped path, damper transported).
+  for (const bool slab_first : {false, true}) {
+    const RigidObstacleSettings box = dynamicBox(half, 2000, Vec3(0.1, -0.05, 0.1 + 0.04 + 0.005), Vec3::Zero());
+    RigidWorld w(slab_first ? std::vector<RigidObstacleSettings>{slab, box} : std::vector<RigidObstacleSettings>{box, slab},
+                 {});
+    const int b = slab_first ? 1 : 0;
+    w.h = 2e-5;
+    // Out of contact the energy never rises (1e-9 of the drop energy: rounding).
+    const double scale = w.body(b).mass * 9.81 * 0.005;
+    double last = w.energy(), rise = 0;
+    for (int i = 0; i < 15000; ++i) {  // 0.3 s
+      w.step();
+      if (w.contact->lastContacts() > 0) continue;
+      rise = std::max(rise, w.energy() - last);
+      last = w.energy();
+    }
+    EXPECT_LT(rise, 1e-9 * scale);
+    const double area = 4 * half.x() * half.y(), largest = 0.5 * w.obstacles[b]->settings().shape.surfaceArea();
+    const double omega = 0.2 / w.h, predicted = 9.81 * largest / (area * omega * omega);
+    const RigidPose& p = w.body(b).pose;
+    const double sink = 0.14 - p.position.z();
+    std::printf("box on box (slab first %d): sink %.4e m, predicted %.4e m; speed %.2e m/s, spin %.2e %.2e %.2e rad/s\n",
+                int(slab_first), sink, predicted, p.velocity.norm(), p.angularVelocity.x(), p.angularVelocity.y(),
+                p.angularVelocity.z());
+    // 1%: what is left of the bounces after 0.3 s (the vertical mode decays in 1 ms; the
+    // distributed damper also damps the rocking).
+    EXPECT_NEAR(sink, predicted, 0.01 * predicted);
+    EXPECT_LT(p.velocity.norm(), 1e-6);
+    EXPECT_LT(p.angularVelocity.head<2>().norm(), 1e-9);  // no rocking: the damper is a pressure
+    // A turn about the normal is neither damped nor held by the friction (a point force
+    // at the centroid); the sliver noise leaves 4.5e-4 rad/s of it (measured), 1e-7 m at
+    // the corners.
+    EXPECT_LT(std::abs(p.angularVelocity.z()), 1e-3);
+    EXPECT_NEAR(p.position.x(), 0.1, 1e-6);  // no sideways push beyond the sliver noise
   }
-  EXPECT_LT(rise, 1e-9 * scale);
-  const double area = 4 * half.x() * half.y(), largest = 0.5 * w.obstacles[0]->settings().shape.surfaceArea();
-  const double omega = 0.2 / w.h, predicted = 9.81 * largest / (area * omega * omega);
-  const RigidPose& p = w.body(0).pose;
-  const double sink = 0.14 - p.position.z();
-  std::printf("box on box: sink %.4e m, predicted %.4e m; speed %.2e m/s, spin %.2e %.2e %.2e rad/s\n", sink, predicted,
-              p.velocity.norm(), p.angularVelocity.x(), p.angularVelocity.y(), p.angularVelocity.z());
-  // 1%: what is left of the bounces after 0.3 s (the vertical mode decays in 1 ms; the
-  // distributed damper also damps the rocking).
-  EXPECT_NEAR(sink, predicted, 0.01 * predicted);
-  EXPECT_LT(p.velocity.norm(), 1e-6);
-  EXPECT_LT(p.angularVelocity.head<2>().norm(), 1e-9);  // no rocking: the damper is a pressure
-  // A turn about the normal is neither damped nor held by the friction (a point force at
-  // the centroid); the sliver noise leaves 4.5e-4 rad/s of it (measured), 1e-7 m at the corners.
-  EXPECT_LT(std::abs(p.angularVelocity.z()), 1e-3);
-  EXPECT_NEAR(p.position.x(), 0.1, 1e-6);  // no sideways push beyond the sliver noise
 }
 
 TEST(BoxBoxContact, HeadOnTurnedBoxesConserveMomentumAndEnergy) {
