@@ -10,6 +10,12 @@
 # fracture run <this scene> --no-render --profile`, load 9 to 14): it breaks in
 # two (59.5% and 40.5%): 2 fragments, 2 over 1% of the bowl; 33,805 steps, 117 s; smallest step 0.94 of the first
 # 4.72e-6 s; no mass added; total energy 5.49 -> 2.79 J, falling at every frame.
+# To rest: a copy with `duration: 2.0` and `frame_rate: 30` (same command, load 4 to 10):
+# 452,275 steps, 1352 s, the step never below 0.94 of its first; the two halves bounce
+# (kinetic energy 0.88 J at 0.2 s, 1.85 J at 0.4 s as they fall back, 0.42 J at 1 s) and
+# lie still from 1.9 s: kinetic energy under 1% of its 5.0 J peak from then on, 0.09%
+# (0.0043 J) at 2 s; total energy 5.49 -> 0.467 J, never rising between frames. This
+# scene stays at 0.15 s because it is the README's first run.
 # The paragraph below was measured with snap_angle 0.25 and min_volume_fraction 0.25.
 # Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
 # --no-render`, 2 cores at load 6 to 8): it breaks in two (67% and 33%): 2 fragments;
