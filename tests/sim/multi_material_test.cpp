@@ -124,7 +124,9 @@ TEST(MultiMaterial, TheSeparationScreenStaysConservative) {
   screenedSeparationTensors(body.mesh, body.materials(), threshold, scratch, screened, computed);
   int kept = 0;
   for (std::size_t n = 0; n < peak.size(); ++n) {
-    if (peak[n] > threshold) EXPECT_TRUE(computed[n]) << n;
+    if (peak[n] > threshold) {
+      EXPECT_TRUE(computed[n]) << n;
+    }
     if (!computed[n]) continue;
     ++kept;
     EXPECT_LE((screened[n] - exact[n]).norm(), 1e-12 * exact[n].norm() + 1e-300) << n;

@@ -85,8 +85,9 @@ TEST(Remesh, SplitTouchesOnlyTheNodesElementsAndTheirNeighbours) {
   EXPECT_LE(changed, 80u);
   for (std::size_t n = 0; n < before.nodeCount(); ++n) {
     EXPECT_EQ(mesh.world[n], before.world[n]);  // no old node moves
-    if (!std::binary_search(s.touchedNodes.begin(), s.touchedNodes.end(), int32_t(n)))
+    if (!std::binary_search(s.touchedNodes.begin(), s.touchedNodes.end(), int32_t(n))) {
       EXPECT_EQ(mesh.mass[n], before.mass[n]) << "node " << n;  // only touched nodes get new masses
+    }
   }
   MeshReference ref = referenceOf(before, m.density);
   EXPECT_TRUE(checkMeshInvariants(mesh, ref).empty());
