@@ -158,4 +158,21 @@ inline int realLanes(const ElementBlocks& eb, std::size_t b) {
   return static_cast<int>(std::min<std::size_t>(kBlock, eb.elements - b * kBlock));
 }
 
+// A block of a body with several materials runs once per distinct material among its
+// real lanes, in lane order: run(material index, only), with only = -1 when every lane
+// has that material (the whole block is kept), else the index whose lanes the run keeps.
+// Both blocked kernels (forces, separation bound) walk their mixed blocks this way.
+template <class Run>
+[[gnu::always_inline]] inline void forEachLaneMaterial(const ElementBlocks& eb, std::size_t b, Run&& run) {
+  const uint8_t* lane = &eb.material[b * kBlock];
+  const int real = realLanes(eb, b);
+  for (int l = 0; l < real; ++l) {
+    bool first = true, uniform = true;  // the first lane of its material runs it
+    for (int k = 0; k < l; ++k) first = first && lane[k] != lane[l];
+    if (!first) continue;
+    for (int k = 0; k < real; ++k) uniform = uniform && lane[k] == lane[l];
+    run(lane[l], uniform ? -1 : int(lane[l]));
+  }
+}
+
 }  // namespace fracture::sim

@@ -84,26 +84,14 @@ template <bool Viscous>
 [[gnu::always_inline]] inline void mixedRange(const ElementBlocks& eb, std::size_t begin, std::size_t end,
                                               const Vec3* x, const Vec3* v, const Materials& m, Vec3* cornerForce,
                                               double* jacobian) {
-  for (std::size_t b = begin; b < end; ++b) {
-    const uint8_t* lane = &eb.material[b * kBlock];
-    const int real = realLanes(eb, b);
-    for (int l = 0; l < real; ++l) {
-      bool first = true;  // the first lane of its material in this block runs it
-      for (int k = 0; k < l; ++k) first = first && lane[k] != lane[l];
-      if (!first) continue;
-      const Material& mat = m[lane[l]];
-      const bool uniform = [&] {
-        for (int k = 0; k < real; ++k)
-          if (lane[k] != lane[l]) return false;
-        return true;
-      }();
-      const int only = uniform ? -1 : lane[l];
+  for (std::size_t b = begin; b < end; ++b)
+    forEachLaneMaterial(eb, b, [&](std::size_t material, int only) {
+      const Material& mat = m[material];
       if (mat.model == ElasticModel::StableNeoHookean)
         blockForces<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerForce, jacobian, only);
       else
         blockForces<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerForce, jacobian, only);
-    }
-  }
+    });
 }
 FRACTURE_WIDE_CLONES void viscousMixedForces(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                                              const Vec3* v, const Materials& m, Vec3* cornerForce, double* jacobian) {

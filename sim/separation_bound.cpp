@@ -109,22 +109,14 @@ FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHooke
 template <bool Viscous>
 [[gnu::always_inline]] inline void mixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end,
                                               const Vec3* x, const Vec3* v, const Materials& m, double* cornerBound) {
-  for (std::size_t b = begin; b < end; ++b) {
-    const uint8_t* lane = &eb.material[b * kBlock];
-    const int real = realLanes(eb, b);
-    for (int l = 0; l < real; ++l) {
-      bool first = true, uniform = true;
-      for (int k = 0; k < l; ++k) first = first && lane[k] != lane[l];
-      if (!first) continue;
-      for (int k = 0; k < real; ++k) uniform = uniform && lane[k] == lane[l];
-      const Material& mat = m[lane[l]];
-      const int only = uniform ? -1 : lane[l];
+  for (std::size_t b = begin; b < end; ++b)
+    forEachLaneMaterial(eb, b, [&](std::size_t material, int only) {
+      const Material& mat = m[material];
       if (mat.model == ElasticModel::StableNeoHookean)
         blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, only);
       else
         blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, only);
-    }
-  }
+    });
 }
 FRACTURE_WIDE_CLONES void viscousMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                                             const Vec3* v, const Materials& m, double* cornerBound) {
