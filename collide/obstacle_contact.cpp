@@ -241,6 +241,9 @@ void ObstacleContact::touch(std::size_t i, std::size_t j) {
     respond(b, &a, 0, kPi * sb.radius * sb.radius,
             sphereBoxOverlap(b.pose().position, sb.radius, a.pose(), sa.halfExtents));
   } else if (sa.type == Type::Box && sb.type == Type::Box) {
+    // Bounding spheres apart: skip the 216 tet-tet tests of boxBoxOverlap (no overlap,
+    // no load, as it would find).
+    if ((a.pose().position - b.pose().position).norm() > sa.halfExtents.norm() + sb.halfExtents.norm()) return;
     respondField(a, b, 0.5 * std::min(sa.surfaceArea(), sb.surfaceArea()),
                   boxBoxOverlap(a.pose(), sa.halfExtents, b.pose(), sb.halfExtents));
   } else if (sb.type == Type::Mesh && meshDistance_[j] && a.dynamic()) {
