@@ -108,7 +108,7 @@ def read_ply(path):
         rows = [struct.unpack_from("<B3iiB", data, end + 12 * nv + 18 * i) for i in range(nf)]
     faces = []
     for i, row in enumerate(rows):
-        n, a, b, c, body, frac = (int(t) for t in row)
+        n, a, b, c, body, frac = (int(t) for t in row[:6])  # then the material index, if any
         if n != 3:
             raise ValueError("%s: face %d is not a triangle" % (path, i))
         faces.append((a, b, c, body, frac))

@@ -23,8 +23,13 @@ RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const Re
       throw std::invalid_argument("render: mesh " + std::to_string(m) + " has " +
                                   std::to_string(mesh.triangles.size()) + " triangles but " +
                                   std::to_string(mesh.tags.size()) + " tags");
+    if (!mesh.faceMaterial.empty() && mesh.faceMaterial.size() != mesh.triangles.size())
+      throw std::invalid_argument("render: mesh " + std::to_string(m) + " has " +
+                                  std::to_string(mesh.triangles.size()) + " triangles but " +
+                                  std::to_string(mesh.faceMaterial.size()) + " face materials");
     std::vector<std::array<uint32_t, 3>> kept;
     std::vector<SurfaceTag> keptTags;
+    std::vector<int> keptMaterial;  // the body material slot of each kept face
     kept.reserve(mesh.triangles.size());
     keptTags.reserve(mesh.triangles.size());
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -48,6 +53,7 @@ RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const Re
       }
       kept.push_back(tri);
       keptTags.push_back(mesh.tags[t]);
+      keptMaterial.push_back(mesh.faceMaterial.empty() ? mesh.material : mesh.faceMaterial[t]);
     }
 
     const auto base = uint32_t(geometry.vertices.size());
@@ -57,12 +63,12 @@ RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const Re
                              settings.flatFractureFaces ? &fractureTag : nullptr);
     geometry.cornerNormals.insert(geometry.cornerNormals.end(), normals.begin(), normals.end());
 
-    const bool hasBody = mesh.material >= 0 && size_t(mesh.material) < settings.bodyMaterials.size();
     for (size_t t = 0; t < kept.size(); ++t) {
       const SurfaceTag tag = keptTags[t];
+      const int body = keptMaterial[t];
+      const bool hasBody = body >= 0 && size_t(body) < settings.bodyMaterials.size();
       const bool useBody = hasBody && (tag == SurfaceTag::Outer || tag == SurfaceTag::Obstacle);
-      geometry.materialSlot.push_back(
-          uint16_t(useBody ? kSurfaceTagCount + mesh.material : int(tag)));
+      geometry.materialSlot.push_back(uint16_t(useBody ? kSurfaceTagCount + body : int(tag)));
       geometry.triangles.push_back({kept[t][0] + base, kept[t][1] + base, kept[t][2] + base});
       for (uint32_t v : kept[t]) geometry.bounds.extend(mesh.positions[v]);
     }

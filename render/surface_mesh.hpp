@@ -22,6 +22,9 @@ struct SurfaceMesh {
   std::vector<std::array<uint32_t, 3>> triangles;    // #T counter-clockwise seen from outside
   std::vector<SurfaceTag> tags;                      // #T, one per triangle
   int material = 0;  // index into RenderSettings::bodyMaterials, -1 = by tag only
+  // Empty, or #T: each face's own index into RenderSettings::bodyMaterials in place of
+  // `material` (-1 = by tag only), so one body can show the parts of several materials.
+  std::vector<int> faceMaterial;
 };
 
 // Axis-aligned box in world space, m. Empty when min > max.

@@ -40,8 +40,9 @@ int turntableCommand(const TurntableOptions& o) {
     progress.finish();
   }
   ensureDirectory(scene.output);
-  FrameRenderer renderer(scene, scene.render.settings, false);
-  const auto meshes = frameMeshes(extractSurfaces(world), obstacleMeshes(built.parts.obstacles));
+  FrameRenderer renderer(scene, scene.render.settings, materialNames(world), false);
+  const auto meshes =
+      frameMeshes(extractSurfaces(world), obstacleMeshes(built.parts.obstacles), materialNames(world));
   render::Bounds bounds = render::computeBounds(meshes);
   const render::RenderSettings& base = renderer.settings();
   if (base.ground.enabled) bounds.extend(Eigen::Vector3f(bounds.center().x(), bounds.center().y(), base.ground.height));
@@ -51,7 +52,7 @@ int turntableCommand(const TurntableOptions& o) {
     render::RenderSettings s = base;
     s.camera = render::orbitCamera(bounds, i, o.views, s.width, s.height, s.camera.verticalFovDegrees);
     s.camera.mode = render::CameraSettings::Mode::Manual;
-    FrameRenderer view(scene, s, false);
+    FrameRenderer view(scene, s, materialNames(world), false);
     views.push_back(view.renderImage(meshes));
     char name[64];
     std::snprintf(name, sizeof name, "turntable_%03d.png", i);

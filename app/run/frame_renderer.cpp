@@ -9,7 +9,8 @@
 
 namespace fracture::app {
 
-std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces) {
+std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces,
+                                               const BodyMaterialNames& materials) {
   std::vector<render::SurfaceMesh> out;
   for (std::size_t b = 0; b < surfaces.size(); ++b) {
     render::SurfaceMesh m;
@@ -17,15 +18,22 @@ std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& 
     m.triangles = surfaces[b].triangles;
     m.tags.reserve(m.triangles.size());
     for (uint8_t f : surfaces[b].fracture) m.tags.push_back(f ? render::SurfaceTag::Fracture : render::SurfaceTag::Outer);
-    m.material = static_cast<int>(b);
+    m.material = materialSlot(materials, b, 0);
+    const std::size_t count = b < materials.size() ? materials[b].size() : 0;
+    if (count > 1 && surfaces[b].material.size() == m.triangles.size()) {
+      m.faceMaterial.reserve(m.triangles.size());
+      for (uint8_t k : surfaces[b].material)  // an index past the names: the body's own look
+        m.faceMaterial.push_back(materialSlot(materials, b, k < count ? k : 0));
+    }
     out.push_back(std::move(m));
   }
   return out;
 }
 
 std::vector<render::SurfaceMesh> frameMeshes(const std::vector<BodySurface>& surfaces,
-                                             const std::vector<render::SurfaceMesh>& obstacles) {
-  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces);
+                                             const std::vector<render::SurfaceMesh>& obstacles,
+                                             const BodyMaterialNames& materials) {
+  std::vector<render::SurfaceMesh> meshes = toRenderMeshes(surfaces, materials);
   meshes.insert(meshes.end(), obstacles.begin(), obstacles.end());
   return meshes;
 }
@@ -44,24 +52,24 @@ std::optional<float> floorHeight(const Scene& scene) {
 }
 
 render::RenderSettings frameSettings(render::RenderSettings settings, const RenderSpec& spec,
-                                     const std::vector<std::string>& bodies, std::optional<float> floor) {
-  // Body materials in body order: a scene override, else the default outer look.
-  settings.bodyMaterials.clear();
-  for (const std::string& name : bodies) {
-    const auto it = spec.bodyMaterials.find(name);
-    settings.bodyMaterials.push_back(it != spec.bodyMaterials.end() ? it->second : settings.tagMaterials[0]);
-  }
+                                     const std::vector<std::string>& bodies, const BodyMaterialNames& materials,
+                                     std::optional<float> floor) {
+  settings.bodyMaterials = materialLooks(spec, bodies, materials, settings.tagMaterials[0]);
   settings.ground.enabled = floor && spec.settings.ground.enabled;
   if (floor) settings.ground.height = *floor;
   return settings;
 }
 
-FrameRenderer::FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto)
-    : FrameRenderer(scene.name, frameSettings(std::move(settings), scene.render, bodyNames(scene), floorHeight(scene)),
-                    cameraAuto) {}
+FrameRenderer::FrameRenderer(const Scene& scene, render::RenderSettings settings, const BodyMaterialNames& materials,
+                             bool cameraAuto)
+    : FrameRenderer(scene.name,
+                    frameSettings(std::move(settings), scene.render, bodyNames(scene), materials, floorHeight(scene)),
+                    materials, cameraAuto) {}
 
-FrameRenderer::FrameRenderer(std::string sceneName, render::RenderSettings settings, bool cameraAuto)
-    : sceneName_(std::move(sceneName)), settings_(std::move(settings)), cameraAuto_(cameraAuto) {
+FrameRenderer::FrameRenderer(std::string sceneName, render::RenderSettings settings, BodyMaterialNames materials,
+                             bool cameraAuto)
+    : sceneName_(std::move(sceneName)), settings_(std::move(settings)), materials_(std::move(materials)),
+      cameraAuto_(cameraAuto) {
   try {
     renderer_ = render::makeRenderer(settings_.backend);
   } catch (const std::exception& e) {
@@ -95,7 +103,7 @@ FrameRenderer::Seconds FrameRenderer::renderFrame(const std::vector<BodySurface>
                                   const std::vector<render::SurfaceMesh>& obstacles, int frame, double time,
                                   const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  const render::Rgb8Image image = renderImage(frameMeshes(surfaces, obstacles));
+  const render::Rgb8Image image = renderImage(frameMeshes(surfaces, obstacles, materials_));
   const auto rendered = std::chrono::steady_clock::now();
   char t[32];
   std::snprintf(t, sizeof t, "%.6f", time);

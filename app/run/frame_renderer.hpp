@@ -7,19 +7,23 @@
 #include <string>
 
 #include "app/run/frame_surface.hpp"
+#include "app/run/material_looks.hpp"
 #include "app/scene/scene.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
 namespace fracture::app {
 
-// The run's surfaces as the renderer's meshes: crack faces tagged Fracture, each body
-// its own material slot.
-std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces);
+// The run's surfaces as the renderer's meshes: crack faces tagged Fracture, each body's
+// faces in the look slot of their element's material (app/run/material_looks.hpp; all
+// in the body's first slot when `materials` does not name several for it).
+std::vector<render::SurfaceMesh> toRenderMeshes(const std::vector<BodySurface>& surfaces,
+                                               const BodyMaterialNames& materials = {});
 
 // A frame's meshes in drawing order: the bodies' surfaces, then the obstacles.
 std::vector<render::SurfaceMesh> frameMeshes(const std::vector<BodySurface>& surfaces,
-                                             const std::vector<render::SurfaceMesh>& obstacles);
+                                             const std::vector<render::SurfaceMesh>& obstacles,
+                                             const BodyMaterialNames& materials = {});
 
 // What the frames' look takes from the scene beyond its render section: the bodies'
 // names (their materials) and the height of the floor (the first upward ground plane;
@@ -27,16 +31,19 @@ std::vector<render::SurfaceMesh> frameMeshes(const std::vector<BodySurface>& sur
 std::vector<std::string> bodyNames(const Scene& scene);
 std::optional<float> floorHeight(const Scene& scene);
 // The settings every frame is drawn with: `settings` (the render section's, with any
-// command-line overrides) given each body's material from `spec` by name and the floor
-// at `floor` when `spec` shows the ground.
+// command-line overrides) given the looks of each body's materials (`materials`, by
+// name; material_looks.hpp) and the floor at `floor` when `spec` shows the ground.
 render::RenderSettings frameSettings(render::RenderSettings settings, const RenderSpec& spec,
-                                     const std::vector<std::string>& bodies, std::optional<float> floor);
+                                     const std::vector<std::string>& bodies, const BodyMaterialNames& materials,
+                                     std::optional<float> floor);
 
 class FrameRenderer {
 public:
-  FrameRenderer(const Scene& scene, render::RenderSettings settings, bool cameraAuto);
-  // `settings` as frameSettings() made them.
-  FrameRenderer(std::string sceneName, render::RenderSettings settings, bool cameraAuto);
+  // `materials`: the built world's (materialNames(world)).
+  FrameRenderer(const Scene& scene, render::RenderSettings settings, const BodyMaterialNames& materials,
+                bool cameraAuto);
+  // `settings` as frameSettings() made them for the same `materials`.
+  FrameRenderer(std::string sceneName, render::RenderSettings settings, BodyMaterialNames materials, bool cameraAuto);
   // Renders and writes `path` atomically with scene, frame and time in text chunks.
   // Returns the seconds spent rendering (with the surface conversion) and writing the PNG.
   // `obstacles` are drawn as they are (tagged Obstacle).
@@ -53,6 +60,7 @@ public:
 private:
   std::string sceneName_;
   render::RenderSettings settings_;
+  BodyMaterialNames materials_;
   bool cameraAuto_, cameraFixed_ = false;
   std::unique_ptr<render::Renderer> renderer_;
 };

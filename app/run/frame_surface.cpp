@@ -15,6 +15,7 @@ std::vector<BodySurface> extractSurfaces(const sim::World& world) {
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
       s.triangles.push_back({uint32_t(m.corners[f][0]), uint32_t(m.corners[f][1]), uint32_t(m.corners[f][2])});
       s.fracture.push_back(m.faces[f].fracture ? 1 : 0);
+      s.material.push_back(static_cast<uint8_t>(body.mesh.elementMaterial(static_cast<std::size_t>(m.faces[f].element))));
     }
     out.push_back(std::move(s));
   }

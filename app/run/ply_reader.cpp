@@ -36,27 +36,37 @@ private:
   int number_ = 0;
 };
 
-// The whole header as plyBytes writes it; returns the vertex and face counts.
-std::pair<std::size_t, std::size_t> readHeader(Lines& in) {
-  std::size_t counts[2] = {0, 0};
-  const char* header[] = {"ply", "format ascii 1.0", "comment fracture surface: body index and fracture flag per face",
+// The whole header as plyBytes writes it, or as it wrote it before the material index
+// (`withMaterial` false); returns the vertex and face counts.
+struct Header {
+  std::size_t vertices = 0, faces = 0;
+  bool withMaterial = true;
+};
+Header readHeader(Lines& in) {
+  Header h;
+  const char* comment = "comment fracture surface: body index, fracture flag and material index per face";
+  const char* oldComment = "comment fracture surface: body index and fracture flag per face";
+  const char* header[] = {"ply", "format ascii 1.0", comment,
                           "element vertex ", "property float x", "property float y", "property float z",
                           "element face ", "property list uchar int vertex_indices", "property int body",
-                          "property uchar fracture", "end_header"};
+                          "property uchar fracture", "property uchar material", "end_header"};
   for (const char* expected : header) {
-    const std::string_view line = in.next(expected);
     const std::string_view want(expected);
+    if (want == "property uchar material" && !h.withMaterial) continue;
+    const std::string_view line = in.next(expected);
     if (want.back() == ' ') {  // an element line: its count follows
-      std::size_t& n = counts[want[8] == 'v' ? 0 : 1];
+      std::size_t& n = want[8] == 'v' ? h.vertices : h.faces;
       const char* end = line.data() + line.size();
       if (line.substr(0, want.size()) != want ||
           std::from_chars(line.data() + want.size(), end, n).ptr != end)
         in.fail(std::string("expected '") + expected + "COUNT'");
+    } else if (expected == comment && line == oldComment) {
+      h.withMaterial = false;
     } else if (line != want) {
       in.fail(std::string("expected '") + expected + "'");
     }
   }
-  return {counts[0], counts[1]};
+  return h;
 }
 
 // The numbers of one line, separated by single spaces.
@@ -78,7 +88,8 @@ void readNumbers(Lines& in, const char* what, std::array<T, N>& out) {
 
 std::vector<BodySurface> parsePly(const std::string& text, const std::string& path, std::size_t bodies) {
   Lines in(text, path);
-  const auto [vertexCount, faceCount] = readHeader(in);
+  const Header header = readHeader(in);
+  const std::size_t vertexCount = header.vertices, faceCount = header.faces;
   std::vector<Eigen::Vector3f> vertices(vertexCount);
   for (auto& v : vertices) {
     std::array<float, 3> x;
@@ -91,10 +102,17 @@ std::vector<BodySurface> parsePly(const std::string& text, const std::string& pa
   std::size_t base = 0, end = 0, body = 0;
   std::vector<std::pair<std::size_t, std::size_t>> range(bodies, {0, 0});
   for (std::size_t f = 0; f < faceCount; ++f) {
-    std::array<long long, 6> n;  // 3 a b c body fracture
-    readNumbers(in, "a face: 3 a b c body fracture", n);
-    if (n[0] != 3 || n[4] < 0 || std::size_t(n[4]) >= bodies || n[5] < 0 || n[5] > 1)
-      in.fail("expected a triangle of one of the run's " + std::to_string(bodies) + " bodies with a 0/1 fracture flag");
+    std::array<long long, 7> n{};  // 3 a b c body fracture material
+    if (header.withMaterial) {
+      readNumbers(in, "a face: 3 a b c body fracture material", n);
+    } else {
+      std::array<long long, 6> old;
+      readNumbers(in, "a face: 3 a b c body fracture", old);
+      std::copy(old.begin(), old.end(), n.begin());
+    }
+    if (n[0] != 3 || n[4] < 0 || std::size_t(n[4]) >= bodies || n[5] < 0 || n[5] > 1 || n[6] < 0 || n[6] > 255)
+      in.fail("expected a triangle of one of the run's " + std::to_string(bodies) +
+              " bodies with a 0/1 fracture flag and a material index 0 to 255");
     if (std::size_t(n[4]) != body || f == 0) {
       if (f > 0 && std::size_t(n[4]) < body) in.fail("faces out of body order");
       body = std::size_t(n[4]);
@@ -109,6 +127,7 @@ std::vector<BodySurface> parsePly(const std::string& text, const std::string& pa
     }
     s.triangles.push_back(t);
     s.fracture.push_back(uint8_t(n[5]));
+    s.material.push_back(uint8_t(n[6]));
     range[body] = {base, end};
   }
   if (end != vertexCount) in.fail(std::to_string(vertexCount - end) + " vertices no face uses");

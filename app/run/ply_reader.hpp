@@ -2,7 +2,8 @@
 // Reads back the surface PLY files `fracture run` writes (app/run/ply_writer.hpp) into
 // the same per-body surfaces, bit for bit: the numbers are the shortest text of each
 // float, read with std::from_chars. A body's vertices are the contiguous run its faces
-// index (the writer compacts each body to the vertices its faces use).
+// index (the writer compacts each body to the vertices its faces use). Files from before
+// the material index (runs saved before it) read with every face's material 0.
 #include <string>
 #include <vector>
 

@@ -12,12 +12,12 @@ std::string plyBytes(const std::vector<BodySurface>& surfaces) {
     nf += s.triangles.size();
   }
   std::string out =
-      "ply\nformat ascii 1.0\ncomment fracture surface: body index and fracture flag per face\n"
+      "ply\nformat ascii 1.0\ncomment fracture surface: body index, fracture flag and material index per face\n"
       "element vertex " + std::to_string(nv) +
       "\nproperty float x\nproperty float y\nproperty float z\n"
       "element face " + std::to_string(nf) +
-      "\nproperty list uchar int vertex_indices\nproperty int body\nproperty uchar fracture\nend_header\n";
-  out.reserve(out.size() + nv * 36 + nf * 24);
+      "\nproperty list uchar int vertex_indices\nproperty int body\nproperty uchar fracture\nproperty uchar material\nend_header\n";
+  out.reserve(out.size() + nv * 36 + nf * 26);
   for (const auto& s : surfaces)
     for (const auto& v : s.vertices) {
       appendNumber(out, v.x(), ' ');
@@ -31,7 +31,8 @@ std::string plyBytes(const std::vector<BodySurface>& surfaces) {
       out += "3 ";
       for (uint32_t i : s.triangles[f]) appendNumber(out, int32_t(base + int32_t(i)), ' ');
       appendNumber(out, int32_t(b), ' ');
-      appendNumber(out, int(s.fracture[f]), '\n');
+      appendNumber(out, int(s.fracture[f]), ' ');
+      appendNumber(out, s.material.empty() ? 0 : int(s.material[f]), '\n');
     }
     base += static_cast<int32_t>(s.vertices.size());
   }

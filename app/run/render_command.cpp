@@ -186,7 +186,9 @@ int renderCommand(const RenderOptions& o) {
   applyCamera(o.camera, settings, cameraAuto);
   const bool overridden = !o.camera.empty() || o.width > 0 || o.spp > 0 || !o.backend.empty() || !o.scene.empty();
   const std::string out = outputFolder(o, overridden);
-  FrameRenderer renderer(manifest.scene, frameSettings(settings, spec, manifest.bodies, manifest.floor), cameraAuto);
+  FrameRenderer renderer(manifest.scene,
+                         frameSettings(settings, spec, manifest.bodies, manifest.materials, manifest.floor),
+                         manifest.materials, cameraAuto);
   if (cameraAuto) {  // framed on frame 0, as the run framed it
     if (!logged.count(0)) throw inputError(o.folder + ": frame 0 is not in the run log: the camera cannot be framed");
     const SavedFrame zero = loadFrame(o.folder, manifest, logged.at(0));

@@ -43,7 +43,8 @@ std::string floatText(float v) {
 }  // namespace
 
 void writeRenderManifest(const std::string& dir, const Scene& scene, const render::RenderSettings& settings,
-                         const std::vector<collide::RigidContact*>& obstacles) {
+                         const BuiltWorld& built) {
+  const std::vector<collide::RigidContact*>& obstacles = built.parts.obstacles;
   namespace fs = std::filesystem;
   YAML::Node root(YAML::NodeType::Map);
   root["format"] = kRenderManifestFormat;
@@ -52,13 +53,21 @@ void writeRenderManifest(const std::string& dir, const Scene& scene, const rende
   YAML::Node bodies(YAML::NodeType::Sequence);
   for (const std::string& name : bodyNames(scene)) bodies.push_back(name);
   root["bodies"] = bodies;
+  YAML::Node materials(YAML::NodeType::Sequence);
+  for (const std::vector<std::string>& names : materialNames(built.world)) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    for (const std::string& name : names) list.push_back(name);
+    materials.push_back(list);
+  }
+  root["materials"] = materials;
   if (const std::optional<float> floor = floorHeight(scene)) root["floor"] = floatText(*floor);
   YAML::Node names(YAML::NodeType::Sequence);
   std::vector<BodySurface> shapes;
   for (const collide::RigidContact* o : obstacles) {
     names.push_back(std::string(o->name()));
     const render::SurfaceMesh m = obstacleShape(o->settings().shape);
-    shapes.push_back({m.positions, m.triangles, std::vector<uint8_t>(m.triangles.size(), 0)});
+    shapes.push_back({m.positions, m.triangles, std::vector<uint8_t>(m.triangles.size(), 0), {}});
   }
   root["obstacles"] = names;
   root["render"] = renderSection(scene, settings);
@@ -91,13 +100,20 @@ RenderManifest readRenderManifest(const std::string& dir) {
     if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != kRenderManifestFormat)
       throw inputError(path + ": not a render manifest (no 'format: " + kRenderManifestFormat + "')");
     const int version = root["version"] ? root["version"].as<int>() : 0;
-    if (version != kRenderManifestVersion)
-      throw inputError(path + ": manifest version " + std::to_string(version) + ", this fracture reads version " +
+    if (version < 1 || version > kRenderManifestVersion)
+      throw inputError(path + ": manifest version " + std::to_string(version) + ", this fracture reads versions 1 to " +
                        std::to_string(kRenderManifestVersion) +
                        (version > kRenderManifestVersion ? ": render it with the fracture that ran it" : ""));
     m.scene = root["scene"].as<std::string>();
     for (const auto& b : root["bodies"]) m.bodies.push_back(b.as<std::string>());
-    for (const auto& o : root["obstacles"]) m.obstacles.push_back(o.as<std::string>());
+    // Version 1 has no material names: each body is drawn in its one look.
+    for (const auto& b : root["materials"]) {
+      m.materials.emplace_back();
+      for (const auto& name : b) m.materials.back().push_back(name.as<std::string>());
+    }
+    if (!m.materials.empty() && m.materials.size() != m.bodies.size())
+      throw inputError(path + ": materials: expected one list per body (" + std::to_string(m.bodies.size()) +
+                       "), got " + std::to_string(m.materials.size()));    for (const auto& o : root["obstacles"]) m.obstacles.push_back(o.as<std::string>());
     if (root["floor"]) {
       const std::string text = root["floor"].as<std::string>();
       float floor = 0;

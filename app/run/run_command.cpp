@@ -249,7 +249,7 @@ void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& re
     log.flush();  // before any frame: the mark that a run wrote this folder (app/run/output_folder.hpp)
   }
   removeTemporaries(scene.output);
-  writeRenderManifest(scene.output, scene, scene.render.settings, built.parts.obstacles);
+  writeRenderManifest(scene.output, scene, scene.render.settings, built);
 }
 
 // Restores a checkpoint into the world; the automatic camera is framed on frame 0 first.
@@ -325,7 +325,7 @@ int runCommand(const RunOptions& o) {
   prepareFolder(scene, resumed, log, built);
   // Pay for use: --no-render starts no renderer at all.
   std::optional<FrameRenderer> renderer;
-  if (plan.render) renderer.emplace(scene, scene.render.settings, scene.render.cameraAuto);
+  if (plan.render) renderer.emplace(scene, scene.render.settings, materialNames(world), scene.render.cameraAuto);
   FrameRenderer* pictures = renderer ? &*renderer : nullptr;
   const MeshCheck meshCheck(world);  // the meshes as built, before a resume's restore
   if (resumed) resume(*resumed, scene, built, pictures, o.quiet);

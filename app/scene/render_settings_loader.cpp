@@ -88,7 +88,7 @@ void readLights(MapReader& r, render::RenderSettings& s) {
   }
 }
 
-// Materials per surface tag, and per body by name.
+// Materials per surface tag, per body by name, and per scene material by name.
 void readMaterials(MapReader& r, RenderSpec& spec) {
   render::RenderSettings& s = spec.settings;
   if (r.has("materials")) {
@@ -104,6 +104,14 @@ void readMaterials(MapReader& r, RenderSpec& spec) {
     for (auto it = b.node().begin(); it != b.node().end(); ++it) {
       const std::string name = it->first.Scalar();
       spec.bodyMaterials[name] = readMaterial(b.map(name), s.tagMaterials[0]);
+    }
+    b.finish();
+  }
+  if (r.has("by_material")) {
+    MapReader b = r.map("by_material");
+    for (auto it = b.node().begin(); it != b.node().end(); ++it) {
+      const std::string name = it->first.Scalar();
+      spec.materialLooks[name] = readMaterial(b.map(name), s.tagMaterials[0]);
     }
     b.finish();
   }

@@ -383,6 +383,11 @@ void readRender(MapReader& r, const YAML::Node& root, const std::string& path, c
     if (!bodyNames.count(name))
       failAt(path, root["render"]["bodies"][name], "render.bodies." + name + " names no body of the scene");
   }
+  for (const auto& [name, material] : s.render.materialLooks) {
+    if (!s.materials.count(name))
+      failAt(path, root["render"]["by_material"][name],
+             "render.by_material." + name + " names no material under materials:");
+  }
 }
 
 void readLimits(MapReader& r, Scene& s) {

@@ -25,6 +25,7 @@ std::vector<app::BodySurface> twoTetrahedra() {
     s.vertices = {{dx + 0.f, 0.f, 0.f}, {dx + 1.f, 0.f, 0.f}, {dx + 0.f, 1.f, 0.f}, {dx + 0.1f, 0.2f, 1.f / 3.f}};
     s.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{1, 2, 3}}, {{0, 3, 2}}};
     s.fracture = b == 0 ? std::vector<uint8_t>{0, 1, 0, 0} : std::vector<uint8_t>{1, 1, 0, 0};
+    s.material = b == 0 ? std::vector<uint8_t>{0, 0, 0, 0} : std::vector<uint8_t>{2, 0, 1, 0};
   }
   return out;
 }
@@ -45,7 +46,7 @@ fs::path scratchDir(const std::string& name) {
 }  // namespace
 
 // meshio reads the frame PLY with the triangles, the exact float coordinates and the
-// `body` and `fracture` labels of every face, in order.
+// `body`, `fracture` and `material` labels of every face, in order.
 TEST(MeshReaders, MeshioReadsPlyWithLabels) {
   const auto python = test::pythonWith("meshio");
   if (!python) GTEST_SKIP() << "meshio is not installed (apt-get install python3-meshio): PLY not checked";
@@ -58,19 +59,22 @@ m = meshio.read(sys.argv[1])
 print(len(m.points), " ".join(c.type + ":" + str(len(c.data)) for c in m.cells))
 print(" ".join(str(int(v)) for v in np.concatenate(m.cell_data["body"])))
 print(" ".join(str(int(v)) for v in np.concatenate(m.cell_data["fracture"])))
+print(" ".join(str(int(v)) for v in np.concatenate(m.cell_data["material"])))
 print(repr(float(m.points[3][2])), " ".join(str(int(i)) for i in m.cells[0].data[5]))
 )",
                                  {(dir / "f.ply").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::istringstream lines(r.output);
-  std::string points, bodies, fracture, last;
+  std::string points, bodies, fracture, material, last;
   std::getline(lines, points);
   std::getline(lines, bodies);
   std::getline(lines, fracture);
+  std::getline(lines, material);
   std::getline(lines, last);
   EXPECT_EQ(points, "8 triangle:8");
   EXPECT_EQ(bodies, words({0, 0, 0, 0, 1, 1, 1, 1}));
   EXPECT_EQ(fracture, words({0, 1, 0, 0, 1, 1, 0, 0}));
+  EXPECT_EQ(material, words({0, 0, 0, 0, 2, 0, 1, 0}));
   // 1/3 as a float reads back as the same float; the second body's face 1 is shifted by
   // the first body's four vertices.
   std::istringstream tail(last);

@@ -25,6 +25,7 @@ BodySurface randomBody(std::mt19937& rng, int vertices, int faces) {
     const uint32_t a = f < vertices ? uint32_t(f) : id(rng);  // the first faces use every vertex
     s.triangles.push_back({a, id(rng), id(rng)});
     s.fracture.push_back(uint8_t(f % 3 == 0));
+    s.material.push_back(uint8_t(f % 5 == 0 ? 255 : f % 2));  // 255: the largest index
   }
   return s;
 }
@@ -43,7 +44,37 @@ TEST(PlyReader, ReadsBackTheWrittenSurfacesBitForBit) {
       EXPECT_TRUE((read[b].vertices[v].array() == written[b].vertices[v].array()).all()) << b << " " << v;
     EXPECT_EQ(read[b].triangles, written[b].triangles) << b;
     EXPECT_EQ(read[b].fracture, written[b].fracture) << b;
+    EXPECT_EQ(read[b].material, written[b].material) << b;
   }
+}
+
+// A run saved before the material index (no `property uchar material`, six numbers a
+// face) still reads, with every face's material 0, so `fracture render` redraws it.
+TEST(PlyReader, ReadsTheFormatBeforeTheMaterialIndexAsMaterialZero) {
+  std::mt19937 rng(11);
+  BodySurface body = randomBody(rng, 6, 8);
+  std::string text = fracture::app::plyBytes({body});
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("body index, fracture flag and material index per face", "body index and fracture flag per face");
+  replace("property uchar material\n", "");
+  // Drop each face line's last number (its material).
+  std::size_t at = text.find("end_header\n") + 11;
+  for (int v = 0; v < 6; ++v) at = text.find('\n', at) + 1;
+  for (int f = 0; f < 8; ++f) {
+    const std::size_t end = text.find('\n', at);
+    const std::size_t space = text.rfind(' ', end);
+    text.erase(space, end - space);
+    at = text.find('\n', space) + 1;
+  }
+  const std::vector<BodySurface> read = fracture::app::parsePly(text, "old.ply", 1);
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].triangles, body.triangles);
+  EXPECT_EQ(read[0].fracture, body.fracture);
+  EXPECT_EQ(read[0].material, std::vector<uint8_t>(8, 0));
 }
 
 TEST(PlyReader, RefusesWhatTheWriterNeverWritesNamingFileAndLine) {
@@ -64,5 +95,5 @@ TEST(PlyReader, RefusesWhatTheWriterNeverWritesNamingFileAndLine) {
   EXPECT_NE(message(good.substr(0, good.size() - 10), 1).find("f.ply:"), std::string::npos);
   std::string bad = good;
   bad.replace(bad.find("end_header\n") + 11, 1, "x");
-  EXPECT_NE(message(bad, 1).find("f.ply:13: expected a vertex"), std::string::npos) << message(bad, 1);
+  EXPECT_NE(message(bad, 1).find("f.ply:14: expected a vertex"), std::string::npos) << message(bad, 1);
 }

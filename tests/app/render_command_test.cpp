@@ -202,7 +202,7 @@ TEST(RenderOfATear, CrackFacesAndASceneCameraComeOutByteForByte) {
   ASSERT_EQ(0, fracture::test::runFracture({"run", "-q", scene, "-o", (dir / "run").string()}).exitCode);
   // The last frame has crack surface (faces flagged 1), so the Fracture look is drawn.
   const std::string ply = slurp(dir / "run" / "frame_00006.ply");
-  ASSERT_NE(ply.find(" 0 1\n"), std::string::npos) << "no crack face: the test would not cover them";
+  ASSERT_NE(ply.find(" 0 1 0\n"), std::string::npos) << "no crack face: the test would not cover them";
   const auto r = render({(dir / "run").string(), "-q", "-o", (dir / "again").string()});
   ASSERT_EQ(0, r.exitCode) << r.output;
   for (int k = 0; k <= 6; ++k) {

@@ -57,10 +57,13 @@ TEST(RenderManifest, ReadsBackTheRunsLookBodiesFloorAndObstacles) {
   settings.width = 200;  // a run's --resolution 200x100 and --backend osmesa
   settings.height = 100;
   settings.backend = fracture::render::Backend::OSMesa;
-  writeRenderManifest(dir.string(), scene, settings, built.parts.obstacles);
+  writeRenderManifest(dir.string(), scene, settings, built);
   const RenderManifest m = readRenderManifest(dir.string());
   EXPECT_EQ(m.scene, "manifest");
   EXPECT_EQ(m.bodies, std::vector<std::string>{"block: one"});
+  EXPECT_EQ(m.materials, materialNames(built.world));
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_EQ(m.materials[0].size(), 1u);
   ASSERT_TRUE(m.floor.has_value());
   EXPECT_EQ(*m.floor, *floorHeight(scene));
   EXPECT_EQ(m.obstacles, (std::vector<std::string>{"crate", "ball"}));
@@ -104,8 +107,8 @@ TEST(RenderManifest, RefusesAMissingOrNewerManifestNamingTheFolder) {
     return std::string("no error");
   };
   EXPECT_NE(message().find(dir.string() + ": no render.yaml"), std::string::npos) << message();
-  std::ofstream(dir / "render.yaml") << "format: fracture-render\nversion: 2\n";
-  EXPECT_NE(message().find("manifest version 2, this fracture reads version 1"), std::string::npos) << message();
+  std::ofstream(dir / "render.yaml") << "format: fracture-render\nversion: 3\n";
+  EXPECT_NE(message().find("manifest version 3, this fracture reads versions 1 to 2"), std::string::npos) << message();
   std::ofstream(dir / "render.yaml") << "format: something-else\n";
   EXPECT_NE(message().find("not a render manifest"), std::string::npos) << message();
   fs::remove_all(dir);
