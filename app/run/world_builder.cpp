@@ -127,7 +127,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   world.maxNodes = scene.maxNodes;
   std::size_t elements = 0;  // so far: the initial meshes share one budget (app/mesh_io/meshing.hpp)
   for (const BodySpec& spec : scene.bodies) {
-    const bool structured = options.structuredBoxes && spec.shape.type == Shape::Type::Box;
+    const bool structured = (options.structuredBoxes || spec.structured) && spec.shape.type == Shape::Type::Box;
     const MeshBudget budget = meshBudget(scene, spec, elements);
     RawTetMesh raw = structured ? structuredBoxMesh(spec.shape, spec.meshSize, budget)
                                 : meshShape(spec.shape, spec.meshSize, budget);

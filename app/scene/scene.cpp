@@ -343,6 +343,12 @@ BodySpec readBody(const std::string& path, const YAML::Node& node, std::size_t i
   // OpenCASCADE, measured); gmsh ignored 1e-12 and made 24 elements of a 1 m box.
   if (b.shape.type != Shape::Type::TetFile && b.meshSize < kMinMeshSize)
     br.fail("mesh_size", "must be at least " + shortNumber(kMinMeshSize) + " m, got " + br.node()["mesh_size"].Scalar());
+  const std::string mesher = br.string("mesher", "gmsh");
+  if (mesher != "gmsh" && mesher != "structured")
+    br.fail("mesher", "must be gmsh (unstructured, the default) or structured (box shapes), got '" + mesher + "'");
+  b.structured = mesher == "structured";
+  if (b.structured && b.shape.type != Shape::Type::Box)
+    br.fail("mesher", "structured meshes only a box shape (type: box)");
   b.material = br.string("material");
   if (!s.materials.count(b.material)) br.fail("material", "names no material under materials: '" + b.material + "'");
   if (br.has("regions")) b.regions = readRegions(br, s, shapes);

@@ -58,6 +58,9 @@ struct BodySpec {
   std::string name;
   Shape shape;
   double meshSize = 0;        // target element size, m
+  // `mesher: structured` (box shapes only): cubes of mesh_size split into six tets each
+  // (app/mesh_io/structured_box.hpp), so region faces on the cube grid are element faces.
+  bool structured = false;
   std::string material;
   std::vector<MaterialRegion> regions;  // `regions:`, in the order given
   Placement placement;        // world from body

@@ -122,6 +122,55 @@ TEST(Regions, ABodyWithoutRegionsHasOneMaterial) {
   EXPECT_TRUE(built.world.bodies[0].mesh.materialIndex.empty());
 }
 
+// `mesher: structured`: a region box on the cube grid has element faces on its whole
+// boundary. Every element is wholly inside the region (all four nodes) or wholly
+// outside its interior (no node strictly inside), and each side has whole cubes of
+// six elements (the region is 2 x 2 x 4 cubes of 0.05 m).
+TEST(Regions, AStructuredMeshHasElementFacesOnAGridAlignedRegion) {
+  const fs::path p = write("grid.yaml", std::string(kMaterials) + R"(bodies:
+  - name: block
+    shape: {type: box, size: [0.4, 0.2, 0.2]}
+    mesh_size: 0.05
+    mesher: structured
+    material: soft
+    regions:
+      - {shape: {type: box, size: [0.1, 0.1, 0.2], position: [0.05, -0.05, 0]}, material: hard}
+)");
+  const BuiltWorld built = buildWorld(loadScene(p.string()));
+  const sim::Body& b = built.world.bodies[0];
+  ASSERT_EQ(b.mesh.elementCount(), 8u * 4 * 4 * 6);
+  const double eps = 1e-12;  // positions are sums of multiples of 0.05: exact to rounding
+  const auto inside = [&](const sim::Vec3& x, double margin) {
+    return x.x() >= 0 - margin && x.x() <= 0.1 + margin && x.y() >= -0.1 - margin && x.y() <= 0 + margin &&
+           x.z() >= -0.1 - margin && x.z() <= 0.1 + margin;
+  };
+  int hard = 0;
+  for (std::size_t e = 0; e < b.mesh.elementCount(); ++e) {
+    const bool isHard = materialOf(b, e) == "hard";
+    hard += isHard;
+    for (int c = 0; c < 4; ++c) {
+      const sim::Vec3 x = b.mesh.material[b.mesh.elements[e][c]];
+      if (isHard)
+        EXPECT_TRUE(inside(x, eps)) << "element " << e << " node at " << x.transpose();
+      else
+        EXPECT_FALSE(inside(x, -eps)) << "element " << e << " node at " << x.transpose();
+    }
+  }
+  EXPECT_EQ(hard, 2 * 2 * 4 * 6);
+  // Only boxes can be meshed so; an unknown mesher is named.
+  const std::string sphere = std::string(kMaterials) +
+                             "bodies:\n  - shape: {type: sphere, radius: 0.1}\n    mesh_size: 0.05\n"
+                             "    mesher: structured\n    material: soft\n";
+  test::CommandResult r = test::runFracture("check " + write("bad_mesher.yaml", sphere).string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("bodies[0].mesher structured meshes only a box shape"), std::string::npos) << r.output;
+  std::string other = sphere;
+  other.replace(other.find("structured"), 10, "tetgen");
+  r = test::runFracture("check " + write("bad_mesher2.yaml", other).string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("bodies[0].mesher must be gmsh"), std::string::npos) << r.output;
+}
+
 TEST(Regions, BadRegionsExitTwoNamingFileLineAndKey) {
   const std::string head = std::string(kMaterials) + "bodies:\n  - shape: {type: box, size: [0.2, 0.2, 0.2]}\n"
                                                      "    mesh_size: 0.05\n    material: soft\n";
