@@ -9,6 +9,10 @@ only) and with rendering, into a scratch folder; the numbers come from each run'
 run.jsonl (elements, steps, simulated time) and the wall clock of the process (meshing
 and setup included, as in the paper's figures, which include graphics and file I/O).
 
+Then a profile table: each scene's share of wall time in forces, the imex viscous solve,
+the fracture test, remeshing, fragment contact (broad and narrow phase), ground and
+obstacle contact, and rendering, from the rendered run's stage times.
+
 Columns: elements at the start and end, steps, element-steps per second of the
 simulation-only run, and minutes of computation per simulated second for simulation
 only and for simulation plus rendering, beside the paper's Table 1 figures (minutes per
@@ -180,6 +184,7 @@ def benchmark(args, fracture):
           "min/sim-s (sim) | min/sim-s (sim+render) | paper example | paper min/sim-s (min/max/avg) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     notes = []
+    profiles = []  # (scene, the run whose stages the profile table shows)
     with tempfile.TemporaryDirectory(prefix="scene_benchmark_") as tmp:
         for scene in scenes:
             name = scene_name(scene)
@@ -199,6 +204,7 @@ def benchmark(args, fracture):
             for label, r in (("sim", sim), ("sim+render", full)):
                 if r and (r["stopped"] or r["exit"]):
                     notes.append("%s (%s): exit %d, %s" % (name, label, r["exit"], r["stopped"] or ""))
+            profiles.append((name, full if full and full["exit"] == 0 else sim))
             top = sorted(sim["stages"].items(), key=lambda kv: -kv[1])
             top = [(k, v) for k, v in top if "/" not in k][:4]
             notes.append("%s: %.1f s wall (sim only); largest stages: %s" % (
@@ -206,7 +212,54 @@ def benchmark(args, fracture):
     print()
     for n in notes:
         print("- " + n)
+    print()
+    print_profile(profiles)
     print("\nLoad average after: %s" % load_average())
+
+
+# The profile table's columns: (heading, stage keys of run.jsonl's stage_seconds summed).
+PROFILE_COLUMNS = [
+    ("forces", ["forces"]),
+    ("viscous solve (imex)", ["viscous_solve"]),
+    ("fracture test", ["fracture/test"]),
+    ("remeshing", ["fracture/remesh", "step_bound"]),
+    ("fragment contact", ["contact:tet_contact"]),
+    ("  broad phase", ["contact:tet_contact/broad"]),
+    ("  narrow phase", ["contact:tet_contact/narrow"]),
+    ("ground and obstacles", None),  # every other contact:* stage
+    ("rendering and PNG", ["render", "png"]),
+]
+
+
+def profile_shares(run):
+    """Per column, the share of the run's wall time (the rendered run: every stage)."""
+    stages = run["stages"]
+    shares = []
+    for _, keys in PROFILE_COLUMNS:
+        if keys is None:
+            total = sum(v for k, v in stages.items() if k.startswith("contact:") and not k.startswith("contact:tet_contact"))
+        else:
+            total = sum(stages.get(k, 0.0) for k in keys)
+        shares.append(total / run["wall"] if run["wall"] > 0 else float("nan"))
+    return shares
+
+
+def print_profile(profiles):
+    """Where each scene's time goes: shares of the wall time of its run with rendering
+    (of the simulation-only run with --no-render); the rest is setup, meshing, surface
+    extraction, PLY writing, the stability monitor and logs."""
+    if not profiles:
+        return
+    print("Profile (share of each run's wall time, from run.jsonl's stage_seconds; "
+          "remeshing includes the step bound after a remesh):\n")
+    print("| scene | " + " | ".join(h.strip() if not h.startswith("  ") else "(" + h.strip() + ")"
+                                   for h, _ in PROFILE_COLUMNS) + " | rest |")
+    print("|---|" + "---|" * (len(PROFILE_COLUMNS) + 1))
+    for name, run in profiles:
+        shares = profile_shares(run)
+        counted = sum(x for (h, _), x in zip(PROFILE_COLUMNS, shares) if not h.startswith("  "))
+        cells = ["%.0f%%" % (100 * x) if math.isfinite(x) else "-" for x in shares]
+        print("| %s | %s | %.0f%% |" % (name, " | ".join(cells), 100 * (1 - counted)))
 
 
 def scaled_scene(src, factor, dst):
