@@ -227,7 +227,10 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
     snapshot();
     rebuildPairs(bodies);
   }
-  if (listChanged || allowance_.size() != pairs_.size()) carryAllowances(bodies, previous, previousAllowance);
+  if (listChanged || allowance_.size() != pairs_.size()) {
+    carryAllowances(bodies, previous, previousAllowance);
+    separation_.assign(pairs_.size(), kSeparatedByBoxes);
+  }
 
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
   if (settings_.method == TetContactSettings::Method::NodePenetration)
@@ -258,15 +261,39 @@ void TetContact::carryAllowances(std::span<const Body> bodies, const std::vector
   allowance_.swap(next);
 }
 
-double TetContact::buildPatch(std::span<const Body> bodies, const CandidatePair& p, double allowed,
+void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements& prepared) const {
+  std::vector<std::vector<uint8_t>> used(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) used[b].assign(bodies[b].mesh.elementCount(), 0);
+  for (const CandidatePair& p : pairs_) {
+    used[p.a.body][p.a.element] = 1;
+    used[p.b.body][p.b.element] = 1;
+  }
+  prepared.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    prepared[b].resize(m.elementCount());
+    tbb::parallel_for(std::size_t(0), m.elementCount(), [&](std::size_t e) {
+      if (used[b][e]) prepared[b][e] = prepareTet(worldCorners(m, e));
+    });
+  }
+}
+
+double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElements& prepared,
+                              const CandidatePair& p, double allowed, std::int8_t& separation,
                               ContactPatch& patch) const {
   const sim::TetMesh& ma = bodies[p.a.body].mesh;
   const sim::TetMesh& mb = bodies[p.b.body].mesh;
-  const Tet a = worldCorners(ma, p.a.element);
-  const Tet b = worldCorners(mb, p.b.element);
+  const PreparedTet& pa = prepared[p.a.body][p.a.element];
+  const PreparedTet& pb = prepared[p.b.body][p.b.element];
   patch.volume = 0;
-  const TetIntersection inter = intersectTets(a, b);
+  // What separated the pair on the last step most often still does; the box test
+  // otherwise (intersectTets's first), without building a result.
+  if (separatedBy(pa, pb, separation == kNotSeparated ? kSeparatedByBoxes : separation)) return 0;
+  const TetIntersection inter = intersectTets(pa, pb);
+  separation = inter.separation;
   if (inter.relation == TetRelation::Separated) return 0;
+  const Tet& a = pa.world;
+  const Tet& b = pb.world;
   const TetOverlap o = overlapMoments(inter, a, b);
   if (!(o.volume > 0)) return 0;
   if (!(o.volume - allowed > 0)) return o.volume;  // within its allowance
@@ -315,13 +342,16 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
   if (!pairsValid_ || allowance_.size() != pairs_.size() || settings_.method != TetContactSettings::Method::OverlapVolume)
     return energy_;
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
+  PreparedElements prepared;
+  prepareElements(bodies, prepared);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<double> sum(chunks, 0.0);
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < end; ++i) {
       ContactPatch patch;
-      buildPatch(bodies, pairs_[i], allowance_[i], patch);
+      std::int8_t separation = i < separation_.size() ? separation_[i] : kSeparatedByBoxes;
+      buildPatch(bodies, prepared, pairs_[i], allowance_[i], separation, patch);
       if (!(patch.volume > 0)) continue;
       const double k = std::min(stiffnessOf(bodies[pairs_[i].a.body]), stiffnessOf(bodies[pairs_[i].b.body]));
       sum[c] += contactResponse({settings_.law, k, 0.0, {}}, patch, 0.0).energy;
@@ -334,6 +364,8 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
 
 void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
+  prepareElements(bodies, prepared_);
+  if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(chunks);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
@@ -346,7 +378,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       // The allowance shrinks to the overlap now (0 when apart); each pair is its own
       // slot, so the parallel writes do not meet.
       ContactPatch patch;
-      const double overlap = buildPatch(bodies, p, allowance_[i], patch);
+      const double overlap = buildPatch(bodies, prepared_, p, allowance_[i], separation_[i], patch);
       allowance_[i] = std::min(allowance_[i], overlap);
       if (!(patch.volume > 0)) continue;
       const double za = impedance(ba), zb = impedance(bb);

@@ -42,6 +42,7 @@
 #include "collide/boundary.hpp"
 #include "collide/broad_phase.hpp"
 #include "collide/contact_law.hpp"
+#include "collide/tet_intersection.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -137,8 +138,16 @@ private:
   /// The law's view of pair p at the current positions with overlap allowance `allowed`
   /// (patch.volume = 0 when it does not touch beyond it); returns the whole overlap
   /// volume (0 when apart), which the allowance shrinks to.
-  double buildPatch(std::span<const sim::Body> bodies, const CandidatePair& p, double allowed,
-                    ContactPatch& patch) const;  ///< the potential law on overlap volumes (not node penetration)
+  /// [body][element] the elements of the candidate pairs prepared at the current
+  /// positions (prepareTet: box, own frame, face planes), the others left default: each
+  /// element meets many others, and this is what intersectTets would compute for it in
+  /// every one of those pairs.
+  using PreparedElements = std::vector<std::vector<PreparedTet>>;
+  void prepareElements(std::span<const sim::Body> bodies, PreparedElements& prepared) const;
+  /// `separation`: the test that separated the pair last (TetIntersection::separation),
+  /// tried first and updated; it changes the cost, never the result.
+  double buildPatch(std::span<const sim::Body> bodies, const PreparedElements& prepared, const CandidatePair& p,
+                    double allowed, std::int8_t& separation, ContactPatch& patch) const;  ///< the potential law on overlap volumes (not node penetration)
   void overlapForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void nodePenetrationForces(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void buildNodeCandidates(std::span<const sim::Body> bodies);
@@ -158,6 +167,8 @@ private:
   BroadPhaseInput input_;
   FclBroadPhase broad_;
   std::vector<CandidatePair> pairs_;
+  PreparedElements prepared_;      // overlapForces' scratch (kept for its allocations)
+  std::vector<std::int8_t> separation_;  // [pair] the test that last found it apart (buildPatch)
   std::vector<double> allowance_;  // [pair] overlap volume V0 not penalised, m^3 (see above)
   // NodePenetration: (surface node, element of the other side) candidates from pairs_.
   struct NodeCandidate {

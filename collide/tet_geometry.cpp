@@ -10,21 +10,23 @@ double sixSignedVolume(const Tet& tet) {
 
 TetPlanes tetPlanes(const Tet& tet) { return tetPlanes(tet, sixSignedVolume(tet) >= 0.0); }
 
+void tetPlane(const Tet& tet, int f, bool positive, Eigen::Vector3d& normal, double& offset) {
+  const auto v = outwardFace(f, positive);
+  const Eigen::Vector3d n = (tet[v[1]] - tet[v[0]]).cross(tet[v[2]] - tet[v[0]]);
+  const double length = n.norm();
+  if (length > 0.0) {
+    normal = n / length;
+    // The mean of the face's three vertices balances their rounding.
+    offset = normal.dot((tet[v[0]] + tet[v[1]] + tet[v[2]]) / 3.0);
+  } else {
+    normal.setZero();
+    offset = 0.0;
+  }
+}
+
 TetPlanes tetPlanes(const Tet& tet, bool positive) {
   TetPlanes planes;
-  for (int f = 0; f < 4; ++f) {
-    const auto v = outwardFace(f, positive);
-    const Eigen::Vector3d n = (tet[v[1]] - tet[v[0]]).cross(tet[v[2]] - tet[v[0]]);
-    const double length = n.norm();
-    if (length > 0.0) {
-      planes.normal[f] = n / length;
-      // The mean of the face's three vertices balances their rounding.
-      planes.offset[f] = planes.normal[f].dot((tet[v[0]] + tet[v[1]] + tet[v[2]]) / 3.0);
-    } else {
-      planes.normal[f].setZero();
-      planes.offset[f] = 0.0;
-    }
-  }
+  for (int f = 0; f < 4; ++f) tetPlane(tet, f, positive, planes.normal[f], planes.offset[f]);
   return planes;
 }
 

@@ -46,6 +46,8 @@ struct TetPlanes {
 TetPlanes tetPlanes(const Tet& tet);
 /// The same with the orientation already known (positive: sixSignedVolume(tet) >= 0).
 TetPlanes tetPlanes(const Tet& tet, bool positive);
+/// Plane f of tetPlanes(tet, positive) alone (the same bits): its normal and offset.
+void tetPlane(const Tet& tet, int f, bool positive, Eigen::Vector3d& normal, double& offset);
 
 /// Barycentric coordinates w of x in tet: sum w_i = 1 and sum w_i p_i = x (up to
 /// rounding). Computed by Cramer's rule, w_i = (signed volume with p_i replaced by x) /

@@ -172,46 +172,116 @@ void appendWholeTet(const Tet& tet, bool positive, FaceSource source, TetInterse
 
 }  // namespace
 
+namespace {
+
+// The box of prepareTet (all that B's role needs).
+PreparedTet boxOnly(const Tet& world) {
+  PreparedTet t;
+  t.world = world;
+  t.lo = world[0];
+  t.hi = world[0];
+  for (int i = 1; i < 4; ++i) {
+    t.lo = t.lo.cwiseMin(world[i]);
+    t.hi = t.hi.cwiseMax(world[i]);
+  }
+  return t;
+}
+
+// The rest of prepareTet (A's role).
+void addOwnFrame(PreparedTet& t) {
+  for (int i = 0; i < 4; ++i) t.local[i] = t.world[i] - t.world[0];
+  t.vol6 = sixSignedVolume(t.local);
+  t.planes = tetPlanes(t.local, t.vol6 > 0.0);
+}
+
+}  // namespace
+
+PreparedTet prepareTet(const Tet& world) {
+  PreparedTet t = boxOnly(world);
+  addOwnFrame(t);
+  return t;
+}
+
+namespace {
+
+// The pair's length scale L: the largest edge of the box around both.
+double pairLength(const PreparedTet& a, const PreparedTet& b) {
+  return (a.hi.cwiseMax(b.hi) - a.lo.cwiseMin(b.lo)).maxCoeff();
+}
+
+}  // namespace
+
+bool boxesApart(const PreparedTet& a, const PreparedTet& b) {
+  const double eps = kContactRelativeTolerance * pairLength(a, b);
+  const Vec3 box_overlap = a.hi.cwiseMin(b.hi) - a.lo.cwiseMax(b.lo);
+  return !(box_overlap.minCoeff() > eps);  // also catches NaN input
+}
+
 TetIntersection intersectTets(const Tet& a_world, const Tet& b_world) {
+  PreparedTet a = boxOnly(a_world);
+  const PreparedTet b = boxOnly(b_world);
+  if (!boxesApart(a, b)) addOwnFrame(a);  // apart: the call below stops at the boxes
+  return intersectTets(a, b);
+}
+
+namespace {
+
+// The distances of plane (normal, offset) of one tet to the four vertices of the other,
+// in A's frame: the other tet lies outside when every one is >= -eps.
+bool allOutside(const Eigen::Vector3d& normal, double offset, const Tet& other, double eps) {
+  bool outside = true;
+  for (int i = 0; i < 4; ++i) outside &= normal.dot(other[i]) - offset >= -eps;
+  return outside;
+}
+
+// B's corners in A's frame (origin A's corner 0).
+Tet inFrameOf(const PreparedTet& a, const PreparedTet& b) {
+  Tet local;
+  for (int i = 0; i < 4; ++i) local[i] = b.world[i] - a.world[0];
+  return local;
+}
+
+}  // namespace
+
+bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation) {
+  if (separation == kSeparatedByBoxes) return boxesApart(a, b);
+  if (separation < kSeparatedByBoxes || separation > kSeparatedByPlaneOfB + 3) return false;
+  const double eps = kContactRelativeTolerance * pairLength(a, b);
+  const Tet b_local = inFrameOf(a, b);
+  if (separation < kSeparatedByPlaneOfB) {
+    const int f = separation - kSeparatedByPlaneOfA;
+    return allOutside(a.planes.normal[f], a.planes.offset[f], b_local, eps);
+  }
+  Eigen::Vector3d normal;
+  double offset;
+  tetPlane(b_local, separation - kSeparatedByPlaneOfB, sixSignedVolume(b_local) > 0.0, normal, offset);
+  return allOutside(normal, offset, a.local, eps);
+}
+
+TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb) {
   TetIntersection result;
-  result.origin = a_world[0];
+  result.origin = pa.world[0];
 
   // Bounding boxes first: the cheapest rejection.
-  Vec3 lo_a = a_world[0], hi_a = a_world[0], lo_b = b_world[0], hi_b = b_world[0];
-  for (int i = 1; i < 4; ++i) {
-    lo_a = lo_a.cwiseMin(a_world[i]);
-    hi_a = hi_a.cwiseMax(a_world[i]);
-    lo_b = lo_b.cwiseMin(b_world[i]);
-    hi_b = hi_b.cwiseMax(b_world[i]);
-  }
-  const double length = (hi_a.cwiseMax(hi_b) - lo_a.cwiseMin(lo_b)).maxCoeff();
+  const double length = pairLength(pa, pb);
   result.length_scale = length;
   const double eps = kContactRelativeTolerance * length;
-  const Vec3 box_overlap = hi_a.cwiseMin(hi_b) - lo_a.cwiseMax(lo_b);
-  if (!(box_overlap.minCoeff() > eps)) return result;  // also catches NaN input
+  if (boxesApart(pa, pb)) {
+    result.separation = kSeparatedByBoxes;
+    return result;
+  }
 
-  Tet a, b;
-  for (int i = 0; i < 4; ++i) {
-    a[i] = a_world[i] - result.origin;
-    b[i] = b_world[i] - result.origin;
-  }
-  const double vol6_a = sixSignedVolume(a), vol6_b = sixSignedVolume(b);
+  // Every early return below gives the same Separated result, so the tests run
+  // cheapest first: A's (prepared) degeneracy and planes, then B's, which must be
+  // built in A's frame.
+  const Tet& a = pa.local;
+  const Tet b = inFrameOf(pa, pb);
+  const double vol6_a = pa.vol6;
   const double degenerate = kContactRelativeTolerance * length * length * length;
-  if (std::abs(vol6_a) <= degenerate || std::abs(vol6_b) <= degenerate) return result;
-  // Face-normal separating axes, B's planes first so a pair they separate never pays for
-  // A's; the same distances find containment.
-  const TetPlanes planes_b = tetPlanes(b, vol6_b > 0.0);
+  if (std::abs(vol6_a) <= degenerate) return result;
+  // Face-normal separating axes; the same distances find containment.
+  const TetPlanes& planes_a = pa.planes;
   bool a_inside_b = true, b_inside_a = true;
-  for (int j = 0; j < 4; ++j) {
-    bool a_outside = true;
-    for (int i = 0; i < 4; ++i) {
-      const double d = planes_b.signedDistance(j, a[i]);
-      a_outside &= d >= -eps;
-      a_inside_b &= d <= eps;
-    }
-    if (a_outside) return result;
-  }
-  const TetPlanes planes_a = tetPlanes(a, vol6_a > 0.0);
   for (int j = 0; j < 4; ++j) {
     bool b_outside = true;
     for (int i = 0; i < 4; ++i) {
@@ -219,7 +289,25 @@ TetIntersection intersectTets(const Tet& a_world, const Tet& b_world) {
       b_outside &= d >= -eps;
       b_inside_a &= d <= eps;
     }
-    if (b_outside) return result;
+    if (b_outside) {
+      result.separation = static_cast<std::int8_t>(kSeparatedByPlaneOfA + j);
+      return result;
+    }
+  }
+  const double vol6_b = sixSignedVolume(b);
+  if (std::abs(vol6_b) <= degenerate) return result;
+  const TetPlanes planes_b = tetPlanes(b, vol6_b > 0.0);
+  for (int j = 0; j < 4; ++j) {
+    bool a_outside = true;
+    for (int i = 0; i < 4; ++i) {
+      const double d = planes_b.signedDistance(j, a[i]);
+      a_outside &= d >= -eps;
+      a_inside_b &= d <= eps;
+    }
+    if (a_outside) {
+      result.separation = static_cast<std::int8_t>(kSeparatedByPlaneOfB + j);
+      return result;
+    }
   }
 
   const bool positive_a = vol6_a > 0.0, positive_b = vol6_b > 0.0;

@@ -26,6 +26,11 @@ namespace fracture::collide {
 /// area, about 1e-12 L^3) stays far under anything a penalty force resolves.
 inline constexpr double kContactRelativeTolerance = 1e-12;
 
+inline constexpr std::int8_t kNotSeparated = -1;
+inline constexpr std::int8_t kSeparatedByBoxes = 0;
+inline constexpr std::int8_t kSeparatedByPlaneOfA = 1;  ///< + face, 1..4
+inline constexpr std::int8_t kSeparatedByPlaneOfB = 5;  ///< + face, 5..8
+
 /// Which tet's face a polygon of the intersection lies on.
 enum class FaceSource : std::uint8_t { A, B };
 
@@ -62,6 +67,10 @@ struct TetIntersection {
   TetRelation relation = TetRelation::Separated;
   std::array<IntersectionPolygon, kMaxIntersectionPolygons> polygon;
   int count = 0;
+  /// Which test found the tets Separated: kSeparatedByBoxes, kSeparatedByPlaneOfA + f or
+  /// kSeparatedByPlaneOfB + f (the face plane opposite vertex f); kNotSeparated otherwise
+  /// (a degenerate tet, or touching or overlapping).
+  std::int8_t separation = -1;
   /// Set if a fixed-size buffer would have overflowed (never seen; the polygons are then
   /// incomplete and overlapMoments reports no overlap rather than a wrong one).
   bool overflow = false;
@@ -73,5 +82,36 @@ struct TetIntersection {
 /// inside another touching its face) are contributed once, by A. A degenerate tet
 /// (volume below tolerance x L^3) gives Separated.
 TetIntersection intersectTets(const Tet& a, const Tet& b);
+
+/// What intersectTets computes of one tet alone: its world corners and box, and, for the
+/// tet in the role of A, its corners in its own local frame (relative to corner 0, the
+/// intersection's origin), six times its signed volume and its face planes in that
+/// frame. A contact step that meets each element in many pairs computes this once per
+/// element instead of once per pair; the results are the same bits (the same operations
+/// on the same numbers).
+struct PreparedTet {
+  Tet world;
+  Eigen::Vector3d lo, hi;  ///< world bounding box, m
+  Tet local;               ///< world - world[0], m
+  double vol6 = 0;         ///< sixSignedVolume(local), m^3
+  TetPlanes planes;        ///< tetPlanes(local, vol6 > 0)
+};
+PreparedTet prepareTet(const Tet& world);
+
+/// True when the pair's bounding boxes overlap by no more than tolerance x L on some axis:
+/// intersectTets then returns Separated at its first test (this is that test).
+bool boxesApart(const PreparedTet& a, const PreparedTet& b);
+
+/// True when test `separation` (a TetIntersection::separation, kSeparatedByBoxes to
+/// kSeparatedByPlaneOfB + 3) separates a and b, computed as intersectTets computes it:
+/// then intersectTets(a, b) is Separated. False for kNotSeparated. A contact step first
+/// tries the test that separated the pair on the step before: pairs that stay apart
+/// mostly stay apart by the same plane, and one plane costs a sixteenth of all eight.
+bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation);
+
+/// intersectTets(a.world, b.world), bit for bit (intersectTets is this with both prepared
+/// on the spot). A's planes are tried before B's: which plane separates does not change
+/// the result, and A's cost nothing here while B's must be built in A's frame.
+TetIntersection intersectTets(const PreparedTet& a, const PreparedTet& b);
 
 }  // namespace fracture::collide
