@@ -19,7 +19,11 @@
 //    2 margin cannot touch before one of their nodes has moved more than margin), so it is
 //    rebuilt only then, or after a mesh change. Pairs sharing a node are skipped.
 //  - Narrow phase on every cached pair, in parallel: the exact intersection P of the two
-//    tets, its volume V and the contact law (contact_law.hpp). The potential law (the
+//    tets, its volume V and the contact law (contact_law.hpp). Each element of the list is
+//    prepared once per step (prepareTet: box, own frame, face planes), and each pair first
+//    tries the one test that found it apart on the step before (separatedBy: a box axis or
+//    one face plane); most candidates are apart (97% on wall.yaml), most stay apart by the
+//    same test, and the result is intersectTets's, bit for bit. The potential law (the
 //    default) gives node i the force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
 //    polygons (overlapGradient); the paper's law gives f_n = max(0, k V - z A v_n) along
 //    the area-weighted normal n of the polygons on the two bodies' surfaces

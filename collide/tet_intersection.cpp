@@ -170,10 +170,6 @@ void appendWholeTet(const Tet& tet, bool positive, FaceSource source, TetInterse
   }
 }
 
-}  // namespace
-
-namespace {
-
 // The box of prepareTet (all that B's role needs).
 PreparedTet boxOnly(const Tet& world) {
   PreparedTet t;
@@ -194,6 +190,11 @@ void addOwnFrame(PreparedTet& t) {
   t.planes = tetPlanes(t.local, t.vol6 > 0.0);
 }
 
+// The pair's length scale L: the largest edge of the box around both.
+double pairLength(const PreparedTet& a, const PreparedTet& b) {
+  return (a.hi.cwiseMax(b.hi) - a.lo.cwiseMin(b.lo)).maxCoeff();
+}
+
 }  // namespace
 
 PreparedTet prepareTet(const Tet& world) {
@@ -201,15 +202,6 @@ PreparedTet prepareTet(const Tet& world) {
   addOwnFrame(t);
   return t;
 }
-
-namespace {
-
-// The pair's length scale L: the largest edge of the box around both.
-double pairLength(const PreparedTet& a, const PreparedTet& b) {
-  return (a.hi.cwiseMax(b.hi) - a.lo.cwiseMin(b.lo)).maxCoeff();
-}
-
-}  // namespace
 
 bool boxesApart(const PreparedTet& a, const PreparedTet& b) {
   const double eps = kContactRelativeTolerance * pairLength(a, b);
