@@ -10,6 +10,8 @@ namespace fracture::sim {
 
 namespace {
 
+constexpr double kInverseSqrt3 = 0.5773503;  // 1/sqrt(3) = 0.57735027, rounded up
+
 // Upper bound on the largest and lower bound on the smallest eigenvalue of the symmetric
 // matrix [[a00 a01 a02] [. a11 a12] [. . a22]]: the tighter of the deviatoric bound and
 // Gershgorin's discs. Branch-free so the lane loop vectorizes.
@@ -29,7 +31,7 @@ namespace {
 
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
-                                              const Material& m, double* cornerBound, int onlyMaterial = -1) {
+                                              const Material& m, CornerScreen* corner, int onlyMaterial = -1) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -40,7 +42,7 @@ template <bool Viscous, ElasticModel Model>
   // |d sigma|_2 <= 2 (3 lambda + 2 mu) max|d E_ij|, likewise for the viscous part.
   const double stiffness = 2 * (3 * std::abs(m.lambda) + 2 * std::abs(m.mu));
   const double viscosity = 2 * (3 * std::abs(m.phi) + 2 * std::abs(m.psi));
-  alignas(64) double out[4][L];
+  alignas(64) double out[4][L], plus[4][L], force[4][3][L];
   for (int l = 0; l < L; ++l) {
     const LaneStress st = laneStress<Viscous, Model>(g, p, l, k);
     const double e00 = st.e00, e11 = st.e11, e22 = st.e22, e01 = st.e01, e02 = st.e02, e12 = st.e12;
@@ -66,6 +68,16 @@ template <bool Viscous, ElasticModel Model>
     const double tPlus = std::max(0.0, sHi), tMinus = std::max(0.0, -sLo);
     const double w = 0.25 * vol[l] * normF;
     const double p00 = 2 * s00, p11 = 2 * s11, p22 = 2 * s22, p01 = 2 * s01, p02 = 2 * s02, p12 = 2 * s12;
+    // F S (S + Sv as handed to the decomposition), for the corner forces f_i = -vol F S beta_i.
+    const double a00 = st.f00 * s00 + st.f01 * s01 + st.f02 * s02, a01 = st.f00 * s01 + st.f01 * s11 + st.f02 * s12,
+                 a02 = st.f00 * s02 + st.f01 * s12 + st.f02 * s22;
+    const double a10 = st.f10 * s00 + st.f11 * s01 + st.f12 * s02, a11 = st.f10 * s01 + st.f11 * s11 + st.f12 * s12,
+                 a12 = st.f10 * s02 + st.f11 * s12 + st.f12 * s22;
+    const double a20 = st.f20 * s00 + st.f21 * s01 + st.f22 * s02, a21 = st.f20 * s01 + st.f21 * s11 + st.f22 * s12,
+                 a22 = st.f20 * s02 + st.f21 * s12 + st.f22 * s22;
+    // What the decomposition's forces may differ from these bounds and these forces by
+    // (kSplitError of the stress's range per corner, separation_bound.hpp).
+    const double splitSlack = kSplitError * 2 * w * (tPlus + tMinus);
 #pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
@@ -78,7 +90,12 @@ template <bool Viscous, ElasticModel Model>
       const double qSlack = 1e-12 * (tPlus + tMinus) * nb2;  // rounding of q, far above it
       const double plus2 = std::min(tPlus * tPlus * nb2, tPlus * std::max(0.0, q + tMinus * nb2 + qSlack));
       const double minus2 = std::min(tMinus * tMinus * nb2, tMinus * std::max(0.0, tPlus * nb2 - q + qSlack));
-      out[c][l] = w * (std::sqrt(plus2) + std::sqrt(minus2));
+      const double tensileNorm = std::sqrt(plus2);
+      out[c][l] = w * (tensileNorm + std::sqrt(minus2));
+      plus[c][l] = 2 * w * tensileNorm + 3 * splitSlack * std::sqrt(nb2);
+      force[c][0][l] = -vol[l] * (a00 * g0 + a01 * g1 + a02 * g2);
+      force[c][1][l] = -vol[l] * (a10 * g0 + a11 * g1 + a12 * g2);
+      force[c][2][l] = -vol[l] * (a20 * g0 + a21 * g1 + a22 * g2);
     }
   }
 
@@ -87,7 +104,12 @@ template <bool Viscous, ElasticModel Model>
   const uint8_t* laneMaterial = &eb.material[b * L];
   for (int l = 0; l < real; ++l) {
     if (onlyMaterial >= 0 && laneMaterial[l] != onlyMaterial) continue;
-    for (int c = 0; c < 4; ++c) cornerBound[(first + l) * 4 + c] = out[c][l];
+    for (int c = 0; c < 4; ++c) {
+      CornerScreen& o = corner[(first + l) * 4 + c];
+      o.bound = out[c][l];
+      o.tensile = plus[c][l];
+      o.force[0] = force[c][0][l], o.force[1] = force[c][1][l], o.force[2] = force[c][2][l];
+    }
   }
 }
 
@@ -95,7 +117,7 @@ template <bool Viscous, ElasticModel Model>
 // target_clones does not take templates).
 #define FRACTURE_RANGE_BOUND(name, viscous, model)                                                           \
   FRACTURE_WIDE_CLONES void name(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x, \
-                                 const Vec3* v, const Material& m, double* cornerBound) {                    \
+                                 const Vec3* v, const Material& m, CornerScreen* cornerBound) {                    \
     for (std::size_t b = begin; b < end; ++b) blockBound<viscous, model>(eb, b, x, v, m, cornerBound);       \
   }
 FRACTURE_RANGE_BOUND(viscousBound, true, ElasticModel::StVenantKirchhoff)
@@ -108,7 +130,7 @@ FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHooke
 // material's lanes (as the force kernel, blocked_force_kernel.cpp).
 template <bool Viscous>
 [[gnu::always_inline]] inline void mixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end,
-                                              const Vec3* x, const Vec3* v, const Materials& m, double* cornerBound) {
+                                              const Vec3* x, const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
   for (std::size_t b = begin; b < end; ++b)
     forEachLaneMaterial(eb, b, [&](std::size_t material, int only) {
       const Material& mat = m[material];
@@ -119,18 +141,18 @@ template <bool Viscous>
     });
 }
 FRACTURE_WIDE_CLONES void viscousMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                            const Vec3* v, const Materials& m, double* cornerBound) {
+                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
   mixedBound<true>(eb, begin, end, x, v, m, cornerBound);
 }
 FRACTURE_WIDE_CLONES void elasticMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                            const Vec3* v, const Materials& m, double* cornerBound) {
+                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
   mixedBound<false>(eb, begin, end, x, v, m, cornerBound);
 }
 
 }  // namespace
 
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Materials& mats, double* cornerBound) {
+                            const Vec3* v, const Materials& mats, CornerScreen* cornerBound) {
   if (!mats.single()) {
     (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound);
     return;
@@ -141,6 +163,18 @@ void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t b
     (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound);
   else
     (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound);
+}
+
+double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, std::size_t n) {
+  double bound = 0, tensile = 0, f0 = 0, f1 = 0, f2 = 0;
+  for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
+    const CornerScreen& c = corner[mesh.incidence[k]];
+    bound += c.bound;
+    tensile += c.tensile;
+    f0 += c.force[0], f1 += c.force[1], f2 += c.force[2];
+  }
+  const double total = std::sqrt(f0 * f0 + f1 * f1 + f2 * f2);  // |F|
+  return std::min({bound, tensile + 0.5 * total, 0.5 * tensile + kInverseSqrt3 * total});
 }
 
 }  // namespace fracture::sim

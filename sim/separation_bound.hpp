@@ -19,14 +19,49 @@
 //   lambda_max(zeta_n) <= sum b_i,
 // which is exact per corner, up to |F|_2, where no compression is possible (t- = 0),
 // e.g. a uniaxial tension along a world axis.
+//
+// Under compression sum |f-_i| is large while the node's total internal force
+// F = sum f_i = F+ + F- is not (a body at rest, or pressed, balances it). Two bounds use
+// F, with |f+_i| <= (vol/2) |F|_2 |sigma+ beta_i| bounded as above and f_i computed here:
+// - F- = F - F+, so |F-| <= |F| + sum |f+_i| and lambda_max(zeta_n) <= sum |f+_i| + 1/2 |F|;
+// - m is even, so m(F-) - m(F+) = m(F-) - m(-F+), and |m(a) - m(b)|_2 <= (2/sqrt 3) |a - b|
+//   (in the plane of a, b with lengths r, s and cos c the eigenvalues are
+//   (r - s +- sqrt((r - s)^2 + 4 r s (1 - c^2))) / 2; the ratio to |a - b| peaks at
+//   2/sqrt 3 when |a - b| = sqrt 3 |r - s|, a, b nearly parallel and long); with Weyl's
+//   inequality and -sum m(f-) <= 0:  lambda_max(zeta_n) <= 1/2 sum |f+_i| + |F| / sqrt 3.
+// The node bound is the smallest of the three.
+//
+// Rounding: the decomposition (separation_tensor.cpp) computes f+ with Eigen's closed-form
+// eigen-solver (relative error up to about 1e-9 of |sigma| where eigenvalues coincide,
+// tests/sim/fracture_separation_test.cpp) and f in another order of operations; each
+// corner's tensile bound is widened by kSplitError of its largest possible force,
+// (vol/2) |F|_2 (t+ + t-) |beta_i|, per term that may carry such an error.
+#include <cstdint>
+
 #include "sim/element_blocks.hpp"
 #include "sim/material.hpp"
+#include "sim/tet_mesh.hpp"
 
 namespace fracture::sim {
 
-// Writes cornerBound[e * 4 + c] (N) for the real elements of blocks [begin, end).
+// 1e-6: three orders above the closed-form solver's worst error seen (2e-9).
+inline constexpr double kSplitError = 1e-6;
+
+// One element corner's screen data.
+struct CornerScreen {
+  double bound;     // b_i >= 1/2 (|f+_i| + |f-_i|), N
+  double tensile;   // >= |f+_i| (with the rounding slack), N
+  double force[3];  // f_i = -(vol/2) F sigma beta_i, N
+};
+
+// Writes corner[e * 4 + c] for the real elements of blocks [begin, end).
 // `viscous` false skips the viscous terms (phi = psi = 0).
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Materials& m, double* cornerBound);  // per element its material
+                            const Vec3* v, const Materials& m, CornerScreen* corner);  // per element its material
+
+// The bound on node n's largest separation eigenvalue from its corners' screen data, in
+// incidence order: min(sum b_i, sum |f+_i| + 1/2 |F|, 1/2 sum |f+_i| + |F| / sqrt 3), N,
+// with F = sum f_i.
+double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, std::size_t n);
 
 }  // namespace fracture::sim

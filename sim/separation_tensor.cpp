@@ -183,10 +183,7 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, c
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     bool kept = false;
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
-      double bound = 0;
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
-        bound += scratch.cornerBound[mesh.incidence[k]];
-      computed[n] = bound > screen(n);
+      computed[n] = nodeSeparationBound(mesh, scratch.cornerBound.data(), n) > screen(n);
       kept = kept || computed[n];
       if (!computed[n]) zeta[n] = Mat3::Zero();
     }

@@ -15,6 +15,7 @@
 
 #include "sim/element_blocks.hpp"
 #include "sim/material.hpp"
+#include "sim/separation_bound.hpp"
 #include "sim/tet_mesh.hpp"
 
 namespace fracture::sim {
@@ -53,7 +54,7 @@ struct CornerSeparation {
 // Per-corner contributions of the last pass, kept between steps so no step allocates.
 struct SeparationScratch {
   std::vector<CornerSeparation> corner;  // #E*4
-  std::vector<double> cornerBound;       // #E*4, N (screened pass)
+  std::vector<CornerScreen> cornerBound; // #E*4 (screened pass)
   std::vector<uint8_t> elementNeeded;    // #E (screened pass)
   ElementBlocks blocks;                  // for callers without a force pass's blocks
 };
