@@ -4,10 +4,12 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <random>
 
 #include "collide/contact_bounds.hpp"
 #include "sim/fracture.hpp"
+#include "sim/internal_force.hpp"
 #include "sim/remesh.hpp"
 #include "sim/separation_tensor.hpp"
 #include "sim/time_step.hpp"
@@ -17,8 +19,10 @@ namespace {
 
 using namespace fracture::sim;
 
-// 15^3 cubes x 6 = 20250 elements, 4096 nodes, strained about 1% with a random field.
-Body makeBody(double toughness) {
+// 15^3 cubes x 6 = 20250 elements, 4096 nodes, strained about 1% with a random field
+// (stretch 1.01), or pressed (stretch 0.97: a body squeezed by 3%, tension only from the
+// random field, as where a dropped bowl meets the floor).
+Body makeBody(double toughness, double stretch = 1.01) {
   testing::GridSpec g;
   g.nx = g.ny = g.nz = 15;
   g.h = 0.02;
@@ -30,7 +34,7 @@ Body makeBody(double toughness) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
-    b.mesh.world[n] = 1.01 * b.mesh.world[n] + 1e-4 * Vec3(u(rng), u(rng), u(rng));
+    b.mesh.world[n] = stretch * b.mesh.world[n] + 1e-4 * Vec3(u(rng), u(rng), u(rng));
     b.mesh.velocity[n] = 0.01 * Vec3(u(rng), u(rng), u(rng));
   }
   return b;
@@ -39,9 +43,9 @@ Body makeBody(double toughness) {
 // fractureBody() at 1 and 2 threads. toughness_scale 0: so tough that the cheap bound
 // clears every node (a quiet body: the screen alone). Otherwise toughness is that
 // multiple of the mesh's largest v+, so nodes pass the screen but none splits.
-void fractureCheck(benchmark::State& state, double toughnessScale) {
+void fractureCheck(benchmark::State& state, double toughnessScale, double stretch = 1.01) {
   tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
-  Body body = makeBody(1e30);
+  Body body = makeBody(1e30, stretch);
   if (toughnessScale > 0) {
     SeparationScratch s;
     std::vector<Mat3> zeta;
@@ -63,8 +67,26 @@ void fractureCheck(benchmark::State& state, double toughnessScale) {
 }
 void BM_FractureCheckQuiet(benchmark::State& state) { fractureCheck(state, 0); }
 void BM_FractureCheckLoaded(benchmark::State& state) { fractureCheck(state, 1.01); }
+// Pressed, toughness 1.01x its largest v+: the total-force bounds clear what the random
+// field's tension cannot reach (separation_bound.hpp).
+void BM_FractureCheckPressed(benchmark::State& state) { fractureCheck(state, 1.01, 0.97); }
 BENCHMARK(BM_FractureCheckQuiet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FractureCheckLoaded)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FractureCheckPressed)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The force pass on the same body, so one run gives the fracture check's cost in force
+// passes (issue 21's target: at most one).
+void BM_ForcePassSameBody(benchmark::State& state) {
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
+  Body body = makeBody(1e30);
+  std::vector<Vec3> force(body.mesh.nodeCount());
+  for (auto _ : state) {
+    std::fill(force.begin(), force.end(), Vec3::Zero());
+    benchmark::DoNotOptimize(addInternalForces(body.mesh, body.materials(), body.scratch, force));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(body.mesh.elementCount()));
+}
+BENCHMARK(BM_ForcePassSameBody)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The unscreened pass: decomposition, tensile forces and zeta for every element and node.
 void BM_SeparationTensors(benchmark::State& state) {

@@ -92,7 +92,8 @@ template <bool Viscous, ElasticModel Model>
       const double minus2 = std::min(tMinus * tMinus * nb2, tMinus * std::max(0.0, tPlus * nb2 - q + qSlack));
       const double tensileNorm = std::sqrt(plus2);
       out[c][l] = w * (tensileNorm + std::sqrt(minus2));
-      plus[c][l] = 2 * w * tensileNorm + 3 * splitSlack * std::sqrt(nb2);
+      // |beta_i|_1 >= |beta_i|: no square root for the slack.
+      plus[c][l] = 2 * w * tensileNorm + 3 * splitSlack * (std::abs(g0) + std::abs(g1) + std::abs(g2));
       force[c][0][l] = -vol[l] * (a00 * g0 + a01 * g1 + a02 * g2);
       force[c][1][l] = -vol[l] * (a10 * g0 + a11 * g1 + a12 * g2);
       force[c][2][l] = -vol[l] * (a20 * g0 + a21 * g1 + a22 * g2);
