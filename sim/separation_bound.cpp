@@ -78,18 +78,23 @@ template <bool Viscous, ElasticModel Model>
     // What the decomposition's forces may differ from these bounds and these forces by
     // (kSplitError of the stress's range per corner, separation_bound.hpp).
     const double splitSlack = kSplitError * 2 * w * (tPlus + tMinus);
+    // t+^2 / (t+ + t-) and t-^2 / (t+ + t-), widened by 1e-12 for the division's rounding
+    // (both are 0 when the stress range is empty: then plus2 = minus2 = 0 anyway).
+    const double range = tPlus + tMinus, inverse = range > 0 ? (1 + 1e-12) / range : 0.0;
+    const double plusShare = tPlus * tPlus * inverse, minusShare = tMinus * tMinus * inverse;
 #pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
       const double nb2 = g0 * g0 + g1 * g1 + g2 * g2;
-      // q = beta^T sigma beta. With 0 <= sigma+ <= sigma + t- I (Loewner order),
-      // |sigma+ b|^2 <= t+ b^T sigma+ b <= t+ (q + t- |b|^2), and likewise
-      // |sigma- b|^2 <= t- (t+ |b|^2 - q).
+      // q = beta^T sigma beta. With P = |b|^2 on the positive eigenspace, b^T sigma+ b <= t+ P
+      // and b^T sigma- b >= -t- (|b|^2 - P), so q + t- |b|^2 >= b^T sigma+ b (1 + t- / t+):
+      // |sigma+ b|^2 <= t+ b^T sigma+ b <= t+^2 (q + t- |b|^2) / (t+ + t-), and likewise
+      // |sigma- b|^2 <= t-^2 (t+ |b|^2 - q) / (t+ + t-).
       const double q = g0 * (p00 * g0 + p01 * g1 + p02 * g2) + g1 * (p01 * g0 + p11 * g1 + p12 * g2) +
                        g2 * (p02 * g0 + p12 * g1 + p22 * g2);
       const double qSlack = 1e-12 * (tPlus + tMinus) * nb2;  // rounding of q, far above it
-      const double plus2 = std::min(tPlus * tPlus * nb2, tPlus * std::max(0.0, q + tMinus * nb2 + qSlack));
-      const double minus2 = std::min(tMinus * tMinus * nb2, tMinus * std::max(0.0, tPlus * nb2 - q + qSlack));
+      const double plus2 = std::min(tPlus * tPlus * nb2, plusShare * std::max(0.0, q + tMinus * nb2 + qSlack));
+      const double minus2 = std::min(tMinus * tMinus * nb2, minusShare * std::max(0.0, tPlus * nb2 - q + qSlack));
       const double tensileNorm = std::sqrt(plus2);
       out[c][l] = w * (tensileNorm + std::sqrt(minus2));
       // |beta_i|_1 >= |beta_i|: no square root for the slack.

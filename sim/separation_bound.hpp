@@ -12,9 +12,11 @@
 // eigenvalues of a symmetric 3x3 A lie within p +- sqrt(2/3) |dev A|_F (p = tr A / 3; the
 // extreme is two equal deviations against one) and within its Gershgorin discs; both
 // bounds are taken, the tighter wins. |F|_2^2 = v_max(F^T F) = 1 + 2 v_max(E) likewise.
-// Per corner, |sigma+ beta_i| is bounded more tightly still through the Loewner order
-// 0 <= sigma+ <= sigma + t- I (t+- = |sigma+-|_2): |sigma+ b|^2 <= t+ (b^T sigma b + t- |b|^2),
-// and |sigma- b|^2 <= t- (t+ |b|^2 - b^T sigma b), each also <= t+-^2 |b|^2. So
+// Per corner, |sigma+ beta_i| is bounded more tightly still through q = b^T sigma b
+// (t+- = |sigma+-|_2; P the part of |b|^2 on sigma's positive eigenspace): b^T sigma+ b <= t+ P
+// and b^T sigma- b >= -t- (|b|^2 - P) give b^T sigma+ b <= t+ (q + t- |b|^2) / (t+ + t-), so
+// |sigma+ b|^2 <= t+ b^T sigma+ b <= t+^2 (q + t- |b|^2) / (t+ + t-), and likewise
+// |sigma- b|^2 <= t-^2 (t+ |b|^2 - q) / (t+ + t-), each also <= t+-^2 |b|^2. So
 //   b_i = (vol/4) |F|_2 (|sigma+ beta_i| + |sigma- beta_i|) bounded that way,
 //   lambda_max(zeta_n) <= sum b_i,
 // which is exact per corner, up to |F|_2, where no compression is possible (t- = 0),

@@ -23,7 +23,7 @@ namespace {
 
 // Recorded from this build's own run (Release, x86-64-v3, -ffp-contract=off).
 constexpr int kFragments = 28;
-constexpr const char* kStateHash = "3325bae3c65cb6b1";
+constexpr const char* kStateHash = "a6120eb73199d027";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";
