@@ -36,25 +36,15 @@ std::array<double, K> chunkedSums(std::size_t n, std::vector<double>& partial, F
   return sum;
 }
 
-// Block-Jacobi preconditioner: the inverse of each free node's 3x3 diagonal block of
-// M + h D (implicit_viscosity.hpp), summed over its elements in incidence order.
-void buildPreconditioner(const TetMesh& mesh, const Materials& mats, double h, ViscousSolveScratch& ws) {
+// Caches F for the damping operator and builds the block-Jacobi preconditioner: the
+// inverse of each free node's 3x3 diagonal block of M + h D (implicit_viscosity.hpp),
+// summed over its elements in incidence order.
+void prepareSystem(const TetMesh& mesh, const Materials& mats, double h, const ElementBlocks& blocks,
+                   ViscousSolveScratch& ws) {
   const std::size_t ne = mesh.elementCount(), nn = mesh.nodeCount();
   ws.cornerBlock.resize(ne * 4 * 6);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) {
-      const Mat3 F = deformationGradient(mesh, e);
-      const Mat3 FFt = F * F.transpose();
-      const Material& m = mats[mesh.elementMaterial(e)];
-      for (int c = 0; c < 4; ++c) {
-        const Vec3 g = mesh.beta[e].row(c).transpose();
-        const Vec3 w = F * g;
-        const Mat3 B = mesh.volume[e] * ((m.phi + m.psi) * w * w.transpose() + m.psi * g.squaredNorm() * FFt);
-        double* out = &ws.cornerBlock[(e * 4 + c) * 6];
-        out[0] = B(0, 0), out[1] = B(1, 1), out[2] = B(2, 2), out[3] = B(0, 1), out[4] = B(0, 2), out[5] = B(1, 2);
-      }
-    }
-  });
+  ws.cornerForce.resize(ne * 4);
+  ws.damping.prepare(mesh, mats, blocks, ws.cornerBlock.data());
   ws.blockInverse.resize(nn);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
@@ -76,15 +66,22 @@ void buildPreconditioner(const TetMesh& mesh, const Materials& mats, double h, V
   });
 }
 
-// q = (M + h D) p on free nodes, 0 on fixed ones; returns p . q.
-double applySystem(const TetMesh& mesh, const Materials& m, double h, const std::vector<Vec3>& p, ForceScratch& scratch,
+// q = (M + h D) p on free nodes, 0 on fixed ones; returns p . q. The element pass
+// writes -D p per corner; one node pass gathers it in incidence order (as
+// addViscousForces does) and forms q and the dot product.
+double applySystem(const TetMesh& mesh, double h, const ElementBlocks& blocks, const std::vector<Vec3>& p,
                    ViscousSolveScratch& ws) {
-  std::fill(ws.q.begin(), ws.q.end(), Vec3::Zero());
-  addViscousForces(mesh, m, p, scratch, ws.q);  // q = -D p
+  ws.damping.apply(blocks, p.data(), ws.cornerForce.data());
   return chunkedSums<1>(mesh.nodeCount(), ws.partial, [&](std::size_t b, std::size_t e) {
     double sum = 0;
     for (std::size_t n = b; n < e; ++n) {
-      ws.q[n] = !active(mesh, n) ? Vec3::Zero() : Vec3(mesh.mass[n] * p[n] - h * ws.q[n]);
+      if (!active(mesh, n)) {
+        ws.q[n] = Vec3::Zero();
+        continue;
+      }
+      Vec3 f = Vec3::Zero();  // -D p at node n
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) f += ws.cornerForce[mesh.incidence[k]];
+      ws.q[n] = mesh.mass[n] * p[n] - h * f;
       sum += p[n].dot(ws.q[n]);
     }
     return std::array<double, 1>{sum};
@@ -100,7 +97,8 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h,
   ViscousSolve out;
   dv.assign(nn, Vec3::Zero());
   ws.r.resize(nn), ws.z.resize(nn), ws.p.resize(nn), ws.q.resize(nn);
-  buildPreconditioner(mesh, m, h, ws);
+  scratch.blocks.refresh(mesh);  // current after the step's force pass: a version check
+  prepareSystem(mesh, m, h, scratch.blocks, ws);
   // r = b (masked), z = P r, p = z; sums |b|_{M^-1}^2 and r . z.
   const auto [bNormSq, rz0] = chunkedSums<2>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
     double norm = 0, dotRZ = 0;
@@ -121,7 +119,7 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h,
   const double bNorm = std::sqrt(bNormSq);
   out.converged = false;
   for (int it = 1; it <= maxIterations; ++it) {
-    const double pq = applySystem(mesh, m, h, ws.p, scratch, ws);
+    const double pq = applySystem(mesh, h, scratch.blocks, ws.p, ws);
     if (!(pq > 0)) break;  // A is positive definite: only a non-finite state gets here
     const double alpha = rz / pq;
     // dv += alpha p, r -= alpha q, z = P r; sums r . z and |r|_{M^-1}^2.

@@ -11,8 +11,9 @@
 // v+ = v + dv = v + h M^-1 (f_explicit(x, v) - D v+), the symplectic-Euler step with the
 // viscous force implicit (docs/integrators.md).
 //
-// D is applied matrix-free, element by element, by the force kernel with the elastic
-// moduli set to zero (internal_force.hpp: addViscousForces). The preconditioner is
+// D is applied matrix-free, element by element, with F cached once per solve
+// (damping_operator.hpp; the same bits as internal_force.hpp's addViscousForces, the
+// force kernel with the elastic moduli set to zero). The preconditioner is
 // block Jacobi: each node's 3x3 diagonal block of M + h D,
 //   m_n I + h sum_e vol_e ((phi + psi) w w^T + psi |g|^2 F F^T),  w = F g,
 // g the node's shape gradient in element e. Fixed nodes keep dv = 0 (their rows and
@@ -20,6 +21,7 @@
 // so the result is bit-identical for any number of threads.
 #include <vector>
 
+#include "sim/damping_operator.hpp"
 #include "sim/internal_force.hpp"
 
 namespace fracture::sim {
@@ -33,6 +35,8 @@ struct ViscousSolve {
 // Scratch kept between steps, so no step allocates once sizes settle.
 struct ViscousSolveScratch {
   std::vector<Vec3> r, z, p, q;
+  DampingOperator damping;           // F of the step, per element block
+  std::vector<Vec3> cornerForce;     // #E*4: -D p per element corner
   std::vector<Mat3> blockInverse;    // per node: inverse of the 3x3 diagonal block (0 for fixed)
   std::vector<double> cornerBlock;   // #E*4*6: the elements' diagonal-block contributions
   std::vector<double> partial;       // per node chunk, for fixed-order reductions

@@ -45,7 +45,9 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials
 
 // Adds the viscous force alone at velocities v (#N) and the mesh's positions:
 // -D(x) v, linear in v (implicit_viscosity.hpp). The blocked kernel with the elastic
-// moduli zeroed; uses the blocks `scratch` holds (refreshed here if stale).
+// moduli zeroed; uses the blocks `scratch` holds (refreshed here if stale). The
+// reference the imex solve's damping operator (damping_operator.hpp) is tested against;
+// the solve itself applies that operator, which caches F and does not allocate.
 void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector<Vec3>& v, ForceScratch& scratch,
                       std::vector<Vec3>& force);
 
