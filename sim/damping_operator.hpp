@@ -8,7 +8,8 @@
 // The lanes are the force pass's blocks (element_blocks.hpp) and each lane runs the
 // viscous part of laneStress (block_stress.hpp) in the same order of operations, so
 // apply() gives the bits of addViscousForces (the full kernel with the elastic moduli
-// zeroed), at about a third of its work and with no allocation.
+// zeroed) without recomputing F and the elastic stress and with no allocation
+// (bench/bench_viscous_solve: 24 us against 35 us of CPU per apply on 2,058 elements).
 #include <vector>
 
 #include "sim/element_blocks.hpp"
