@@ -66,9 +66,12 @@ void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratc
 
 // The same, screened: a node's zeta is computed only when a cheap bound on its largest
 // eigenvalue exceeds `threshold`, and only elements touching such nodes are decomposed.
-// The bound (separation_bound.hpp) is lambda_max(zeta_n) <= sum over the node's corners of
+// The bound (separation_bound.hpp nodeSeparationBound) is the smallest of three bounds on
+// lambda_max(zeta_n): the sum over the node's corners of
 //   b_i = (vol/4) |F|_2 (|sigma+ beta_i| + |sigma- beta_i|),
-// each factor bounded without an eigen-solve, evaluated blocked and vectorized. At the
+// and two from the node's total internal force F = sum f_i, sum |f+_i| + |F|/2 and
+// 1/2 sum |f+_i| + |F|/sqrt 3 (so a compressed body in balance is cleared); each factor
+// bounded without an eigen-solve, evaluated blocked and vectorized. At the
 // nodes it keeps, a second screen with the decomposed forces, 1/2 (sum |f+| + |F-|),
 // decides whether the outer products and zeta are formed.
 // computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
