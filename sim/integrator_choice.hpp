@@ -7,7 +7,8 @@
 //    max(phi, psi) / mu), which Table 1's viscosities make the bound;
 //  - imex takes the viscous stress implicitly, so its bound is the elastic and contact
 //    one alone, but a step costs one conjugate-gradient solve more: measured 1.8x a
-//    symplectic step on bowl_3 (1,916 elements) and 7x on the 434-element damped bars.
+//    symplectic step on bowl_3 (1,916 elements) and 7x on the 434-element damped bars;
+//    2.8x on bowl_3 after the fracture test's screen got cheaper (docs/integrators.md).
 // Imex is chosen when its bound exceeds symplectic Euler's by more than kImexStepGain.
 // Measured gains: the bowls 23x, wall 10x and glass 5x pick imex (each faster to any
 // accuracy, README "Accuracy"); damped_bar 1.75x and damped_bar_clay 2.3x, where imex
