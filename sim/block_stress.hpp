@@ -67,6 +67,63 @@ struct LaneStress {
   double v00, v11, v22, v01, v02, v12;
 };
 
+// The viscous stress of lane l (docs/method.md sec. 2): Fdot = sum_c v_c g_c^T,
+// R = F^T Fdot, Sv = phi tr(R) I + 2 psi sym(R) (the paper's doubled strain rate), with
+// |Fdot|_F^2 when WithRate. One law for the force kernel and the imex damping operator
+// (damping_operator.cpp), so both give the same bits. f: F row-major.
+struct ViscousLane {
+  double v00, v11, v22, v01, v02, v12;
+  double rate2;  // |Fdot|_F^2 (WithRate only)
+};
+template <bool WithRate>
+[[gnu::always_inline]] inline ViscousLane viscousLane(const double* g, const double (&v)[4][3][kBlock], int l,
+                                                      const double (&f)[9], double phi, double twoPsi) {
+  constexpr int L = kBlock;
+  const double f00 = f[0], f01 = f[1], f02 = f[2], f10 = f[3], f11 = f[4], f12 = f[5], f20 = f[6], f21 = f[7],
+               f22 = f[8];
+  double d00 = 0, d01 = 0, d02 = 0, d10 = 0, d11 = 0, d12 = 0, d20 = 0, d21 = 0, d22 = 0;
+#pragma GCC unroll 4
+  for (int c = 0; c < 4; ++c) {
+    const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
+    const double v0 = v[c][0][l], v1 = v[c][1][l], v2 = v[c][2][l];
+    d00 += v0 * g0, d01 += v0 * g1, d02 += v0 * g2;
+    d10 += v1 * g0, d11 += v1 * g1, d12 += v1 * g2;
+    d20 += v2 * g0, d21 += v2 * g1, d22 += v2 * g2;
+  }
+  ViscousLane o;
+  o.rate2 = 0;
+  if constexpr (WithRate)
+    o.rate2 = d00 * d00 + d01 * d01 + d02 * d02 + d10 * d10 + d11 * d11 + d12 * d12 + d20 * d20 + d21 * d21 +
+              d22 * d22;
+  const double r00 = f00 * d00 + f10 * d10 + f20 * d20;
+  const double r11 = f01 * d01 + f11 * d11 + f21 * d21;
+  const double r22 = f02 * d02 + f12 * d12 + f22 * d22;
+  const double r01 = f00 * d01 + f10 * d11 + f20 * d21, r10 = f01 * d00 + f11 * d10 + f21 * d20;
+  const double r02 = f00 * d02 + f10 * d12 + f20 * d22, r20 = f02 * d00 + f12 * d10 + f22 * d20;
+  const double r12 = f01 * d02 + f11 * d12 + f21 * d22, r21 = f02 * d01 + f12 * d11 + f22 * d21;
+  const double trR = r00 + r11 + r22;
+  o.v00 = phi * trR + twoPsi * r00;
+  o.v11 = phi * trR + twoPsi * r11;
+  o.v22 = phi * trR + twoPsi * r22;
+  o.v01 = twoPsi * 0.5 * (r01 + r10);
+  o.v02 = twoPsi * 0.5 * (r02 + r20);
+  o.v12 = twoPsi * 0.5 * (r12 + r21);
+  return o;
+}
+
+// Eq. 27's corner forces of lane l, f_c = w P g_c (w = -vol; P = F S, row-major), into
+// out[c][axis][l]: the one place both force passes write them.
+[[gnu::always_inline]] inline void laneCornerForces(const double* g, int l, double w, const double (&P)[9],
+                                                    double (&out)[4][3][kBlock]) {
+  constexpr int L = kBlock;
+  for (int c = 0; c < 4; ++c) {
+    const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
+    out[c][0][l] = w * (P[0] * g0 + P[1] * g1 + P[2] * g2);
+    out[c][1][l] = w * (P[3] * g0 + P[4] * g1 + P[5] * g2);
+    out[c][2][l] = w * (P[6] * g0 + P[7] * g1 + P[8] * g2);
+  }
+}
+
 // g: the block's shape gradients, g[(c * 3 + axis) * kBlock + lane].
 template <bool Viscous, ElasticModel Model = ElasticModel::StVenantKirchhoff>
 [[gnu::always_inline]] inline LaneStress laneStress(const double* g, const BlockCorners& p, int l,
@@ -118,31 +175,10 @@ template <bool Viscous, ElasticModel Model = ElasticModel::StVenantKirchhoff>
   double v00 = 0, v11 = 0, v22 = 0, v01 = 0, v02 = 0, v12 = 0;
   double rate2 = 0;
   if constexpr (Viscous) {
-    // Fdot = sum_c v_c g_c^T; Edot = sym(F^T Fdot).
-    double d00 = 0, d01 = 0, d02 = 0, d10 = 0, d11 = 0, d12 = 0, d20 = 0, d21 = 0, d22 = 0;
-#pragma GCC unroll 4
-    for (int c = 0; c < 4; ++c) {
-      const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
-      const double v0 = p.v[c][0][l], v1 = p.v[c][1][l], v2 = p.v[c][2][l];
-      d00 += v0 * g0, d01 += v0 * g1, d02 += v0 * g2;
-      d10 += v1 * g0, d11 += v1 * g1, d12 += v1 * g2;
-      d20 += v2 * g0, d21 += v2 * g1, d22 += v2 * g2;
-    }
-    rate2 = d00 * d00 + d01 * d01 + d02 * d02 + d10 * d10 + d11 * d11 + d12 * d12 + d20 * d20 + d21 * d21 +
-            d22 * d22;
-    const double r00 = f00 * d00 + f10 * d10 + f20 * d20;
-    const double r11 = f01 * d01 + f11 * d11 + f21 * d21;
-    const double r22 = f02 * d02 + f12 * d12 + f22 * d22;
-    const double r01 = f00 * d01 + f10 * d11 + f20 * d21, r10 = f01 * d00 + f11 * d10 + f21 * d20;
-    const double r02 = f00 * d02 + f10 * d12 + f20 * d22, r20 = f02 * d00 + f12 * d10 + f22 * d20;
-    const double r12 = f01 * d02 + f11 * d12 + f21 * d22, r21 = f02 * d01 + f12 * d11 + f22 * d21;
-    const double trR = r00 + r11 + r22;
-    v00 = k.phi * trR + k.twoPsi * r00;
-    v11 = k.phi * trR + k.twoPsi * r11;
-    v22 = k.phi * trR + k.twoPsi * r22;
-    v01 = k.twoPsi * 0.5 * (r01 + r10);
-    v02 = k.twoPsi * 0.5 * (r02 + r20);
-    v12 = k.twoPsi * 0.5 * (r12 + r21);
+    const double fr[9] = {f00, f01, f02, f10, f11, f12, f20, f21, f22};
+    const ViscousLane vl = viscousLane<true>(g, p.v, l, fr, k.phi, k.twoPsi);
+    v00 = vl.v00, v11 = vl.v11, v22 = vl.v22, v01 = vl.v01, v02 = vl.v02, v12 = vl.v12;
+    rate2 = vl.rate2;
     s00 += v00, s11 += v11, s22 += v22, s01 += v01, s02 += v02, s12 += v12;
   }
   o.v00 = v00, o.v11 = v11, o.v22 = v22, o.v01 = v01, o.v02 = v02, o.v12 = v12;

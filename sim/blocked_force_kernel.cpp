@@ -44,13 +44,8 @@ template <bool Viscous, ElasticModel Model>
             p22 += s.f20 * s.v02 + s.f21 * s.v12 + s.f22 * s.v22;
       }
     }
-    const double w = -vol[l];
-    for (int c = 0; c < 4; ++c) {
-      const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
-      out[c][0][l] = w * (p00 * g0 + p01 * g1 + p02 * g2);
-      out[c][1][l] = w * (p10 * g0 + p11 * g1 + p12 * g2);
-      out[c][2][l] = w * (p20 * g0 + p21 * g1 + p22 * g2);
-    }
+    const double P[9] = {p00, p01, p02, p10, p11, p12, p20, p21, p22};
+    laneCornerForces(g, l, -vol[l], P, out);
     det[l] = s.f00 * (s.f11 * s.f22 - s.f12 * s.f21) - s.f01 * (s.f10 * s.f22 - s.f12 * s.f20) +
              s.f02 * (s.f10 * s.f21 - s.f11 * s.f20);
   }

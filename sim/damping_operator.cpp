@@ -61,8 +61,8 @@ constexpr int L = kBlock;
       for (int i = 0; i < 6; ++i) cornerBlock[((b * L + l) * 4 + k) * 6 + i] = out[k][i][l];
 }
 
-// -D p per corner for one block: laneStress's viscous lines (block_stress.hpp) on the
-// cached F, then f_c = -vol F Sv g_c as the force kernel writes it.
+// -D p per corner for one block: the force kernel's viscousLane and laneCornerForces
+// (block_stress.hpp) on the cached F, f_c = -vol F Sv g_c.
 [[gnu::always_inline]] inline void applyBlock(const ElementBlocks& eb, std::size_t b, const double* F,
                                               const double* phi, const double* twoPsi, const Vec3* v,
                                               Vec3* cornerForce) {
@@ -81,26 +81,9 @@ constexpr int L = kBlock;
     const double f00 = f[0 * L + l], f01 = f[1 * L + l], f02 = f[2 * L + l], f10 = f[3 * L + l],
                  f11 = f[4 * L + l], f12 = f[5 * L + l], f20 = f[6 * L + l], f21 = f[7 * L + l],
                  f22 = f[8 * L + l];
-    // Fdot = sum_c v_c g_c^T; Edot = sym(F^T Fdot).
-    double d00 = 0, d01 = 0, d02 = 0, d10 = 0, d11 = 0, d12 = 0, d20 = 0, d21 = 0, d22 = 0;
-#pragma GCC unroll 4
-    for (int c = 0; c < 4; ++c) {
-      const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
-      const double v0 = pv[c][0][l], v1 = pv[c][1][l], v2 = pv[c][2][l];
-      d00 += v0 * g0, d01 += v0 * g1, d02 += v0 * g2;
-      d10 += v1 * g0, d11 += v1 * g1, d12 += v1 * g2;
-      d20 += v2 * g0, d21 += v2 * g1, d22 += v2 * g2;
-    }
-    const double r00 = f00 * d00 + f10 * d10 + f20 * d20;
-    const double r11 = f01 * d01 + f11 * d11 + f21 * d21;
-    const double r22 = f02 * d02 + f12 * d12 + f22 * d22;
-    const double r01 = f00 * d01 + f10 * d11 + f20 * d21, r10 = f01 * d00 + f11 * d10 + f21 * d20;
-    const double r02 = f00 * d02 + f10 * d12 + f20 * d22, r20 = f02 * d00 + f12 * d10 + f22 * d20;
-    const double r12 = f01 * d02 + f11 * d12 + f21 * d22, r21 = f02 * d01 + f12 * d11 + f22 * d21;
-    const double trR = r00 + r11 + r22;
-    const double ph = phi[b * L + l], tp = twoPsi[b * L + l];
-    const double v00 = ph * trR + tp * r00, v11 = ph * trR + tp * r11, v22 = ph * trR + tp * r22;
-    const double v01 = tp * 0.5 * (r01 + r10), v02 = tp * 0.5 * (r02 + r20), v12 = tp * 0.5 * (r12 + r21);
+    const double fr[9] = {f00, f01, f02, f10, f11, f12, f20, f21, f22};
+    const ViscousLane vl = viscousLane<false>(g, pv, l, fr, phi[b * L + l], twoPsi[b * L + l]);
+    const double v00 = vl.v00, v11 = vl.v11, v22 = vl.v22, v01 = vl.v01, v02 = vl.v02, v12 = vl.v12;
     // P = F Sv.
     const double p00 = f00 * v00 + f01 * v01 + f02 * v02, p01 = f00 * v01 + f01 * v11 + f02 * v12,
                  p02 = f00 * v02 + f01 * v12 + f02 * v22;
@@ -108,13 +91,8 @@ constexpr int L = kBlock;
                  p12 = f10 * v02 + f11 * v12 + f12 * v22;
     const double p20 = f20 * v00 + f21 * v01 + f22 * v02, p21 = f20 * v01 + f21 * v11 + f22 * v12,
                  p22 = f20 * v02 + f21 * v12 + f22 * v22;
-    const double w = -vol[l];
-    for (int c = 0; c < 4; ++c) {
-      const double g0 = g[(c * 3 + 0) * L + l], g1 = g[(c * 3 + 1) * L + l], g2 = g[(c * 3 + 2) * L + l];
-      out[c][0][l] = w * (p00 * g0 + p01 * g1 + p02 * g2);
-      out[c][1][l] = w * (p10 * g0 + p11 * g1 + p12 * g2);
-      out[c][2][l] = w * (p20 * g0 + p21 * g1 + p22 * g2);
-    }
+    const double P[9] = {p00, p01, p02, p10, p11, p12, p20, p21, p22};
+    laneCornerForces(g, l, -vol[l], P, out);
   }
   const std::size_t first = b * L;
   const int real = realLanes(eb, b);
