@@ -17,21 +17,24 @@
 
 namespace fs = std::filesystem;
 
+// Shared by every section: a scratch folder of this process, and the executable.
+namespace {
+using fracture::test::runFracture;
+using Result = fracture::test::CommandResult;
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_scene_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+}  // namespace
+
 // ----------------------------------------------------------------------
 // Malformed scenes: each must give its own message and exit code 2, through the real
 // executable (so the CLI's error path is what is tested).
 namespace bad_scene {
 
 namespace {
-
-using fracture::test::runFracture;
-using Result = fracture::test::CommandResult;
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_bad_scene_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -129,15 +132,6 @@ TEST(BadScene, LineAndColumnPointAtTheOffendingValue) {
 namespace toughness_keys {
 
 namespace {
-
-using fracture::test::runFracture;
-using Result = fracture::test::CommandResult;
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_toughness_scene_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
 
 // A box of clay whose material mapping ends with `keys`.
 std::string scene(const std::string& keys) {
