@@ -16,8 +16,8 @@
 # Measured 2026-12-18 (load 3 to 14 on 2 shared cores): `nice -n 5 fracture run
 # scenes/brick_wall.yaml --profile`: 3805 steps, 1818 s (68% body-body contact, 24% the
 # viscous solve, 3.5% the fracture test); 4421 splits, 262561 declined by the remesher.
-# Crack share, `test_app --gtest_also_run_disabled_tests --gtest_filter=BrickWall.*`
-# (tests/app/brick_wall_test.cpp; 1737 s): mortar is 44% of the wall's volume; of the
+# Crack share, `test_end_to_end --gtest_also_run_disabled_tests --gtest_filter=BrickWall.*`
+# (tests/end_to_end/brick_wall_test.cpp; 1737 s): mortar is 44% of the wall's volume; of the
 # crack area (18556 fracture faces, 15.7 m^2) 66% runs along the joints (face not inside
 # a brick) and 60% is on mortar elements. The unstructured 0.08 m mesh gave 55% on
 # mortar elements for 49% of the volume. The frames show the cracks outlining the

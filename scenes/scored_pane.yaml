@@ -1,7 +1,7 @@
 # A scored glass pane (issue 17): a pane on two supports, scored across its width off
 # the middle (x = +0.05 m), struck at its centre by a falling steel ball. Unscored, the
 # blow cracks it only under the ball in the first 4 ms (a crushed patch and two radial
-# splits at x = -0.002 m; tests/app/scored_pane_test.cpp); scored, it breaks along the
+# splits at x = -0.002 m; tests/end_to_end/scored_pane_test.cpp); scored, it breaks along the
 # score, where the strength is 0.3 of the rest.
 # Material: Table 1's glass elasticity and density (lambda = mu = 1.04e8, rho 2588), but,
 # as scenes/glass_slab.yaml and for the same reasons (docs/toughness.md):

@@ -35,7 +35,7 @@
 //
 // Rounding: the decomposition (separation_tensor.cpp) computes f+ with Eigen's closed-form
 // eigen-solver (relative error up to about 1e-9 of |sigma| where eigenvalues coincide,
-// tests/sim/fracture_separation_test.cpp) and f in another order of operations; each
+// tests/sim/separation_tensor_test.cpp) and f in another order of operations; each
 // corner's tensile bound is widened by kSplitError of its largest possible force,
 // (vol/2) |F|_2 (t+ + t-) |beta_i|, per term that may carry such an error.
 #include <cstdint>

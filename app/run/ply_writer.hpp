@@ -8,7 +8,7 @@
 // labels could only be kept in binary by moving them to the vertices, which would mean
 // giving crack faces their own vertex copies and breaking the shared seams that keep each
 // fragment one closed surface. meshio, VTK, Blender and assimp all read ASCII PLY, and
-// meshio keeps `body`, `fracture` and `material` as cell data (tests/app/mesh_readers_test.cpp).
+// meshio keeps `body`, `fracture` and `material` as cell data (tests/end_to_end/outside_readers_test.cpp).
 // Coordinates are written as the shortest text that reads back to the same float.
 #include <string>
 #include <vector>

@@ -17,7 +17,7 @@
 // Written by hand in the documented ASCII form of the format rather than through
 // libvtk9-dev's writers: a few dozen lines against a large dependency of the build and
 // the sanitizer build; VTK's own reader (python3-vtk9) and meshio check the files in
-// tests/app/mesh_readers_test.cpp.
+// tests/end_to_end/outside_readers_test.cpp.
 #include <string>
 #include <vector>
 

@@ -1,4 +1,4 @@
-# CI regression scene (tests/app/scene_regression_test.cpp): a small, short version of
+# CI regression scene (tests/end_to_end/scene_regression_test.cpp): a small, short version of
 # slab_pull. A slab clamped at its left end and flung to the right tears off at the
 # clamp within 10 ms. Its fragment count, final state hash and last frame are recorded;
 # a change to any of them is a change of behaviour to look at, not noise.

@@ -2,7 +2,7 @@
 # Mach 0.54 of the material (at E = 1 GPa, Mach 0.16, it runs to its end under either law).
 # Under the default St. Venant-Kirchhoff law the corner elements are crushed flat over
 # many steps and invert; the monitor names the material collapse and advises
-# model: stable_neo_hookean, with which the run completes (tests/app/stability_suite_test.cpp).
+# model: stable_neo_hookean, with which the run completes (tests/end_to_end/stability_suite_test.cpp).
 duration: 0.0003
 frame_rate: 10000
 materials:

@@ -1,6 +1,6 @@
 #pragma once
 // What one fuzz input means to each loader. Shared by the libFuzzer targets in this
-// folder and by tests/app/fuzz_regression_test.cpp (built with g++ in the normal
+// folder and by tests/end_to_end/fuzz_regression_test.cpp (built with g++ in the normal
 // suite), so a kept input replays exactly the code path that found it.
 #include <algorithm>
 #include <cstdio>

@@ -10,7 +10,7 @@
 # own files. Limits: 10 s per input (a hang), 2 GB resident, no single allocation over
 # 512 MB. A crash, hang, leak, sanitizer report, uncaught exception or error other
 # than the input error saves the input to build-fuzz/artifacts/<target>/ and fails
-# the script; keep it as a regression case (tests/app/fuzz_regression_test.cpp).
+# the script; keep it as a regression case (tests/end_to_end/fuzz_regression_test.cpp).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)

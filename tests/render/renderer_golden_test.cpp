@@ -49,7 +49,7 @@ void checkGolden(Backend backend) {
   const std::string name = std::string("box_") + backendName(backend) + ".png";
   const Rgb8Image actual = renderGolden(backend);
   if (testing::updateGoldens()) {
-    writePng(testing::goldenPath(name), actual, {{"Comment", "render golden: tests/render/golden_test.cpp"}});
+    writePng(testing::goldenPath(name), actual, {{"Comment", "render golden: tests/render/renderer_golden_test.cpp"}});
     GTEST_SKIP() << "rewrote " << testing::goldenPath(name);
   }
   const Rgb8Image expected = readPng(testing::goldenPath(name)).image;

@@ -2,7 +2,7 @@
 // to end with rendering; its fragment count and final state hash must be the recorded
 // ones, and its last frame must match tests/golden/tear_small_last.png. A change in any
 // of them is a change of behaviour: look at it, then re-record with
-//   FRACTURE_UPDATE_GOLDEN=1 ./build/tests/test_app --gtest_filter='SceneRegression*'
+//   FRACTURE_UPDATE_GOLDEN=1 ./build/tests/test_end_to_end --gtest_filter='SceneRegression*'
 // (it prints the new count and hash to paste below, and rewrites the golden frame).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -76,7 +76,7 @@ TEST(SceneRegression, TearSmallMatchesItsRecordedStateAndLastFrame) {
   EXPECT_EQ(hash, kStateHash) << "the final state changed (same build, same inputs, other bits)";
 #endif
 
-  // The golden-image thresholds of tests/render/golden_test.cpp, for the same reasons
+  // The golden-image thresholds of tests/render/renderer_golden_test.cpp, for the same reasons
   // (Embree picks AVX-512 or AVX2 kernels by CPU: last bits of hit distances move).
   fracture::render::DiffThresholds t;
   t.fail = 0.02;

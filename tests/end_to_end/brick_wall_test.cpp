@@ -1,8 +1,8 @@
 // scenes/brick_wall.yaml: bricks in a weaker mortar struck by a ball; the cracks should
 // run along the mortar. A measurement, not a check (disabled: the whole scene takes
 // minutes): the share of fracture-face area whose element is mortar, for the scene
-// header. Run: test_app --gtest_also_run_disabled_tests --gtest_filter='BrickWall.*'.
-// (What the suite checks of it: tests/sim/multi_material_test.cpp, a bar of a weak and a
+// header. Run: test_end_to_end --gtest_also_run_disabled_tests --gtest_filter='BrickWall.*'.
+// (What the suite checks of it: tests/sim/material_per_element_test.cpp, a bar of a weak and a
 // strong half cracks only on the weak side.)
 #include <gtest/gtest.h>
 
