@@ -252,21 +252,31 @@ void prepareFolder(const Scene& scene, const std::optional<LoadedCheckpoint>& re
   writeRenderManifest(scene.output, scene, scene.render.settings, built);
 }
 
+// What this process did, for --profile: a resumed run's table covers its own steps and
+// seconds only, against its own wall time.
+struct ThisRun {
+  std::chrono::steady_clock::time_point wallStart;
+  sim::StageTimes timesBefore;
+  long long stepsBefore = 0;
+};
+
 // Restores a checkpoint into the world; the automatic camera is framed on frame 0 first.
 void resume(const LoadedCheckpoint& resumed, const Scene& scene, BuiltWorld& built, FrameRenderer* renderer,
-            bool quiet) {
+            bool quiet, ThisRun& thisRun) {
   sim::World& world = built.world;
   if (renderer && scene.render.cameraAuto) {
     renderer->frameCamera(frameMeshes(extractSurfaces(world), obstacleMeshes(built.parts.obstacles)));
   }
   restoreWorld(resumed, world);
+  thisRun.timesBefore = world.times;
+  thisRun.stepsBefore = world.steps;
   if (!quiet)
     std::cerr << "resuming from " << resumed.path << " at frame " << resumed.run.lastFrame << " (t = " << world.time
               << " s, step " << world.steps << ")\n";
 }
 
 void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, int firstFrame, int lastFrame,
-            std::chrono::steady_clock::time_point wallStart) {
+            const ThisRun& thisRun) {
   const sim::World& world = built.world;
   if (!o.quiet)
     std::cerr << "wrote frames " << firstFrame << " to " << lastFrame << " to " << scene.output << " ("
@@ -278,8 +288,12 @@ void report(const RunOptions& o, const Scene& scene, const BuiltWorld& built, in
     std::size_t elements = 0;
     for (const auto& b : world.bodies) elements += b.mesh.elementCount();
     const sim::FractureStage* fracture = built.parts.fracture;
-    printProfile(world.times, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-                 world.steps, elements, fracture ? &fracture->total() : nullptr,
+    if (firstFrame > 0)
+      std::cerr << "\nprofile of this run only (frames " << firstFrame << " to " << lastFrame
+                << "); run.jsonl's stage_seconds hold the whole run's\n";
+    printProfile(stageTimesSince(world.times, thisRun.timesBefore),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - thisRun.wallStart).count(),
+                 world.steps - thisRun.stepsBefore, elements, fracture ? &fracture->total() : nullptr,
                  built.parts.tetContact ? &built.parts.tetContact->statistics() : nullptr);
   }
 }
@@ -296,7 +310,7 @@ void videoOf(const Scene& scene, const RunOptions& o, bool rendered) {
 
 int runCommand(const RunOptions& o) {
   namespace fs = std::filesystem;
-  const auto wallStart = std::chrono::steady_clock::now();
+  ThisRun thisRun{std::chrono::steady_clock::now()};
   Scene scene = loadScene(o.scene);
   chooseOutput(scene, o);
   BuiltWorld built = buildWorld(scene);
@@ -328,7 +342,7 @@ int runCommand(const RunOptions& o) {
   if (plan.render) renderer.emplace(scene, scene.render.settings, materialNames(world), scene.render.cameraAuto);
   FrameRenderer* pictures = renderer ? &*renderer : nullptr;
   const MeshCheck meshCheck(world);  // the meshes as built, before a resume's restore
-  if (resumed) resume(*resumed, scene, built, pictures, o.quiet);
+  if (resumed) resume(*resumed, scene, built, pictures, o.quiet, thisRun);
   FrameWriter writeFrame(scene, plan, o.checkMesh ? &meshCheck : nullptr, built, log, pictures);
   const auto checkpoint = [&](int last) { writeCheckpointAt(last, scene, plan, identity, log, world); };
   Progress progress(plan.frames, plan.frames / scene.frameRate, o.quiet);
@@ -369,7 +383,7 @@ int runCommand(const RunOptions& o) {
     throw;
   }
   progress.finish();
-  report(o, scene, built, resumed ? resumed->run.lastFrame + 1 : 0, plan.frames, wallStart);
+  report(o, scene, built, resumed ? resumed->run.lastFrame + 1 : 0, plan.frames, thisRun);
   if (o.video) videoOf(scene, o, renderer.has_value());
   return 0;
 }

@@ -61,6 +61,15 @@ void StagePartRecorder::addContact(sim::World& world) {
   narrow_ = c->statistics().narrowSeconds;
 }
 
+sim::StageTimes stageTimesSince(const sim::StageTimes& now, const sim::StageTimes& before) {
+  sim::StageTimes since;
+  for (const auto& [name, sec] : now.seconds()) {
+    const auto it = before.seconds().find(name);
+    since.set(name, sec - (it == before.seconds().end() ? 0.0 : it->second));
+  }
+  return since;
+}
+
 void printProfile(const sim::StageTimes& times, double wall, long long steps, std::size_t elements,
                   const sim::FractureStatistics* fracture, const collide::TetContactStatistics* contact) {
   const auto& s = times.seconds();

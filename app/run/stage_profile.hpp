@@ -29,6 +29,11 @@ private:
   double broad_ = 0, narrow_ = 0;
 };
 
+// The stage seconds spent after `before` was taken: a resumed run's own share, since
+// the checkpoint restores the earlier runs' seconds into the world (run.jsonl keeps the
+// whole run's).
+sim::StageTimes stageTimesSince(const sim::StageTimes& now, const sim::StageTimes& before);
+
 // The table, in pipeline order with parts indented under their stage; `elements` is
 // the element count at the end, for the force pass's element-steps per second.
 // `fracture`, if given, adds how much of the fracture test the screen skipped;

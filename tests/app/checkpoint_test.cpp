@@ -183,6 +183,40 @@ TEST(Checkpoint, ResumedTearingRunMatchesTheUninterruptedOne) {
   EXPECT_LE(firstSplitFrame, 6);
 }
 
+// --profile after --resume covers this process only: its steps and its seconds, against
+// its own wall time (the checkpoint carries the earlier run's stage seconds for run.jsonl).
+TEST(Checkpoint, AResumedRunsProfileCoversItsOwnStepsAndSeconds) {
+  const fs::path dir = scratch("profile");
+  std::ofstream(dir / "tear.yaml") << kTearScene;
+  const std::string scene = (dir / "tear.yaml").string();
+  const auto stepsIn = [](const std::string& out) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(out, m, std::regex("\ntotal +[0-9.]+ +\\(([0-9]+) steps"))) << out;
+    return m.empty() ? -1LL : std::stoll(m[1]);
+  };
+  const auto full = runFracture("run -q --no-render --profile " + scene + " -o " + (dir / "full").string());
+  ASSERT_EQ(0, full.exitCode) << full.output;
+  const auto part = runFracture("run -q --no-render --profile " + scene + " --frames 2 --checkpoint-every 2 -o " +
+                                (dir / "part").string());
+  ASSERT_EQ(0, part.exitCode) << part.output;
+  const auto rest = runFracture("run -q --no-render --profile " + scene + " --resume " + (dir / "part").string());
+  ASSERT_EQ(0, rest.exitCode) << rest.output;
+  EXPECT_NE(rest.output.find("profile of this run only (frames 3 to 6)"), std::string::npos) << rest.output;
+  // The same steps in all (the run is deterministic), split between the two processes.
+  EXPECT_EQ(stepsIn(part.output) + stepsIn(rest.output), stepsIn(full.output));
+  EXPECT_GT(stepsIn(rest.output), 0);
+  // Every share, "other" included, lies in [0, 100]%: no earlier seconds against this wall.
+  const std::regex share(" (-?[0-9]+\\.[0-9])%");
+  int shares = 0;
+  for (auto it = std::sregex_iterator(rest.output.begin(), rest.output.end(), share); it != std::sregex_iterator();
+       ++it, ++shares) {
+    const double percent = std::stod((*it)[1]);
+    EXPECT_GE(percent, 0.0) << rest.output;
+    EXPECT_LE(percent, 100.0) << rest.output;
+  }
+  EXPECT_GE(shares, 4) << rest.output;
+}
+
 TEST(Checkpoint, SigintWritesACheckpointMidFrameAndItsResumeCommandMatches) {
   const fs::path dir = scratch("sigint");
   std::ofstream(dir / "tear.yaml") << kTearScene;
