@@ -25,6 +25,7 @@
 #include "sim/state_archive.hpp"
 #include "support/run_fracture.hpp"
 #include "support/file_text.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using fracture::test::runFracture;
@@ -85,12 +86,7 @@ obstacles:
 
 const std::string kRender = " -q --resolution 48x32 --spp 1 ";
 
-fs::path scratch(const std::string& what) {
-  const fs::path d = fs::temp_directory_path() / ("fracture_ckpt_" + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& what) { return fracture::test::freshScratchFolder("ckpt_" + what); }
 
 using fracture::test::slurp;
 

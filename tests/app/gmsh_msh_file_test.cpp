@@ -11,6 +11,7 @@
 #include "app/mesh_io/tet_file.hpp"
 #include "sim/error.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracture;
@@ -23,11 +24,7 @@ double volume(const app::RawTetMesh& m) {
   return v;
 }
 
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("fracture_gmsh_msh_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch() { return fracture::test::scratchFolder("gmsh_msh"); }
 
 // A 0.1 m box meshed by gmsh, written in format `version`, ASCII or binary; `order` 2
 // gives quadratic tetrahedra.

@@ -16,6 +16,7 @@
 #include "render/png_io.hpp"
 #include "support/file_text.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -73,11 +74,7 @@ render:
   camera: {position: [0, -1.2, 0.3], look_at: [0, 0, 0.2], fov_deg: 35}
 )";
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_looks_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return fracture::test::scratchFolder("looks"); }
 
 // Faces on x > h lie on brick elements and x < -h on mortar (h the mesh size: the
 // element under a face reaches at most that far from it); counted from positions,

@@ -12,17 +12,14 @@
 #include "app/run/world_builder.hpp"
 #include "app/scene/scene.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
 namespace fracture::app {
 namespace {
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_regions_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return fracture::test::scratchFolder("regions_test"); }
 
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;

@@ -10,6 +10,7 @@
 
 #include "support/run_fracture.hpp"
 #include "support/file_text.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,8 +28,7 @@ bodies:
 )";
 
 fs::path scratch(const std::string& what) {
-  const fs::path d = fs::temp_directory_path() / ("fracture_output_folder_" + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
+  const fs::path d = fracture::test::freshScratchFolder("output_folder_" + what);
   fs::create_directories(d / "out");
   std::ofstream(d / "scene.yaml") << kScene;
   return d;

@@ -12,18 +12,14 @@
 #include "render/png_io.hpp"
 #include "sim/error.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracture;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fracture_plot_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return fracture::test::freshScratchFolder("plot_" + name); }
 
 }  // namespace
 

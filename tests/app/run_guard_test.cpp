@@ -13,6 +13,7 @@
 #include <fstream>
 #include <thread>
 #include "support/file_text.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,11 +33,7 @@ obstacles:
   - type: plane
 )";
 
-fs::path scratch(const char* what) {
-  const fs::path d = fs::temp_directory_path() / (std::string("fracture_") + what + "_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const char* what) { return fracture::test::scratchFolder(what); }
 
 // Starts the binary with stderr to a file; returns its pid.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& errFile) {

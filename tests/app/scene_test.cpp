@@ -14,6 +14,7 @@
 
 #include "app/scene/scene.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,11 +23,7 @@ namespace {
 using fracture::test::runFracture;
 using Result = fracture::test::CommandResult;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_scene_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return fracture::test::scratchFolder("scene_test"); }
 }  // namespace
 
 // ----------------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -19,11 +20,7 @@ namespace {
 
 using fracture::test::runFracture;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_hostile_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return fracture::test::scratchFolder("hostile"); }
 
 std::string scene(const std::string& body, const std::string& extra = "") {
   return "duration: 0.01\n" + extra + "materials:\n  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000}\nbodies:\n" + body;

@@ -10,6 +10,7 @@
 #include "app/run/ply_writer.hpp"
 #include "support/python_reader.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracture;
@@ -36,12 +37,7 @@ std::string words(const std::vector<int>& v) {
   return o.str();
 }
 
-fs::path scratchDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fracture_readers_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratchDir(const std::string& name) { return fracture::test::freshScratchFolder("readers_" + name); }
 
 }  // namespace
 

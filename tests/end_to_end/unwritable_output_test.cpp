@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -51,9 +52,7 @@ bodies:
 )";
 
 fs::path scratch(const char* what) {
-  const fs::path d = fs::temp_directory_path() / (std::string("fracture_unwritable_") + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = fracture::test::freshScratchFolder(std::string("unwritable_") + what);
   std::ofstream(d / "scene.yaml") << kScene;
   return d;
 }
