@@ -206,8 +206,9 @@ CLI::App* addRenderCommand(CLI::App& cli, fracture::app::RenderOptions& r) {
   cmd->add_option("folder", r.folder, "a run's output folder (finished or still running)")->required();
   cmd->add_option("--frames", r.frames, "A:B (frames A to B, both included), A: (A to the last so far) or N "
                                         "(default: every frame so far)");
-  cmd->add_option("--camera", r.camera, "auto (frame frame 0 again) or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] "
-                                        "(default: the run's)");
+  cmd->add_option("--camera", r.camera,
+                  "auto (frame frame 0 again), whole_run (frame every frame at once) or "
+                  "PX,PY,PZ,LX,LY,LZ[,FOV_DEG] (default: the run's)");
   addResolution(cmd, r.width, r.height);
   cmd->add_option("--spp", r.spp, "samples per pixel (default: the run's)")->check(CLI::Range(1, 1024));
   cmd->add_option("--backend", r.backend, "embree or osmesa (default: the run's)")

@@ -78,7 +78,10 @@ FrameRenderer::FrameRenderer(std::string sceneName, render::RenderSettings setti
 }
 
 void FrameRenderer::frameCamera(const std::vector<render::SurfaceMesh>& meshes) {
-  render::Bounds bounds = render::computeBounds(meshes);
+  frameCamera(render::computeBounds(meshes));
+}
+
+void FrameRenderer::frameCamera(render::Bounds bounds) {
   if (bounds.empty()) return;
   if (settings_.ground.enabled) {
     // Include the floor under the bodies so the landing is in view.

@@ -56,6 +56,9 @@ public:
   const render::RenderSettings& settings() const { return settings_; }
   // Frames the camera on these meshes (and the ground beneath them).
   void frameCamera(const std::vector<render::SurfaceMesh>& meshes);
+  // Frames it on these bounds (and the ground beneath them): `fracture render --camera
+  // whole_run` gives the union of every frame's.
+  void frameCamera(render::Bounds bounds);
 
 private:
   std::string sceneName_;

@@ -49,18 +49,21 @@ bool parseNumbers(const std::string& text, std::vector<float>& out) {
   return true;
 }
 
-// --camera: "auto" frames frame 0 again (at the new size); six or seven numbers place
-// the camera at a position looking at a point, with a vertical field of view in degrees.
+constexpr const char* kWholeRun = "whole_run";
+
+// --camera: "auto" frames frame 0 again (at the new size), "whole_run" every frame at
+// once; six or seven numbers place the camera at a position looking at a point, with a
+// vertical field of view in degrees.
 void applyCamera(const std::string& text, render::RenderSettings& s, bool& cameraAuto) {
   if (text.empty()) return;
-  if (text == "auto") {
+  if (text == "auto" || text == kWholeRun) {
     cameraAuto = true;
     s.camera.mode = render::CameraSettings::Mode::Auto;
     return;
   }
   std::vector<float> v;
   if (!parseNumbers(text, v) || (v.size() != 6 && v.size() != 7))
-    throw inputError("--camera must be auto or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] (position and look-at point in m, field "
+    throw inputError("--camera must be auto, whole_run or PX,PY,PZ,LX,LY,LZ[,FOV_DEG] (position and look-at point in m, field "
                      "of view in degrees), got '" + text + "'");
   s.camera.position = Eigen::Vector3f(v[0], v[1], v[2]);
   s.camera.lookAt = Eigen::Vector3f(v[3], v[4], v[5]);
@@ -166,6 +169,25 @@ bool parseFrameRange(const std::string& text, int last, int& first, int& end, st
   return true;
 }
 
+// The automatic camera: framed on frame 0, as the run framed it, or with `whole_run` on
+// the union of every saved frame's bounds, so no piece leaves the picture however far
+// it flies or rolls in a long run.
+void frameRunCamera(FrameRenderer& renderer, const std::string& folder, const RenderManifest& manifest,
+                    const std::map<int, LoggedFrame>& logged, bool wholeRun) {
+  if (!logged.count(0)) throw inputError(folder + ": frame 0 is not in the run log: the camera cannot be framed");
+  render::Bounds bounds;
+  for (const auto& [k, entry] : logged) {
+    if (k > 0 && !wholeRun) break;
+    if (k > 0 && !fs::exists(framePath(folder, k, "ply"))) continue;  // not saved: nothing to frame
+    const SavedFrame frame = loadFrame(folder, manifest, entry);
+    const render::Bounds b = render::computeBounds(frameMeshes(frame.surfaces, frame.obstacles));
+    if (b.empty()) continue;
+    bounds.extend(b.min);
+    bounds.extend(b.max);
+  }
+  renderer.frameCamera(bounds);
+}
+
 int renderCommand(const RenderOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::map<int, LoggedFrame> logged = loggedFrames(o.folder);
@@ -189,11 +211,7 @@ int renderCommand(const RenderOptions& o) {
   FrameRenderer renderer(manifest.scene,
                          frameSettings(settings, spec, manifest.bodies, manifest.materials, manifest.floor),
                          manifest.materials, cameraAuto);
-  if (cameraAuto) {  // framed on frame 0, as the run framed it
-    if (!logged.count(0)) throw inputError(o.folder + ": frame 0 is not in the run log: the camera cannot be framed");
-    const SavedFrame zero = loadFrame(o.folder, manifest, logged.at(0));
-    renderer.frameCamera(frameMeshes(zero.surfaces, zero.obstacles));
-  }
+  if (cameraAuto) frameRunCamera(renderer, o.folder, manifest, logged, o.camera == kWholeRun);
   const int count = end - first + 1;
   for (int k = first; k <= end; ++k) {
     const SavedFrame frame = loadFrame(o.folder, manifest, logged.at(k));

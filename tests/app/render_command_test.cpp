@@ -12,6 +12,7 @@
 #include "render/png_io.hpp"
 #include "support/run_fracture.hpp"
 #include "support/file_text.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -142,7 +143,7 @@ TEST_F(RenderTest, ErrorsExitTwoNamingWhatIsMissing) {
   expectError(render({(dir / "nowhere").string()}), "no such folder");
   expectError(render({run.string(), "--frames", "2:9"}), "but the run has frames 0 to 3 so far");
   expectError(render({run.string(), "--frames", "3:1"}), "must be A:B");
-  expectError(render({run.string(), "--camera", "1,2,3"}), "--camera must be auto or PX,PY,PZ");
+  expectError(render({run.string(), "--camera", "1,2,3"}), "--camera must be auto, whole_run or PX,PY,PZ");
   expectError(render({run.string(), "--camera", "0,0,1,0,0,0"}), "straight up or down");
   expectError(render({run.string(), "--resolution", "8x8"}), "--resolution");
   // An override into the run's own folder is refused unless asked.
@@ -157,6 +158,57 @@ TEST_F(RenderTest, ErrorsExitTwoNamingWhatIsMissing) {
   expectError(render({run.string(), "-o", (dir / "x").string()}), "frame_00002.ply: missing");
   fs::remove(run / "render.yaml");
   expectError(render({run.string(), "-o", (dir / "x").string()}), run.string() + ": no render.yaml");
+}
+
+// A block thrown sideways through the air leaves frame 0's view; --camera whole_run
+// frames every frame at once, so it stays whole in the picture to the last frame.
+TEST(RenderWholeRun, KeepsAPieceInViewThatLeavesFrameZerosFraming) {
+  const fs::path d = fracture::test::freshScratchFolder("render_whole_run");
+  std::ofstream(d / "fly.yaml") << R"(name: fly
+duration: 0.1
+frame_rate: 100
+materials:
+  m: {lambda: 1.0e6, mu: 1.0e6, psi: 5, density: 1000}
+bodies:
+  - name: block
+    shape: {type: box, size: [0.1, 0.1, 0.1]}
+    mesh_size: 0.05
+    material: m
+    position: [0, 0, 0.3]
+    velocity: [4, 0, 0]
+render:
+  resolution: [64, 48]
+  spp: 2
+  bodies:
+    block: {color: [0.2, 0.5, 0.8]}
+)";
+  ASSERT_EQ(0, fracture::test::runFracture({"run", "-q", (d / "fly.yaml").string(), "-o", (d / "run").string()})
+                   .exitCode);
+  const auto whole = render({(d / "run").string(), "-q", "--camera", "whole_run", "-o", (d / "whole").string()});
+  ASSERT_EQ(0, whole.exitCode) << whole.output;
+  // The block's pixels: blue over red by more than 60 of 255 (the grey background and
+  // its shading differ by under 20; the lit and shaded faces of the block by over 80).
+  struct Count { int block = 0, onBorder = 0; };
+  const auto count = [](const fs::path& png) {
+    const auto image = fracture::render::readPng(png.string()).image;
+    Count c;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const uint8_t* p = image.pixel(x, y);
+        if (int(p[2]) - int(p[0]) <= 60) continue;
+        ++c.block;
+        if (x == 0 || y == 0 || x == image.width - 1 || y == image.height - 1) ++c.onBorder;
+      }
+    return c;
+  };
+  for (int k = 0; k <= 10; ++k) {
+    const Count c = count(d / "whole" / RenderTest::frame(k));
+    EXPECT_GE(c.block, 20) << "frame " << k;  // a block of at least about 4x5 pixels
+    EXPECT_EQ(c.onBorder, 0) << "frame " << k;  // and none of it cut by the edge
+  }
+  // The run's own camera (auto: framed on frame 0) has lost it by the last frame.
+  EXPECT_GT(count(d / "run" / RenderTest::frame(0)).block, 200);
+  EXPECT_LT(count(d / "run" / RenderTest::frame(10)).block, 20);
 }
 
 TEST(FrameRange, ParsesInclusiveRangesWithinTheRun) {
