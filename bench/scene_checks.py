@@ -217,6 +217,18 @@ def check_energy_never_rises(runs, name, share=0.01):
         worst, 100 * worst / scale, scale, at)
 
 
+def check_at_rest(runs, name, share=0.01):
+    """At the last frame the bodies' kinetic energy is below `share` of its peak over the
+    run (issue 16: the animation ends with its pieces lying still)."""
+    frames = runs[name].frames
+    peak, at = max((f["kinetic"], f["time"]) for f in frames)
+    if not peak > 0:
+        return False, "no motion (peak kinetic energy %g J)" % peak
+    last = frames[-1]["kinetic"]
+    return last < share * peak, "kinetic energy %.3g J at t = %g s, %.2f%% of its peak %.3g J at t = %g s" % (
+        last, frames[-1]["time"], 100 * last / peak, peak, at)
+
+
 def check_more_fragments(more, fewer):
     def check(runs, _name):
         a, b = runs[more].last["fragments"], runs[fewer].last["fragments"]
@@ -472,7 +484,8 @@ def main():
                 failures += 1
             continue
         default = [("ran to its end, all values finite", check_ran_to_end),
-                   ("total energy never rises by more than 1% of its scale between frames", check_energy_never_rises)]
+                   ("total energy never rises by more than 1% of its scale between frames", check_energy_never_rises),
+                   ("at rest: kinetic energy at the last frame below 1% of its peak", check_at_rest)]
         for title, check in default + CHECKS.get(n, []):
             missing = [x for x in getattr(check, "needs", []) if x not in runs]
             if missing:
