@@ -1,6 +1,8 @@
 #include "sim/toughness_field.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -17,9 +19,89 @@ double normal(std::mt19937_64& rng) {
   return std::sqrt(-2 * std::log(u)) * std::cos(2 * std::numbers::pi * v);
 }
 
+// The point of triangle abc closest to p as barycentric weights (Ericson, Real-Time
+// Collision Detection, sec. 5.1.5: the Voronoi regions of the vertices, then the edges,
+// then the face). The triangle must not be degenerate.
+Vec3 closestWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
+
+// Squared distance from p to the box [lo, hi] (0 inside).
+double boxDistance2(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
+
 }  // namespace
 
+int32_t ToughnessField::build(int32_t first, int32_t count) {
+  const SurfaceFactor& s = settings_.surface;
+  const auto index = static_cast<int32_t>(tree_.size());
+  tree_.push_back({});
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int32_t k = first; k < first + count; ++k)
+    for (const int32_t v : s.triangles[order_[k]]) {
+      lo = lo.cwiseMin(s.vertices[v]);
+      hi = hi.cwiseMax(s.vertices[v]);
+    }
+  tree_[index].lo = lo;
+  tree_[index].hi = hi;
+  if (count <= 4) {
+    tree_[index].first = first;
+    tree_[index].count = count;
+    return index;
+  }
+  // Split at the median centroid along the box's longest side.
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const auto centroid = [&](int32_t t) {
+    const auto& tri = s.triangles[t];
+    return s.vertices[tri[0]][axis] + s.vertices[tri[1]][axis] + s.vertices[tri[2]][axis];
+  };
+  const auto begin = order_.begin() + first, mid = begin + count / 2;
+  std::nth_element(begin, mid, begin + count, [&](int32_t a, int32_t b) {
+    const double ca = centroid(a), cb = centroid(b);
+    return ca < cb || (ca == cb && a < b);
+  });
+  build(first, count / 2);
+  const int32_t right = build(first + count / 2, count - count / 2);
+  tree_[index].right = right;
+  return index;
+}
+
 ToughnessField::ToughnessField(ToughnessFieldSettings settings) : settings_(std::move(settings)) {
+  const auto triangles = static_cast<int32_t>(settings_.surface.triangles.size());
+  if (triangles > 0) {
+    order_.resize(static_cast<std::size_t>(triangles));
+    for (int32_t t = 0; t < triangles; ++t) order_[static_cast<std::size_t>(t)] = t;
+    tree_.reserve(2 * static_cast<std::size_t>(triangles));
+    build(0, triangles);
+  }
   if (!(settings_.spread > 0) || !(settings_.correlationLength > 0)) return;
   logSpread_ = std::sqrt(std::log1p(settings_.spread * settings_.spread));
   std::mt19937_64 rng(settings_.seed);
@@ -37,11 +119,53 @@ double ToughnessField::gaussian(const Vec3& x) const {
   return wave_.empty() ? 0.0 : std::sqrt(2.0 / static_cast<double>(wave_.size())) * sum;
 }
 
+double ToughnessField::surfaceFactor(const Vec3& x) const {
+  if (tree_.empty()) return 1.0;
+  const SurfaceFactor& s = settings_.surface;
+  double best = std::numeric_limits<double>::infinity();
+  int32_t bestTriangle = -1;
+  Vec3 bestWeights = Vec3::Zero();
+  int32_t stack[128];  // the tree is balanced: depth about log2(triangles / 4)
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const TreeNode& node = tree_[static_cast<std::size_t>(stack[--top])];
+    if (boxDistance2(x, node.lo, node.hi) > best) continue;
+    if (node.right < 0) {
+      for (int32_t k = node.first; k < node.first + node.count; ++k) {
+        const int32_t t = order_[static_cast<std::size_t>(k)];
+        const auto& tri = s.triangles[static_cast<std::size_t>(t)];
+        const Vec3& a = s.vertices[tri[0]];
+        const Vec3& b = s.vertices[tri[1]];
+        const Vec3& c = s.vertices[tri[2]];
+        const Vec3 w = closestWeights(x, a, b, c);
+        const double d2 = (w[0] * a + w[1] * b + w[2] * c - x).squaredNorm();
+        if (d2 < best || (d2 == best && t < bestTriangle)) {
+          best = d2;
+          bestTriangle = t;
+          bestWeights = w;
+        }
+      }
+      continue;
+    }
+    const auto self = static_cast<int32_t>(&node - tree_.data());
+    stack[top++] = node.right;
+    stack[top++] = self + 1;  // the left child, searched first
+  }
+  const auto& tri = s.triangles[static_cast<std::size_t>(bestTriangle)];
+  return bestWeights[0] * s.factor[tri[0]] + bestWeights[1] * s.factor[tri[1]] + bestWeights[2] * s.factor[tri[2]];
+}
+
 double ToughnessField::factor(const Vec3& x) const {
   double f = wave_.empty() ? 1.0 : std::exp(logSpread_ * gaussian(x) - 0.5 * logSpread_ * logSpread_);
   for (const WeakPlane& p : settings_.weakPlanes)
     if (std::abs(p.normal.dot(x - p.point)) <= 0.5 * p.width) f *= p.factor;
-  return f;
+  for (const FactorBox& b : settings_.boxes)
+    if ((x.array() >= b.min.array()).all() && (x.array() <= b.max.array()).all()) {
+      f *= b.factor;
+      break;  // the first box listed wins
+    }
+  return tree_.empty() ? f : f * surfaceFactor(x);
 }
 
 }  // namespace fracture::sim

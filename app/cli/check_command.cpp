@@ -27,10 +27,21 @@ std::string toughnessText(const sim::Material& m) {
   if (m.toughnessField) {
     const sim::ToughnessFieldSettings& f = m.toughnessField->settings();
     s << ", times a toughness field (";
-    if (f.spread > 0)
-      s << "random: spread " << f.spread << ", correlation length " << f.correlationLength << " m, seed " << f.seed
-        << (f.weakPlanes.empty() ? "" : "; ");
-    if (!f.weakPlanes.empty()) s << f.weakPlanes.size() << " weak plane" << (f.weakPlanes.size() > 1 ? "s" : "");
+    const char* sep = "";
+    if (f.spread > 0) {
+      s << "random: spread " << f.spread << ", correlation length " << f.correlationLength << " m, seed " << f.seed;
+      sep = "; ";
+    }
+    const auto count = [&](std::size_t n, const char* one, const char* many) {
+      if (n == 0) return;
+      s << sep << n << " " << (n > 1 ? many : one);
+      sep = "; ";
+    };
+    count(f.weakPlanes.size(), "weak plane", "weak planes");
+    count(f.boxes.size(), "box", "boxes");
+    if (!f.surface.triangles.empty())
+      s << sep << "surface factor on " << f.surface.triangles.size() << " triangles, " << f.surface.vertices.size()
+        << " vertices";
     s << ")";
   }
   return s.str();

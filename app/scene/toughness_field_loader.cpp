@@ -1,8 +1,63 @@
 #include "app/scene/toughness_field_loader.hpp"
 
+#include <filesystem>
 #include <string>
 
+#include "app/mesh_io/vertex_property_ply.hpp"
+#include "app/scene/scalar_number.hpp"
+#include "sim/error.hpp"
+
 namespace fracture::app {
+
+namespace {
+
+// boxes: [{min, max, factor}, ...]
+std::vector<sim::FactorBox> readBoxes(MapReader& r) {
+  std::vector<sim::FactorBox> boxes;
+  if (!r.has("boxes")) {
+    r.allow("boxes");
+    return boxes;
+  }
+  const auto items = r.sequence("boxes");
+  if (items.empty()) r.fail("boxes", "must list at least one box {min, max, factor}");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    MapReader b(r.file(), items[i], r.keyPath("boxes") + "[" + std::to_string(i) + "]");
+    sim::FactorBox box;
+    box.min = b.vec3("min");
+    box.max = b.vec3("max");
+    if (!(box.min.array() < box.max.array()).all()) b.fail("max", "must exceed min in x, y and z");
+    box.factor = b.positive("factor");
+    b.finish();
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+// surface_factor: {path, property, scale}: an ASCII PLY with a factor per vertex.
+sim::SurfaceFactor readSurfaceFactor(MapReader& r) {
+  if (!r.has("surface_factor")) {
+    r.allow("surface_factor");
+    return {};
+  }
+  MapReader m = r.map("surface_factor");
+  namespace fs = std::filesystem;
+  const std::string rel = m.string("path");
+  const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(m.file()).parent_path() / rel;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) m.fail("path", "names no file: " + p.string() + " (an ASCII PLY, relative to the scene)");
+  const std::string property = m.string("property");
+  const double scale = m.positive("scale", 1.0);
+  m.finish();
+  PropertySurface ply = readVertexPropertyPly(p.string(), property, scale);
+  for (std::size_t v = 0; v < ply.values.size(); ++v)
+    if (!(ply.values[v] > 0))
+      throw inputError(p.string() + ":" + std::to_string(ply.valueLine[v]) + ": vertex " + std::to_string(v) +
+                       "'s property '" + property + "' must be > 0 (a factor on the toughness), got " +
+                       shortNumber(ply.values[v]) + " (for " + m.keyPath("property") + ", " + m.where() + ")");
+  return {std::move(ply.surface.vertices), std::move(ply.surface.triangles), std::move(ply.values)};
+}
+
+}  // namespace
 
 std::shared_ptr<const sim::ToughnessField> readToughnessField(MapReader& material) {
   if (!material.has("toughness_field")) {
@@ -37,8 +92,10 @@ std::shared_ptr<const sim::ToughnessField> readToughnessField(MapReader& materia
   } else {
     r.allow("weak_planes");
   }
-  if (!(s.spread > 0) && s.weakPlanes.empty())
-    r.fail("spread", "a toughness field needs spread (a random field) or weak_planes");
+  s.boxes = readBoxes(r);
+  s.surface = readSurfaceFactor(r);
+  if (!(s.spread > 0) && s.weakPlanes.empty() && s.boxes.empty() && s.surface.triangles.empty())
+    r.fail("spread", "a toughness field needs spread (a random field), weak_planes, boxes or surface_factor");
   r.finish();
   return std::make_shared<const sim::ToughnessField>(std::move(s));
 }

@@ -7,6 +7,12 @@
 //     seed: 7                   # whole number; the same seed gives the same field
 //     weak_planes:              # bands where the toughness is multiplied by factor
 //       - {point: [0, 0, 0.1], normal: [0, 0, 1], width: 0.005, factor: 0.5}
+//     boxes:                    # axis-aligned; inside several, the first listed wins
+//       - {min: [0, 0, 0], max: [0.1, 0.1, 0.1], factor: 0.3}
+//     surface_factor:           # factors painted on a surface's vertices
+//       {path: mask.ply, property: factor, scale: 1}   # ASCII PLY, relative to the scene
+// Positions are in the material frame (the world frame at t = 0, after placement).
+// A factor <= 0 anywhere is an error naming the file and line (the scene's, or the PLY's).
 #include <memory>
 
 #include "app/scene/yaml_reader.hpp"

@@ -1,15 +1,21 @@
 // The toughness field (sim/toughness_field.hpp): the random factor's mean, spread and
-// correlation, the same bits for the same seed, weak planes, and the per-node
-// thresholds it scales (sim/fracture_threshold.hpp).
+// correlation, the same bits for the same seed, weak planes, factor boxes, a surface's
+// vertex factors, and the per-node thresholds it scales (sim/fracture_threshold.hpp).
 #include "sim/toughness_field.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
 
+#include "sim/fracture.hpp"
 #include "sim/fracture_threshold.hpp"
+#include "sim/state_archive.hpp"
+#include "support/flying_apart_bar.hpp"
+#include "support/uniform_stretch_separation.hpp"
 #include "test_fracture_meshes.hpp"
 
 namespace fracture::sim {
@@ -102,6 +108,172 @@ TEST(ToughnessField, ScalesEveryNodesThreshold) {
       EXPECT_EQ(cache[n], expected);
     }
   }
+}
+
+TEST(ToughnessField, FirstBoxListedWinsWhereBoxesOverlap) {
+  ToughnessFieldSettings s;
+  s.boxes.push_back({Vec3(0, 0, 0), Vec3(1, 1, 1), 0.5});
+  s.boxes.push_back({Vec3(0.5, 0, 0), Vec3(2, 1, 1), 0.25});
+  const ToughnessField field(s);
+  EXPECT_EQ(field.factor(Vec3(0.2, 0.5, 0.5)), 0.5);   // in the first only
+  EXPECT_EQ(field.factor(Vec3(0.7, 0.5, 0.5)), 0.5);   // in both: the first
+  EXPECT_EQ(field.factor(Vec3(1.5, 0.5, 0.5)), 0.25);  // in the second only
+  EXPECT_EQ(field.factor(Vec3(1.0, 1.0, 1.0)), 0.5);   // the boundary is inside
+  EXPECT_EQ(field.factor(Vec3(2.5, 0.5, 0.5)), 1.0);   // in none
+  EXPECT_EQ(field.factor(Vec3(0.5, -0.01, 0.5)), 1.0);
+}
+
+// A square in z = 0 (two triangles) whose vertex factors are linear in x: the factor
+// interpolated at a point's foot on the square is that linear function there, exactly up
+// to rounding (1e-12: barycentric weights of unit-size numbers carry errors near 1e-16).
+SurfaceFactor linearSquare(double x0, double x1, double y0, double y1, double z, double a, double b) {
+  SurfaceFactor s;
+  s.vertices = {Vec3(x0, y0, z), Vec3(x1, y0, z), Vec3(x1, y1, z), Vec3(x0, y1, z)};
+  s.triangles = {{0, 1, 2}, {0, 2, 3}};
+  for (const Vec3& v : s.vertices) s.factor.push_back(a + b * v.x());
+  return s;
+}
+
+TEST(ToughnessField, SurfaceFactorIsInterpolatedAtTheClosestSurfacePoint) {
+  ToughnessFieldSettings s;
+  s.surface = linearSquare(0, 1, 0, 1, 0, 0.2, 0.6);
+  const ToughnessField field(s);
+  // Above and below the square: the foot is straight down, the factor 0.2 + 0.6 x.
+  for (const Vec3& p : {Vec3(0.3, 0.4, 0.2), Vec3(0.9, 0.1, -0.5), Vec3(0.5, 0.5, 0.0), Vec3(0.25, 0.75, 3.0)})
+    EXPECT_NEAR(field.factor(p), 0.2 + 0.6 * p.x(), 1e-12) << p.transpose();
+  // Beyond an edge or a corner: the foot is on it.
+  EXPECT_NEAR(field.factor(Vec3(1.7, 0.5, 0.3)), 0.8, 1e-12);   // past the edge x = 1
+  EXPECT_NEAR(field.factor(Vec3(-2.0, -1.0, 0.1)), 0.2, 1e-12);  // past the corner (0, 0)
+  EXPECT_NEAR(field.factor(Vec3(0.4, 1.3, 0.0)), 0.44, 1e-12);  // past the edge y = 1
+}
+
+// Distance from p to segment ab, and to triangle abc (inside its prism: to its plane;
+// else to the nearest edge): written apart from the field's Voronoi-region search.
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (a + t * (b - a) - p).norm();
+}
+double triangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 q = p - n.dot(p - a) * n;
+  const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                      (a - c).cross(q - c).dot(n) >= 0;
+  if (inside) return std::abs(n.dot(p - a));
+  return std::min({segmentDistance(p, a, b), segmentDistance(p, b, c), segmentDistance(p, c, a)});
+}
+
+// Many triangles: the tree search picks the triangle that trying every one picks (and
+// takes its factor there, bit for bit: the same triangle, the same weights).
+TEST(ToughnessField, SurfaceSearchTreeAgreesWithTryingEveryTriangle) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1), f(0.1, 2);
+  ToughnessFieldSettings s;
+  for (int t = 0; t < 300; ++t) {  // a soup of small random triangles in a 2 m cube
+    const Vec3 c(u(rng), u(rng), u(rng));
+    for (int k = 0; k < 3; ++k) {
+      s.surface.vertices.push_back(c + 0.1 * Vec3(u(rng), u(rng), u(rng)));
+      s.surface.factor.push_back(f(rng));
+    }
+    s.surface.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+  }
+  const ToughnessField tree(s);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p(1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng));
+    double best = INFINITY;
+    std::size_t nearest = 0;
+    for (std::size_t t = 0; t < s.surface.triangles.size(); ++t) {
+      const auto& tri = s.surface.triangles[t];
+      const double d = triangleDistance(p, s.surface.vertices[tri[0]], s.surface.vertices[tri[1]], s.surface.vertices[tri[2]]);
+      if (d < best) best = d, nearest = t;
+    }
+    ToughnessFieldSettings one = s;
+    one.surface.triangles = {s.surface.triangles[nearest]};
+    EXPECT_EQ(tree.factor(p), ToughnessField(one).factor(p)) << "point " << i;
+  }
+}
+
+// The surface factor reaches the nodes: each node's threshold is its strength threshold
+// times the factor at its foot on a square through the bar's mid-height.
+TEST(ToughnessField, SurfaceFactorScalesTheThresholdOfEveryNode) {
+  testing::GridSpec g;
+  g.nx = 6, g.ny = 2, g.nz = 2;
+  g.h = 0.05;
+  g.jitter = 0.2;
+  g.seed = 4;
+  Material plain = testing::testMaterial(1e7, 0.25, 1000, INFINITY);
+  plain.strength = 2e5;
+  const TetMesh mesh = testing::buildGridMesh(g, plain);
+  Material varied = plain;
+  ToughnessFieldSettings s;
+  // Covers x in [0, 0.15] of the 0.3 m bar: nodes beyond take the edge's factor 0.5.
+  s.surface = linearSquare(0, 0.15, -0.1, 0.2, 0.05, 0.2, 2.0);
+  varied.toughnessField = std::make_shared<const ToughnessField>(s);
+  NodeThresholds cache;
+  cache.refresh(mesh, varied);
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
+    const double x = mesh.material[n].x();
+    const double expected = nodeThreshold(mesh, plain, static_cast<int32_t>(n)) * (0.2 + 2.0 * std::min(x, 0.15));
+    EXPECT_NEAR(cache[n], expected, 1e-12 * expected) << "node " << n << " at x " << x;
+  }
+}
+
+// A bar flying apart with a box at 0.3 L where the toughness is halved breaks in the box,
+// though its middle is loaded longest (the same reasons as FractureStage.
+// ToughnessFieldDecidesWhereTheBarBreaks gives for a weak plane; the bar here is not
+// rotated, so the axis-aligned box is a slab across it).
+testing::GridSpec straightBar() {
+  testing::GridSpec g;
+  g.nx = 12, g.ny = 3, g.nz = 3;
+  g.h = 0.04;
+  g.jitter = 0.2;
+  g.seed = 17;
+  g.offset = Vec3(0.2, -0.1, 0.5);
+  return g;
+}
+
+Material barMaterial(double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); }
+
+TEST(ToughnessField, BarUnderTensionBreaksInsideAWeakBox) {
+  const testing::GridSpec g = straightBar();
+  const double tau = test::uniformStretchSeparation(g, barMaterial(1), 0.01);
+  const double length = g.nx * g.h, x0 = g.offset.x() + 0.3 * length;
+  ToughnessFieldSettings s;
+  s.boxes.push_back({Vec3(x0 - 0.75 * g.h, -1, -1), Vec3(x0 + 0.75 * g.h, 1, 1), 0.5});
+  Material m = barMaterial(tau);
+  m.toughnessField = std::make_shared<const ToughnessField>(s);
+  test::FlyingApartBar bar(g, m, 15.0, FractureSettings{});
+  while (bar.world.time < 0.002 && bar.stage->total().nodesSplit == 0) bar.world.step();
+  const FractureFrame frame = bar.stage->takeFrame();
+  ASSERT_FALSE(frame.events.empty()) << "no crack by t = " << bar.world.time;
+  const double x = bar.world.bodies[0].mesh.material[frame.events.front().node].x();
+  std::printf("first crack at %.3f L (box 0.3 L +- 0.075 L)\n", (x - g.offset.x()) / length);
+  // Inside the box: the box's own half-width (its boundary is inside).
+  EXPECT_GE(x, x0 - 0.75 * g.h);
+  EXPECT_LE(x, x0 + 0.75 * g.h);
+}
+
+// Boxes and a surface factor give the same bits on 1 and 2 threads, through cracking.
+TEST(ToughnessField, BoxesAndSurfaceGiveTheSameBitsOnOneAndTwoThreads) {
+  const testing::GridSpec g = straightBar();
+  const double tau = test::uniformStretchSeparation(g, barMaterial(1), 0.01);
+  const double length = g.nx * g.h, x0 = g.offset.x();
+  ToughnessFieldSettings s;
+  s.boxes.push_back({Vec3(x0 + 0.25 * length, -1, -1), Vec3(x0 + 0.35 * length, 1, 1), 0.6});
+  s.surface = linearSquare(x0, x0 + length, -0.2, 0.1, 0.56, 0.7, 0.5);
+  s.spread = 0.2;
+  s.correlationLength = 2 * g.h;
+  Material m = barMaterial(tau);
+  m.toughnessField = std::make_shared<const ToughnessField>(s);
+  const auto run = [&](int threads) {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+    test::FlyingApartBar bar(g, m, 15.0, FractureSettings{});
+    while (bar.world.time < 0.0015) bar.world.step();
+    EXPECT_GT(bar.stage->total().nodesSplit, 0);  // it cracked
+    StateWriter out;
+    bar.world.saveState(out);
+    return fnv1a64(out.bytes());
+  };
+  EXPECT_EQ(run(1), run(2));
 }
 
 }  // namespace

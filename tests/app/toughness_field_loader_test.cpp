@@ -1,0 +1,121 @@
+// A material's toughness_field read from a scene (app/scene/toughness_field_loader.hpp):
+// boxes and a surface factor from a PLY reach the nodes of the built body, `fracture
+// check` reports them, and bad input names the file, line, key and exits 2.
+#include "app/scene/toughness_field_loader.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/run/world_builder.hpp"
+#include "app/scene/scene.hpp"
+#include "sim/fracture_threshold.hpp"
+#include "support/run_fracture.hpp"
+
+namespace fracture::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("fracture_toughness_field_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A square in z = 0.5 over x in [-0.15, 0.15], y in [-0.1, 0.1], with the factor
+// 1 + 2 (x + 0.15) at its corners (1 to 1.6), or `third` at the third vertex.
+void writeMask(const fs::path& p, const std::string& third = "1.6") {
+  std::ofstream(p) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                      "property float z\nproperty float factor\nelement face 2\n"
+                      "property list uchar int vertex_indices\nend_header\n"
+                      "-0.15 -0.1 0.5 1\n0.15 -0.1 0.5 1.6\n0.15 0.1 0.5 "
+                   << third << "\n-0.15 0.1 0.5 1\n3 0 1 2\n3 0 2 3\n";
+}
+
+// A 0.3 x 0.1 x 0.1 m bar on a 0.05 m grid, centred at z = 0.5, strength 2e5 Pa.
+std::string scene(const std::string& field) {
+  return "name: t\nduration: 0.01\nmaterials:\n  m: {lambda: 1.0e6, mu: 1.0e6, density: 1000, strength: 2.0e5, "
+         "toughness_field: " +
+         field +
+         "}\nbodies:\n  - shape: {type: box, size: [0.3, 0.1, 0.1]}\n    mesh_size: 0.05\n    mesher: structured\n"
+         "    material: m\n    position: [0, 0, 0.5]\n";
+}
+
+fs::path writeScene(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / (name + ".yaml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+// Every node of the built body: tau_n = strength A_n times the field. The surface
+// factor is linear in x on the square, so its interpolation is exact up to rounding
+// (1e-12 relative); the box [0.05, 0.15] in x halves it on top (first box listed wins
+// over the second, which would make it 0.1).
+TEST(ToughnessFieldLoader, BoxesAndSurfaceFactorReachTheNodes) {
+  writeMask(scratch() / "mask.ply");
+  const Scene s = loadScene(writeScene(
+      "field", scene("{surface_factor: {path: mask.ply, property: factor}, boxes: [{min: [0.049, -1, 0], max: [1, 1, 1], "
+                     "factor: 0.5}, {min: [0, -1, 0], max: [1, 1, 1], factor: 0.1}]}"))
+                            .string());
+  const BuiltWorld built = buildWorld(s);
+  const sim::Body& b = built.world.bodies[0];
+  int inBox = 0;
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    const auto node = static_cast<int32_t>(n);
+    const double x = b.mesh.material[n].x();
+    const double box = x >= 0.049 ? 0.5 : (x >= 0 ? 0.1 : 1.0);
+    inBox += x >= 0.049;
+    const double expected = 2e5 * sim::nodeCrossSection(b.mesh, node) * (1 + 2 * (x + 0.15)) * box;
+    EXPECT_NEAR(sim::nodeThreshold(b.mesh, b.materials(), node), expected, 1e-12 * expected) << "node at x " << x;
+  }
+  EXPECT_EQ(inBox, 3 * 3 * 3);  // the grid planes x = 0.05, 0.1 and 0.15, of 3 x 3 nodes each
+}
+
+TEST(ToughnessFieldLoader, CheckReportsBoxesAndTheSurface) {
+  writeMask(scratch() / "mask.ply");
+  const auto r = test::runFracture(
+      "check " + writeScene("report", scene("{surface_factor: {path: mask.ply, property: factor}, boxes: [{min: [0, "
+                                            "0, 0], max: [1, 1, 1], factor: 0.5}, {min: [0, 0, 0], max: [1, 1, 1], "
+                                            "factor: 0.5}]}"))
+                     .string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("times a toughness field (2 boxes; surface factor on 2 triangles, 4 vertices)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
+  writeMask(scratch() / "mask.ply");
+  writeMask(scratch() / "negative.ply", "-0.5");
+  struct Bad {
+    std::string field, expected;
+  };
+  for (const Bad& b : {
+           Bad{"{surface_factor: {path: nothere.ply, property: factor}}",
+               "materials.m.toughness_field.surface_factor.path names no file: "},
+           Bad{"{surface_factor: {path: mask.ply, property: strength}}",
+               "mask.ply: the vertex element has no property 'strength' (it has x, y, z, factor)"},
+           Bad{"{surface_factor: {path: negative.ply, property: factor}}",
+               "negative.ply:13: vertex 2's property 'factor' must be > 0 (a factor on the toughness), got -0.5 "
+               "(for materials.m.toughness_field.surface_factor.property, t.yaml:4:"},
+           Bad{"{surface_factor: {path: mask.ply}}", "materials.m.toughness_field.surface_factor.property"},
+           Bad{"{boxes: [{min: [0, 0, 0], max: [1, 1, 1], factor: 0}]}",
+               "materials.m.toughness_field.boxes[0].factor must be > 0"},
+           Bad{"{boxes: [{min: [0, 0, 0], max: [1, 0, 1], factor: 0.5}]}",
+               "materials.m.toughness_field.boxes[0].max must exceed min in x, y and z"},
+           Bad{"{boxes: []}", "materials.m.toughness_field.boxes must list at least one box"},
+       }) {
+    const auto r = test::runFracture("check " + writeScene("t", scene(b.field)).string());
+    EXPECT_EQ(r.exitCode, 2) << b.field << ": " << r.output;
+    EXPECT_NE(r.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << r.output;
+    // The scene's line (the material's, line 4) with its column, or the PLY's line.
+    const bool ply = b.expected.find(".ply:") != std::string::npos || b.expected.find("mask.ply:") == 0;
+    if (!ply) EXPECT_NE(r.output.find("t.yaml:4:"), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace fracture::app
