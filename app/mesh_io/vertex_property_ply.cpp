@@ -19,6 +19,7 @@ struct Element {
   std::string name;
   long long count = 0;
   std::vector<Property> properties;
+  int line = 0;  // of its header line
 };
 
 class Lines {
@@ -66,7 +67,7 @@ std::vector<Element> readHeader(Lines& lines) {
         } catch (const std::exception&) {
         }
       if (count < 0) lines.fail("expected 'element NAME COUNT' with a whole count");
-      elements.push_back({w[1], count, {}});
+      elements.push_back({w[1], count, {}, lines.line()});
     } else if (w[0] == "property") {
       if (elements.empty()) lines.fail("a property before any element");
       const bool list = w.size() == 5 && w[1] == "list";
@@ -146,9 +147,9 @@ PropertySurface parseVertexPropertyPly(const std::string& text, const std::strin
       const int ip = propertyIndex(e, property);
       std::string names;
       for (const Property& p : e.properties) names += (names.empty() ? "" : ", ") + p.name;
-      if (ix < 0 || iy < 0 || iz < 0) throw inputError(path + ": the vertex element has no x, y and z (it has " + names + ")");
-      if (ip < 0)
-        throw inputError(path + ": the vertex element has no property '" + property + "' (it has " + names + ")");
+      const std::string at = path + ":" + std::to_string(e.line) + ": ";
+      if (ix < 0 || iy < 0 || iz < 0) throw inputError(at + "the vertex element has no x, y and z (it has " + names + ")");
+      if (ip < 0) throw inputError(at + "the vertex element has no property '" + property + "' (it has " + names + ")");
       for (long long i = 0; i < e.count; ++i) {
         const auto r = readRecord(lines, e);
         out.surface.vertices.push_back(sim::Vec3(r[ix][0], r[iy][0], r[iz][0]) * scale);

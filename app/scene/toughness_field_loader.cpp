@@ -48,12 +48,19 @@ sim::SurfaceFactor readSurfaceFactor(MapReader& r) {
   const std::string property = m.string("property");
   const double scale = m.positive("scale", 1.0);
   m.finish();
-  PropertySurface ply = readVertexPropertyPly(p.string(), property, scale);
+  // The PLY's errors name its file and line, and then the scene's key that read it.
+  const std::string context = " (for " + r.keyPath("surface_factor") + ", " + m.where() + ")";
+  PropertySurface ply;
+  try {
+    ply = readVertexPropertyPly(p.string(), property, scale);
+  } catch (const Error& e) {
+    throw inputError(e.what() + context);
+  }
   for (std::size_t v = 0; v < ply.values.size(); ++v)
     if (!(ply.values[v] > 0))
       throw inputError(p.string() + ":" + std::to_string(ply.valueLine[v]) + ": vertex " + std::to_string(v) +
                        "'s property '" + property + "' must be > 0 (a factor on the toughness), got " +
-                       shortNumber(ply.values[v]) + " (for " + m.keyPath("property") + ", " + m.where() + ")");
+                       shortNumber(ply.values[v]) + context);
   return {std::move(ply.surface.vertices), std::move(ply.surface.triangles), std::move(ply.values)};
 }
 

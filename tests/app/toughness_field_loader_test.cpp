@@ -97,10 +97,11 @@ TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
            Bad{"{surface_factor: {path: nothere.ply, property: factor}}",
                "materials.m.toughness_field.surface_factor.path names no file: "},
            Bad{"{surface_factor: {path: mask.ply, property: strength}}",
-               "mask.ply: the vertex element has no property 'strength' (it has x, y, z, factor)"},
+               "mask.ply:3: the vertex element has no property 'strength' (it has x, y, z, factor) (for "
+               "materials.m.toughness_field.surface_factor, "},
            Bad{"{surface_factor: {path: negative.ply, property: factor}}",
                "negative.ply:13: vertex 2's property 'factor' must be > 0 (a factor on the toughness), got -0.5 "
-               "(for materials.m.toughness_field.surface_factor.property, t.yaml:4:"},
+               "(for materials.m.toughness_field.surface_factor, "},
            Bad{"{surface_factor: {path: mask.ply}}", "materials.m.toughness_field.surface_factor.property"},
            Bad{"{boxes: [{min: [0, 0, 0], max: [1, 1, 1], factor: 0}]}",
                "materials.m.toughness_field.boxes[0].factor must be > 0"},
@@ -112,8 +113,7 @@ TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
     EXPECT_EQ(r.exitCode, 2) << b.field << ": " << r.output;
     EXPECT_NE(r.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << r.output;
     // The scene's line (the material's, line 4) with its column, or the PLY's line.
-    const bool ply = b.expected.find(".ply:") != std::string::npos || b.expected.find("mask.ply:") == 0;
-    if (!ply) EXPECT_NE(r.output.find("t.yaml:4:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("t.yaml:4:"), std::string::npos) << r.output;
   }
 }
 

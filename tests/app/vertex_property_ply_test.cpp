@@ -58,7 +58,7 @@ std::string with(std::string s, const std::string& from, const std::string& to) 
 
 TEST(VertexPropertyPly, MalformedFilesNameTheLineAndWhatWasExpected) {
   EXPECT_EQ(errorOf(kQuad, "strength"),
-            "q.ply: the vertex element has no property 'strength' (it has x, y, z, red, toughness)");
+            "q.ply:4: the vertex element has no property 'strength' (it has x, y, z, red, toughness)");
   EXPECT_EQ(errorOf(with(kQuad, "format ascii 1.0", "format binary_little_endian 1.0")),
             "q.ply:2: expected 'format ascii 1.0': binary PLY is not read (save the file as ASCII)");
   EXPECT_EQ(errorOf(with(kQuad, "1 1 0 255 2", "1 1 0 255 two")), "q.ply:19: expected a finite number, got 'two'");
