@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/mesh_io/vertex_property_ply.hpp"
+#include "app/scene/vertex_property_ply.hpp"
 #include "app/scene/scalar_number.hpp"
 #include "sim/error.hpp"
 

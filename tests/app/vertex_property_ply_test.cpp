@@ -1,7 +1,7 @@
-// The ASCII PLY reader of a per-vertex property (app/mesh_io/vertex_property_ply.hpp):
+// The ASCII PLY reader of a per-vertex property (app/scene/vertex_property_ply.hpp):
 // the property's values at the vertices, polygons as fans, other elements skipped, and
 // malformed files named with their line.
-#include "app/mesh_io/vertex_property_ply.hpp"
+#include "app/scene/vertex_property_ply.hpp"
 
 #include <gtest/gtest.h>
 

@@ -36,7 +36,7 @@ ToughnessFieldSettings randomField(double spread, double length, std::uint64_t s
 // (3.4 sigma) for it. The factor's mean and spread: the sampling error of a mean of
 // 20,000 points of spread 0.2 is 0.0014, so 0.01 for both (about 7 of it); Var g within
 // 0.05 likewise. The field and the points are seeded: the numbers are deterministic
-// (measured 1.0003, 0.2001, 1.0020, 0.612).
+// (measured 1.0009, 0.2010, 1.0118, 0.615; main before the boxes gave the same).
 TEST(ToughnessField, RandomFactorHasItsMeanSpreadAndCorrelation) {
   const double l = 0.01;
   const ToughnessField field(randomField(0.2, l, 7));

@@ -6,14 +6,21 @@
 // elements and properties are skipped. Binary PLY is refused, saying so (no Debian
 // library reads arbitrary PLY properties; gmsh's reader drops them in binary files and
 // reports no lines). Every error names the file and line and what was expected.
+// It lives in scene/ (not mesh_io/) because the scene's loader reads it (the rooms of
+// app/ depend downward only, docs/design.md).
+#include <array>
 #include <string>
+#include <vector>
 
-#include "app/mesh_io/surface_file.hpp"
+#include "sim/tet_mesh.hpp"
 
 namespace fracture::app {
 
 struct PropertySurface {
-  TriangleSurface surface;     // vertices scaled by `scale`, not welded
+  struct {
+    std::vector<sim::Vec3> vertices;                // m, scaled by `scale`, not welded
+    std::vector<std::array<int32_t, 3>> triangles;  // indices into vertices
+  } surface;
   std::vector<double> values;  // the property at each vertex
   std::vector<int> valueLine;  // the file line of each vertex, for messages about its value
 };

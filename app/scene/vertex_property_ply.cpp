@@ -1,4 +1,4 @@
-#include "app/mesh_io/vertex_property_ply.hpp"
+#include "app/scene/vertex_property_ply.hpp"
 
 #include <fstream>
 #include <sstream>
