@@ -4,7 +4,6 @@
 #include "app/scene/toughness_field_loader.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,17 +12,14 @@
 #include "app/scene/scene.hpp"
 #include "sim/fracture_threshold.hpp"
 #include "support/run_fracture.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fracture::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("fracture_toughness_field_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return test::scratchFolder("toughness_field_loader_test"); }
 
 // A square in z = 0.5 over x in [-0.15, 0.15], y in [-0.1, 0.1], with the factor
 // 1 + 2 (x + 0.15) at its corners (1 to 1.6), or `third` at the third vertex.

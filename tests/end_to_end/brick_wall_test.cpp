@@ -1,12 +1,11 @@
 // scenes/brick_wall.yaml: bricks in a weaker mortar struck by a ball; the cracks should
 // run along the mortar. The whole scene is a measurement, not a check (disabled: it
 // takes 30 minutes): the share of fracture-face area whose element is mortar, for the
-// scene header. Run: test_app --gtest_also_run_disabled_tests --gtest_filter='BrickWall.*'.
+// scene header. Run: test_end_to_end --gtest_also_run_disabled_tests --gtest_filter='BrickWall.*'.
 // What the suite checks: BrickWall.SmallWallPulledApartCracksAlongItsMortar below (a
-// wall of a few bricks, seconds), and tests/sim/multi_material_test.cpp (a bar of a weak
-// and a strong half cracks only on the weak side).
+// wall of a few bricks, under a second), and tests/sim/material_per_element_test.cpp (a
+// bar of a weak and a strong half cracks only on the weak side).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "app/scene/scene.hpp"
 #include "sim/fragments.hpp"
 #include "sim/surface.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fracture::app {
 namespace {
@@ -72,7 +72,7 @@ TEST(BrickWall, DISABLED_MeasureTheWholeScene) {
 // bond, in mortar joints one 0.05 m cell wide, on the structured grid (so every brick
 // face is made of element faces): brick_wall.yaml's materials, bricks ten times the
 // mortar's strength. No ground, no gravity and no ball: the wall's left end is clamped
-// and its right end pulled along the wall (as tests/sim/fracture_bar_test.cpp's
+// and its right end pulled along the wall (as tests/sim/fracture_test.cpp's
 // PulledBar), slowly enough that the wall is stretched nearly statically. The clamped
 // end columns are brick (end pads): with mortar joints at the clamps, the clamps'
 // stress concentration broke the wall there. 1,056 elements; about 0.4 s for both runs.
@@ -123,9 +123,7 @@ struct PulledWall {
 // Pulls the small wall with bricks of strength `brickStrength` (Pa, as YAML text) until
 // it has come apart (two fragments) or 20 ms have passed.
 PulledWall pullSmallWall(const std::string& brickStrength) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("fracture_brick_wall_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::scratchFolder("brick_wall_test");
   std::string text = kSmallWall;
   text.replace(text.find("1.0e6"), 5, brickStrength);
   std::ofstream(dir / "small_wall.yaml") << text;
