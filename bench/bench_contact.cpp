@@ -10,7 +10,12 @@
 //    issue 14: the volume gradient costs more than a centroid); counters: candidate
 //    pairs tested per second, contacts.
 //  - BM_Step: addForces with the nodes moving 1/40 of the margin per step, so the list is
-//    rebuilt every ~40 steps as in a run; per-step time including the amortized rebuild.
+//    rebuilt every ~40 steps as in a run; per-step time including the amortized rebuild,
+//    with and without gap certificates (collide/gap_certificate.hpp: pairs found apart
+//    with room skip their test until their nodes have travelled it); counter
+//    certified_share: the share of candidate tests the certificates skipped.
+//    BM_NarrowPhase keeps the nodes still, so there the certificates skip every pair
+//    apart after the first call (run with them off: the cost of the tests themselves).
 #include <benchmark/benchmark.h>
 
 #include "collide/boundary.hpp"
@@ -69,6 +74,7 @@ void BM_NarrowPhase(benchmark::State& state) {
   auto bodies = slabs(static_cast<int>(state.range(0)), state.range(1) != 0);
   collide::TetContactSettings settings;
   settings.law = state.range(2) ? collide::ContactLaw::Paper : collide::ContactLaw::Potential;
+  settings.gapCertificates = false;  // still nodes: every test would be skipped
   collide::TetContact contact(settings);
   sim::NodeForces f(2);
   for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
@@ -86,8 +92,10 @@ void BM_NarrowPhase(benchmark::State& state) {
 }
 
 void BM_Step(benchmark::State& state) {
-  auto bodies = slabs(static_cast<int>(state.range(0)), state.range(1) != 0);
-  collide::TetContact contact;
+  auto bodies = slabs(static_cast<int>(state.range(0)), false);
+  collide::TetContactSettings settings;
+  settings.gapCertificates = state.range(1) != 0;
+  collide::TetContact contact(settings);
   sim::NodeForces f(2);
   for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
   contact.addForces(bodies, 0, f);
@@ -104,6 +112,7 @@ void BM_Step(benchmark::State& state) {
   state.counters["steps_per_rebuild"] = static_cast<double>(s.steps) / static_cast<double>(s.rebuilds);
   state.counters["broad_s_per_step"] = s.broadSeconds / static_cast<double>(s.steps);
   state.counters["narrow_s_per_step"] = s.narrowSeconds / static_cast<double>(s.steps);
+  state.counters["certified_share"] = static_cast<double>(s.certifiedApart) / static_cast<double>(s.pairTests);
 }
 
 }  // namespace
@@ -112,5 +121,6 @@ void BM_Step(benchmark::State& state) {
 BENCHMARK(BM_BroadPhase)->Args({20, 0})->Args({46, 0})->Args({20, 1})->Args({46, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 // BM_NarrowPhase: {n, self contact, law (0 potential, 1 paper)}
 BENCHMARK(BM_NarrowPhase)->Args({20, 0, 0})->Args({46, 0, 0})->Args({20, 1, 0})->Args({46, 1, 0})->Args({20, 0, 1})->Args({46, 0, 1})->Args({20, 1, 1})->Args({46, 1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Step)->Args({20, 0})->Args({46, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+// BM_Step: {n, gap certificates}
+BENCHMARK(BM_Step)->Args({20, 0})->Args({20, 1})->Args({46, 0})->Args({46, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -228,6 +228,9 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   pairs_ = std::move(pairs);
   allowance_ = std::move(allowance);
   reference_ = std::move(reference);
+  // Gap certificates only save work: the restored run starts without any (the same bits).
+  certificate_.clear();
+  nodesSeen_.clear();
   pairsValid_ = valid;
   if (restorable) {
     // The trees as the uninterrupted run has them: the elements taking part, boxed about

@@ -211,24 +211,48 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
     changed = bodies[b].mesh.elementCount() != elementCount_[b] || bodies[b].mesh.nodeCount() != nodeCount_[b];
   std::vector<CandidatePair> previous;
   std::vector<double> previousAllowance;
+  std::vector<GapCertificate> previousCertificate;
   bool listChanged = false;
   auto snapshot = [&] {
     if (listChanged) return;
     listChanged = true;
     previous = pairs_;
     previousAllowance = allowance_;
+    previousCertificate = certificate_;
   };
+  if (boundary_.size() != bodies.size()) {  // other bodies: no certificate applies
+    nodesSeen_.clear();
+    certificate_.clear();
+  }
   if (changed) {
     snapshot();
     if (!boundary_.empty()) ++stats_.meshChanges;
     if (boundary_.size() != bodies.size() || !patchAfterMeshChange(bodies)) refreshBoundaries(bodies);
   }
+  bool rebuilt = false;
   if (!pairsValid_ || movedBeyondMargin(bodies)) {
     snapshot();
     rebuildPairs(bodies);
+    rebuilt = true;
   }
   if (listChanged || allowance_.size() != pairs_.size()) {
     carryAllowances(bodies, previous, previousAllowance);
+    // Certificates of the pairs kept after a patch (both lists sorted; a rebuild moved the
+    // reference they count from); dropStaleCertificates then drops those whose elements
+    // changed.
+    std::vector<GapCertificate> next(pairs_.size());
+    for (std::size_t i = 0, j = 0; !rebuilt && i < pairs_.size() && j < previous.size();) {
+      if (previous[j] < pairs_[i]) {
+        ++j;
+      } else if (pairs_[i] < previous[j]) {
+        ++i;
+      } else {
+        if (j < previousCertificate.size()) next[i] = previousCertificate[j];
+        ++i;
+        ++j;
+      }
+    }
+    certificate_.swap(next);
     separation_.assign(pairs_.size(), kSeparatedByBoxes);
   }
 
@@ -261,7 +285,30 @@ void TetContact::carryAllowances(std::span<const Body> bodies, const std::vector
   allowance_.swap(next);
 }
 
-void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements& prepared) const {
+void TetContact::dropStaleCertificates(std::span<const Body> bodies) {
+  nodesSeen_.resize(bodies.size());
+  std::vector<std::vector<uint8_t>> stale(bodies.size());
+  bool any = false;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const std::vector<sim::Tet>& now = bodies[b].mesh.elements;
+    std::vector<sim::Tet>& seen = nodesSeen_[b];
+    if (seen == now) continue;
+    stale[b].assign(now.size(), 0);
+    for (std::size_t e = 0; e < now.size(); ++e)
+      if (e >= seen.size() || seen[e] != now[e]) stale[b][e] = any = true;
+    seen = now;
+  }
+  if (!any) return;
+  for (std::size_t i = 0; i < pairs_.size(); ++i) {
+    const CandidatePair& p = pairs_[i];
+    if ((!stale[p.a.body].empty() && stale[p.a.body][p.a.element]) ||
+        (!stale[p.b.body].empty() && stale[p.b.body][p.b.element]))
+      certificate_[i] = GapCertificate{};
+  }
+}
+
+void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements& prepared,
+                                 std::vector<std::vector<ElementReach>>* reach) const {
   std::vector<std::vector<uint8_t>> used(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) used[b].assign(bodies[b].mesh.elementCount(), 0);
   for (const CandidatePair& p : pairs_) {
@@ -269,11 +316,17 @@ void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements&
     used[p.b.body][p.b.element] = 1;
   }
   prepared.resize(bodies.size());
+  if (reach) reach->resize(bodies.size());
+  const std::vector<Vec3> noReference;  // a body without reference positions: no certificate
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
     prepared[b].resize(m.elementCount());
+    if (reach) (*reach)[b].resize(m.elementCount());
     tbb::parallel_for(std::size_t(0), m.elementCount(), [&](std::size_t e) {
-      if (used[b][e]) prepared[b][e] = prepareTet(worldCorners(m, e));
+      if (!used[b][e]) return;
+      prepared[b][e] = prepareTet(worldCorners(m, e));
+      if (reach) (*reach)[b][e] = elementReach(m.world, b < reference_.size() ? reference_[b] : noReference,
+                                               m.elements[e], prepared[b][e]);
     });
   }
 }
@@ -364,10 +417,13 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
 
 void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
-  prepareElements(bodies, prepared_);
+  if (certificate_.size() != pairs_.size()) certificate_.assign(pairs_.size(), GapCertificate{});
+  dropStaleCertificates(bodies);
+  prepareElements(bodies, prepared_, &reach_);
   if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(chunks);
+  std::vector<long long> skipped(chunks, 0);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
@@ -377,9 +433,27 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const Body& bb = bodies[p.b.body];
       // The allowance shrinks to the overlap now (0 when apart); each pair is its own
       // slot, so the parallel writes do not meet.
+      const ElementReach& ra = reach_[p.a.body][p.a.element];
+      const ElementReach& rb = reach_[p.b.body][p.b.element];
+      if (settings_.gapCertificates && stillApart(certificate_[i], ra, rb)) {  // what buildPatch would find: no overlap
+        allowance_[i] = std::min(allowance_[i], 0.0);
+        ++skipped[c];
+        continue;
+      }
       ContactPatch patch;
       const double overlap = buildPatch(bodies, prepared_, p, allowance_[i], separation_[i], patch);
       allowance_[i] = std::min(allowance_[i], overlap);
+      if (!(overlap > 0)) {
+        // Apart (or touching): the room the box test and the test that separated it
+        // leave, for the steps to come.
+        const PreparedTet& pa = prepared_[p.a.body][p.a.element];
+        const PreparedTet& pb = prepared_[p.b.body][p.b.element];
+        const double gap = std::max(separationGap(pa, pb, kSeparatedByBoxes), separationGap(pa, pb, separation_[i]));
+        const double length = (pa.hi.cwiseMax(pb.hi) - pa.lo.cwiseMin(pb.lo)).maxCoeff();
+        certificate_[i] = certify(gap, length, ra, rb);
+      } else {
+        certificate_[i] = GapCertificate{};
+      }
       if (!(patch.volume > 0)) continue;
       const double za = impedance(ba), zb = impedance(bb);
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
@@ -409,6 +483,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
     }
   stats_.pairTests += static_cast<long long>(pairs_.size());
   stats_.contacts += static_cast<long long>(contacts);
+  for (long long k : skipped) stats_.certifiedApart += k;
   stats_.lastContacts = contacts;
   stats_.narrowSeconds += secondsSince(t0);
 }

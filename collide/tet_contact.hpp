@@ -23,8 +23,11 @@
 //    prepared once per step (prepareTet: box, own frame, face planes), and each pair first
 //    tries the one test that found it apart on the step before (separatedBy: a box axis or
 //    one face plane); most candidates are apart (97% on wall.yaml), most stay apart by the
-//    same test, and the result is intersectTets's, bit for bit. The potential law (the
-//    default) gives node i the force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
+//    same test, and the result is intersectTets's, bit for bit. A pair found apart with
+//    room to spare carries a gap certificate (collide/gap_certificate.hpp) and is not
+//    tested at all while its nodes' displacements since the list was built cannot have
+//    used that room up: the same bits again (76% of the tests on wall.yaml's first 8
+//    frames). The potential law (the default) gives node i the force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
 //    polygons (overlapGradient); the paper's law gives f_n = max(0, k V - z A v_n) along
 //    the area-weighted normal n of the polygons on the two bodies' surfaces
 //    (surfaceAreaNormal; all faces when no surface face is inside, separatingDirection),
@@ -46,6 +49,7 @@
 #include "collide/boundary.hpp"
 #include "collide/broad_phase.hpp"
 #include "collide/contact_law.hpp"
+#include "collide/gap_certificate.hpp"
 #include "collide/tet_intersection.hpp"
 #include "sim/external_force.hpp"
 
@@ -83,6 +87,10 @@ struct TetContactSettings {
   /// k A d, as with overlap volumes). Misses edge-edge crossings and can lock when a node
   /// passes an element with no surface face.
   enum class Method { OverlapVolume, NodePenetration } method = Method::OverlapVolume;
+  /// Skip the narrow-phase test of pairs a gap certificate shows apart
+  /// (collide/gap_certificate.hpp). It changes the cost, never the result; off only to
+  /// test that.
+  bool gapCertificates = true;
 };
 
 struct TetContactStatistics {
@@ -92,6 +100,7 @@ struct TetContactStatistics {
   long long patches = 0;        ///< of those, the ones that patched the candidate list locally
   long long pairTests = 0;      ///< narrow-phase pair tests
   long long contacts = 0;       ///< pairs with overlap volume, summed over steps
+  long long certifiedApart = 0; ///< of pairTests, the ones a gap certificate skipped
   std::size_t candidatePairs = 0;  ///< in the current list
   std::size_t lastContacts = 0;    ///< in the last step
   double broadSeconds = 0;      ///< wall time in the broad phase (boundary, boxes, trees)
@@ -147,7 +156,11 @@ private:
   /// element meets many others, and this is what intersectTets would compute for it in
   /// every one of those pairs.
   using PreparedElements = std::vector<std::vector<PreparedTet>>;
-  void prepareElements(std::span<const sim::Body> bodies, PreparedElements& prepared) const;
+  /// With `reach`, also each prepared element's ElementReach (gap certificates).
+  void prepareElements(std::span<const sim::Body> bodies, PreparedElements& prepared,
+                       std::vector<std::vector<ElementReach>>* reach = nullptr) const;
+  /// Certificates of pairs with an element whose nodes differ from the last step's dropped.
+  void dropStaleCertificates(std::span<const sim::Body> bodies);
   /// `separation`: the test that separated the pair last (TetIntersection::separation),
   /// tried first and updated; it changes the cost, never the result.
   double buildPatch(std::span<const sim::Body> bodies, const PreparedElements& prepared, const CandidatePair& p,
@@ -174,6 +187,9 @@ private:
   PreparedElements prepared_;      // overlapForces' scratch (kept for its allocations)
   std::vector<std::int8_t> separation_;  // [pair] the test that last found it apart (buildPatch)
   std::vector<double> allowance_;  // [pair] overlap volume V0 not penalised, m^3 (see above)
+  std::vector<GapCertificate> certificate_;         // [pair] (gap_certificate.hpp)
+  std::vector<std::vector<ElementReach>> reach_;     // [body][element] this step
+  std::vector<std::vector<sim::Tet>> nodesSeen_;     // [body][element] nodes at the last step
   // NodePenetration: (surface node, element of the other side) candidates from pairs_.
   struct NodeCandidate {
     int32_t nodeBody, node, tetBody, tet;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fracture::collide {
 namespace {
@@ -248,6 +249,41 @@ bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation) {
   double offset;
   tetPlane(b_local, separation - kSeparatedByPlaneOfB, sixSignedVolume(b_local) > 0.0, normal, offset);
   return allOutside(normal, offset, a.local, eps);
+}
+
+double separationGap(const PreparedTet& a, const PreparedTet& b, int separation) {
+  if (separation == kSeparatedByBoxes) {
+    const Vec3 gap = (b.lo - a.hi).cwiseMax(a.lo - b.hi);
+    return gap.maxCoeff();
+  }
+  if (separation < kSeparatedByBoxes || separation > kSeparatedByPlaneOfB + 3)
+    return -std::numeric_limits<double>::infinity();
+  const Tet b_local = inFrameOf(a, b);
+  Vec3 normal;
+  double offset;
+  const Tet* near = &a.local;
+  const Tet* far = &b_local;
+  if (separation < kSeparatedByPlaneOfB) {
+    normal = a.planes.normal[separation - kSeparatedByPlaneOfA];
+    offset = a.planes.offset[separation - kSeparatedByPlaneOfA];
+  } else {
+    tetPlane(b_local, separation - kSeparatedByPlaneOfB, sixSignedVolume(b_local) > 0.0, normal, offset);
+    std::swap(near, far);
+  }
+  if (normal.squaredNorm() == 0) return -std::numeric_limits<double>::infinity();  // a flat face
+  double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
+  for (int i = 0; i < 4; ++i) {
+    nearest = std::min(nearest, normal.dot((*far)[i]) - offset);
+    farthest = std::max(farthest, normal.dot((*near)[i]) - offset);
+  }
+  return nearest - farthest;
+}
+
+double snapInflation(const PreparedTet& t) {
+  const double extent = (t.hi - t.lo).maxCoeff();
+  const double flatness = std::abs(t.vol6);
+  if (!(flatness > 0)) return std::numeric_limits<double>::infinity();
+  return 20.0 * extent * extent * extent / flatness;
 }
 
 TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb) {

@@ -109,6 +109,23 @@ bool boxesApart(const PreparedTet& a, const PreparedTet& b);
 /// mostly stay apart by the same plane, and one plane costs a sixteenth of all eight.
 bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation);
 
+/// The room test `separation` (as in separatedBy) finds between a and b, m: along the
+/// box axes (kSeparatedByBoxes: the widest of the three box gaps) or along the unit
+/// normal of the face plane, how far the nearest vertex of the far tet lies beyond the
+/// farthest vertex of the near one. Positive: that plane separates the closed tets by
+/// this much (up to rounding, a few ulp of the pair's size); zero or negative: the test
+/// does not separate them. kNotSeparated gives -infinity.
+double separationGap(const PreparedTet& a, const PreparedTet& b, int separation);
+
+/// How far intersectTets's snapping can reach out of a tet: moving all four face planes
+/// of t out by eps (a vertex within eps of a plane counts as inside it) gives the tet
+/// scaled about its incentre by (r + eps) / r, r the inradius, which lies within
+/// eps x (longest edge / r) of t. This returns a bound on longest edge / r from the box
+/// and the volume alone (longest edge <= sqrt(3) box extent, total face area <= sqrt(3)
+/// (longest edge)^2, r = 3 volume / area): 18 extent^3 / |vol6|, rounded up to 20.
+/// Infinite for a flat tet.
+double snapInflation(const PreparedTet& t);
+
 /// intersectTets(a.world, b.world), bit for bit (intersectTets is this with both prepared
 /// on the spot). A's planes are tried before B's: which plane separates does not change
 /// the result, and A's cost nothing here while B's must be built in A's frame.

@@ -205,7 +205,7 @@ namespace {
 
 // Two blocks in one mesh (as fragments of one body are after fracture), thrown at each
 // other: with self contact (the body can break) they bounce; with it off they pass.
-sim::World fragmentsWorld(TetContactSettings::Self self) {
+sim::World fragmentsWorld(TetContactSettings::Self self, TetContactSettings s = {}) {
   sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
   mat.psi = 2;
   mat.toughness = 1e12;  // breakable in principle: self contact on by default
@@ -225,7 +225,6 @@ sim::World fragmentsWorld(TetContactSettings::Self self) {
   sim::World w;
   w.gravity = Vec3::Zero();
   w.bodies.push_back(std::move(a));
-  TetContactSettings s;
   s.self = self;
   w.externalForces.push_back(std::make_unique<TetContact>(s));
   w.initialize();
@@ -255,6 +254,39 @@ TEST(TetContact, FragmentsOfOneBodyCollideWithEachOther) {
       EXPECT_NEAR(va, 1.5, 1e-9);
       EXPECT_NEAR(vb, -1.5, 1e-9);
     }
+  }
+}
+
+// Gap certificates (collide/gap_certificate.hpp) only skip tests whose answer they
+// know: two blocks thrown at each other, and two fragments of one body, run with and
+// without them through approach, impact and rebound give the same bits every step, while
+// most candidate tests are skipped.
+TEST(TetContact, GapCertificatesKeepTheBitsAndSkipMostTests) {
+  for (int world = 0; world < 2; ++world) {
+    std::vector<std::vector<Vec3>> x[2];
+    long long skipped = 0, tests = 0, contacts = 0;
+    for (int on = 0; on < 2; ++on) {
+      TetContactSettings settings;
+      settings.gapCertificates = on != 0;
+      sim::World w =
+          world == 0 ? twoBlocks(2.0, settings) : fragmentsWorld(TetContactSettings::Self::Breakable, settings);
+      for (int i = 0; i < 1500; ++i) {
+        w.step();
+        for (const sim::Body& b : w.bodies) x[on].push_back(b.mesh.world);
+      }
+      if (on) {
+        skipped = contactOf(w).statistics().certifiedApart;
+        tests = contactOf(w).statistics().pairTests;
+        contacts = contactOf(w).statistics().contacts;
+      }
+    }
+    ASSERT_EQ(x[0].size(), x[1].size());
+    for (std::size_t k = 0; k < x[0].size(); ++k) {
+      ASSERT_EQ(x[0][k].size(), x[1][k].size());
+      ASSERT_EQ(std::memcmp(x[0][k].data(), x[1][k].data(), x[0][k].size() * sizeof(Vec3)), 0) << "world " << world << " at " << k;
+    }
+    EXPECT_GT(contacts, 0) << world;       // they did touch
+    EXPECT_GT(skipped, tests / 4) << world;  // and the certificates did skip tests
   }
 }
 
@@ -409,3 +441,4 @@ TEST(TetContact, NodePenetrationPressForceIsNearOverlapVolumes) {
 
 }  // namespace
 }  // namespace fracture::collide
+
