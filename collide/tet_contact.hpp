@@ -26,8 +26,9 @@
 //    same test, and the result is intersectTets's, bit for bit. A pair found apart with
 //    room to spare carries a gap certificate (collide/gap_certificate.hpp) and is not
 //    tested at all while its nodes' displacements since the list was built cannot have
-//    used that room up: the same bits again (76% of the tests on wall.yaml's first 8
-//    frames). The potential law (the default) gives node i the force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
+//    used that room up: the same bits again (80% of the tests on wall.yaml, which is
+//    only 11% of its narrow phase). The potential law (the default) gives node i the
+//    force -(k V + c Vdot) dV/dx_i with dV/dx_i from P's
 //    polygons (overlapGradient); the paper's law gives f_n = max(0, k V - z A v_n) along
 //    the area-weighted normal n of the polygons on the two bodies' surfaces
 //    (surfaceAreaNormal; all faces when no surface face is inside, separatingDirection),
