@@ -13,7 +13,9 @@
 //    rebuilt every ~40 steps as in a run; per-step time including the amortized rebuild,
 //    with and without gap certificates (collide/gap_certificate.hpp: pairs found apart
 //    with room skip their test until their nodes have travelled it); counter
-//    certified_share: the share of candidate tests the certificates skipped.
+//    certified_share: the share of candidate tests the certificates skipped. Measured
+//    2026-12-23 at load 8 (noisy, a few iterations): n = 20, 18.5 -> 16.0 ms a step, 59%
+//    skipped; n = 46, 84.8 -> 71.5 ms, 55% skipped.
 //    BM_NarrowPhase keeps the nodes still, so there the certificates skip every pair
 //    apart after the first call (run with them off: the cost of the tests themselves).
 #include <benchmark/benchmark.h>
