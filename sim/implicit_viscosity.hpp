@@ -42,10 +42,23 @@ struct ViscousSolveScratch {
   std::vector<double> partial;       // per node chunk, for fixed-order reductions
 };
 
-// Relative tolerance on the residual, in the M^-1 norm (an energy norm of the velocity
-// error): |r|_{M^-1} <= kViscousSolveTolerance |h f|_{M^-1}, i.e. the velocity change
-// is solved to about 1e-9 of itself each step.
-inline constexpr double kViscousSolveTolerance = 1e-9;
+// Relative tolerance on the residual, in the M^-1 norm: |r|_{M^-1} <= tol |h f|_{M^-1}.
+// What it bounds, with A = M + h D >= M and e = dv - dv* the velocity-change error:
+//  - the velocity:  |e|_A = |r|_{A^-1} <= |r|_{M^-1} <= tol |h M^-1 f|_M, i.e. tol of
+//    the step's explicit velocity change in the kinetic-energy norm;
+//  - the energy: the step's E' - E gains exactly -v'.r over the exact solve (v' the
+//    end-of-step velocity; the docs' energy balance with M dv = h f - h D v' - r), so
+//    |dE| <= tol |v'|_M |h M^-1 f|_M per step, tol of the step's work bound.
+// The step's own error is larger by orders: it is first order, the elastic force taken
+// at the start, so its velocity change is off by about h w / 2 of itself in a mode of
+// frequency w (> 1e-3 for every w > 2e-3 / h, 430 / s at the bowls' 4.7e-6 s), and it
+// dissipates 1/2 |dv|_M^2 per step. tol = 1e-6 keeps the solve's share below 1/1000 of
+// that; in near-rigid motion (free fall), where D does nothing, the error adds up to
+// tol of the velocity gravity gave. Measured (docs/integrators.md): on bowl_3 for 0.03 s the total energy per frame
+// moves by < 5e-7 J from 1e-9 to 1e-6, against 5e-5 to 3.6e-4 J from halving the step;
+// the clay bar's tip moves by < 1e-3 of its step-halving difference (tested). 1e-9, the
+// earlier value, cost 1.5x the iterations (13.9 against 9.3 per step on bowl_3).
+inline constexpr double kViscousSolveTolerance = 1e-6;
 inline constexpr int kViscousSolveMaxIterations = 1000;
 
 // Solves (M + h D(mesh.world)) dv = hf for dv (#N), dv = 0 at fixed nodes (hf there is

@@ -88,6 +88,31 @@ double barTipAt(sim::Integrator integrator, double step, double T, const sim::Ma
   return w.bodies[0].mesh.world[tip].x() - w.bodies[0].mesh.material[tip].x();
 }
 
+// The bar's tip after T stepped by hand with the imex step of World::integrateImex
+// (sim/world.cpp: force pass, solve, v += dv, x += h v): `steps` steps of T / steps,
+// solved to tolerance tol.
+double barTipByHand(const sim::Material& m, long steps, double T, double tol) {
+  const double h = T / double(steps);
+  sim::TetMesh mesh = bar(m);
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> f, hf(mesh.nodeCount()), dv;
+  for (long i = 0; i < steps; ++i) {
+    f.assign(mesh.nodeCount(), Vec3::Zero());
+    sim::addInternalForces(mesh, m, scratch, f);
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n) hf[n] = h * f[n];
+    const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv, tol);
+    if (!s.converged) return NAN;
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
+      if (mesh.fixed[n]) continue;
+      mesh.velocity[n] += dv[n];
+      mesh.world[n] += h * mesh.velocity[n];
+    }
+  }
+  const std::size_t tip = tipNode(mesh);
+  return mesh.world[tip].x() - mesh.material[tip].x();
+}
+
 }  // namespace
 
 TEST(ImexDamping, OperatorIsSymmetricPositiveSemidefiniteAndSparesRigidRotation) {
@@ -157,7 +182,7 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
 }
 
 TEST(ImexDamping, SolveReportsFailureWhenItRunsOutOfIterations) {
-  // Two iterations cannot reach 1e-9 on this system: the solve
+  // Two iterations cannot reach the tolerance (1e-6) on this system: the solve
   // must say so (World then stops the run through the stability monitor).
   const sim::Material m = clay();
   const sim::TetMesh mesh = deformedBlock(m);
@@ -273,7 +298,9 @@ TEST(Imex, TotalEnergyNeverRisesWithViscosity) {
   // which is <= 0 when D >= (h / 2) K: stiffness-proportional damping with damping time
   // tau >= h / 2. Clay has tau = 1e-4 s, 30x the step (3e-6 s). A deformed block at 0.3%
   // strain (close to linear), free, no gravity, no external work: E may not rise by more
-  // than rounding and the solve's 1e-9 relative velocity error (1e-12 of E per step).
+  // than rounding and the solve's error -v'.r (implicit_viscosity.hpp: at most 1e-6 of
+  // |v'|_M |h M^-1 f|_M), far below the step's dissipation h v'.D v' here, so E falls
+  // at every step and the largest rise is rounding's (1e-12 of E).
   const sim::Material m = clay();
   sim::TetMesh mesh = deformedBlock(m, 5);
   mesh.velocity = randomField(mesh.nodeCount(), 6, 0.05);
@@ -339,4 +366,23 @@ TEST(Imex, FirstOrderInTheStepAgainstAFineExplicitReference) {
   const double order = sxy / sxx;
   EXPECT_GT(order, 0.9);
   EXPECT_LT(order, 1.15);
+}
+
+TEST(Imex, SolveToleranceIsFarBelowTheStepsOwnError) {
+  // The stopping rule (implicit_viscosity.hpp) claims the solve's error is under 1/1000
+  // of the step's own first-order error. On the clamped clay bar after 1.5 periods of
+  // its first mode: the tip at the default tolerance against a solve to 1e-12 (near
+  // rounding) moves by less than 1e-3 of what halving the step moves it (the step's
+  // first-order truncation error). Measured: 1.58e-11 m against 1.89e-8 m (8.3e-4 of
+  // it), so a tolerance looser than about 1.2e-6 fails here.
+  const sim::Material m = clay();
+  sim::World probe = worldWith(bar(m), m, sim::Integrator::Imex);
+  probe.initialize();
+  const double c = std::sqrt(m.youngsModulus() / m.density), T = 1.5 * 4.0 / c;
+  const long n = std::lround(std::ceil(T / probe.timeStep()));  // the automatic step or just below
+  const double tight = barTipByHand(m, n, T, 1e-12), loose = barTipByHand(m, n, T, sim::kViscousSolveTolerance);
+  const double halfStep = barTipByHand(m, 2 * n, T, 1e-12);
+  ASSERT_TRUE(std::isfinite(tight) && std::isfinite(loose) && std::isfinite(halfStep));
+  EXPECT_GT(std::abs(halfStep - tight), 1e-9);  // the step's error is resolved
+  EXPECT_LT(std::abs(loose - tight), 1e-3 * std::abs(halfStep - tight));
 }
