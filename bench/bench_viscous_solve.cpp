@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <random>
 
 #include "sim/damping_operator.hpp"
@@ -90,7 +91,9 @@ static void BM_DampingOperator(benchmark::State& state) {
 BENCHMARK(BM_DampingOperator)->Name("DampingApply/cached_F")->Args({7, 1})->Args({15, 1})->Args({15, 2})
     ->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-// One whole solve at the bowls' step (3e-6 s), right side a random force.
+// One whole solve at the bowls' step (3e-6 s), right side a random force. Args: mesh n,
+// threads, tolerance exponent k (tolerance 10^-k: 6, the solve's default, and 9, its
+// value before 2026-12-23).
 static void BM_ViscousSolve(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(1));
   const sim::TetMesh mesh = box(int(state.range(0)));
@@ -102,14 +105,16 @@ static void BM_ViscousSolve(benchmark::State& state) {
   std::vector<sim::Vec3> dv;
   int iterations = 0;
   for (auto _ : state) {
-    const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, 3e-6, hf, scratch, ws, dv);
+    const sim::ViscousSolve s =
+        sim::solveViscousStep(mesh, m, 3e-6, hf, scratch, ws, dv, std::pow(10.0, -double(state.range(2))));
     iterations = s.iterations;
     benchmark::DoNotOptimize(dv.data());
   }
   counters(state, mesh);
   state.counters["cg_iterations"] = iterations;
 }
-BENCHMARK(BM_ViscousSolve)->Name("ViscousSolve")->Args({7, 1})->Args({15, 1})->Args({15, 2})
+BENCHMARK(BM_ViscousSolve)->Name("ViscousSolve")->Args({7, 1, 6})->Args({7, 1, 9})->Args({15, 1, 6})
+    ->Args({15, 1, 9})->Args({15, 2, 6})
     ->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
