@@ -49,15 +49,15 @@ struct ViscousSolveScratch {
 //  - the energy: the step's E' - E gains exactly -v'.r over the exact solve (v' the
 //    end-of-step velocity; the docs' energy balance with M dv = h f - h D v' - r), so
 //    |dE| <= tol |v'|_M |h M^-1 f|_M per step, tol of the step's work bound.
-// The step's own error is larger by orders: it is first order, the elastic force taken
-// at the start, so its velocity change is off by about h w / 2 of itself in a mode of
-// frequency w (> 1e-3 for every w > 2e-3 / h, 430 / s at the bowls' 4.7e-6 s), and it
-// dissipates 1/2 |dv|_M^2 per step. tol = 1e-6 keeps the solve's share below 1/1000 of
-// that; in near-rigid motion (free fall), where D does nothing, the error adds up to
-// tol of the velocity gravity gave. Measured (docs/integrators.md): on bowl_3 for 0.03 s the total energy per frame
-// moves by < 5e-7 J from 1e-9 to 1e-6, against 5e-5 to 3.6e-4 J from halving the step;
-// the clay bar's tip moves by < 1e-3 of its step-halving difference (tested). 1e-9, the
-// earlier value, cost 1.5x the iterations (13.9 against 9.3 per step on bowl_3).
+// The step's own error is about three orders larger: it is first order, the elastic
+// force taken at the start, so its velocity change is off by about h w / 2 of itself in
+// a mode of frequency w (> 1e-3 for every w > 2e-3 / h, 430 / s at the bowls' 4.7e-6 s),
+// and it dissipates 1/2 |dv|_M^2 per step. In near-rigid motion (free fall), where D does
+// nothing, the solve's error adds up to tol of the velocity gravity gave. Measured
+// (docs/integrators.md): the clay bar's tip moves by 8.3e-4 of its step-halving
+// difference (tested); on bowl_3 for 0.03 s the total energy per frame moves by < 9e-8 J
+// from 1e-9 to 1e-6, against 5e-5 to 3.7e-4 J from halving the step (3e-4 to 1.3e-3 of
+// it). 1e-9, the earlier value, cost 1.5x the iterations (13.9 against 9.3 per step).
 inline constexpr double kViscousSolveTolerance = 1e-6;
 inline constexpr int kViscousSolveMaxIterations = 1000;
 
