@@ -189,6 +189,43 @@ template <bool Viscous, ElasticModel Model = ElasticModel::StVenantKirchhoff>
   return o;
 }
 
+// The force pass's output for lane l from its kinematics and stress: eq. 27's corner
+// forces f_c = -vol P g_c into out[c][axis][l], and det F. P = F S for St.
+// Venant-Kirchhoff; for the stable Neo-Hookean model P = mu F + (lambda' (J - 1) - mu)
+// cof(F) + F Sv, which needs no division and is defined for any F. The force kernel
+// (blocked_force_kernel.cpp) and the fracture screen (separation_bound.cpp, which
+// evaluates the next step's force pass ahead of it) both call this one copy, so the
+// forces the screen leaves for the next step are the kernel's bits.
+template <bool Viscous, ElasticModel Model>
+[[gnu::always_inline]] inline void laneForcePass(const double* g, int l, double vol, const LaneStress& s,
+                                                 const StressModuli& k, double (&out)[4][3][kBlock], double& det) {
+  double p00, p01, p02, p10, p11, p12, p20, p21, p22;
+  if constexpr (Model == ElasticModel::StVenantKirchhoff) {
+    p00 = s.f00 * s.s00 + s.f01 * s.s01 + s.f02 * s.s02, p01 = s.f00 * s.s01 + s.f01 * s.s11 + s.f02 * s.s12,
+    p02 = s.f00 * s.s02 + s.f01 * s.s12 + s.f02 * s.s22;
+    p10 = s.f10 * s.s00 + s.f11 * s.s01 + s.f12 * s.s02, p11 = s.f10 * s.s01 + s.f11 * s.s11 + s.f12 * s.s12,
+    p12 = s.f10 * s.s02 + s.f11 * s.s12 + s.f12 * s.s22;
+    p20 = s.f20 * s.s00 + s.f21 * s.s01 + s.f22 * s.s02, p21 = s.f20 * s.s01 + s.f21 * s.s11 + s.f22 * s.s12,
+    p22 = s.f20 * s.s02 + s.f21 * s.s12 + s.f22 * s.s22;
+  } else {
+    p00 = k.mu * s.f00 + s.coef * s.c00, p01 = k.mu * s.f01 + s.coef * s.c01, p02 = k.mu * s.f02 + s.coef * s.c02;
+    p10 = k.mu * s.f10 + s.coef * s.c10, p11 = k.mu * s.f11 + s.coef * s.c11, p12 = k.mu * s.f12 + s.coef * s.c12;
+    p20 = k.mu * s.f20 + s.coef * s.c20, p21 = k.mu * s.f21 + s.coef * s.c21, p22 = k.mu * s.f22 + s.coef * s.c22;
+    if constexpr (Viscous) {
+      p00 += s.f00 * s.v00 + s.f01 * s.v01 + s.f02 * s.v02, p01 += s.f00 * s.v01 + s.f01 * s.v11 + s.f02 * s.v12,
+          p02 += s.f00 * s.v02 + s.f01 * s.v12 + s.f02 * s.v22;
+      p10 += s.f10 * s.v00 + s.f11 * s.v01 + s.f12 * s.v02, p11 += s.f10 * s.v01 + s.f11 * s.v11 + s.f12 * s.v12,
+          p12 += s.f10 * s.v02 + s.f11 * s.v12 + s.f12 * s.v22;
+      p20 += s.f20 * s.v00 + s.f21 * s.v01 + s.f22 * s.v02, p21 += s.f20 * s.v01 + s.f21 * s.v11 + s.f22 * s.v12,
+          p22 += s.f20 * s.v02 + s.f21 * s.v12 + s.f22 * s.v22;
+    }
+  }
+  const double P[9] = {p00, p01, p02, p10, p11, p12, p20, p21, p22};
+  laneCornerForces(g, l, -vol, P, out);
+  det = s.f00 * (s.f11 * s.f22 - s.f12 * s.f21) - s.f01 * (s.f10 * s.f22 - s.f12 * s.f20) +
+        s.f02 * (s.f10 * s.f21 - s.f11 * s.f20);
+}
+
 // The number of real (not padding) elements in block b.
 inline int realLanes(const ElementBlocks& eb, std::size_t b) {
   return static_cast<int>(std::min<std::size_t>(kBlock, eb.elements - b * kBlock));

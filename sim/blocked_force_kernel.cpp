@@ -21,33 +21,7 @@ template <bool Viscous, ElasticModel Model>
   alignas(64) double out[4][3][L], det[L];
   for (int l = 0; l < L; ++l) {
     const LaneStress s = laneStress<Viscous, Model>(g, p, l, k);
-    double p00, p01, p02, p10, p11, p12, p20, p21, p22;
-    if constexpr (Model == ElasticModel::StVenantKirchhoff) {
-      // P = F S, then f_c = -vol P g_c (eq. 27).
-      p00 = s.f00 * s.s00 + s.f01 * s.s01 + s.f02 * s.s02, p01 = s.f00 * s.s01 + s.f01 * s.s11 + s.f02 * s.s12,
-      p02 = s.f00 * s.s02 + s.f01 * s.s12 + s.f02 * s.s22;
-      p10 = s.f10 * s.s00 + s.f11 * s.s01 + s.f12 * s.s02, p11 = s.f10 * s.s01 + s.f11 * s.s11 + s.f12 * s.s12,
-      p12 = s.f10 * s.s02 + s.f11 * s.s12 + s.f12 * s.s22;
-      p20 = s.f20 * s.s00 + s.f21 * s.s01 + s.f22 * s.s02, p21 = s.f20 * s.s01 + s.f21 * s.s11 + s.f22 * s.s12,
-      p22 = s.f20 * s.s02 + s.f21 * s.s12 + s.f22 * s.s22;
-    } else {
-      // P = mu F + (lambda' (J - 1) - mu) cof(F) + F Sv: no division, defined for any F.
-      p00 = k.mu * s.f00 + s.coef * s.c00, p01 = k.mu * s.f01 + s.coef * s.c01, p02 = k.mu * s.f02 + s.coef * s.c02;
-      p10 = k.mu * s.f10 + s.coef * s.c10, p11 = k.mu * s.f11 + s.coef * s.c11, p12 = k.mu * s.f12 + s.coef * s.c12;
-      p20 = k.mu * s.f20 + s.coef * s.c20, p21 = k.mu * s.f21 + s.coef * s.c21, p22 = k.mu * s.f22 + s.coef * s.c22;
-      if constexpr (Viscous) {
-        p00 += s.f00 * s.v00 + s.f01 * s.v01 + s.f02 * s.v02, p01 += s.f00 * s.v01 + s.f01 * s.v11 + s.f02 * s.v12,
-            p02 += s.f00 * s.v02 + s.f01 * s.v12 + s.f02 * s.v22;
-        p10 += s.f10 * s.v00 + s.f11 * s.v01 + s.f12 * s.v02, p11 += s.f10 * s.v01 + s.f11 * s.v11 + s.f12 * s.v12,
-            p12 += s.f10 * s.v02 + s.f11 * s.v12 + s.f12 * s.v22;
-        p20 += s.f20 * s.v00 + s.f21 * s.v01 + s.f22 * s.v02, p21 += s.f20 * s.v01 + s.f21 * s.v11 + s.f22 * s.v12,
-            p22 += s.f20 * s.v02 + s.f21 * s.v12 + s.f22 * s.v22;
-      }
-    }
-    const double P[9] = {p00, p01, p02, p10, p11, p12, p20, p21, p22};
-    laneCornerForces(g, l, -vol[l], P, out);
-    det[l] = s.f00 * (s.f11 * s.f22 - s.f12 * s.f21) - s.f01 * (s.f10 * s.f22 - s.f12 * s.f20) +
-             s.f02 * (s.f10 * s.f21 - s.f11 * s.f20);
+    laneForcePass<Viscous, Model>(g, l, vol[l], s, k, out, det[l]);
   }
 
   const std::size_t first = b * L;

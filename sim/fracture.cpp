@@ -97,7 +97,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   // Only nodes whose cheap bound exceeds tau_n can fail; only their elements are decomposed.
   stats.elementsScreened += static_cast<long long>(mesh.elementCount());
   stats.elementsChecked += static_cast<long long>(screenedSeparationTensors(
-      mesh, mat, tau.perNode(), tau.uniformValue(), s.separation, body.scratch.blocks, s.zeta, s.computed));
+      mesh, mat, tau.perNode(), tau.uniformValue(), s.separation, body.scratch, s.zeta, s.computed));
 
   // Largest eigenvalue per node. The Gershgorin bound skips the eigen-solve at nodes that
   // cannot fail; the others get the full solver (its eigenvector is the plane normal).

@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #include "sim/block_stress.hpp"
 #include "sim/blocked_force_kernel.hpp"
@@ -110,24 +112,68 @@ ForcePassSummary summarize(const std::vector<double>& jacobian, std::size_t ne) 
 
 }  // namespace
 
+namespace {
+constexpr std::size_t kConstants = 5;
+std::array<double, kConstants> materialConstants(const Material& m) {
+  return {double(int(m.model)), m.lambda, m.mu, m.phi, m.psi};
+}
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+}  // namespace
+
+void ForcesAhead::record(const TetMesh& mesh, const Materials& m, bool isViscous) {
+  version = mesh.version;
+  viscous = isViscous;
+  world = mesh.world;
+  if (viscous) velocity = mesh.velocity;
+  else velocity.clear();
+  constants.clear();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const auto c = materialConstants(m[i]);
+    constants.insert(constants.end(), c.begin(), c.end());
+  }
+  valid = true;
+}
+
+bool ForcesAhead::matches(const TetMesh& mesh, const Materials& m, bool isViscous) const {
+  if (!valid || version != mesh.version || viscous != isViscous || !sameBits(world, mesh.world)) return false;
+  if (viscous && !sameBits(velocity, mesh.velocity)) return false;
+  if (constants.size() != kConstants * m.size()) return false;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const auto c = materialConstants(m[i]);
+    if (std::memcmp(c.data(), &constants[kConstants * i], sizeof c) != 0) return false;
+  }
+  return true;
+}
+
 ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, ForceScratch& s,
                                    std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
-  s.cornerForce.resize(ne * 4);
-  s.jacobian.resize(ne);
-  s.blocks.refresh(mesh);
   const bool viscous = m.anyViscous();
-  // 32 blocks of 8 elements per task: large enough to amortize scheduling.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
-    blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
-                         s.cornerForce.data(), s.jacobian.data());
-  });
+  s.blocks.refresh(mesh);
+  const bool reuse = s.ahead.matches(mesh, m, viscous) && s.cornerForce.size() == ne * 4 && s.jacobian.size() == ne;
+  s.ahead.valid = false;  // answered once; the arrays hold this pass's output either way
+  if (reuse) {
+    ++s.passesReused;
+  } else {
+    s.cornerForce.resize(ne * 4);
+    s.jacobian.resize(ne);
+    // 32 blocks of 8 elements per task: large enough to amortize scheduling.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(),
+                                             mesh.velocity.data(), m, s.cornerForce.data(), s.jacobian.data());
+                      });
+  }
   gatherCorners(mesh, s.cornerForce, force);
   return summarize(s.jacobian, ne);
 }
 
 void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector<Vec3>& v, ForceScratch& s,
                       std::vector<Vec3>& force) {
+  s.ahead.valid = false;  // cornerForce is rewritten below
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);  // rewritten with the same det F values
@@ -148,6 +194,7 @@ void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector
 
 ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials& mats, ForceScratch& s,
                                             std::vector<Vec3>& force) {
+  s.ahead.valid = false;  // cornerForce is rewritten below
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
@@ -170,6 +217,7 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials
 
 void addInternalForceDifferential(const TetMesh& mesh, const Materials& mats, const std::vector<Vec3>& dx,
                                   const std::vector<Vec3>& dv, ForceScratch& s, std::vector<Vec3>& df) {
+  s.ahead.valid = false;  // cornerForce is rewritten below
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {

@@ -11,6 +11,7 @@
 //   P = mu F + (lambda' (J - 1) - mu) cof(F),  lambda' = lambda + mu,
 // the negative gradient of W = vol (mu/2 (|F|^2 - 3) - mu (J - 1) + lambda'/2 (J - 1)^2);
 // the viscous term F Sv is the same for both.
+#include <cstdint>
 #include <vector>
 
 #include "sim/element_blocks.hpp"
@@ -19,11 +20,29 @@
 
 namespace fracture::sim {
 
+// What cornerForce and jacobian hold when a force pass was evaluated ahead, by the
+// fracture screen at the end of a step (separation_tensor.hpp): the kernel's output for
+// exactly this mesh version, these positions, velocities (viscous bodies) and material
+// constants. addInternalForces at that state gathers it instead of running the kernel
+// again; the bits are the same because the screen runs the kernel's own lane code
+// (block_stress.hpp laneForcePass). Whatever else writes cornerForce clears it.
+struct ForcesAhead {
+  bool valid = false;
+  std::uint64_t version = 0;
+  bool viscous = false;
+  std::vector<Vec3> world, velocity;  // the state it was computed at (velocity: viscous only)
+  std::vector<double> constants;      // per material: model, lambda, mu, phi, psi
+  void record(const TetMesh& mesh, const Materials& m, bool viscous);
+  bool matches(const TetMesh& mesh, const Materials& m, bool viscous) const;  // bitwise
+};
+
 // Per-element results of one force pass, kept between passes so no step allocates.
 struct ForceScratch {
   std::vector<Vec3> cornerForce;  // #E*4: force of element e on its local node c
   std::vector<double> jacobian;   // #E det F (volume ratio)
   ElementBlocks blocks;           // the mesh regrouped for the vectorized kernel
+  ForcesAhead ahead;              // whether cornerForce and jacobian are a pass done ahead
+  long long passesReused = 0;     // force passes answered from `ahead` (a count for tests and profiles)
 };
 
 struct ForcePassSummary {

@@ -31,7 +31,8 @@ constexpr double kInverseSqrt3 = 0.5773503;  // 1/sqrt(3) = 0.57735027, rounded 
 
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
-                                              const Material& m, CornerScreen* corner, int onlyMaterial = -1) {
+                                              const Material& m, CornerScreen* corner, Vec3* passForce,
+                                              double* passJacobian, int onlyMaterial = -1) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -42,9 +43,14 @@ template <bool Viscous, ElasticModel Model>
   // |d sigma|_2 <= 2 (3 lambda + 2 mu) max|d E_ij|, likewise for the viscous part.
   const double stiffness = 2 * (3 * std::abs(m.lambda) + 2 * std::abs(m.mu));
   const double viscosity = 2 * (3 * std::abs(m.phi) + 2 * std::abs(m.psi));
-  alignas(64) double out[4][L], plus[4][L], force[4][3][L];
+  // force: the decomposition's f_i = -vol F S beta_i; pass: the force kernel's output
+  // (the same array for St. Venant-Kirchhoff, where P = F S by the same operations).
+  constexpr bool kSeparatePass = Model != ElasticModel::StVenantKirchhoff;
+  alignas(64) double out[4][L], plus[4][L], force[4][3][L], det[L], separate[4][3][L];
+  double(&pass)[4][3][L] = kSeparatePass ? separate : force;
   for (int l = 0; l < L; ++l) {
     const LaneStress st = laneStress<Viscous, Model>(g, p, l, k);
+    laneForcePass<Viscous, Model>(g, l, vol[l], st, k, pass, det[l]);
     const double e00 = st.e00, e11 = st.e11, e22 = st.e22, e01 = st.e01, e02 = st.e02, e12 = st.e12;
     const double s00 = st.s00, s11 = st.s11, s22 = st.s22, s01 = st.s01, s02 = st.s02, s12 = st.s12;
     [[maybe_unused]] const double rate2 = st.rate2;  // |Fdot|_F^2
@@ -99,9 +105,11 @@ template <bool Viscous, ElasticModel Model>
       out[c][l] = w * (tensileNorm + std::sqrt(minus2));
       // |beta_i|_1 >= |beta_i|: no square root for the slack.
       plus[c][l] = 2 * w * tensileNorm + 3 * splitSlack * (std::abs(g0) + std::abs(g1) + std::abs(g2));
-      force[c][0][l] = -vol[l] * (a00 * g0 + a01 * g1 + a02 * g2);
-      force[c][1][l] = -vol[l] * (a10 * g0 + a11 * g1 + a12 * g2);
-      force[c][2][l] = -vol[l] * (a20 * g0 + a21 * g1 + a22 * g2);
+      if constexpr (kSeparatePass) {
+        force[c][0][l] = -vol[l] * (a00 * g0 + a01 * g1 + a02 * g2);
+        force[c][1][l] = -vol[l] * (a10 * g0 + a11 * g1 + a12 * g2);
+        force[c][2][l] = -vol[l] * (a20 * g0 + a21 * g1 + a22 * g2);
+      }
     }
   }
 
@@ -116,6 +124,10 @@ template <bool Viscous, ElasticModel Model>
       o.tensile = plus[c][l];
       o.force[0] = force[c][0][l], o.force[1] = force[c][1][l], o.force[2] = force[c][2][l];
     }
+    if (passForce) {
+      for (int c = 0; c < 4; ++c) passForce[(first + l) * 4 + c] = Vec3(pass[c][0][l], pass[c][1][l], pass[c][2][l]);
+      passJacobian[first + l] = det[l];
+    }
   }
 }
 
@@ -123,8 +135,10 @@ template <bool Viscous, ElasticModel Model>
 // target_clones does not take templates).
 #define FRACTURE_RANGE_BOUND(name, viscous, model)                                                           \
   FRACTURE_WIDE_CLONES void name(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x, \
-                                 const Vec3* v, const Material& m, CornerScreen* cornerBound) {                    \
-    for (std::size_t b = begin; b < end; ++b) blockBound<viscous, model>(eb, b, x, v, m, cornerBound);       \
+                                 const Vec3* v, const Material& m, CornerScreen* cornerBound, Vec3* passForce,     \
+                                 double* passJacobian) {                                                         \
+    for (std::size_t b = begin; b < end; ++b)                                                                    \
+      blockBound<viscous, model>(eb, b, x, v, m, cornerBound, passForce, passJacobian);                          \
   }
 FRACTURE_RANGE_BOUND(viscousBound, true, ElasticModel::StVenantKirchhoff)
 FRACTURE_RANGE_BOUND(elasticBound, false, ElasticModel::StVenantKirchhoff)
@@ -136,39 +150,46 @@ FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHooke
 // material's lanes (as the force kernel, blocked_force_kernel.cpp).
 template <bool Viscous>
 [[gnu::always_inline]] inline void mixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end,
-                                              const Vec3* x, const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
+                                              const Vec3* x, const Vec3* v, const Materials& m, CornerScreen* cornerBound,
+                                              Vec3* passForce, double* passJacobian) {
   for (std::size_t b = begin; b < end; ++b)
     forEachLaneMaterial(eb, b, [&](std::size_t material, int only) {
       const Material& mat = m[material];
       if (mat.model == ElasticModel::StableNeoHookean)
-        blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, only);
+        blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, passForce, passJacobian,
+                                                            only);
       else
-        blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, only);
+        blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, passForce, passJacobian,
+                                                             only);
     });
 }
 FRACTURE_WIDE_CLONES void viscousMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
-  mixedBound<true>(eb, begin, end, x, v, m, cornerBound);
+                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound,
+                                            Vec3* passForce, double* passJacobian) {
+  mixedBound<true>(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
 }
 FRACTURE_WIDE_CLONES void elasticMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound) {
-  mixedBound<false>(eb, begin, end, x, v, m, cornerBound);
+                                            const Vec3* v, const Materials& m, CornerScreen* cornerBound,
+                                            Vec3* passForce, double* passJacobian) {
+  mixedBound<false>(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
 }
 
 }  // namespace
 
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Materials& mats, CornerScreen* cornerBound) {
+                            const Vec3* v, const Materials& mats, CornerScreen* cornerBound, Vec3* passForce,
+                            double* passJacobian) {
   if (!mats.single()) {
-    (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound);
+    (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound, passForce,
+                                                      passJacobian);
     return;
   }
   const Material& m = mats[0];
   const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
-    (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound);
+    (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
   else
-    (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound);
+    (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
 }
 
 double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, std::size_t n) {

@@ -57,9 +57,13 @@ struct CornerScreen {
 };
 
 // Writes corner[e * 4 + c] for the real elements of blocks [begin, end).
-// `viscous` false skips the viscous terms (phi = psi = 0).
+// `viscous` false skips the viscous terms (phi = psi = 0). With passForce (#E*4) and
+// passJacobian (#E) not null, also writes there what blockedElementForces
+// (blocked_force_kernel.hpp) would write at this state, bit for bit (the same lane code,
+// block_stress.hpp laneForcePass): the next step's force pass, evaluated with the screen.
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Materials& m, CornerScreen* corner);  // per element its material
+                            const Vec3* v, const Materials& m, CornerScreen* corner,  // per element its material
+                            Vec3* passForce = nullptr, double* passJacobian = nullptr);
 
 // The bound on node n's largest separation eigenvalue from its corners' screen data, in
 // incidence order: min(sum b_i, sum |f+_i| + 1/2 |F|, 1/2 sum |f+_i| + |F| / sqrt 3), N,

@@ -159,9 +159,28 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, d
   return screenedSeparationTensors(mesh, m, nullptr, threshold, scratch, blocks, zeta, computed);
 }
 
+namespace {
+std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold, double threshold,
+                     SeparationScratch& scratch, ElementBlocks& blocks, ForceScratch* forces, std::vector<Mat3>& zeta,
+                     std::vector<uint8_t>& computed);
+}  // namespace
+
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
                                       double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
                                       std::vector<Mat3>& zeta, std::vector<uint8_t>& computed) {
+  return screened(mesh, m, perNodeThreshold, threshold, scratch, blocks, nullptr, zeta, computed);
+}
+
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
+                                      double threshold, SeparationScratch& scratch, ForceScratch& forces,
+                                      std::vector<Mat3>& zeta, std::vector<uint8_t>& computed) {
+  return screened(mesh, m, perNodeThreshold, threshold, scratch, forces.blocks, &forces, zeta, computed);
+}
+
+namespace {
+std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold, double threshold,
+                     SeparationScratch& scratch, ElementBlocks& blocks, ForceScratch* forces, std::vector<Mat3>& zeta,
+                     std::vector<uint8_t>& computed) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
   scratch.corner.resize(ne * 4);
@@ -171,10 +190,20 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, c
   computed.resize(nn);
   blocks.refresh(mesh);
   const bool viscous = m.anyViscous();
+  Vec3* passForce = nullptr;
+  double* passJacobian = nullptr;
+  if (forces) {  // the next force pass, evaluated here (ForcesAhead)
+    forces->ahead.valid = false;
+    forces->cornerForce.resize(ne * 4);
+    forces->jacobian.resize(ne);
+    passForce = forces->cornerForce.data();
+    passJacobian = forces->jacobian.data();
+  }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedSeparationBound(viscous, blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
-                           scratch.cornerBound.data());
+                           scratch.cornerBound.data(), passForce, passJacobian);
   });
+  if (forces) forces->ahead.record(mesh, m, viscous);
   // A relative margin far above rounding keeps the screen conservative.
   auto screen = [&](std::size_t n) { return (perNodeThreshold ? perNodeThreshold[n] : threshold) * (1 - 1e-9); };
   // Zeta is zeroed here at every node the screen clears (in parallel, so a quiet body
@@ -237,6 +266,8 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, c
   });
   return decomposed;
 }
+
+}  // namespace
 
 Mat3 nodeSeparationTensor(const TetMesh& mesh, const Materials& m, int32_t node) {
   NodeSums sums;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/element_blocks.hpp"
+#include "sim/internal_force.hpp"
 #include "sim/material.hpp"
 #include "sim/separation_bound.hpp"
 #include "sim/tet_mesh.hpp"
@@ -85,6 +86,14 @@ std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, d
 // `perNodeThreshold` is null, `threshold` at every node.
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
                                       double threshold, SeparationScratch& scratch, ElementBlocks& blocks,
+                                      std::vector<Mat3>& zeta, std::vector<uint8_t>& computed);
+// The same, with the blocks of the body's force pass (forces.blocks), and evaluating that
+// pass ahead with the screen: forces.cornerForce and forces.jacobian are left as
+// addInternalForces would compute them at this state, and forces.ahead says for which
+// state, so the next step's force pass, when nothing moved in between, reuses them
+// (internal_force.hpp ForcesAhead; the screen evaluates F and the stress anyway).
+std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, const double* perNodeThreshold,
+                                      double threshold, SeparationScratch& scratch, ForceScratch& forces,
                                       std::vector<Mat3>& zeta, std::vector<uint8_t>& computed);
 // The same with blocks of its own (scratch.blocks).
 std::size_t screenedSeparationTensors(const TetMesh& mesh, const Materials& m, double threshold,

@@ -2,9 +2,12 @@
 // invariance, zero net force and moment.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
+#include <string>
 
 #include "sim/internal_force.hpp"
+#include "sim/separation_tensor.hpp"
 #include "support/box_mesh.hpp"
 #include "support/elastic_energy.hpp"
 
@@ -114,4 +117,98 @@ TEST(InternalForce, BlockedKernelMatchesReference) {
     EXPECT_NEAR(pa.minJacobian, pb.minJacobian, 1e-14);
     EXPECT_EQ(pa.minJacobianElement, pb.minJacobianElement);
   }
+}
+
+// The fracture screen evaluates the next step's force pass with its own (ForcesAhead,
+// sim/internal_force.hpp): the force pass at that state must give the kernel's bits
+// without running it, and run it again after anything it depends on changed.
+TEST(InternalForce, PassEvaluatedAheadByTheScreenIsTheKernelsBitsAndOnlyAtItsState) {
+  for (sim::ElasticModel model : {sim::ElasticModel::StVenantKirchhoff, sim::ElasticModel::StableNeoHookean})
+    for (int viscous = 0; viscous < 2; ++viscous)
+      for (int mixed = 0; mixed < 2; ++mixed) {
+        sim::Material mat = test::testMaterial(1e6, 0.3);
+        mat.model = model;
+        mat.phi = viscous ? 30 : 0;
+        mat.psi = viscous ? 50 : 0;
+        sim::Material other = mat;  // a second material on half of the elements
+        other.lambda *= 3, other.mu *= 0.5, other.model = sim::ElasticModel::StVenantKirchhoff;
+        const std::vector<sim::Material> more = mixed ? std::vector<sim::Material>{other} : std::vector<sim::Material>{};
+        const sim::Materials mats(mat, more);
+        sim::TetMesh m = test::boxMesh(2, 3, 2, Vec3(0.1, 0.15, 0.1), mat);
+        m.elements.pop_back();  // 71 elements: a partial block
+        m.initialize(mat);
+        if (mixed) {
+          m.materialIndex.assign(m.elementCount(), 0);
+          for (std::size_t e = 0; e < m.elementCount(); e += 2) m.materialIndex[e] = 1;
+        }
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-0.01, 0.01);
+        for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
+        for (auto& v : m.velocity) v = Vec3(u(rng), u(rng), u(rng)) * 100;
+        const std::string label = "model " + std::to_string(int(model)) + ", viscous " + std::to_string(viscous) +
+                                  ", mixed " + std::to_string(mixed);
+
+        auto fresh = [&](std::vector<Vec3>& f, std::vector<double>& jacobian) {
+          sim::ForceScratch s;
+          f.assign(m.nodeCount(), Vec3::Zero());
+          sim::addInternalForces(m, mats, s, f);
+          jacobian = s.jacobian;
+        };
+        auto screen = [&](sim::ForceScratch& s) {
+          sim::SeparationScratch sep;
+          std::vector<Mat3> zeta;
+          std::vector<uint8_t> computed;
+          sim::screenedSeparationTensors(m, mats, nullptr, 1e30, sep, s, zeta, computed);
+        };
+        auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+          return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+        };
+        std::vector<Vec3> want, got;
+        std::vector<double> wantJ;
+        fresh(want, wantJ);
+        sim::ForceScratch s;
+        screen(s);
+        got.assign(m.nodeCount(), Vec3::Zero());
+        sim::addInternalForces(m, mats, s, got);
+        EXPECT_EQ(s.passesReused, 1) << label;
+        EXPECT_TRUE(same(got, want)) << label;
+        EXPECT_EQ(0, std::memcmp(s.jacobian.data(), wantJ.data(), wantJ.size() * sizeof(double))) << label;
+        // Answered once: a second pass at the same state runs the kernel (same bits).
+        got.assign(m.nodeCount(), Vec3::Zero());
+        sim::addInternalForces(m, mats, s, got);
+        EXPECT_EQ(s.passesReused, 1) << label;
+        EXPECT_TRUE(same(got, want)) << label;
+
+        // Each change after the screen makes the pass run again, at the new state.
+        enum Change { kPosition, kVelocity, kConstant, kVersion, kOtherWriter };
+        for (Change change : {kPosition, kVelocity, kConstant, kVersion, kOtherWriter}) {
+          const sim::TetMesh saved = m;
+          const sim::Material savedMat = mat;
+          screen(s);
+          const long long before = s.passesReused;
+          switch (change) {
+            case kPosition: m.world[3].x() += 1e-9; break;
+            case kVelocity: m.velocity[4].y() += 1e-6; break;
+            case kConstant: mat.lambda *= 1 + 1e-12; break;
+            case kVersion: ++m.version; break;
+            case kOtherWriter: {
+              std::vector<Vec3> df(m.nodeCount(), Vec3::Zero());
+              sim::addViscousForces(m, mats, m.velocity, s, df);
+              break;
+            }
+          }
+          fresh(want, wantJ);
+          got.assign(m.nodeCount(), Vec3::Zero());
+          sim::addInternalForces(m, mats, s, got);
+          // A velocity change reaches the forces of a viscous body only: elsewhere the
+          // pass done ahead still holds, and is reused.
+          const bool stale = change != kVelocity || viscous;
+          EXPECT_EQ(s.passesReused, before + (stale ? 0 : 1)) << label << ", change " << change;
+          EXPECT_TRUE(same(got, want)) << label << ", change " << change;
+          EXPECT_EQ(0, std::memcmp(s.jacobian.data(), wantJ.data(), wantJ.size() * sizeof(double)))
+              << label << ", change " << change;
+          m = saved;
+          mat = savedMat;
+        }
+      }
 }

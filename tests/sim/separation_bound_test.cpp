@@ -201,6 +201,16 @@ TEST(SeparationBound, NeverClearsANodeAboveItsThresholdUnderRandomAndCompressedS
           if (fraction < 0)
             for (std::size_t n = 0; n < mesh.nodeCount(); ++n) tau[n] = value[n] > 0 ? 0.999 * value[n] : 1e-3;
           screenedSeparationTensors(mesh, m, tau.data(), 0.0, screened, screened.blocks, partial, computed);
+          // The path that also evaluates the next force pass (ForceScratch) decides alike.
+          {
+            SeparationScratch withPass;
+            ForceScratch forces;
+            std::vector<Mat3> zetaWithPass;
+            std::vector<uint8_t> computedWithPass;
+            screenedSeparationTensors(mesh, m, tau.data(), 0.0, withPass, forces, zetaWithPass, computedWithPass);
+            EXPECT_EQ(computedWithPass, computed) << c.name;
+            EXPECT_EQ(0, std::memcmp(zetaWithPass.data(), partial.data(), partial.size() * sizeof(Mat3))) << c.name;
+          }
           for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
             const double threshold = tau[n];
             if (computed[n]) {
