@@ -7,3 +7,5 @@ target_link_libraries(fracture_sim PUBLIC Eigen3::Eigen TBB::tbb)
 # both sides of a min evaluated (no trap to avoid), GCC 12 vectorizes it. Neither flag
 # changes a value (sqrt is correctly rounded either way; no reassociation).
 set_source_files_properties(separation_bound.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The same for the blocked force split's Jacobi lanes (square roots, divisions, selects).
+set_source_files_properties(blocked_force_split.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

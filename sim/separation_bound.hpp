@@ -33,11 +33,12 @@
 //   inequality and -sum m(f-) <= 0:  lambda_max(zeta_n) <= 1/2 sum |f+_i| + |F| / sqrt 3.
 // The node bound is the smallest of the three.
 //
-// Rounding: the decomposition (separation_tensor.cpp) computes f+ with Eigen's closed-form
-// eigen-solver (relative error up to about 1e-9 of |sigma| where eigenvalues coincide,
-// tests/sim/fracture_separation_test.cpp) and f in another order of operations; each
+// Rounding: the decomposition (blocked_force_split.hpp) computes f+ with a Jacobi
+// eigen-solve (backward stable: within about 1e-15 of |sigma| of the exact split,
+// tests/sim/blocked_force_split_test.cpp) and f by this kernel's operations; each
 // corner's tensile bound is widened by kSplitError of its largest possible force,
-// (vol/2) |F|_2 (t+ + t-) |beta_i|, per term that may carry such an error.
+// (vol/2) |F|_2 (t+ + t-) |beta_i|, per term that may carry such an error (a margin kept
+// from the closed-form solver used before, whose error reached 1e-9 of |sigma|).
 #include <cstdint>
 
 #include "sim/element_blocks.hpp"
@@ -46,7 +47,8 @@
 
 namespace fracture::sim {
 
-// 1e-6: three orders above the closed-form solver's worst error seen (2e-9).
+// 1e-6: three orders above the closed-form solver's worst error seen (2e-9), nine above
+// the Jacobi split's.
 inline constexpr double kSplitError = 1e-6;
 
 // One element corner's screen data.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/blocked_force_split.hpp"
 #include "sim/internal_force.hpp"
 #include "sim/separation_bound.hpp"
 
@@ -31,28 +32,54 @@ void outerDifference(const Vec3& t, const Vec3& c, double* out) {
   }
 }
 
-// The corner contributions of element e (the one kernel every pass shares); only the
-// corners whose node is wanted (all when `wanted` is null).
-// `outer` false leaves outerDifference for the node pass to compute where needed.
-void elementCornerSeparation(const TetMesh& mesh, const Materials& m, std::size_t e, CornerSeparation* out,
-                             const uint8_t* wanted = nullptr, bool outer = true) {
-  const ElementForceSplit split = elementForceSplit(mesh, m, e);
-  for (int c = 0; c < 4; ++c) {
-    if (wanted && !wanted[mesh.elements[e][c]]) continue;
-    out[c].tensile = split.tensile.col(c);
-    out[c].compressive = split.compressive.col(c);
-    if (outer) outerDifference(out[c].tensile, out[c].compressive, out[c].outerDifference);
+// Splits the elements in scratch.elements (ids, ascending) into scratch.tensile and
+// scratch.compressive, each material's elements with their material (the one kernel every
+// pass shares, blocked_force_split.hpp); in parallel chunks when `parallel`. An element's
+// result does not depend on its lane or chunk, so any thread count gives the same bits.
+void splitElements(const TetMesh& mesh, const Materials& m, SeparationScratch& s, bool parallel) {
+  const bool viscous = m.anyViscous();
+  const std::size_t ne = mesh.elementCount();
+  s.tensile.resize(ne * 4);
+  s.compressive.resize(ne * 4);
+  auto run = [&](const Material& mat, const int32_t* list, std::size_t count) {
+    if (!parallel || count <= 256) {
+      blockedForceSplit(mesh, mat, viscous, list, count, true, s.tensile.data(), s.compressive.data());
+      return;
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + 255) / 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
+        const std::size_t from = chunk * 256;
+        blockedForceSplit(mesh, mat, viscous, list + from, std::min<std::size_t>(256, count - from), true,
+                          s.tensile.data(), s.compressive.data());
+      }
+    });
+  };
+  if (m.single()) {
+    run(m[0], s.elements.data(), s.elements.size());
+    return;
   }
+  // Several materials: each one's elements in a run of their own, in ascending order.
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    s.byMaterial.clear();
+    for (int32_t e : s.elements)
+      if (mesh.elementMaterial(e) == k) s.byMaterial.push_back(e);
+    run(m[k], s.byMaterial.data(), s.byMaterial.size());
+  }
+}
+
+// m(f+) - m(f-) of corner k into s.outer[k].
+void cornerOuter(SeparationScratch& s, std::size_t k) {
+  outerDifference(s.tensile[k], s.compressive[k], s.outer[k].data());
 }
 
 // Per-node sums of the corner contributions, in incidence order.
 struct NodeSums {
   Vec3 tensile = Vec3::Zero(), compressive = Vec3::Zero();
   double outer[6] = {0, 0, 0, 0, 0, 0};
-  void add(const CornerSeparation& c) {
-    tensile += c.tensile;
-    compressive += c.compressive;
-    for (int k = 0; k < 6; ++k) outer[k] += c.outerDifference[k];
+  void add(const SeparationScratch& s, std::size_t k) {
+    tensile += s.tensile[k];
+    compressive += s.compressive[k];
+    for (int i = 0; i < 6; ++i) outer[i] += s.outer[k][i];
   }
 };
 
@@ -96,34 +123,13 @@ StressSplit splitStress(const Mat3& sigma) {
   return out;
 }
 
-namespace {
-// splitStress(sigma).tensile by the same operations, without the compressive part that
-// elementForceSplit does not use (it takes f- = f - f+).
-Mat3 tensileStress(const Mat3& sigma) {
-  Eigen::SelfAdjointEigenSolver<Mat3> es;
-  es.computeDirect(sigma);
-  const Vec3 v = es.eigenvalues();
-  const Mat3& n = es.eigenvectors();
-  Mat3 tensile = Mat3::Zero();
-  for (int i = 0; i < 3; ++i) {
-    const Mat3 nn = n.col(i) * n.col(i).transpose();
-    if (v[i] > 0) tensile += v[i] * nn;
-  }
-  return tensile;
-}
-}  // namespace
-
 ElementForceSplit elementForceSplit(const TetMesh& mesh, const Materials& m, std::size_t e) {
-  const Mat3 F = deformationGradient(mesh, e);
-  const Mat3 sigma = 2.0 * secondPiolaStress(F, deformationRate(mesh, e), m[mesh.elementMaterial(e)]);
-  const Mat3 tensile = tensileStress(sigma);
-  const ShapeGradients& beta = mesh.beta[e];
-  const double halfVol = 0.5 * mesh.volume[e];
-  // eq. 27: f_i = -(vol/2) F sigma beta_i, and with sigma+ for the tensile part.
-  const Eigen::Matrix<double, 3, 4> total = -halfVol * (F * sigma) * beta.transpose();
+  // The blocked split for one element: the bits every pass gives it.
+  const int32_t id = static_cast<int32_t>(e);
+  Vec3 tensile[4], compressive[4];
+  blockedForceSplit(mesh, m[mesh.elementMaterial(e)], m.anyViscous(), &id, 1, false, tensile, compressive);
   ElementForceSplit out;
-  out.tensile = -halfVol * (F * tensile) * beta.transpose();
-  out.compressive = total - out.tensile;
+  for (int c = 0; c < 4; ++c) out.tensile.col(c) = tensile[c], out.compressive.col(c) = compressive[c];
   return out;
 }
 
@@ -131,17 +137,19 @@ void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratc
                        std::vector<Mat3>& zeta) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
-  scratch.corner.resize(ne * 4);
   zeta.resize(nn);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4]);
+  scratch.elements.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) scratch.elements[e] = static_cast<int32_t>(e);
+  splitElements(mesh, m, scratch, true);
+  scratch.outer.resize(ne * 4);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne * 4, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) cornerOuter(scratch, k);
   });
   // Gather in incidence order (sorted by element): the same sums for any thread count.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       NodeSums sums;
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k)
-        sums.add(scratch.corner[mesh.incidence[k]]);
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sums.add(scratch, mesh.incidence[k]);
       zeta[n] = finishSeparation(sums);
     }
   });
@@ -183,9 +191,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
                      std::vector<uint8_t>& computed) {
   const std::size_t ne = mesh.elementCount();
   const std::size_t nn = mesh.nodeCount();
-  scratch.corner.resize(ne * 4);
   scratch.cornerBound.resize(ne * 4);
-  scratch.elementNeeded.resize(ne);
   zeta.resize(nn);
   computed.resize(nn);
   blocks.refresh(mesh);
@@ -219,23 +225,16 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
     if (kept) anyKept.store(true, std::memory_order_relaxed);
   });
   if (!anyKept.load()) return 0;
-  // An integer sum: exact in any order.
-  const std::size_t decomposed = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, ne, 2048), std::size_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t count) {
-        for (std::size_t e = r.begin(); e < r.end(); ++e) {
-          const Tet& t = mesh.elements[e];
-          scratch.elementNeeded[e] = computed[t[0]] | computed[t[1]] | computed[t[2]] | computed[t[3]];
-          count += scratch.elementNeeded[e];
-        }
-        return count;
-      },
-      std::plus<std::size_t>());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e)
-      if (scratch.elementNeeded[e])
-        elementCornerSeparation(mesh, m, e, &scratch.corner[e * 4], computed.data(), /*outer=*/false);
-  });
+  // The elements at a kept node, ascending (a serial scan of bytes: cheap next to the bound).
+  scratch.elements.clear();
+  for (std::size_t e = 0; e < ne; ++e) {
+    const Tet& t = mesh.elements[e];
+    if (computed[t[0]] | computed[t[1]] | computed[t[2]] | computed[t[3]])
+      scratch.elements.push_back(static_cast<int32_t>(e));
+  }
+  const std::size_t decomposed = scratch.elements.size();
+  splitElements(mesh, m, scratch, true);
+  scratch.outer.resize(ne * 4);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       if (computed[n]) {
@@ -245,9 +244,8 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
         double tensileNorms = 0;
         Vec3 compressiveSum = Vec3::Zero();
         for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-          const CornerSeparation& c = scratch.corner[mesh.incidence[k]];
-          tensileNorms += c.tensile.norm();
-          compressiveSum += c.compressive;
+          tensileNorms += scratch.tensile[mesh.incidence[k]].norm();
+          compressiveSum += scratch.compressive[mesh.incidence[k]];
         }
         if (!(0.5 * (tensileNorms + compressiveSum.norm()) > screen(n))) computed[n] = 0;
       }
@@ -257,9 +255,8 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
       }
       NodeSums sums;
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-        CornerSeparation& c = scratch.corner[mesh.incidence[k]];
-        outerDifference(c.tensile, c.compressive, c.outerDifference);  // this corner's one node
-        sums.add(c);
+        cornerOuter(scratch, mesh.incidence[k]);  // this corner's one node
+        sums.add(scratch, mesh.incidence[k]);
       }
       zeta[n] = finishSeparation(sums);
     }
@@ -271,11 +268,15 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
 
 Mat3 nodeSeparationTensor(const TetMesh& mesh, const Materials& m, int32_t node) {
   NodeSums sums;
-  CornerSeparation corners[4];
   for (int32_t k = mesh.incidenceStart[node]; k < mesh.incidenceStart[node + 1]; ++k) {
     const int32_t ec = mesh.incidence[k];
-    elementCornerSeparation(mesh, m, ec / 4, corners);
-    sums.add(corners[ec % 4]);
+    const ElementForceSplit split = elementForceSplit(mesh, m, ec / 4);  // the bits every pass gives it
+    const Vec3 t = split.tensile.col(ec % 4), c = split.compressive.col(ec % 4);
+    sums.tensile += t;
+    sums.compressive += c;
+    double outer[6];
+    outerDifference(t, c, outer);
+    for (int i = 0; i < 6; ++i) sums.outer[i] += outer[i];
   }
   return finishSeparation(sums);
 }

@@ -11,6 +11,7 @@
 //   zeta = 1/2 ( -m(F+) + sum_{f+} m(f+) + m(F-) - sum_{f-} m(f-) )      (eq. 32)
 // which ignores the unbalanced load and is frame invariant. zeta lives in the world
 // frame (forces are world vectors), in newtons.
+#include <array>
 #include <vector>
 
 #include "sim/element_blocks.hpp"
@@ -42,22 +43,17 @@ struct ElementForceSplit {
 };
 ElementForceSplit elementForceSplit(const TetMesh& mesh, const Materials& m, std::size_t e);
 
-// What one element corner contributes to its node's separation tensor: f+, f-, and
-// m(f+) - m(f-) (its share of eq. 32's sums), symmetric, so kept as its six entries
-// xx yy zz xy xz yz (entry (i, j) and (j, i) are the same product a_i a_j / |a|, bit for
-// bit, so nothing is lost).
-struct CornerSeparation {
-  Vec3 tensile;
-  Vec3 compressive;
-  double outerDifference[6];
-};
-
-// Per-corner contributions of the last pass, kept between steps so no step allocates.
+// What the element corners contribute to their nodes' separation tensors: f+ and f-
+// (blocked_force_split.hpp), and m(f+) - m(f-) (a corner's share of eq. 32's sums),
+// symmetric, so kept as its six entries xx yy zz xy xz yz (entry (i, j) and (j, i) are
+// the same product a_i a_j / |a|, bit for bit, so nothing is lost).
+// Kept between steps so no step allocates.
 struct SeparationScratch {
-  std::vector<CornerSeparation> corner;  // #E*4
-  std::vector<CornerScreen> cornerBound; // #E*4 (screened pass)
-  std::vector<uint8_t> elementNeeded;    // #E (screened pass)
-  ElementBlocks blocks;                  // for callers without a force pass's blocks
+  std::vector<Vec3> tensile, compressive;          // #E*4: f+, f- of element e's corner c at e * 4 + c
+  std::vector<std::array<double, 6>> outer;        // #E*4: m(f+) - m(f-)
+  std::vector<CornerScreen> cornerBound;           // #E*4 (screened pass)
+  std::vector<int32_t> elements, byMaterial;       // the elements to split, and grouped by material
+  ElementBlocks blocks;                            // for callers without a force pass's blocks
 };
 
 // The separation tensor of every node (#N, N), computed in parallel per element and
