@@ -23,7 +23,10 @@ namespace {
 
 // Recorded from this build's own run (Release, x86-64-v3, -ffp-contract=off).
 constexpr int kFragments = 28;
-constexpr const char* kStateHash = "a6120eb73199d027";
+// Re-recorded 2026-12-23 when the fracture test's stress split moved from Eigen's closed-form
+// eigen-solver to the blocked Jacobi one (sim/blocked_force_split.hpp): other rounding in f+,
+// the same 28 fragments, and the last frame still within the golden's tolerance (kept).
+constexpr const char* kStateHash = "d2f3c0dd2907b705";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";
