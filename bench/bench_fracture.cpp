@@ -88,6 +88,41 @@ void BM_ForcePassSameBody(benchmark::State& state) {
 }
 BENCHMARK(BM_ForcePassSameBody)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A step's force pass and fracture check together, as World::stepBy runs them: the
+// check evaluates the next force pass with its screen (internal_force.hpp ForcesAhead),
+// so the pass itself only gathers. Minus BM_ForcePassSameBody, over it: what the
+// fracture test adds to a step, in force passes (issue 21's target: at most one).
+void forcesAndCheck(benchmark::State& state, double toughnessScale, double stretch = 1.01) {
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
+  Body body = makeBody(1e30, stretch);
+  if (toughnessScale > 0) {
+    SeparationScratch s;
+    std::vector<Mat3> zeta;
+    separationTensors(body.mesh, body.material, s, zeta);
+    double peak = 0;
+    for (const Mat3& z : zeta) peak = std::max(peak, largestEigenpair(z).value);
+    body.material.toughness = toughnessScale * peak;
+  }
+  FractureScratch scratch;
+  FractureStatistics stats;
+  std::vector<FractureEvent> events;
+  std::vector<Vec3> force(body.mesh.nodeCount());
+  for (auto _ : state) {
+    std::fill(force.begin(), force.end(), Vec3::Zero());
+    benchmark::DoNotOptimize(addInternalForces(body.mesh, body.materials(), body.scratch, force));
+    benchmark::DoNotOptimize(fractureBody(body, 0, 0.0, FractureSettings{}, scratch, stats, events));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(body.mesh.elementCount()));
+  state.counters["passes_reused"] = double(body.scratch.passesReused) / double(state.iterations());
+  state.counters["decomposed_fraction"] = double(stats.elementsChecked) / double(stats.elementsScreened);
+}
+void BM_ForcesAndCheckQuiet(benchmark::State& state) { forcesAndCheck(state, 0); }
+void BM_ForcesAndCheckLoaded(benchmark::State& state) { forcesAndCheck(state, 1.01); }
+void BM_ForcesAndCheckPressed(benchmark::State& state) { forcesAndCheck(state, 1.01, 0.97); }
+BENCHMARK(BM_ForcesAndCheckQuiet)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ForcesAndCheckLoaded)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ForcesAndCheckPressed)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The unscreened pass: decomposition, tensile forces and zeta for every element and node.
 void BM_SeparationTensors(benchmark::State& state) {
   tbb::global_control c(tbb::global_control::max_allowed_parallelism, state.range(0));
