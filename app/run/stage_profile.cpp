@@ -97,9 +97,15 @@ void printProfile(const sim::StageTimes& times, double wall, long long steps, st
     if (!part) sum += sec;
   }
   std::fprintf(stderr, "%-38s %10.3f %7.1f%%\n", "other (setup, meshing, logs)", wall - sum, 100 * (wall - sum) / wall);
+  // The fracture screen evaluates the next step's force pass with its own bound
+  // (sim/internal_force.hpp, ForcesAhead), so the force kernel's time is split between
+  // the two stages: the rate is taken over both together.
   const auto forces = s.find("forces");
-  std::fprintf(stderr, "%-38s %10.3f   (%lld steps, %.3g element-steps/s in the force pass)\n", "total", wall, steps,
-               forces != s.end() && forces->second > 0 ? double(elements) * double(steps) / forces->second : 0.0);
+  const auto test = s.find("fracture/test");
+  const double forcePass =
+      (forces != s.end() ? forces->second : 0.0) + (test != s.end() ? test->second : 0.0);
+  std::fprintf(stderr, "%-38s %10.3f   (%lld steps, %.3g element-steps/s through forces and the fracture test)\n",
+               "total", wall, steps, forcePass > 0 ? double(elements) * double(steps) / forcePass : 0.0);
   if (fracture && fracture->elementsScreened > 0)
     std::fprintf(stderr,
                  "fracture test: %.1f%% of element-steps decomposed (the rest cleared by the bound), %lld nodes "
