@@ -306,9 +306,13 @@ def scaling(args, fracture):
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
     sxx = sum((x - mx) ** 2 for x in xs)
     p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else float("nan")
-    print("\nFitted: minutes per simulated second ~ N^%.2f over N = %s elements "
-          "(explicit FEM expects about N^(4/3): N elements, and a step ~ h ~ N^(-1/3)).\n"
-          "Load average after: %s" % (p, ", ".join(str(n) for n, _ in points), load_average()))
+    if sxx > 0:
+        print("\nFitted: minutes per simulated second ~ N^%.2f over N = %s elements "
+              "(explicit FEM expects about N^(4/3): N elements, and a step ~ h ~ N^(-1/3))."
+              % (p, ", ".join(str(n) for n, _ in points)))
+    else:
+        print("\nNo fit: it needs at least two different element counts (give --factors A B ...).")
+    print("Load average after: %s" % load_average())
 
 
 def main():
