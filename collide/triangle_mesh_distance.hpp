@@ -53,8 +53,4 @@ private:
   std::unordered_map<CellKey, std::vector<int32_t>, CellHash> grid_;
 };
 
-/// Closest point to p on the triangle (a, b, c) (Ericson, Real-Time Collision Detection,
-/// sec. 5.1.5).
-sim::Vec3 closestPointOnTriangle(const sim::Vec3& p, const sim::Vec3& a, const sim::Vec3& b, const sim::Vec3& c);
-
 }  // namespace fracture::collide

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <random>
 
+#include "sim/triangle_closest_point.hpp"
+
 namespace fracture::sim {
 
 namespace {
@@ -17,39 +19,6 @@ double uniform(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) 
 double normal(std::mt19937_64& rng) {
   const double u = uniform(rng), v = uniform(rng);
   return std::sqrt(-2 * std::log(u)) * std::cos(2 * std::numbers::pi * v);
-}
-
-// The point of triangle abc closest to p as barycentric weights (Ericson, Real-Time
-// Collision Detection, sec. 5.1.5: the Voronoi regions of the vertices, then the edges,
-// then the face). The triangle must not be degenerate.
-Vec3 closestWeights(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const double denom = 1 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {1 - v - w, v, w};
 }
 
 // Squared distance from p to the box [lo, hi] (0 inside).
@@ -138,7 +107,7 @@ double ToughnessField::surfaceFactor(const Vec3& x) const {
         const Vec3& a = s.vertices[tri[0]];
         const Vec3& b = s.vertices[tri[1]];
         const Vec3& c = s.vertices[tri[2]];
-        const Vec3 w = closestWeights(x, a, b, c);
+        const Vec3 w = closestPointOnTriangle(x, a, b, c).weights;
         const double d2 = (w[0] * a + w[1] * b + w[2] * c - x).squaredNorm();
         if (d2 < best || (d2 == best && t < bestTriangle)) {
           best = d2;
