@@ -44,6 +44,9 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
   struct Push {
     std::size_t element;
     std::array<Vec3, 8> f;
+    double normalForce;  // N, the law's f_n
+    Vec3 point;          // the overlap's centroid
+    double section;      // the overlap's section by the plane, m^2
   };
   constexpr std::size_t kChunk = 1024;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
@@ -82,14 +85,18 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
           patch.velocity[i] = m.velocity[t[i]];
           patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
         }
-        found[c].push_back({e, contactResponse(law, patch, lastStep_).force});
+        const ContactResponse r = contactResponse(law, patch, lastStep_);
+        found[c].push_back({e, r.force, r.normalForce, o.centroid, o.cross_section});
       }
     });
+    if (restitution_.active()) restitution_.begin(body);
     for (const auto& chunk : found)
       for (const Push& p : chunk) {
         const sim::Tet& t = m.elements[p.element];
         for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
+        if (restitution_.active()) restitution_.add(t[0], p.normalForce * s.normal, p.point, p.section);
       }
+    if (restitution_.active()) restitution_.apply(body, law.stiffness, lastStep_, force[b]);
   }
 }
 

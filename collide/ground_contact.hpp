@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "collide/contact_law.hpp"
+#include "collide/restitution.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -37,11 +38,14 @@ struct GroundSettings {
   // Coulomb coefficient against the ground (0: frictionless), and its regularization.
   double friction = 0;
   double frictionVelocity = 1e-3;  // m/s, see FrictionSettings
+  // The share of normal speed a piece keeps when it bounces (collide/restitution.hpp):
+  // a damper on each fragment's rigid motion while it leaves the ground. 1: none.
+  double restitution = 0.3;
 };
 
 class GroundContact : public sim::ExternalForce {
 public:
-  explicit GroundContact(GroundSettings settings) : settings_(settings) {}
+  explicit GroundContact(GroundSettings settings) : settings_(settings), restitution_(settings.restitution) {}
   std::string_view name() const override { return "ground"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
@@ -67,6 +71,7 @@ private:
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
   double lastStep_ = 0;  // s, 0 before the first step
+  Restitution restitution_;  // per-pass scratch and the fragments' labels (no state)
 };
 
 }  // namespace fracture::collide

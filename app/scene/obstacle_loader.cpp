@@ -51,6 +51,9 @@ ObstacleSpec readPlane(MapReader& r) {
   o.ground.normal = normal;
   o.ground.offset = normal.dot(point);
   readPenalty(r, o.ground.stiffness, o.ground.damping, o.ground.friction);
+  o.ground.restitution = r.number("restitution", o.ground.restitution);
+  if (!(o.ground.restitution >= 0 && o.ground.restitution <= 1))
+    r.fail("restitution", "must be between 0 and 1 (the share of normal speed a piece keeps; 1: no restitution damper)");
   return o;
 }
 

@@ -26,5 +26,6 @@ obstacles:
     point: [0, 0, 0]
     normal: [0, 0, 1]
     damping: 0
+    restitution: 1          # Hertz's contact is elastic: no rebound damper
 measure:
   type: hertz_contact

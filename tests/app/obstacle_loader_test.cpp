@@ -55,6 +55,7 @@ TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
     stiffness: 1.0e7
     damping: 0.3
     friction: 0.4
+    restitution: 0.25
   - type: box
     name: table
     size: [1, 2, 0.5]
@@ -86,6 +87,7 @@ contact:
   EXPECT_EQ(plane.ground.offset, -1.0);  // n.point with n normalized: exact
   EXPECT_EQ(plane.ground.friction, 0.4);
   EXPECT_EQ(plane.ground.damping, 0.3);
+  EXPECT_EQ(plane.ground.restitution, 0.25);
   const auto& box = s.obstacles[1];
   EXPECT_EQ(box.type, app::ObstacleSpec::Type::Box);
   EXPECT_EQ(box.rigid.shape.halfExtents, sim::Vec3(0.5, 1, 0.25));
@@ -125,6 +127,8 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
        ":12:13: obstacles[0].motion must be static, linear, pendulum or dynamic, got 'flying'"},
       {"negative_radius", "obstacles:\n  - type: sphere\n    radius: -1\n    position: [0, 0, 0]\n",
        ":11:13: obstacles[0].radius must be > 0, got -1"},
+      {"bad_restitution", "obstacles:\n  - type: plane\n    restitution: 1.5\n",
+       "obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
       {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method self stiffness"},

@@ -31,6 +31,7 @@ void addUndampedContact(sim::World& w, ContactLaw law) {
   GroundSettings g;
   g.law = law;
   g.damping = 0;
+  g.restitution = 1;
   w.externalForces.push_back(std::make_unique<GroundContact>(g));
   TetContactSettings c;
   c.law = law;

@@ -323,39 +323,49 @@ namespace fracture::collide {
 namespace {
 
 // A block sliding on the ground at v0 stops after v0^2 / (2 mu g) under Coulomb friction,
-// and slides on unchanged without it.
+// and slides on unchanged without it. The restitution damper (restitution.hpp) acts on the
+// upward half of the block's rocking, a mean push into the ground: it stops sooner.
 TEST(GroundContact, FrictionStopsASlidingBlockAtTheCoulombDistance) {
   const double v0 = 1.0, mu = 0.5, g = 9.81;
-  for (const double friction : {mu, 0.0}) {
-    sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
-    mat.psi = 5;
-    sim::World w;
-    // Resting at its sink depth m g / (k A) already, so it starts sliding, not bouncing.
-    GroundSettings s;
-    s.stiffness = 1e8;
-    s.damping = 1.0;
-    s.friction = friction;
-    const double sink = 1.0 * g / (s.stiffness * 0.01);
-    w.bodies.push_back(blockBody("block", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0, -sink), Vec3(v0, 0, 0)));
-    w.externalForces.push_back(std::make_unique<GroundContact>(s));
-    w.initialize();
-    const double x0 = testing::centreOfMass(w.bodies[0]).x();
-    const double stopTime = v0 / (mu * g);  // 0.2 s
-    w.advanceTo(1.5 * stopTime);
-    const double travelled = testing::centreOfMass(w.bodies[0]).x() - x0;
-    const double speed = testing::bodyVelocity(w.bodies[0]).x();
-    if (friction > 0) {
-      // v0^2 / (2 mu g) = 0.1019 m; measured 0.1018. 1%: the regularization below 1 mm/s
-      // and the normal force's ripple while the block rocks on its leading edge.
-      EXPECT_NEAR(travelled, v0 * v0 / (2 * mu * g), 0.01 * v0 * v0 / (2 * mu * g));
-      // Stopped: what is left is the elastic sway of the stuck block (measured 0.007 m/s).
-      EXPECT_NEAR(speed, 0.0, 0.02);
-    } else {
-      // Frictionless: every ground force is normal, so the mean horizontal velocity
-      // stays v0 up to the rounding of the mass-weighted sum (1e-12).
-      EXPECT_NEAR(speed, v0, 1e-12);
+  const double coulomb = v0 * v0 / (2 * mu * g);  // 0.1019 m
+  for (const double restitution : {1.0, 0.3})
+    for (const double friction : {mu, 0.0}) {
+      sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+      mat.psi = 5;
+      sim::World w;
+      // Resting at its sink depth m g / (k A) already, so it starts sliding, not bouncing.
+      GroundSettings s;
+      s.stiffness = 1e8;
+      s.damping = 1.0;
+      s.friction = friction;
+      s.restitution = restitution;
+      const double sink = 1.0 * g / (s.stiffness * 0.01);
+      w.bodies.push_back(blockBody("block", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0, -sink), Vec3(v0, 0, 0)));
+      w.externalForces.push_back(std::make_unique<GroundContact>(s));
+      w.initialize();
+      const double x0 = testing::centreOfMass(w.bodies[0]).x();
+      const double stopTime = v0 / (mu * g);  // 0.2 s
+      w.advanceTo(1.5 * stopTime);
+      const double travelled = testing::centreOfMass(w.bodies[0]).x() - x0;
+      const double speed = testing::bodyVelocity(w.bodies[0]).x();
+      if (friction > 0 && restitution == 1) {
+        // Measured 0.1018. 1%: the regularization below 1 mm/s and the normal force's
+        // ripple while the block rocks on its leading edge.
+        EXPECT_NEAR(travelled, coulomb, 0.01 * coulomb);
+      } else if (friction > 0) {
+        // Measured 0.0922 (0.90 of Coulomb's): never farther, and within 15%.
+        EXPECT_LT(travelled, coulomb);
+        EXPECT_GT(travelled, 0.85 * coulomb);
+      }
+      if (friction > 0) {
+        // Stopped: what is left is the elastic sway of the stuck block (measured 0.007 m/s).
+        EXPECT_NEAR(speed, 0.0, 0.02);
+      } else {
+        // Frictionless: every ground force is normal (the damper's too), so the mean
+        // horizontal velocity stays v0 up to the rounding of the mass-weighted sum (1e-12).
+        EXPECT_NEAR(speed, v0, 1e-12) << "restitution " << restitution;
+      }
     }
-  }
 }
 
 }  // namespace

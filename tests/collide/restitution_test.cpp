@@ -1,0 +1,173 @@
+// The restitution damper (collide/restitution.hpp): its closed form against an integrated
+// spring, its node forces as a rigid load, and the rebound it gives a block on the ground.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "collide/contact_scenes.hpp"
+#include "collide/ground_contact.hpp"
+#include "collide/restitution.hpp"
+
+namespace fracture::collide {
+namespace {
+
+using sim::Vec3;
+using testing::blockBody;
+
+// A unit mass on a unit spring, released at depth 1 at rest, pushed out by (y + 2 zeta
+// y')+ while it separates (y' < 0): RK4 at 1e-5 until it leaves (y <= 0); the speed then.
+double integratedRestitution(double zeta) {
+  auto accel = [zeta](double y, double v) { return -std::max(0.0, y + 2 * zeta * v); };
+  double y = 1, v = 0;
+  const double h = 1e-5;
+  while (y > 0) {
+    const double k1y = v, k1v = accel(y, v);
+    const double k2y = v + 0.5 * h * k1v, k2v = accel(y + 0.5 * h * k1y, v + 0.5 * h * k1v);
+    const double k3y = v + 0.5 * h * k2v, k3v = accel(y + 0.5 * h * k2y, v + 0.5 * h * k2v);
+    const double k4y = v + h * k3v, k4v = accel(y + h * k3y, v + h * k3v);
+    y += h / 6 * (k1y + 2 * k2y + 2 * k3y + k4y);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  return -v;  // the spring released from depth 1 at rest: an undamped exit speed of 1
+}
+
+TEST(Restitution, ClosedFormIsTheIntegratedSpringWithADamperOnlyWhileItSeparates) {
+  // RK4's error at h = 1e-5 is ~1e-15 per unit time; the kink where the clamp engages is
+  // a continuous force, so the exit speed is good to well below 1e-6.
+  for (double zeta : {0.05, 0.3, 0.7, 0.999, 1.0, 1.001, 1.5, 4.0, 20.0}) {
+    const double closed = restitutionOfDampingRatio(zeta);
+    EXPECT_NEAR(closed, integratedRestitution(zeta), 1e-6) << "zeta " << zeta;
+  }
+  EXPECT_EQ(restitutionOfDampingRatio(0), 1.0);
+  EXPECT_NEAR(restitutionOfDampingRatio(1), std::exp(-1.0), 1e-12);
+}
+
+TEST(Restitution, DampingRatioInvertsTheClosedFormAndFallsWithRestitution) {
+  double previous = 0;
+  for (double e : {0.99, 0.9, 0.7, 0.5, 0.3, 0.1, 0.01}) {
+    const double zeta = dampingRatioForRestitution(e);
+    EXPECT_NEAR(restitutionOfDampingRatio(zeta), e, 1e-12) << "e " << e;
+    EXPECT_GT(zeta, previous) << "e " << e;
+    previous = zeta;
+  }
+  EXPECT_EQ(dampingRatioForRestitution(1), 0.0);
+  EXPECT_TRUE(std::isinf(dampingRatioForRestitution(0)));
+}
+
+// A 3x2x2 block turning and moving, with a contact load at one corner of its base.
+sim::Body movingBlock(const Vec3& velocity, const Vec3& spin) {
+  sim::Body b = blockBody("b", 3, 2, 2, Vec3(0.06, 0.04, 0.04), test::testMaterial(), Vec3(0, 0, 0));
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n)
+    b.mesh.velocity[n] = velocity + spin.cross(b.mesh.world[n] - Vec3(0.03, 0.02, 0.02));
+  return b;
+}
+
+TEST(Restitution, NodeForcesAreARigidLoadOpposingTheRebound) {
+  // Leaving the ground (v_z > 0), spinning, pushed up at the corner (0, 0, 0).
+  sim::Body b = movingBlock(Vec3(0.3, -0.1, 0.5), Vec3(1, -2, 0.5));
+  const sim::TetMesh& m = b.mesh;
+  Restitution r(0.3);
+  r.begin(b);
+  const Vec3 point(0.001, 0.002, 0);
+  r.add(0, Vec3(0, 0, 5.0), point, 1e-4);
+  std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
+  ASSERT_EQ(r.apply(b, 1e9, 1e-5, f), 1);
+  double mass = 0;
+  Vec3 centre = Vec3::Zero(), net = Vec3::Zero(), moment = Vec3::Zero();
+  double power = 0, scale = 0;
+  for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+    mass += m.mass[n];
+    centre += m.mass[n] * m.world[n];
+  }
+  centre /= mass;
+  for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+    net += f[n];
+    moment += (m.world[n] - centre).cross(f[n]);
+    power += f[n].dot(m.velocity[n]);
+    scale += f[n].norm();
+  }
+  // The load J = -q n at the contact point: along -z, its moment about the centre
+  // (point - centre) x J, to the rounding of a sum over 72 nodes (1e-14 of the scale).
+  ASSERT_GT(-net.z(), 0);
+  EXPECT_LE(-net.z(), 5.0);  // never more than the contact's own push
+  EXPECT_LT(net.head<2>().norm(), 1e-14 * scale);
+  EXPECT_LT((moment - (point - centre).cross(net)).norm(), 1e-14 * scale * 0.1);
+  // It only dissipates: its power is -q v_n.
+  EXPECT_LT(power, 0);
+  // Every node gets the same rigid acceleration field a0 + alpha x (x - c): fitted from
+  // three nodes, the rest agree to rounding.
+  const Vec3 a0 = f[0] / m.mass[0];
+  for (std::size_t n = 1; n < m.nodeCount(); ++n) {
+    const Vec3 a = f[n] / m.mass[n];
+    EXPECT_LT(std::abs((a - a0).dot(m.world[n] - m.world[0])), 1e-12 * a.norm() * 0.1)
+        << "node " << n << ": a rigid field's differences are perpendicular to the offsets";
+  }
+}
+
+TEST(Restitution, NoForceWhileApproachingOnAFixedPieceOrWhenOff) {
+  std::vector<Vec3> f;
+  {
+    sim::Body b = movingBlock(Vec3(0, 0, -0.5), Vec3::Zero());  // approaching the ground
+    Restitution r(0.3);
+    r.begin(b);
+    r.add(0, Vec3(0, 0, 5.0), Vec3(0.001, 0.002, 0), 1e-4);
+    f.assign(b.mesh.nodeCount(), Vec3::Zero());
+    EXPECT_EQ(r.apply(b, 1e9, 1e-5, f), 0);
+  }
+  {
+    sim::Body b = movingBlock(Vec3(0, 0, 0.5), Vec3::Zero());
+    b.mesh.fixed[5] = 1;  // a pinned node: the piece has no rigid motion to damp
+    Restitution r(0.3);
+    r.begin(b);
+    r.add(0, Vec3(0, 0, 5.0), Vec3(0.001, 0.002, 0), 1e-4);
+    EXPECT_EQ(r.apply(b, 1e9, 1e-5, f), 0);
+  }
+  {
+    sim::Body b = movingBlock(Vec3(0, 0, 0.5), Vec3::Zero());
+    Restitution r(1.0);
+    EXPECT_FALSE(r.active());
+  }
+  for (const Vec3& x : f) EXPECT_EQ(x, Vec3::Zero());
+}
+
+// A 5 cm block falls flat at 1 m/s, without gravity, onto a ground 100 times softer than
+// the block (so the block moves as a rigid body on the linear spring k A of its base: the
+// closed form's setting), with no other damping and no friction; its centre's speed after
+// it leaves, over the speed before.
+double measuredRestitution(double restitution, double* energy_kept) {
+  sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
+  mat.psi = 0;
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  w.bodies.push_back(blockBody("b", 2, 2, 2, Vec3(0.05, 0.05, 0.05), mat, Vec3(0, 0, 1e-3), Vec3(0, 0, -1)));
+  GroundSettings g;
+  g.damping = 0;
+  g.stiffness = (mat.lambda + 2 * mat.mu) / 0.05 / 100;  // N/m^3: the block's E / L over 100
+  g.restitution = restitution;
+  w.externalForces.push_back(std::make_unique<GroundContact>(g));
+  w.initialize();
+  const double start = w.energies().total();
+  while (w.time < 0.2) w.step();
+  *energy_kept = w.energies().total() / start;
+  return testing::bodyVelocity(w.bodies[0]).z() / 1.0;
+}
+
+TEST(Restitution, ABlockOnASoftGroundReboundsAtTheRestitutionAsked) {
+  // Measured: e 1 -> 1.0000, 0.7 -> 0.7011, 0.3 -> 0.3008 (this test's print). What
+  // separates them from the closed form: the block's own vibration (its lowest mode ~16x
+  // the contact's frequency) and the step (omega h ~ 0.01), each below a percent: 0.01.
+  for (double e : {1.0, 0.7, 0.3}) {
+    double kept = 0;
+    const double measured = measuredRestitution(e, &kept);
+    std::printf("restitution %.2f: rebound %.4f, energy kept %.4f\n", e, measured, kept);
+    EXPECT_NEAR(measured, e, 0.01) << "asked " << e;
+    // The energy left is the rebound's kinetic energy, e^2 of the start's (the block's
+    // vibration holds a little more: 0.01).
+    EXPECT_NEAR(kept, e * e, 0.01) << "asked " << e;
+  }
+}
+
+}  // namespace
+}  // namespace fracture::collide
