@@ -125,10 +125,24 @@ double ToughnessField::surfaceFactor(const Vec3& x) const {
   return bestWeights[0] * s.factor[tri[0]] + bestWeights[1] * s.factor[tri[1]] + bestWeights[2] * s.factor[tri[2]];
 }
 
+double ToughnessField::polylineDistance(const WeakPolyline& p, const Vec3& x) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
+    const Vec3& a = p.points[i];
+    const Vec3 ab = p.points[i + 1] - a;
+    const double length2 = ab.squaredNorm();  // > 0: the loader refuses repeated points
+    const double t = length2 > 0 ? std::clamp((x - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - x).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
 double ToughnessField::factor(const Vec3& x) const {
   double f = wave_.empty() ? 1.0 : std::exp(logSpread_ * gaussian(x) - 0.5 * logSpread_ * logSpread_);
   for (const WeakPlane& p : settings_.weakPlanes)
     if (std::abs(p.normal.dot(x - p.point)) <= 0.5 * p.width) f *= p.factor;
+  for (const WeakPolyline& p : settings_.weakPolylines)
+    if (polylineDistance(p, x) <= 0.5 * p.width) f *= p.factor;
   for (const FactorBox& b : settings_.boxes)
     if ((x.array() >= b.min.array()).all() && (x.array() <= b.max.array()).all()) {
       f *= b.factor;

@@ -7,6 +7,10 @@
 //    exp(-r^2 / (2 l^2))), drawn from `seed`: the same seed gives the same bits;
 //  - weak planes: within width / 2 of a plane the factor is multiplied by `factor` (a
 //    scored pane, a mortar joint);
+//  - weak polylines: within width / 2 of a polyline (a score line that bends) the factor
+//    is multiplied by `factor`, as for a plane; the distance is to the nearest segment
+//    in 3-D, so the band is a chain of capsules, round at the ends and at the outer side
+//    of each corner, and a point near two segments is weakened once, not twice;
 //  - boxes: axis-aligned boxes, each with a factor; inside several, the first listed
 //    wins (as a body's `regions:`), outside all the factor is 1;
 //  - a surface factor: a triangle surface with a factor at each vertex (an artist's
@@ -42,6 +46,12 @@ struct WeakPlane {
   double factor = 1;            // multiplies the toughness inside the band
 };
 
+struct WeakPolyline {
+  std::vector<Vec3> points;  // m, at least 2, consecutive ones distinct
+  double width = 0;          // m: the band of points within width / 2 of a segment
+  double factor = 1;         // multiplies the toughness inside the band
+};
+
 struct FactorBox {
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  // m, corners (boundary inside)
   double factor = 1;                            // > 0
@@ -58,6 +68,7 @@ struct ToughnessFieldSettings {
   double correlationLength = 0;  // l, m
   std::uint64_t seed = 1;
   std::vector<WeakPlane> weakPlanes;
+  std::vector<WeakPolyline> weakPolylines;
   std::vector<FactorBox> boxes;  // the first containing a point gives its factor
   SurfaceFactor surface;         // no triangles: none
 };
@@ -72,6 +83,8 @@ public:
   double gaussian(const Vec3& x) const;
   // The surface's factor at x: interpolated at x's closest surface point (1 without one).
   double surfaceFactor(const Vec3& x) const;
+  // The distance from x to polyline p's nearest segment, m.
+  static double polylineDistance(const WeakPolyline& p, const Vec3& x);
   const ToughnessFieldSettings& settings() const { return settings_; }
 
 private:

@@ -38,6 +38,7 @@ std::string toughnessText(const sim::Material& m) {
       sep = "; ";
     };
     count(f.weakPlanes.size(), "weak plane", "weak planes");
+    count(f.weakPolylines.size(), "weak polyline", "weak polylines");
     count(f.boxes.size(), "box", "boxes");
     if (!f.surface.triangles.empty())
       s << sep << "surface factor on " << f.surface.triangles.size() << " triangles, " << f.surface.vertices.size()

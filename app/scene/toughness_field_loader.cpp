@@ -33,6 +33,35 @@ std::vector<sim::FactorBox> readBoxes(MapReader& r) {
   return boxes;
 }
 
+// polylines: [{points: [[x, y, z], ...], width, factor}, ...]: bands around bent lines.
+std::vector<sim::WeakPolyline> readPolylines(MapReader& r) {
+  std::vector<sim::WeakPolyline> lines;
+  if (!r.has("polylines")) {
+    r.allow("polylines");
+    return lines;
+  }
+  const auto items = r.sequence("polylines");
+  if (items.empty()) r.fail("polylines", "must list at least one polyline {points, width, factor}");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    MapReader m(r.file(), items[i], r.keyPath("polylines") + "[" + std::to_string(i) + "]");
+    sim::WeakPolyline line;
+    line.points = m.vec3List("points");
+    if (line.points.size() < 2)
+      m.fail("points", "must list at least 2 points [x, y, z] (the ends of a segment), got " +
+                           std::to_string(line.points.size()));
+    for (std::size_t k = 1; k < line.points.size(); ++k)
+      if (!((line.points[k] - line.points[k - 1]).squaredNorm() > 0))
+        failAt(m.file(), m.node()["points"][k],
+               m.keyPath("points") + "[" + std::to_string(k) + "] repeats points[" + std::to_string(k - 1) +
+                   "]: a segment must have a length > 0");
+    line.width = m.positive("width");
+    line.factor = m.positive("factor");
+    m.finish();
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
 // surface_factor: {path, property, scale}: an ASCII PLY with a factor per vertex.
 sim::SurfaceFactor readSurfaceFactor(MapReader& r) {
   if (!r.has("surface_factor")) {
@@ -99,10 +128,13 @@ std::shared_ptr<const sim::ToughnessField> readToughnessField(MapReader& materia
   } else {
     r.allow("weak_planes");
   }
+  s.weakPolylines = readPolylines(r);
   s.boxes = readBoxes(r);
   s.surface = readSurfaceFactor(r);
-  if (!(s.spread > 0) && s.weakPlanes.empty() && s.boxes.empty() && s.surface.triangles.empty())
-    r.fail("spread", "a toughness field needs spread (a random field), weak_planes, boxes or surface_factor");
+  if (!(s.spread > 0) && s.weakPlanes.empty() && s.weakPolylines.empty() && s.boxes.empty() &&
+      s.surface.triangles.empty())
+    r.fail("spread",
+           "a toughness field needs spread (a random field), weak_planes, polylines, boxes or surface_factor");
   r.finish();
   return std::make_shared<const sim::ToughnessField>(std::move(s));
 }

@@ -7,6 +7,8 @@
 //     seed: 7                   # whole number; the same seed gives the same field
 //     weak_planes:              # bands where the toughness is multiplied by factor
 //       - {point: [0, 0, 0.1], normal: [0, 0, 1], width: 0.005, factor: 0.5}
+//     polylines:                # bands within width / 2 of a bent line (its nearest segment)
+//       - {points: [[0, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0]], width: 0.005, factor: 0.5}
 //     boxes:                    # axis-aligned; inside several, the first listed wins
 //       - {min: [0, 0, 0], max: [0.1, 0.1, 0.1], factor: 0.3}
 //     surface_factor:           # factors painted on a surface's vertices

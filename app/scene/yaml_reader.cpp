@@ -144,8 +144,9 @@ bool MapReader::boolean(const std::string& key, bool fallback) {
   failAt(file_, n, keyPath(key) + " must be true or false, got " + describe(n));
 }
 
-sim::Vec3 MapReader::vec3(const std::string& key) {
-  const YAML::Node n = get(key);
+sim::Vec3 MapReader::vec3(const std::string& key) { return parseVec3(get(key), key); }
+
+sim::Vec3 MapReader::parseVec3(const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() != 3)
     failAt(file_, n, keyPath(key) + " must be a list of three numbers [x, y, z], got " + describe(n));
   sim::Vec3 v;
@@ -156,6 +157,14 @@ sim::Vec3 MapReader::vec3(const std::string& key) {
 sim::Vec3 MapReader::vec3(const std::string& key, const sim::Vec3& fallback) {
   read_.insert(key);
   return has(key) ? vec3(key) : fallback;
+}
+
+std::vector<sim::Vec3> MapReader::vec3List(const std::string& key) {
+  const YAML::Node n = get(key);
+  if (!n.IsSequence()) failAt(file_, n, keyPath(key) + " must be a list of points [x, y, z], got " + describe(n));
+  std::vector<sim::Vec3> points;
+  for (std::size_t i = 0; i < n.size(); ++i) points.push_back(parseVec3(n[i], key + "[" + std::to_string(i) + "]"));
+  return points;
 }
 
 MapReader MapReader::map(const std::string& key) { return MapReader(file_, get(key), keyPath(key)); }

@@ -45,6 +45,8 @@ public:
   bool boolean(const std::string& key, bool fallback);
   sim::Vec3 vec3(const std::string& key);
   sim::Vec3 vec3(const std::string& key, const sim::Vec3& fallback);
+  // A required list of points [[x, y, z], ...]; errors name the item ("points[2][1]").
+  std::vector<sim::Vec3> vec3List(const std::string& key);
   MapReader map(const std::string& key);
   // Elements of a required sequence.
   std::vector<YAML::Node> sequence(const std::string& key);
@@ -54,6 +56,7 @@ public:
 
 private:
   double parseNumber(const YAML::Node& n, const std::string& key, bool allowInfinity);
+  sim::Vec3 parseVec3(const YAML::Node& n, const std::string& key);
   void refuseRepeatedKeys() const;
   std::string file_;
   YAML::Node node_;

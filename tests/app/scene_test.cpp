@@ -200,7 +200,8 @@ TEST(ToughnessScene, ToughnessFieldIsReadCheckedAndReported) {
   };
   for (const Bad& b : {
            Bad{", toughness: 33.1, toughness_field: {spread: 0.2}", "materials.m.toughness_field.correlation_length"},
-           Bad{", toughness: 33.1, toughness_field: {}", "a toughness field needs spread (a random field), weak_planes, boxes or surface_factor"},
+           Bad{", toughness: 33.1, toughness_field: {}",
+               "a toughness field needs spread (a random field), weak_planes, polylines, boxes or surface_factor"},
            Bad{", toughness_field: {spread: 0.2, correlation_length: 0.02}", "materials.m.toughness_field varies a toughness"},
            Bad{", toughness: 33.1, toughness_field: {weak_planes: [{point: [0, 0, 0], normal: [0, 0, 0], width: 0.01, "
                "factor: 0.5}]}",

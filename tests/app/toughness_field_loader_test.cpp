@@ -1,6 +1,6 @@
 // A material's toughness_field read from a scene (app/scene/toughness_field_loader.hpp):
-// boxes and a surface factor from a PLY reach the nodes of the built body, `fracture
-// check` reports them, and bad input names the file, line, key and exits 2.
+// boxes, polylines and a surface factor from a PLY reach the nodes of the built body,
+// `fracture check` reports them, and bad input names the file, line, key and exits 2.
 #include "app/scene/toughness_field_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include "app/run/world_builder.hpp"
 #include "app/scene/scene.hpp"
 #include "sim/fracture_threshold.hpp"
+#include "sim/toughness_field.hpp"
 #include "support/run_fracture.hpp"
 #include "support/scratch_folder.hpp"
 
@@ -70,15 +71,48 @@ TEST(ToughnessFieldLoader, BoxesAndSurfaceFactorReachTheNodes) {
   EXPECT_EQ(inBox, 3 * 3 * 3);  // the grid planes x = 0.05, 0.1 and 0.15, of 3 x 3 nodes each
 }
 
-TEST(ToughnessFieldLoader, CheckReportsBoxesAndTheSurface) {
+// An L in the plane y = 0 through the bar's grid nodes (x, y, z on multiples of 0.05 m,
+// the bar over x in [-0.15, 0.15], y in [-0.05, 0.05], z in [0.45, 0.55]): from
+// (-0.1, 0, 0.5) to (0.05, 0, 0.5), then up to (0.05, 0, 0.7); half width 0.06, so a
+// node one grid step (0.05) from a segment is in the band and one diagonal step (0.0707)
+// is not. Counted by hand: 5 nodes around each of the 4 on the first leg (x = -0.1 to
+// 0.05: on it and 0.05 off in y or z), 1 past its free end (x = -0.15), 1 past the
+// corner along x (0.1, 0, 0.5), and at z = 0.55 the 3 more the second leg takes,
+// (0.1, 0, 0.55) and (0.05, +-0.05, 0.55): 25 nodes with the factor 0.5.
+TEST(ToughnessFieldLoader, PolylineReachesTheNodes) {
+  const Scene s = loadScene(
+      writeScene("polyline", scene("{polylines: [{points: [[-0.1, 0, 0.5], [0.05, 0, 0.5], [0.05, 0, 0.7]], width: "
+                                   "0.12, factor: 0.5}]}"))
+          .string());
+  const auto& lines = s.materials.at("m").toughnessField->settings().weakPolylines;
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_EQ(lines[0].points.size(), 3u);
+  EXPECT_EQ(lines[0].points[2], sim::Vec3(0.05, 0, 0.7));
+  const BuiltWorld built = buildWorld(s);
+  const sim::Body& b = built.world.bodies[0];
+  int weakened = 0;
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    const auto node = static_cast<int32_t>(n);
+    const double full = 2e5 * sim::nodeCrossSection(b.mesh, node);
+    const double tau = sim::nodeThreshold(b.mesh, b.materials(), node);
+    const bool inBand = sim::ToughnessField::polylineDistance(lines[0], b.mesh.material[n]) <= 0.06;
+    EXPECT_NEAR(tau, inBand ? 0.5 * full : full, 1e-12 * full) << "node at " << b.mesh.material[n].transpose();
+    weakened += inBand;
+  }
+  EXPECT_EQ(weakened, 25);
+}
+
+TEST(ToughnessFieldLoader, CheckReportsBoxesPolylinesAndTheSurface) {
   writeMask(scratch() / "mask.ply");
   const auto r = test::runFracture(
       "check " + writeScene("report", scene("{surface_factor: {path: mask.ply, property: factor}, boxes: [{min: [0, "
                                             "0, 0], max: [1, 1, 1], factor: 0.5}, {min: [0, 0, 0], max: [1, 1, 1], "
-                                            "factor: 0.5}]}"))
+                                            "factor: 0.5}], polylines: [{points: [[0, 0, 0], [1, 0, 0]], width: "
+                                            "0.01, factor: 0.5}]}"))
                      .string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("times a toughness field (2 boxes; surface factor on 2 triangles, 4 vertices)"),
+  EXPECT_NE(r.output.find("times a toughness field (1 weak polyline; 2 boxes; surface factor on 2 triangles, 4 "
+                          "vertices)"),
             std::string::npos)
       << r.output;
 }
@@ -104,6 +138,36 @@ TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
            Bad{"{boxes: [{min: [0, 0, 0], max: [1, 0, 1], factor: 0.5}]}",
                "materials.m.toughness_field.boxes[0].max must exceed min in x, y and z"},
            Bad{"{boxes: []}", "materials.m.toughness_field.boxes must list at least one box"},
+           Bad{"{polylines: []}", "materials.m.toughness_field.polylines must list at least one polyline"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points must list at least 2 points [x, y, z] (the ends of a "
+               "segment), got 1"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points[2] repeats points[1]: a segment must have a length "
+               "> 0"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].width must be > 0, got 0"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: -0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].width must be > 0, got -0.01"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0}]}",
+               "materials.m.toughness_field.polylines[0].factor must be > 0, got 0"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: -1}]}",
+               "materials.m.toughness_field.polylines[0].factor must be > 0, got -1"},
+           Bad{"{polylines: [{points: [[0, zero, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points[0][1] must be a finite number, got 'zero'"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: wide, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].width must be a finite number, got 'wide'"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, .nan]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points[1][2] must be a finite number, got '.nan'"},
+           Bad{"{polylines: [{points: [[0, 0], [0.1, 0, 0.5]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points[0] must be a list of three numbers [x, y, z], got a "
+               "list"},
+           Bad{"{polylines: [{points: 3, width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points must be a list of points [x, y, z], got '3'"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], factor: 0.5}]}",
+               "missing required key materials.m.toughness_field.polylines[0].width"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5, widht: 1}]}",
+               "unknown key materials.m.toughness_field.polylines[0].widht; expected one of: factor points width"},
        }) {
     const auto r = test::runFracture("check " + writeScene("t", scene(b.field)).string());
     EXPECT_EQ(r.exitCode, 2) << b.field << ": " << r.output;

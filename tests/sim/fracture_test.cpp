@@ -14,6 +14,7 @@
 #include "sim/toughness_field.hpp"
 #include "sim/world.hpp"
 #include "support/flying_apart_bar.hpp"
+#include "support/pulled_bar.hpp"
 #include "support/uniform_stretch_separation.hpp"
 #include "test_fracture_meshes.hpp"
 
@@ -22,60 +23,10 @@ namespace {
 
 using testing::GridSpec;
 using test::FlyingApartBar;
+using test::PulledBar;
 using test::uniformStretchSeparation;
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A bar along the grid x axis, placed by `g.rotation`, with both end faces clamped; the
-// far end is driven along the axis at `speed` (m/s; negative pushes).
-struct PulledBar {
-  GridSpec grid;
-  Material material;
-  World world;
-  FractureStage* stage = nullptr;
-  Vec3 axis;
-  double length;
-  double speed;
-  MeshReference reference;
-
-  PulledBar(const GridSpec& g, const Material& m, double speed_, const FractureSettings& settings = {})
-      : grid(g), material(m), speed(speed_) {
-    axis = g.rotation * Vec3::UnitX();
-    length = g.nx * g.h;
-    Body body;
-    body.name = "bar";
-    body.material = m;
-    body.mesh = testing::buildGridMesh(g, m);
-    for (std::size_t n = 0; n < body.mesh.nodeCount(); ++n) {
-      const double s = alongAxis(body.mesh.material[n]);
-      if (s < 1e-9 || s > length - 1e-9) body.mesh.fixed[n] = 1;
-    }
-    reference = referenceOf(body.mesh, m.density);
-    world.bodies.push_back(std::move(body));
-    world.gravity = Vec3::Zero();
-    auto s = std::make_unique<FractureStage>(settings);
-    stage = s.get();
-    world.postStepStages.push_back(std::move(s));
-    world.monitor.runawayFactor = 1e30;  // the driven end pumps energy in on purpose
-    world.initialize();
-  }
-
-  double alongAxis(const Vec3& materialPosition) const { return axis.dot(materialPosition - grid.offset); }
-
-  // Moves the driven end (every fixed node at the far end, duplicates included), then steps.
-  void step() {
-    TetMesh& mesh = world.bodies[0].mesh;
-    const double h = world.timeStep();
-    for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
-      if (mesh.fixed[n] && alongAxis(mesh.material[n]) > length / 2) {
-        mesh.world[n] += h * speed * axis;
-        mesh.velocity[n] = speed * axis;
-      }
-    world.step();
-  }
-
-  double strain() const { return speed * world.time / length; }
-};
 
 GridSpec irregularBar() {
   GridSpec g;

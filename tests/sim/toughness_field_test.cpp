@@ -1,6 +1,7 @@
 // The toughness field (sim/toughness_field.hpp): the random factor's mean, spread and
-// correlation, the same bits for the same seed, weak planes, factor boxes, a surface's
-// vertex factors, and the per-node thresholds it scales (sim/fracture_threshold.hpp).
+// correlation, the same bits for the same seed, weak planes and polylines, factor boxes,
+// a surface's vertex factors, and the per-node thresholds it scales
+// (sim/fracture_threshold.hpp).
 #include "sim/toughness_field.hpp"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,10 @@
 
 #include "sim/fracture.hpp"
 #include "sim/fracture_threshold.hpp"
+#include "sim/fragments.hpp"
 #include "sim/state_archive.hpp"
 #include "support/flying_apart_bar.hpp"
+#include "support/pulled_bar.hpp"
 #include "support/uniform_stretch_separation.hpp"
 #include "test_fracture_meshes.hpp"
 
@@ -82,6 +85,48 @@ TEST(ToughnessField, WeakPlaneScalesOnlyItsBand) {
   EXPECT_EQ(field.factor(Vec3(0.3, -0.2, 0.109)), 0.5);
   EXPECT_EQ(field.factor(Vec3(0.3, -0.2, 0.111)), 1.0);
   EXPECT_EQ(field.factor(Vec3(0, 0, 0)), 1.0);
+}
+
+// An L in the plane z = 0: (0, 0, 0) to (1, 0, 0) to (1, 1, 0), a band 0.2 wide (half
+// width 0.1) at half the toughness. Each point is placed at a distance known by hand,
+// 0.01 or more from the band's edge (far above rounding). The band is the set of points
+// within 0.1 of a segment: round caps past the ends and round at the outer side of the
+// corner, where a square (mitred) cap would also take in points up to 0.1 along both
+// axes; near both segments (the inner corner) the factor applies once.
+TEST(ToughnessField, PolylineScalesPointsWithinHalfItsWidthOfItsNearestSegment) {
+  ToughnessFieldSettings s;
+  s.weakPolylines.push_back({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)}, 0.2, 0.5});
+  const ToughnessField field(s);
+  const auto check = [&](const Vec3& x, double distance, double factor) {
+    EXPECT_NEAR(ToughnessField::polylineDistance(s.weakPolylines[0], x), distance, 1e-12) << x.transpose();
+    EXPECT_EQ(field.factor(x), factor) << x.transpose() << " at distance " << distance;
+  };
+  check(Vec3(0.5, 0.09, 0), 0.09, 0.5);          // beside the first leg
+  check(Vec3(0.5, 0.11, 0), 0.11, 1.0);          //   just outside
+  check(Vec3(0.5, -0.06, 0.07), std::hypot(0.06, 0.07), 0.5);   // off the L's plane: 3-D distance 0.0922
+  check(Vec3(0.5, -0.07, 0.08), std::hypot(0.07, 0.08), 1.0);   //   0.1063: outside
+  check(Vec3(1.09, 0.5, 0), 0.09, 0.5);          // beside the second leg
+  check(Vec3(1.11, 0.5, 0), 0.11, 1.0);
+  check(Vec3(0.95, 0.05, 0), 0.05, 0.5);         // inner corner, 0.05 from both legs: once, not 0.25
+  check(Vec3(1.06, -0.07, 0), std::hypot(0.06, 0.07), 0.5);     // outer corner: 0.0922 from the corner point
+  check(Vec3(1.08, -0.08, 0), std::hypot(0.08, 0.08), 1.0);     //   0.1131: outside (a mitre would take it)
+  check(Vec3(-0.09, 0, 0), 0.09, 0.5);           // past the first end, on the line
+  check(Vec3(-0.06, 0.07, 0), std::hypot(0.06, 0.07), 0.5);     //   round cap: 0.0922 from the end
+  check(Vec3(-0.08, 0.07, 0), std::hypot(0.08, 0.07), 1.0);     //   0.1063: outside (a square cap would take it)
+  check(Vec3(1, 1.09, 0), 0.09, 0.5);            // past the last end
+  check(Vec3(1, 1.11, 0), 0.11, 1.0);
+  check(Vec3(0.5, 0.5, 0), 0.5, 1.0);            // inside the L's angle, far from both legs
+}
+
+// A polyline's band multiplies with a plane's where they cross, as two planes do.
+TEST(ToughnessField, PolylineAndPlaneMultiplyWhereTheyCross) {
+  ToughnessFieldSettings s;
+  s.weakPlanes.push_back({Vec3(0.5, 0, 0), Vec3::UnitX(), 0.02, 0.5});
+  s.weakPolylines.push_back({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)}, 0.2, 0.4});
+  const ToughnessField field(s);
+  EXPECT_EQ(field.factor(Vec3(0.5, 0.05, 0)), 0.5 * 0.4);  // in both
+  EXPECT_EQ(field.factor(Vec3(0.5, 0.5, 0)), 0.5);        // in the plane's band only
+  EXPECT_EQ(field.factor(Vec3(0.2, 0.05, 0)), 0.4);       // in the polyline's only
 }
 
 // tau_n is the material's threshold times the factor at the node's rest position, for
@@ -252,14 +297,153 @@ TEST(ToughnessField, BarUnderTensionBreaksInsideAWeakBox) {
   EXPECT_LE(x, x0 + 0.75 * g.h);
 }
 
-// Boxes and a surface factor give the same bits on 1 and 2 threads, through cracking.
-TEST(ToughnessField, BoxesAndSurfaceGiveTheSameBitsOnOneAndTwoThreads) {
+// A plate (x along the load, z across it, one cell thick in y) with a V-shaped score
+// across it: a bent weak polyline.
+testing::GridSpec plate() {
+  testing::GridSpec g;
+  g.nx = 16, g.ny = 1, g.nz = 12;
+  g.h = 0.025;  // 0.4 x 0.025 x 0.3 m, 1,152 elements
+  g.jitter = 0.2;
+  g.seed = 9;
+  return g;
+}
+
+WeakPolyline plateScore(const testing::GridSpec& g) {
+  const double length = g.nx * g.h, height = g.nz * g.h, y = 0.5 * g.ny * g.h;
+  // From beyond the bottom edge at 0.2 L to the apex at 0.4 L, mid-height, and back to
+  // beyond the top edge: legs 24 degrees off the plane across the load.
+  const double extend = 0.1 * height;
+  return {{Vec3(0.2 * length, y, -extend), Vec3(0.4 * length, y, 0.5 * height), Vec3(0.2 * length, y, height + extend)},
+          2 * g.h,
+          0.3};
+}
+
+struct PlateRun {
+  std::vector<Vec3> splits;   // material positions of the split nodes, in order
+  double firstSplit = 0;      // s
+  std::size_t pieces = 1;     // over a tenth of the volume
+  double time = 0;            // s, when it came apart (or the run ended)
+  int steps = 0;
+  std::size_t misplaced = 0;  // elements off the band (by a margin) not in their side's piece
+};
+
+// Pieces over a tenth of the body's volume (not the crumbs a crack may chip off).
+std::size_t largePieces(const TetMesh& mesh) {
+  std::size_t n = 0;
+  for (const Fragment& f : fragments(mesh)) n += f.volume > 0.1 * mesh.totalVolume();
+  return n;
+}
+
+// Pulls the plate (both ends clamped, one driven at `speed`, m/s) until it is in two large
+// pieces or `until` (s). Then each element whose rest centroid lies more than `margin`
+// from the score is checked against the side of the score it lies on: all on the apex's
+// side must be in one piece, all on the other side in another.
+PlateRun pullPlateApart(const Material& m, const WeakPolyline& score, double margin, double speed, double until) {
+  test::PulledBar bar(plate(), m, speed);
+  PlateRun out;
+  int steps = 0;
+  while (bar.world.time < until && out.pieces < 2) {
+    bar.step();
+    for (const FractureEvent& e : bar.stage->takeFrame().events) {
+      if (out.splits.empty()) out.firstSplit = bar.world.time;
+      out.splits.push_back(bar.world.bodies[0].mesh.material[e.node]);
+    }
+    if (++steps % 10 == 0) out.pieces = largePieces(bar.world.bodies[0].mesh);
+  }
+  out.steps = steps;
+  out.time = bar.world.time;
+  const TetMesh& mesh = bar.world.bodies[0].mesh;
+  std::vector<int32_t> piece;
+  fragments(mesh, &piece);
+  // The score's x at height z (its legs from (0.2 L, below) to (0.4 L, H / 2) and back).
+  const Vec3 &low = score.points[0], &apex = score.points[1];
+  const auto scoreX = [&](double z) {
+    return low.x() + (apex.x() - low.x()) * (1 - std::abs(z - apex.z()) / (apex.z() - low.z()));
+  };
+  int32_t apexSide = -1, farSide = -1;
+  for (std::size_t e = 0; e < mesh.elementCount(); ++e) {
+    Vec3 c = Vec3::Zero();
+    for (const int32_t v : mesh.elements[e]) c += 0.25 * mesh.material[v];
+    if (ToughnessField::polylineDistance(score, c) <= margin) continue;
+    int32_t& side = c.x() > scoreX(c.z()) ? apexSide : farSide;
+    if (side < 0) side = piece[e];
+    out.misplaced += piece[e] != side;
+  }
+  out.misplaced += apexSide == farSide;  // both sides in one piece: not split along the score
+  return out;
+}
+
+// A bent score decides where a plate breaks. The plate is pulled apart slowly: at
+// 0.05 m/s the stress wave from the driven end, rho c v = 1000 x 110 x 0.05 = 5.5e3 Pa,
+// is under a fifth of the score's strength (0.3 x 1e5 Pa), and a wave crosses the plate
+// (0.4 m at 110 m/s, 3.6 ms) while the strain grows by 0.045%, about a seventh of the
+// score's failure strain: the plate is stretched nearly statically, so each node fails where
+// its own threshold is reached. The score's legs are 24 degrees off the plane across the
+// load; the crack has to turn at the apex to follow it.
+TEST(ToughnessField, PlateWithAVShapedScoreBreaksAlongIt) {
+  const testing::GridSpec g = plate();
+  const WeakPolyline score = plateScore(g);
+  Material plain = barMaterial(INFINITY);
+  plain.strength = 1e5;  // 1% of E
+  Material scored = plain;
+  ToughnessFieldSettings s;
+  s.weakPolylines.push_back(score);
+  scored.toughnessField = std::make_shared<const ToughnessField>(s);
+  const auto inBand = [&](const std::vector<Vec3>& points) {
+    double n = 0;
+    for (const Vec3& u : points) n += ToughnessField::polylineDistance(score, u) <= 0.5 * score.width;
+    return n / static_cast<double>(points.size());
+  };
+  const TetMesh mesh = testing::buildGridMesh(g, plain);
+  const double nodeShare = inBand(mesh.material);
+  // Margin: the band's half width and one element, since a split at a node on the band's
+  // edge cuts that node's elements, which reach an element beyond it.
+  const double margin = 0.5 * score.width + g.h;
+  const PlateRun a = pullPlateApart(scored, score, margin, 0.05, 0.1);
+  const PlateRun b = pullPlateApart(plain, score, margin, 0.05, 0.1);
+  std::printf("band: %.3f of the nodes; scored: first split %.1f ms, %zu pieces at %.1f ms (%d steps), %.3f of %zu "
+              "splits in the band, %zu elements misplaced; unscored: first split %.1f ms, %zu pieces at %.1f ms (%d "
+              "steps), %.3f of %zu splits in the band, %zu misplaced\n",
+              nodeShare, 1e3 * a.firstSplit, a.pieces, 1e3 * a.time, a.steps, inBand(a.splits), a.splits.size(),
+              a.misplaced, 1e3 * b.firstSplit, b.pieces, 1e3 * b.time, b.steps, inBand(b.splits), b.splits.size(),
+              b.misplaced);
+  ASSERT_FALSE(a.splits.empty());
+  ASSERT_FALSE(b.splits.empty());
+  // Measured (2026-12-23): the band holds 0.104 of the nodes. Scored, the plate first
+  // splits at 21.5 ms (0.27% strain, 0.34 of the unscored plate's), and at 25.3 ms it is
+  // in two pieces along the V (445 and 936 elements), all 81 splits in the band.
+  // Unscored, it first splits at 63.8 ms (0.80%) beside the driven clamp, then beside the
+  // fixed one and at x = 0.1 to 0.15 m, and is in two pieces at 81.9 ms, 0.177 of its 215
+  // splits in the band.
+  EXPECT_EQ(a.pieces, 2u) << "the scored plate did not come apart by " << a.time << " s";
+  // At least 0.9 of the splits in the band: a split at a node on the band's edge may
+  // overload a neighbour just outside it where the crack turns (at the apex), but the
+  // crack runs in the band, at 0.3 of the strength, not beside it.
+  EXPECT_GE(inBand(a.splits), 0.9);
+  // And the two pieces are the two sides of the V: no element off the band (by the
+  // margin) is in the piece of the other side, and no crumb is chipped off there.
+  EXPECT_EQ(a.misplaced, 0u);
+  // Without the score the band's place draws no more splits than a crack that happens
+  // to cross it collects: under 0.3, about three times its share of the nodes (measured
+  // 0.177: the crack from the fixed clamp crosses the lower leg's place).
+  EXPECT_LT(inBand(b.splits), 0.3);
+  EXPECT_GT(b.misplaced, 0u);  // its pieces are not the V's sides
+}
+
+// Boxes, a polyline and a surface factor give the same bits on 1 and 2 threads, through
+// cracking.
+TEST(ToughnessField, BoxesPolylineAndSurfaceGiveTheSameBitsOnOneAndTwoThreads) {
   const testing::GridSpec g = straightBar();
   const double tau = test::uniformStretchSeparation(g, barMaterial(1), 0.01);
   const double length = g.nx * g.h, x0 = g.offset.x();
   ToughnessFieldSettings s;
   s.boxes.push_back({Vec3(x0 + 0.25 * length, -1, -1), Vec3(x0 + 0.35 * length, 1, 1), 0.6});
   s.surface = linearSquare(x0, x0 + length, -0.2, 0.1, 0.56, 0.7, 0.5);
+  // A V across the bar at 0.6 to 0.7 L (the bar spans y in [-0.1, 0.02], z in [0.5, 0.62]).
+  s.weakPolylines.push_back(
+      {{Vec3(x0 + 0.6 * length, -0.2, 0.45), Vec3(x0 + 0.7 * length, -0.04, 0.56), Vec3(x0 + 0.6 * length, 0.12, 0.67)},
+       1.5 * g.h,
+       0.6});
   s.spread = 0.2;
   s.correlationLength = 2 * g.h;
   Material m = barMaterial(tau);
