@@ -11,6 +11,7 @@
 #include "app/run/world_builder.hpp"
 #include "app/scene/scene.hpp"
 #include "sim/fracture_threshold.hpp"
+#include "sim/error.hpp"
 #include "sim/toughness_field.hpp"
 #include "support/run_fracture.hpp"
 #include "support/scratch_folder.hpp"
@@ -138,13 +139,30 @@ TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
            Bad{"{boxes: [{min: [0, 0, 0], max: [1, 0, 1], factor: 0.5}]}",
                "materials.m.toughness_field.boxes[0].max must exceed min in x, y and z"},
            Bad{"{boxes: []}", "materials.m.toughness_field.boxes must list at least one box"},
+           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5}]}",
+               "materials.m.toughness_field.polylines[0].points[2] repeats points[1]: a segment must have a length "
+               "> 0"},
+       }) {
+    const auto r = test::runFracture("check " + writeScene("t", scene(b.field)).string());
+    EXPECT_EQ(r.exitCode, 2) << b.field << ": " << r.output;
+    EXPECT_NE(r.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << r.output;
+    // The scene's line (the material's, line 4) with its column, or the PLY's line.
+    EXPECT_NE(r.output.find("t.yaml:4:"), std::string::npos) << r.output;
+  }
+}
+
+// The rest of a polyline's bad input, read in process (the executable turns the same
+// error into exit 2, as the repeated point above shows): the message names the file,
+// the line of the field and the key, and the error is an input error (exit code 2).
+TEST(ToughnessFieldLoader, BadPolylineNamesFileLineKeyAndIsAnInputError) {
+  struct Bad {
+    std::string field, expected;
+  };
+  for (const Bad& b : {
            Bad{"{polylines: []}", "materials.m.toughness_field.polylines must list at least one polyline"},
            Bad{"{polylines: [{points: [[0, 0, 0.5]], width: 0.01, factor: 0.5}]}",
                "materials.m.toughness_field.polylines[0].points must list at least 2 points [x, y, z] (the ends of a "
                "segment), got 1"},
-           Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5}]}",
-               "materials.m.toughness_field.polylines[0].points[2] repeats points[1]: a segment must have a length "
-               "> 0"},
            Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0, factor: 0.5}]}",
                "materials.m.toughness_field.polylines[0].width must be > 0, got 0"},
            Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: -0.01, factor: 0.5}]}",
@@ -169,11 +187,16 @@ TEST(ToughnessFieldLoader, BadInputNamesFileLineKeyAndExitsTwo) {
            Bad{"{polylines: [{points: [[0, 0, 0.5], [0.1, 0, 0.5]], width: 0.01, factor: 0.5, widht: 1}]}",
                "unknown key materials.m.toughness_field.polylines[0].widht; expected one of: factor points width"},
        }) {
-    const auto r = test::runFracture("check " + writeScene("t", scene(b.field)).string());
-    EXPECT_EQ(r.exitCode, 2) << b.field << ": " << r.output;
-    EXPECT_NE(r.output.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << r.output;
-    // The scene's line (the material's, line 4) with its column, or the PLY's line.
-    EXPECT_NE(r.output.find("t.yaml:4:"), std::string::npos) << r.output;
+    const fs::path file = writeScene("t", scene(b.field));
+    try {
+      loadScene(file.string());
+      ADD_FAILURE() << b.field << ": read without error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.exitCode(), 2) << b.field;
+      const std::string message = e.what();
+      EXPECT_NE(message.find(b.expected), std::string::npos) << "expected '" << b.expected << "' in: " << message;
+      EXPECT_EQ(message.rfind(file.string() + ":4:", 0), 0u) << message;  // file, line and column first
+    }
   }
 }
 
