@@ -6,7 +6,15 @@
 # so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
 # the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
 # 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# scaling (docs/integrators.md) now does. The floor has the default `restitution: 0.3`
+# (since 2026-12-23; not in the paper: collide/restitution.hpp, README "Restitution"): a
+# damper on each piece's rigid rebound. Measured with it (2026-12-23, `nice -n 5 fracture
+# run <this scene> --no-render --profile --threads 1`, load 5): 2 fragments (67.9% and
+# 32.1%), 1916 -> 2028 elements, 32,818 steps, 22.7 s, smallest step 0.97 of the first,
+# no mass added; total energy 5.49 -> 0.70 J, falling at every frame; kinetic energy
+# 0.23 J at 0.15 s against 1.00 J without it (`restitution: 1`, which gives the bits of
+# the runs below). The paragraphs below predate it.
+# Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): it breaks in
 # two (59.5% and 40.5%): 2 fragments, 2 over 1% of the bowl; 33,805 steps, 117 s; smallest step 0.94 of the first
 # 4.72e-6 s; no mass added; total energy 5.49 -> 2.79 J, falling at every frame.

@@ -28,6 +28,15 @@
 # elements, 422 -> 1426 nodes, 83,340 steps; the wall stands with a network of cracks
 # around the ball and a broken-out patch: 70 fragments, 13 over 1% of the wall (largest
 # 30%); 124 s with --no-render (71% of it fragment contact), 128 s rendered (640x360).
+# To rest (2026-12-23): a copy with `duration: 2.0` and `frame_rate: 30`, rendered (`nice
+# -n 10 fracture run COPY --profile`, load 5 to 8): 185,603 steps, 459 s, no mass added;
+# the wall comes down and its pieces scatter: 107 fragments, 22 over 1% of the wall,
+# 1253 -> 1876 elements; total energy never rising between frames by more than 0.13% of
+# its scale. With the ground's default `restitution: 0.3` (collide/restitution.hpp) the
+# kinetic energy at 2 s is 2.0% of its 5167 J peak (101 J; 8.6% at 1.8 s), against 22.7%
+# without it (the same copy on the build before, pieces still hopping 1.6 m high): not yet
+# the 1% at rest, with the last pieces still sliding and tumbling at 2 s. Profile: fragment
+# contact 52%, viscous solve 24%, fracture test 7%, rendering and PNG 6%, ground 5%.
 name: wall
 duration: 0.1
 frame_rate: 150
