@@ -28,6 +28,13 @@ bool excludedSelfPair(const sim::TetMesh& mesh, const BroadPhaseInput& input, in
   return shareNode(mesh, e, f);
 }
 
+bool pairsWithinBody(const BroadPhaseInput& input, std::size_t b) {
+  if (b >= input.selfContact.size() || !input.selfContact[b]) return false;
+  if (b >= input.fragment.size() || input.fragment[b].empty()) return true;
+  const std::vector<int32_t>& f = input.fragment[b];
+  return std::any_of(f.begin(), f.end(), [&](int32_t x) { return x != f.front(); });
+}
+
 namespace {
 
 struct Box {
@@ -153,7 +160,7 @@ std::vector<CandidatePair> FclBroadPhase::findPairs(std::span<const sim::Body> b
   Collector c{bodies, &input, &pairs};
   for (std::size_t b = 0; b < nb; ++b) {
     if (u.objects[b].empty()) continue;
-    if (input.selfContact[b]) u.managers[b]->collide(&c, collect);
+    if (pairsWithinBody(input, b)) u.managers[b]->collide(&c, collect);
     for (std::size_t o = b + 1; o < nb; ++o)
       if (!u.objects[o].empty()) u.managers[b]->collide(u.managers[o].get(), &c, collect);
   }
@@ -222,10 +229,12 @@ std::vector<CandidatePair> FclBroadPhase::pairsOfChanged(std::span<const sim::Bo
   }
   std::vector<CandidatePair> pairs;
   Collector c{bodies, &input, &pairs};
+  std::vector<uint8_t> within(nb);
+  for (std::size_t b = 0; b < nb; ++b) within[b] = pairsWithinBody(input, b);
   for (ElementObject* q : queries) {
     const std::size_t b = q->ref.body;
     for (std::size_t o = 0; o < nb; ++o)
-      if ((o != b || input.selfContact[b]) && !t.objects[o].empty()) t.managers[o]->collide(q, &c, collect);
+      if ((o != b || within[b]) && !t.objects[o].empty()) t.managers[o]->collide(q, &c, collect);
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -52,6 +52,11 @@ struct BroadPhaseInput {
 /// Whether the broad phase leaves out the same-body pair (e, f) of body b.
 bool excludedSelfPair(const sim::TetMesh& mesh, const BroadPhaseInput& input, int32_t b, int32_t e, int32_t f);
 
+/// Whether body b can have a same-body pair at all: it takes self contact and, when
+/// fragments are given, has elements in two of them (one fragment: every same-body pair
+/// is left out, so the search within its tree is skipped, with the same pairs).
+bool pairsWithinBody(const BroadPhaseInput& input, std::size_t b);
+
 /// True if elements e and f of one mesh share a node.
 bool shareNode(const sim::TetMesh& mesh, int32_t e, int32_t f);
 

@@ -232,6 +232,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   certificate_.clear();
   nodesSeen_.clear();
   pairsValid_ = valid;
+  treesDeferred_ = false;
   if (restorable) {
     // The trees as the uninterrupted run has them: the elements taking part, boxed about
     // their reference positions.

@@ -93,7 +93,35 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
   }
   broad_.reset();
   pairsValid_ = false;
+  treesDeferred_ = false;
   stats_.broadSeconds += secondsSince(t0);
+}
+
+bool TetContact::listKnownEmpty(std::span<const Body> bodies) const {
+  if (!settings_.skipKnownEmpty || reference_.size() != bodies.size()) return false;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (pairsWithinBody(input_, b)) return false;
+  // Element boxes are the hull of their nodes' reference positions, each side moved out by
+  // the margin; x - margin is monotone in x under rounding, so a body's bound below is
+  // every box's bound below, and disjoint body bounds mean disjoint element boxes.
+  std::vector<std::pair<Vec3, Vec3>> bounds;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (b >= input_.elements.size() || input_.elements[b].empty() || reference_[b].empty()) continue;
+    Vec3 lo = reference_[b][0], hi = reference_[b][0];
+    for (const Vec3& x : reference_[b]) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    lo.array() -= margin_;
+    hi.array() += margin_;
+    bounds.emplace_back(lo, hi);
+  }
+  for (std::size_t i = 0; i < bounds.size(); ++i)
+    for (std::size_t j = i + 1; j < bounds.size(); ++j)
+      if ((bounds[i].first.array() <= bounds[j].second.array()).all() &&
+          (bounds[j].first.array() <= bounds[i].second.array()).all())
+        return false;
+  return true;
 }
 
 bool TetContact::movedBeyondMargin(std::span<const Body> bodies) const {
@@ -110,7 +138,7 @@ bool TetContact::movedBeyondMargin(std::span<const Body> bodies) const {
 }
 
 bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
-  if (!pairsValid_ || !broad_.built() || elementsSeen_.size() != bodies.size()) return false;
+  if (!pairsValid_ || !(broad_.built() || treesDeferred_) || elementsSeen_.size() != bodies.size()) return false;
   const auto t0 = Clock::now();
   const std::size_t nb = bodies.size();
   std::vector<std::vector<int32_t>> modified(nb);
@@ -180,7 +208,21 @@ bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
   std::erase_if(pairs_, [&](const CandidatePair& p) {
     return isAffected[p.a.body][p.a.element] || isAffected[p.b.body][p.b.element];
   });
-  std::vector<CandidatePair> found = broad_.pairsOfChanged(bodies, input_, margin_, affected, reference_);
+  std::vector<CandidatePair> found;
+  if (listKnownEmpty(bodies)) {
+    // Nothing to find; the trees would miss these changes, so they go.
+    if (broad_.built()) broad_.reset();
+    treesDeferred_ = true;
+    ++stats_.knownEmpty;
+  } else {
+    // Trees dropped while the list was empty: afresh, the boxes of the elements taking
+    // part about their reference positions, which is what the kept trees would hold
+    // after pairsOfChanged refits the changed ones.
+    if (treesDeferred_) broad_.build(input_, margin_, elementsSeen_, reference_);
+    treesDeferred_ = false;
+    found = broad_.pairsOfChanged(bodies, input_, margin_, affected, reference_);
+    ++stats_.searches;
+  }
   const std::size_t kept = pairs_.size();
   pairs_.insert(pairs_.end(), found.begin(), found.end());
   std::inplace_merge(pairs_.begin(), pairs_.begin() + kept, pairs_.end());
@@ -194,9 +236,18 @@ bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
 
 void TetContact::rebuildPairs(std::span<const Body> bodies) {
   const auto t0 = Clock::now();
-  pairs_ = broad_.findPairs(bodies, input_, margin_);
   reference_.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) reference_[b] = bodies[b].mesh.world;
+  if (listKnownEmpty(bodies)) {
+    pairs_.clear();  // what the search would find
+    if (broad_.built()) broad_.reset();
+    treesDeferred_ = true;
+    ++stats_.knownEmpty;
+  } else {
+    treesDeferred_ = false;  // dropped trees: findPairs builds them afresh
+    pairs_ = broad_.findPairs(bodies, input_, margin_);
+    ++stats_.searches;
+  }
   pairsValid_ = true;
   ++stats_.rebuilds;
   stats_.candidatePairs = pairs_.size();
@@ -394,6 +445,7 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
   // thread count.
   if (!pairsValid_ || allowance_.size() != pairs_.size() || settings_.method != TetContactSettings::Method::OverlapVolume)
     return energy_;
+  if (pairs_.empty()) return 0.0;  // the sum below over no chunk
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
   PreparedElements prepared;
   prepareElements(bodies, prepared);
@@ -417,6 +469,18 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
 
 void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& force) {
   const auto t0 = Clock::now();
+  if (pairs_.empty()) {
+    // What the pass below leaves for no pair, without its per-element scratch. Forgetting
+    // the elements seen drops no certificate: there is none, and the next list starts
+    // without any.
+    certificate_.clear();
+    nodesSeen_.clear();
+    bodyForce_.assign(bodies.size(), Vec3::Zero());
+    energy_ = 0;
+    stats_.lastContacts = 0;
+    stats_.narrowSeconds += secondsSince(t0);
+    return;
+  }
   if (certificate_.size() != pairs_.size()) certificate_.assign(pairs_.size(), GapCertificate{});
   dropStaleCertificates(bodies);
   prepareElements(bodies, prepared_, &reach_);

@@ -18,6 +18,15 @@
 //    `margin` from where it was when the list was built (two boxes apart by more than
 //    2 margin cannot touch before one of their nodes has moved more than margin), so it is
 //    rebuilt only then, or after a mesh change. Pairs sharing a node are skipped.
+//  - A list known empty is not searched for: when no body can pair with itself (self
+//    contact off, or fragments only and the body still one fragment) and no two bodies'
+//    node bounds at the reference positions, inflated by the margin, meet, the broad phase
+//    would find no pair, so the trees are dropped and the list is set empty without them
+//    (rebuilt afresh, as a checkpoint's are, when a pair becomes possible). The list, its
+//    reference positions and what a checkpoint keeps are those of the search, so the
+//    bits are too; an unbroken bowl falling alone no longer pays a tree refit and a
+//    self-search that found nothing at every rebuild. With a fragment count of one the
+//    search within that body's tree is skipped in any case (pairsWithinBody).
 //  - Narrow phase on every cached pair, in parallel: the exact intersection P of the two
 //    tets, its volume V and the contact law (contact_law.hpp). Each element of the list is
 //    prepared once per step (prepareTet: box, own frame, face planes), and each pair first
@@ -92,11 +101,16 @@ struct TetContactSettings {
   /// (collide/gap_certificate.hpp). It changes the cost, never the result; off only to
   /// test that.
   bool gapCertificates = true;
+  /// Set the candidate list empty without the trees when no pair is possible (see the
+  /// header comment). It changes the cost, never the result; off only to test that.
+  bool skipKnownEmpty = true;
 };
 
 struct TetContactStatistics {
   long long steps = 0;          ///< addForces calls
-  long long rebuilds = 0;       ///< candidate lists built (broad phase runs)
+  long long rebuilds = 0;       ///< candidate lists built (searched or known empty)
+  long long searches = 0;       ///< FCL tree searches: list rebuilds and patches that searched
+  long long knownEmpty = 0;     ///< list rebuilds and patches that needed no search (no pair possible)
   long long meshChanges = 0;    ///< boundary recomputations after a remesh
   long long patches = 0;        ///< of those, the ones that patched the candidate list locally
   long long pairTests = 0;      ///< narrow-phase pair tests
@@ -146,6 +160,11 @@ private:
   void refreshBoundaries(std::span<const sim::Body> bodies);
   bool patchAfterMeshChange(std::span<const sim::Body> bodies);
   bool movedBeyondMargin(std::span<const sim::Body> bodies) const;
+  /// Whether the broad phase would find no pair at all for input_ and reference_: no body
+  /// takes pairs within itself (pairsWithinBody) and no two bodies' node bounds at their
+  /// reference positions, inflated by the margin, overlap (every element box lies in its
+  /// body's). False when skipKnownEmpty is off.
+  bool listKnownEmpty(std::span<const sim::Body> bodies) const;
   void rebuildPairs(std::span<const sim::Body> bodies);
   double stiffnessOf(const sim::Body& body) const;
   bool potential() const;
@@ -202,6 +221,9 @@ private:
   std::vector<NodeCandidate> nodeCandidates_;
   std::vector<std::vector<sim::Vec3>> areaNormal_;  // [body][boundary node]
   bool pairsValid_ = false;
+  // The trees were dropped because the list was known empty: built afresh from
+  // elementsSeen_ and reference_ (as loadState does) when a search is next needed.
+  bool treesDeferred_ = false;
   double margin_ = 0;
   double energy_ = 0;
   double lastStep_ = 0;

@@ -117,11 +117,12 @@ void printProfile(const sim::StageTimes& times, double wall, long long steps, st
     std::fprintf(stderr,
                  "body-body contact: %.0f candidate pairs tested per step, %.1f%% of them overlapping, %.1f%% "
                  "skipped by a gap certificate; %lld list rebuilds, %lld local patches after remeshes (%zu "
-                 "candidates at the end)\n",
+                 "candidates at the end); %lld tree searches, %lld lists known empty without one\n",
                  double(contact->pairTests) / double(contact->steps),
                  contact->pairTests > 0 ? 100.0 * double(contact->contacts) / double(contact->pairTests) : 0.0,
                  contact->pairTests > 0 ? 100.0 * double(contact->certifiedApart) / double(contact->pairTests) : 0.0,
-                 contact->rebuilds, contact->patches, contact->candidatePairs);
+                 contact->rebuilds, contact->patches, contact->candidatePairs, contact->searches,
+                 contact->knownEmpty);
 }
 
 }  // namespace fracture::app
