@@ -11,6 +11,7 @@
 
 #include "collide/contact_scenes.hpp"
 #include "collide/ground_contact.hpp"
+#include "sim/state_archive.hpp"
 
 namespace fracture::collide {
 namespace {
@@ -288,6 +289,123 @@ TEST(TetContact, GapCertificatesKeepTheBitsAndSkipMostTests) {
     EXPECT_GT(contacts, 0) << world;       // they did touch
     EXPECT_GT(skipped, tests / 4) << world;  // and the certificates did skip tests
   }
+}
+
+// fragmentsWorld's two blocks, 3 cm apart, joined by one bridging element into one
+// fragment, and all of it falling at 20 m/s (no ground): one breakable body alone.
+sim::World bridgedFragmentsWorld(TetContactSettings s) {
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  mat.psi = 2;
+  mat.toughness = 1e12;  // breakable in principle (self contact between fragments), never breaks
+  const Vec3 fall(0, 0, -20);
+  sim::Body a = blockBody("a", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0, 0), Vec3(1.5, 0, 0) + fall);
+  const sim::Body b =
+      blockBody("b", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.13, 0.02, 0), Vec3(-1.5, 0, 0) + fall);
+  sim::TetMesh& m = a.mesh;
+  const auto nearest = [&](const std::vector<Vec3>& x, const Vec3& p, std::size_t from) {
+    std::size_t best = from;
+    for (std::size_t n = from; n < x.size(); ++n)
+      if ((x[n] - p).squaredNorm() < (x[best] - p).squaredNorm()) best = n;
+    return static_cast<int32_t>(best);
+  };
+  const int32_t offset = static_cast<int32_t>(m.nodeCount());
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    const int32_t id = m.addNode(b.mesh.material[n]);
+    m.velocity[id] = b.mesh.velocity[n];
+  }
+  for (sim::Tet t : b.mesh.elements) {
+    for (int32_t& i : t) i += offset;
+    m.elements.push_back(t);
+  }
+  // The bridge: three corners of A's +x face and one of B's -x face.
+  const double c = 0.1 / 3;  // the grid spacing
+  sim::Tet bridge{nearest(m.material, Vec3(0.1, c, c), 0), nearest(m.material, Vec3(0.1, 2 * c, c), 0),
+                  nearest(m.material, Vec3(0.1, c, 2 * c), 0),
+                  nearest(m.material, Vec3(0.13, 0.02 + c, c), std::size_t(offset))};
+  if (sim::signedVolume(m.material[bridge[0]], m.material[bridge[1]], m.material[bridge[2]], m.material[bridge[3]]) < 0)
+    std::swap(bridge[1], bridge[2]);
+  m.elements.push_back(bridge);
+  m.initialize(mat);
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  w.bodies.push_back(std::move(a));
+  s.self = TetContactSettings::Self::Breakable;
+  w.externalForces.push_back(std::make_unique<TetContact>(s));
+  w.initialize();
+  return w;
+}
+
+// Gives corner c of element e a node of its own (a copy of the one it had), as a node
+// split does: the element stays joined to the rest by its three other nodes.
+void splitCorner(sim::World& w, std::size_t e, int c) {
+  sim::TetMesh& m = w.bodies[0].mesh;
+  const int32_t old = m.elements[e][c];
+  const int32_t copy = m.addNode(m.material[old]);
+  m.world[copy] = m.world[old];
+  m.velocity[copy] = m.velocity[old];
+  m.elements[e][c] = copy;
+  m.initialize(w.bodies[0].materials());
+  w.initialize();  // the world's node arrays and step, as after a remesh
+}
+
+std::string contactState(const sim::World& w) {
+  sim::StateWriter out;
+  contactOf(w).saveState(out, w.bodies);
+  return std::string(out.bytes());
+}
+
+// A breakable body still one fragment, with no other body, has no possible candidate
+// pair: the contact sets its list empty without searching the trees, and searches once
+// the body is two fragments. Against a run that searches every time the positions and the
+// contact's checkpointed state (what the run log's state hash covers: list, reference
+// positions, counts) are the same bits at every step, through the cut and the fragments'
+// impact.
+TEST(TetContact, ALoneOneFragmentBodyIsNotSearchedAndKeepsTheBits) {
+  // Steps of 1.35e-4 s: the body falls 2.7 mm a step, about the margin, and the blocks
+  // close 0.4 mm; cut at 5.4 ms they meet 4.7 ms later.
+  constexpr int kSplit = 20, kLone = 40, kSplitAgain = 60, kSteps = 400;
+  std::vector<std::vector<Vec3>> x[2];
+  std::vector<std::string> state[2];
+  TetContactStatistics lone[2], end[2];
+  for (int skip = 0; skip < 2; ++skip) {
+    TetContactSettings settings;
+    settings.skipKnownEmpty = skip != 0;
+    sim::World w = bridgedFragmentsWorld(settings);
+    for (int i = 0; i < kSteps; ++i) {
+      if (i == kSplit) splitCorner(w, 0, 0);  // a local change, still one fragment
+      if (i == kLone) {
+        lone[skip] = contactOf(w).statistics();
+        splitCorner(w, w.bodies[0].mesh.elementCount() - 1, 3);  // the bridge cut: two fragments
+      }
+      if (i == kSplitAgain) splitCorner(w, 1, 0);  // a local change with pairs to find
+      w.step();
+      x[skip].push_back(w.bodies[0].mesh.world);
+      state[skip].push_back(contactState(w));
+    }
+    end[skip] = contactOf(w).statistics();
+  }
+  for (std::size_t k = 0; k < x[0].size(); ++k) {
+    ASSERT_EQ(x[0][k].size(), x[1][k].size());
+    ASSERT_EQ(std::memcmp(x[0][k].data(), x[1][k].data(), x[0][k].size() * sizeof(Vec3)), 0) << "step " << k;
+    ASSERT_EQ(state[0][k], state[1][k]) << "step " << k;
+  }
+  // While alone and whole: the list was renewed as the body fell past the margin (one
+  // rebuild at the start, more after), never by a search.
+  // While alone and whole: the list was renewed as the body fell past the margin (20
+  // rebuilds in 40 steps measured) and patched after the split, never by a search.
+  EXPECT_GE(lone[1].rebuilds, 10);
+  EXPECT_EQ(lone[1].patches, 1);
+  EXPECT_EQ(lone[1].searches, 0);
+  EXPECT_EQ(lone[1].knownEmpty, lone[1].rebuilds + lone[1].patches);
+  EXPECT_EQ(lone[0].rebuilds, lone[1].rebuilds);
+  EXPECT_EQ(lone[0].searches, lone[0].rebuilds + lone[0].patches);  // the searching run
+  EXPECT_EQ(lone[0].knownEmpty, 0);
+  // Two fragments: every rebuild and patch searched, and the fragments met.
+  EXPECT_EQ(end[1].searches - lone[1].searches, (end[1].rebuilds + end[1].patches) - (lone[1].rebuilds + lone[1].patches));
+  EXPECT_GT(end[1].patches, lone[1].patches);
+  EXPECT_EQ(end[1].rebuilds, end[0].rebuilds);
+  EXPECT_GT(end[1].contacts, 0);
+  EXPECT_EQ(end[1].contacts, end[0].contacts);
 }
 
 TEST(TetContact, MeshChangeRefreshesTheSurfaceAndThePairs) {
