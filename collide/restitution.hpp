@@ -29,11 +29,15 @@
 // zeta follows from the restitution e the scene asks for (dampingRatioForRestitution):
 // exact for a rigid body on a linear spring, approximate for an elastic piece (measured in
 // tests/collide/restitution_test.cpp).
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "sim/body.hpp"
+#include "sim/external_force.hpp"
 
 namespace fracture::collide {
 
@@ -50,8 +54,50 @@ double restitutionOfDampingRatio(double zeta);
 /// e = 0 (the damper then takes the step's cap).
 double dampingRatioForRestitution(double restitution);
 
-/// One pass's contacts of one body, gathered patch by patch (in a fixed order: the sums,
-/// and so the bits, do not depend on threads), then turned into node forces.
+/// Node -> fragment labels of bodies (connected pieces, sim/fragments.hpp), cached by
+/// the mesh's version.
+class FragmentLabels {
+public:
+  /// Per node, the fragment index (-1: a node no element uses).
+  const std::vector<int32_t>& of(const sim::Body& body);
+  int32_t count(const sim::Body& body) { return entry(body).count; }
+
+private:
+  struct Entry {
+    std::uint64_t version = ~std::uint64_t(0);
+    std::size_t nodes = 0, elements = 0;
+    std::vector<int32_t> nodeFragment;
+    int32_t count = 0;
+  };
+  Entry& entry(const sim::Body& body);
+  std::map<const sim::Body*, Entry> entries_;
+};
+
+/// The rigid motion of one fragment, from its nodes (lumped masses).
+struct FragmentMotion {
+  bool valid = false;  ///< false: not computed, pinned (a fixed node) or degenerate
+  double mass = 0;
+  sim::Vec3 centre = sim::Vec3::Zero(), velocity = sim::Vec3::Zero(), angularVelocity = sim::Vec3::Zero();
+  Eigen::Matrix3d inverseInertia = Eigen::Matrix3d::Zero();
+  sim::Vec3 velocityAt(const sim::Vec3& p) const { return velocity + angularVelocity.cross(p - centre); }
+  /// 1/M + (r x n).I^-1 (r x n), r = p - c: the inverse mass a load along n at p meets.
+  double inverseMassAlong(const sim::Vec3& p, const sim::Vec3& n) const;
+};
+
+/// The motions of the fragments of `mesh` flagged in `wanted` (indexed by fragment).
+std::vector<FragmentMotion> fragmentMotions(const sim::TetMesh& mesh, const std::vector<int32_t>& node_fragment,
+                                            const std::vector<uint8_t>& wanted);
+
+/// The law: the damper's force q (N, >= 0) on a contact separating at `speed` (m/s, > 0),
+/// meeting the inverse mass w_n, with spring K (N/m) and elastic push |F| (N), the cap
+/// shared among `sharing` contacts of the same piece: min(min(2 zeta sqrt(K / w_n),
+/// 0.5 / (h w_n sharing)) speed, |F|). 0 when not separating.
+double reboundForce(double zeta, double speed, double inverse_mass, double spring, double push, double step,
+                    int sharing);
+
+/// One pass's contacts of one body with a fixed surface (the ground), gathered patch by
+/// patch (in a fixed order: the sums, and so the bits, do not depend on threads), then
+/// turned into node forces.
 class Restitution {
 public:
   /// `restitution` in [0, 1]; 1 switches the damper off.
@@ -72,23 +118,46 @@ public:
 
 private:
   struct Load {
-    sim::Vec3 force = sim::Vec3::Zero();      // resultant normal force, N
-    sim::Vec3 moment = sim::Vec3::Zero();     // sum |f| p, N m
-    double magnitude = 0;                     // sum |f|, N
-    double section = 0;                       // m^2
+    sim::Vec3 force = sim::Vec3::Zero();   // resultant normal force, N
+    sim::Vec3 moment = sim::Vec3::Zero();  // sum |f| p, N m
+    double magnitude = 0;                  // sum |f|, N
+    double section = 0;                    // m^2
   };
-  struct Labels {
-    std::uint64_t version = ~std::uint64_t(0);
-    std::size_t nodes = 0, elements = 0;
-    std::vector<int32_t> nodeFragment;  // -1: a node no element uses
-    int32_t count = 0;
-  };
-  const Labels& labelsFor(const sim::Body& body);
-
   double zeta_ = 0;
-  std::map<const sim::Body*, Labels> labels_;
-  const Labels* current_ = nullptr;
+  FragmentLabels labels_;
+  const std::vector<int32_t>* current_ = nullptr;
   std::vector<Load> loads_;  // per fragment of the current body
+};
+
+/// The same damper between two fragments (of one body or of two) pressed together:
+/// n along the resultant normal force on the first, p the force-weighted centroid, K the
+/// sum of the patches' springs, the separation speed (v_a(p) - v_b(p)).n of their rigid
+/// motions, w_n the sum of both sides' inverse masses along n at p; the first gets -q n
+/// at p and the second +q n (momentum and angular momentum kept to rounding).
+class PairRestitution {
+public:
+  explicit PairRestitution(double restitution = 1);
+  bool active() const { return zeta_ > 0; }
+  void begin(std::span<const sim::Body> bodies);
+  /// A patch between body_a's element holding node_a and body_b's holding node_b: the
+  /// elastic normal force on side a (N), its point, and the patch's spring dF/d(depth) (N/m).
+  void add(std::size_t body_a, int32_t node_a, std::size_t body_b, int32_t node_b, const sim::Vec3& normal_force_on_a,
+           const sim::Vec3& point, double spring);
+  /// Adds the node forces; returns the number of fragment pairs damped.
+  int apply(std::span<const sim::Body> bodies, double step, sim::NodeForces& force);
+
+private:
+  using Side = std::pair<std::size_t, int32_t>;  // body, fragment
+  struct Load {
+    sim::Vec3 force = sim::Vec3::Zero();
+    sim::Vec3 moment = sim::Vec3::Zero();
+    double magnitude = 0;
+    double spring = 0;
+  };
+  double zeta_ = 0;
+  FragmentLabels labels_;
+  std::vector<const std::vector<int32_t>*> of_;
+  std::map<std::pair<Side, Side>, Load> loads_;
 };
 
 }  // namespace fracture::collide

@@ -27,6 +27,9 @@ struct Contact {
   std::size_t pair;
   std::array<Vec3, 8> force;
   double energy;
+  Vec3 push;      // the law's normal force on side a, N (for the restitution damper)
+  Vec3 point;     // the overlap's centroid, m
+  double spring;  // dF/d(depth), N/m
 };
 
 constexpr std::size_t kChunk = 512;  // pairs per parallel task; results kept per chunk
@@ -523,7 +526,20 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
       const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
       const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, lastStep_);
-      found[c].push_back({i, r.force, r.energy});
+      // The normal on side a and the patch's spring: potential law -sum_a dV/dx_i / a
+      // (a its norm), dF/dd = k a^2 (F = k V a, dV/dd = a); paper law its normal, k a.
+      Vec3 normal = patch.normal;
+      double spring = k * patch.area;
+      if (settings_.law == ContactLaw::Potential) {
+        Vec3 ga = Vec3::Zero();
+        for (int j = 0; j < 4; ++j) ga += patch.dV.gradient[j];
+        const double a = ga.norm();
+        normal = a > 0 ? Vec3(-ga / a) : Vec3::Zero();
+        spring = k * a * a;
+      }
+      Vec3 point = Vec3::Zero();
+      for (int j = 0; j < 4; ++j) point += patch.weight[j] * ba.mesh.world[ba.mesh.elements[p.a.element][j]];
+      found[c].push_back({i, r.force, r.energy, r.normalForce * normal, point, spring});
     }
   });
 
@@ -531,11 +547,16 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   bodyForce_.assign(bodies.size(), Vec3::Zero());
   energy_ = 0;
   std::size_t contacts = 0;
+  const bool restitution = restitution_.active() && lastStep_ > 0;
+  if (restitution) restitution_.begin(bodies);
   for (const auto& chunk : found)
     for (const Contact& ct : chunk) {
       const CandidatePair& p = pairs_[ct.pair];
       const sim::TetMesh& ma = bodies[p.a.body].mesh;
       const sim::TetMesh& mb = bodies[p.b.body].mesh;
+      if (restitution)
+        restitution_.add(p.a.body, ma.elements[p.a.element][0], p.b.body, mb.elements[p.b.element][0], ct.push, ct.point,
+                         ct.spring);
       for (int j = 0; j < 4; ++j) {
         force[p.a.body][ma.elements[p.a.element][j]] += ct.force[j];
         force[p.b.body][mb.elements[p.b.element][j]] += ct.force[4 + j];
@@ -545,6 +566,9 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       energy_ += ct.energy;
       ++contacts;
     }
+  // The damper's loads are rigid (no net force or moment over a pair): bodyForce_ is kept
+  // for the law's own forces.
+  if (restitution) restitution_.apply(bodies, lastStep_, force);
   stats_.pairTests += static_cast<long long>(pairs_.size());
   stats_.contacts += static_cast<long long>(contacts);
   for (long long k : skipped) stats_.certifiedApart += k;

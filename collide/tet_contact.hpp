@@ -59,6 +59,7 @@
 #include "collide/boundary.hpp"
 #include "collide/broad_phase.hpp"
 #include "collide/contact_law.hpp"
+#include "collide/restitution.hpp"
 #include "collide/gap_certificate.hpp"
 #include "collide/tet_intersection.hpp"
 #include "sim/external_force.hpp"
@@ -78,6 +79,9 @@ struct TetContactSettings {
   double damping = 0.5;
   double friction = 0;             ///< Coulomb coefficient (0: off)
   double frictionVelocity = 1e-3;  ///< m/s, see FrictionSettings
+  /// The share of normal speed two pieces keep when they bounce apart (restitution.hpp,
+  /// PairRestitution): overlap volumes only. 1: no damper.
+  double restitution = 0.3;
   /// Box inflation, m. 0: automatic, 0.2 x the smallest mean element altitude of the bodies.
   double margin = 0;
   /// Which bodies collide with themselves: Breakable (the default: the fragments of a body
@@ -124,7 +128,8 @@ struct TetContactStatistics {
 
 class TetContact : public sim::ExternalForce {
 public:
-  explicit TetContact(TetContactSettings settings = {}) : settings_(settings) {}
+  explicit TetContact(TetContactSettings settings = {})
+      : settings_(settings), restitution_(settings.restitution) {}
   std::string_view name() const override { return "tet_contact"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   /// Potential law: 1.25 k S', S' = potentialSectionPerNodeMass, and no damping term
@@ -227,6 +232,7 @@ private:
   double margin_ = 0;
   double energy_ = 0;
   double lastStep_ = 0;
+  PairRestitution restitution_;  // per-pass scratch and fragment labels (no state)
   std::vector<sim::Vec3> bodyForce_;
 };
 

@@ -41,6 +41,13 @@ void readPenalty(MapReader& r, double& stiffness, double& damping, double& frict
   friction = r.nonNegative("friction", friction);
 }
 
+// `restitution`: a share in [0, 1] (collide/restitution.hpp).
+void readRestitution(MapReader& r, double& restitution) {
+  restitution = r.number("restitution", restitution);
+  if (!(restitution >= 0 && restitution <= 1))
+    r.fail("restitution", "must be between 0 and 1 (the share of normal speed a piece keeps; 1: no restitution damper)");
+}
+
 ObstacleSpec readPlane(MapReader& r) {
   ObstacleSpec o;
   o.type = ObstacleSpec::Type::Plane;
@@ -51,9 +58,7 @@ ObstacleSpec readPlane(MapReader& r) {
   o.ground.normal = normal;
   o.ground.offset = normal.dot(point);
   readPenalty(r, o.ground.stiffness, o.ground.damping, o.ground.friction);
-  o.ground.restitution = r.number("restitution", o.ground.restitution);
-  if (!(o.ground.restitution >= 0 && o.ground.restitution <= 1))
-    r.fail("restitution", "must be between 0 and 1 (the share of normal speed a piece keeps; 1: no restitution damper)");
+  readRestitution(r, o.ground.restitution);
   return o;
 }
 
@@ -141,6 +146,7 @@ void readContact(MapReader& r, ContactSpec& c) {
   c.where = r.where();
   collide::TetContactSettings& s = c.settings;
   readPenalty(r, s.stiffness, s.damping, s.friction);
+  readRestitution(r, s.restitution);
   s.margin = autoOrPositive(r, "margin");
   const std::string law = r.string("law", "potential");
   if (law == "potential")

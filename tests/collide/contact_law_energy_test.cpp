@@ -36,6 +36,7 @@ void addUndampedContact(sim::World& w, ContactLaw law) {
   TetContactSettings c;
   c.law = law;
   c.damping = 0;
+  c.restitution = 1;
   w.externalForces.push_back(std::make_unique<TetContact>(c));
   w.initialize();
 }

@@ -8,7 +8,9 @@
 
 #include "collide/contact_scenes.hpp"
 #include "collide/ground_contact.hpp"
+#include "collide/contact_bounds.hpp"
 #include "collide/restitution.hpp"
+#include "collide/tet_contact.hpp"
 
 namespace fracture::collide {
 namespace {
@@ -166,6 +168,59 @@ TEST(Restitution, ABlockOnASoftGroundReboundsAtTheRestitutionAsked) {
     // The energy left is the rebound's kinetic energy, e^2 of the start's (the block's
     // vibration holds a little more: 0.01).
     EXPECT_NEAR(kept, e * e, 0.01) << "asked " << e;
+  }
+}
+
+// Two 5 cm blocks meet head on at 1 m/s each, without gravity, through body-body contact
+// at a third of the automatic stiffness, no other damping, no friction; `offset` m sideways
+// (a glancing hit that also turns them). Relative speed along x after over before.
+struct PairRun {
+  double rebound = 0;
+  double momentumError = 0, angularError = 0;  // over their scales
+};
+PairRun pairRun(double restitution, double offset) {
+  sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
+  mat.psi = 0;
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  const Vec3 size(0.05, 0.05, 0.05);
+  w.bodies.push_back(blockBody("a", 2, 2, 2, size, mat, Vec3(0, 0, 0), Vec3(1, 0, 0)));
+  w.bodies.push_back(blockBody("b", 2, 2, 2, size, mat, Vec3(0.051, offset, 0), Vec3(-1, 0, 0)));
+  TetContactSettings c;
+  c.damping = 0;
+  c.restitution = restitution;
+  c.stiffness = automaticPotentialStiffness(w.bodies[0]) / 3;
+  w.externalForces.push_back(std::make_unique<TetContact>(c));
+  w.initialize();
+  const Vec3 about(0.05, 0.02, 0.02);
+  const Vec3 p0 = testing::linearMomentum(w), l0 = testing::angularMomentum(w, about);
+  const double pScale = 2 * 0.125 * 1.0;  // sum of m |v|: two 0.125 kg blocks at 1 m/s
+  while (w.time < 0.2) w.step();
+  PairRun r;
+  r.rebound = (testing::bodyVelocity(w.bodies[1]) - testing::bodyVelocity(w.bodies[0])).x() / 2.0;
+  r.momentumError = (testing::linearMomentum(w) - p0).norm() / pScale;
+  r.angularError = (testing::angularMomentum(w, about) - l0).norm() / (pScale * 0.05);
+  return r;
+}
+
+TEST(PairRestitution, TwoBlocksPartSlowerAndKeepTheirMomentum) {
+  // Measured rebound 0.914 with no damper (e = 1: the rest went into the blocks'
+  // vibration), 0.672 asked 0.3. The damper falls short of e here: it may not pull harder
+  // than the contact pushes, and the push between two vibrating elastic blocks drops
+  // before their rigid motions part (docs/contact.md). Asserted: it takes at least a
+  // fifth of the rebound off, never adds, and keeps momentum.
+  const PairRun elastic = pairRun(1.0, 0.0);
+  const PairRun damped = pairRun(0.3, 0.0);
+  std::printf("pair rebound: e 1 %.4f, e 0.3 %.4f\n", elastic.rebound, damped.rebound);
+  EXPECT_GT(elastic.rebound, 0.85);
+  EXPECT_LT(elastic.rebound, 1.0 + 1e-3);
+  EXPECT_LT(damped.rebound, 0.8 * elastic.rebound);
+  EXPECT_GT(damped.rebound, 0.3 - 0.02);
+  // +-q n at one point on the two sides: the sums cancel to the rounding of ~2000 steps
+  // of node-force sums (1e-13 of the scale leaves a margin of ~100; measured 5e-15).
+  for (const PairRun& r : {elastic, damped, pairRun(0.3, 0.01)}) {
+    EXPECT_LT(r.momentumError, 1e-13);
+    EXPECT_LT(r.angularError, 1e-13);
   }
 }
 

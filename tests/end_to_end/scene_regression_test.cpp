@@ -26,7 +26,11 @@ constexpr int kFragments = 28;
 // Re-recorded 2026-12-23 when the fracture test's stress split moved from Eigen's closed-form
 // eigen-solver to the blocked Jacobi one (sim/blocked_force_split.hpp): other rounding in f+,
 // the same 28 fragments, and the last frame still within the golden's tolerance (kept).
-constexpr const char* kStateHash = "d2f3c0dd2907b705";
+// Re-recorded again 2026-12-23 for the restitution damper between pieces (contact.restitution,
+// collide/restitution.hpp): the crumbs at the clamp touch and part more slowly; the same 28
+// fragments, the last frame over the hard threshold at one crumb's edge (0.45 at one pixel,
+// 0.82% of pixels over 0.02), so the golden frame was rewritten too.
+constexpr const char* kStateHash = "724f75b77c5f3a30";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";
