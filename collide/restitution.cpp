@@ -60,7 +60,8 @@ void Restitution::begin(const sim::Body& body) {
   loads_.assign(current_->count, Load{});
 }
 
-void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section) {
+void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section,
+                      const Vec3& surface_velocity) {
   const int32_t f = current_->nodeFragment[node];
   const double magnitude = normal_force.norm();
   if (f < 0 || !(magnitude > 0)) return;
@@ -69,9 +70,11 @@ void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point,
   load.moment += magnitude * point;
   load.magnitude += magnitude;
   load.section += section;
+  load.surface += magnitude * surface_velocity;
 }
 
-int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force) {
+int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force,
+                       const RigidCounterpart* other, std::vector<RestitutionLoad>* reactions) {
   if (!active() || !(step > 0) || current_ == nullptr) return 0;
   const sim::TetMesh& m = body.mesh;
   const std::vector<int32_t>& of = current_->nodeFragment;
@@ -126,10 +129,16 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
     const Vec3 p = l.moment / l.magnitude;
     const Vec3 arm = p - r.centre;
     const Vec3 omega = inertia.solve(r.angular);
-    const double vn = (r.momentum / r.mass + omega.cross(arm)).dot(n);
+    // Relative to the surface (u = 0 for the ground: the same bits as without it).
+    const Vec3 surface = l.surface / l.magnitude;
+    const double vn = (r.momentum / r.mass + omega.cross(arm) - surface).dot(n);
     if (!(vn > 0)) continue;  // approaching or resting: the penalty's own damper acts
     const Vec3 rn = arm.cross(n);
-    const double wn = 1 / r.mass + rn.dot(inertia.solve(rn));
+    double wn = 1 / r.mass + rn.dot(inertia.solve(rn));
+    if (other != nullptr) {  // the obstacle's mass is the pair's too
+      const Vec3 ro = (p - other->centre).cross(n);
+      wn += other->inverseMass + ro.dot(other->inverseInertia * ro);
+    }
     const double spring = stiffness * l.section;  // K, N/m
     if (!(spring > 0)) continue;
     const double cap = 0.5 / (step * wn);
@@ -140,6 +149,7 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
     kick[f].linear = j / r.mass;
     kick[f].angular = inertia.solve(arm.cross(j));
     kick[f].on = true;
+    if (reactions != nullptr) reactions->push_back({j, p});
     ++count;
   }
   for (std::size_t n = 0; n < m.nodeCount(); ++n) {

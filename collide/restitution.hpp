@@ -26,9 +26,17 @@
 //  - the force acts on the rigid motion alone: node i gets m_i (J / M + alpha x (x_i - c)),
 //    J = -q n, alpha = I^-1 (r x J). These sum to J with moment r x J about c, give every
 //    node a rigid acceleration (no strain), and their power is J.(v + w x r) = -q v_n <= 0.
+// Against a rigid obstacle (rigid_contact.cpp) the same law with two changes:
+//  - v_n is relative to the surface: v_n = (v + w x r - u).n, u the obstacle's surface
+//    velocity at the patches, F-weighted like p (a rigid field: u at p);
+//  - a dynamic obstacle (RigidCounterpart) is the pair's other mass: w_n adds its
+//    1/M_o + (r_o x n).I_o^-1 (r_o x n), r_o = p - c_o, and the caller puts the reaction
+//    -J at p on it (apply's `reactions`), so the pair's momentum is conserved. A scripted
+//    obstacle's path is fixed: its share of the damper's power, J.u, is work it injects.
 // zeta follows from the restitution e the scene asks for (dampingRatioForRestitution):
 // exact for a rigid body on a linear spring, approximate for an elastic piece (measured in
 // tests/collide/restitution_test.cpp).
+#include <Eigen/Dense>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -50,6 +58,21 @@ double restitutionOfDampingRatio(double zeta);
 /// e = 0 (the damper then takes the step's cap).
 double dampingRatioForRestitution(double restitution);
 
+/// The other side of the contact when it is a rigid body the damper's reaction moves (a
+/// dynamic obstacle): its centre, inverse mass and world inverse inertia about the centre.
+struct RigidCounterpart {
+  sim::Vec3 centre = sim::Vec3::Zero();
+  double inverseMass = 0;                                    // 1/kg
+  Eigen::Matrix3d inverseInertia = Eigen::Matrix3d::Zero();  // 1/(kg m^2), world
+};
+
+/// The damper's load on one fragment: J (N) at `point` (m). Its reaction -J at `point`
+/// is the obstacle's.
+struct RestitutionLoad {
+  sim::Vec3 force = sim::Vec3::Zero();
+  sim::Vec3 point = sim::Vec3::Zero();
+};
+
 /// One pass's contacts of one body, gathered patch by patch (in a fixed order: the sums,
 /// and so the bits, do not depend on threads), then turned into node forces.
 class Restitution {
@@ -62,20 +85,27 @@ public:
   /// Starts gathering for `body` (node fragments cached by mesh version).
   void begin(const sim::Body& body);
   /// A patch of the body: one of its nodes (names the fragment), the elastic normal force
-  /// it gets from the surface (N, a vector), where that force acts, and the patch's
-  /// section by the surface (m^2).
-  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point, double section);
+  /// it gets from the surface (N, a vector), where that force acts, the patch's spring per
+  /// unit k, dF/d(depth) / k (its section by the surface, m^2, for a force k V or k d A;
+  /// the section squared, m^4, for the potential law's k V dV/dx), and the surface's
+  /// velocity at `point` (m/s; zero for the ground).
+  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point, double section,
+           const sim::Vec3& surface_velocity = sim::Vec3::Zero());
   /// Adds the damper's node forces for every fragment gathered since begin(). `stiffness`
-  /// k (N/m^3), `step` the largest step so far (0: off). Returns the number of fragments
-  /// that got a force (for tests).
-  int apply(const sim::Body& body, double stiffness, double step, std::vector<sim::Vec3>& force);
+  /// k (N/m^3, or N/m^5 with sections squared), `step` the largest step so far (0: off),
+  /// `other` the dynamic obstacle pressed on (null: a surface of fixed path). Each load J
+  /// given is appended to `reactions` if not null. Returns the number of fragments that
+  /// got a force (for tests).
+  int apply(const sim::Body& body, double stiffness, double step, std::vector<sim::Vec3>& force,
+            const RigidCounterpart* other = nullptr, std::vector<RestitutionLoad>* reactions = nullptr);
 
 private:
   struct Load {
     sim::Vec3 force = sim::Vec3::Zero();      // resultant normal force, N
     sim::Vec3 moment = sim::Vec3::Zero();     // sum |f| p, N m
     double magnitude = 0;                     // sum |f|, N
-    double section = 0;                       // m^2
+    double section = 0;                       // m^2 (or m^4)
+    sim::Vec3 surface = sim::Vec3::Zero();    // sum |f| u, N m/s
   };
   struct Labels {
     std::uint64_t version = ~std::uint64_t(0);

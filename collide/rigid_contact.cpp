@@ -13,7 +13,8 @@ namespace fracture::collide {
 using sim::Body;
 
 
-RigidContact::RigidContact(RigidObstacleSettings settings) : settings_(std::move(settings)) {
+RigidContact::RigidContact(RigidObstacleSettings settings)
+    : settings_(std::move(settings)), restitution_(settings_.restitution) {
   pose_ = scriptedPose(settings_.motion, settings_.gravity, 0.0);
   if (settings_.motion.type == RigidMotion::Type::Dynamic) {
     pose_ = settings_.motion.initial;
@@ -51,6 +52,21 @@ void RigidContact::refreshBoundaries(std::span<const Body> bodies) {
 void RigidContact::react(const Vec3& f, const Vec3& point) {
   addLoad(-f, point);
   power_ += f.dot(pose_.velocityAt(point));
+}
+
+void RigidContact::applyRestitution(const Body& body, std::size_t b, sim::NodeForces& force) {
+  restitutionLoads_.clear();
+  RigidCounterpart other;
+  if (dynamic()) {
+    const Mat3 r = body_.pose.orientation.toRotationMatrix();
+    other.centre = pose_.position;
+    other.inverseMass = 1 / body_.mass;
+    other.inverseInertia = r * body_.inertiaBody.inverse() * r.transpose();
+  }
+  restitution_.apply(body, stiffnessFor(body), lastStep_, force[b], dynamic() ? &other : nullptr, &restitutionLoads_);
+  // J on the body at p: its reaction on the obstacle (a dynamic one moves with it), and
+  // a scripted one's work J.u on the body (react).
+  for (const RestitutionLoad& l : restitutionLoads_) react(l.force, l.point);
 }
 
 void RigidContact::addForces(std::span<const Body> bodies, double time, sim::NodeForces& force) {
@@ -91,6 +107,7 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
     const sim::TetMesh& m = bodies[b].mesh;
     const ContactLawSettings law{settings_.law, stiffnessFor(bodies[b]), settings_.damping * impedance(bodies[b]),
                                  friction};
+    if (restitution_.active()) restitution_.begin(bodies[b]);
     for (int32_t e : boundary_[b].elements) {
       const sim::Tet& t = m.elements[e];
       Vec3 elo = m.world[t[0]], ehi = m.world[t[0]];
@@ -149,7 +166,22 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
         react(response.force[i], x[i]);  // sum_i w_i x_i = c: the same net moment as at c
       }
       energy_ += response.energy;
+      if (restitution_.active()) {
+        // The elastic push's direction and spring: the potential law's -sum dV/dx_i over
+        // the element's nodes (force k V a, a its norm, spring k a^2), the paper law's n
+        // (force k V, spring k a).
+        Vec3 n = patch.normal;
+        double section = patch.area;
+        if (potential()) {
+          Vec3 ga = Vec3::Zero();
+          for (int i = 0; i < 4; ++i) ga += patch.dV.gradient[i];
+          section = ga.squaredNorm();
+          n = section > 0 ? Vec3(-ga / std::sqrt(section)) : Vec3::Zero();
+        }
+        restitution_.add(t[0], response.normalForce * n, c, section, pose_.velocityAt(c));
+      }
     }
+    if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }
 
@@ -166,6 +198,8 @@ void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, c
   force[b][node] += r.force[0];
   react(r.force[0], m.world[node]);
   energy_ += r.energy;
+  if (restitution_.active())  // force k d A: spring k A
+    restitution_.add(node, r.normalForce * n, m.world[node], area, pose_.velocityAt(m.world[node]));
 }
 
 void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces& force) {
@@ -173,6 +207,7 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
     const MeshBoundary& bd = boundary_[b];
+    if (restitution_.active()) restitution_.begin(bodies[b]);
     for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
       const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
       const double distanceSq = offset.squaredNorm();
@@ -181,6 +216,7 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
       if (!(distance > 0)) continue;  // at the centre: no direction
       nodeContact(bodies[b], b, i, offset / distance, radius - distance, force);
     }
+    if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }
 
@@ -196,6 +232,7 @@ void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& f
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
     const MeshBoundary& bd = boundary_[b];
+    if (restitution_.active()) restitution_.begin(bodies[b]);
     for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
       const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
       if (offset.squaredNorm() > outer * outer) continue;
@@ -203,6 +240,7 @@ void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& f
       if (!distance_->nearest(r.transpose() * offset, hit) || !(hit.signedDistance < 0)) continue;
       nodeContact(bodies[b], b, i, r * hit.normal, -hit.signedDistance, force);
     }
+    if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }
 

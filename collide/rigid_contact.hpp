@@ -25,6 +25,10 @@
 // Both add the damper -z A v_n (z = damping x the body's impedance rho c, as for the
 // ground: the obstacle is rigid) and penalty Coulomb friction (friction.hpp), with v the
 // velocity of the body point relative to the obstacle's surface point.
+// The restitution damper (restitution.hpp, the ground's law) acts on each fragment's rigid
+// motion while it separates from the obstacle, at the separation speed relative to the
+// obstacle's surface; a dynamic obstacle's mass and inertia enter its w_n and it takes
+// the reaction -J at p.
 // The reaction -f acts on the obstacle at the same point (a dynamic one integrates it in
 // advance()), so the pair's linear and angular momentum balance exactly. A scripted
 // obstacle's work on the bodies, sum f . v_obstacle, is reported as injectedWork().
@@ -35,6 +39,7 @@
 
 #include "collide/boundary.hpp"
 #include "collide/contact_law.hpp"
+#include "collide/restitution.hpp"
 #include "collide/rigid_motion.hpp"
 #include "collide/triangle_mesh_distance.hpp"
 #include "sim/external_force.hpp"
@@ -51,6 +56,9 @@ struct RigidObstacleSettings {
   double damping = 0.5;              ///< fraction of the body's impedance rho c
   double friction = 0;               ///< Coulomb coefficient (0: off)
   double frictionVelocity = 1e-3;    ///< m/s, see FrictionSettings
+  /// The share of normal speed a piece keeps when it leaves the obstacle
+  /// (collide/restitution.hpp); 1: no restitution damper. As the ground's.
+  double restitution = 0.3;
 };
 
 class RigidContact : public sim::ExternalForce {
@@ -103,6 +111,9 @@ private:
                    sim::NodeForces& force);
   // Adds f on the body (at `point`, already distributed by the caller) to the reaction.
   void react(const Vec3& f, const Vec3& point);
+  // The restitution damper's node forces on body b from the patches gathered since
+  // restitution_.begin, and their reactions on the obstacle.
+  void applyRestitution(const sim::Body& body, std::size_t b, sim::NodeForces& force);
 
   RigidObstacleSettings settings_;
   RigidPose pose_;
@@ -118,6 +129,8 @@ private:
   double lastStep_ = 0;  // s
   std::unique_ptr<TriangleMeshDistance> distance_;  // Mesh: built at the first addForces
   std::vector<std::vector<Vec3>> areaNormal_;       // [body][boundary node], nodeAreaNormals
+  Restitution restitution_;                         // per-pass scratch and fragment labels (no state)
+  std::vector<RestitutionLoad> restitutionLoads_;   // scratch
 };
 
 }  // namespace fracture::collide

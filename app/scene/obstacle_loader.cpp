@@ -41,6 +41,13 @@ void readPenalty(MapReader& r, double& stiffness, double& damping, double& frict
   friction = r.nonNegative("friction", friction);
 }
 
+// `restitution` (collide/restitution.hpp): the same key, range and default for every obstacle.
+void readRestitution(MapReader& r, double& restitution) {
+  restitution = r.number("restitution", restitution);
+  if (!(restitution >= 0 && restitution <= 1))
+    r.fail("restitution", "must be between 0 and 1 (the share of normal speed a piece keeps; 1: no restitution damper)");
+}
+
 ObstacleSpec readPlane(MapReader& r) {
   ObstacleSpec o;
   o.type = ObstacleSpec::Type::Plane;
@@ -51,9 +58,7 @@ ObstacleSpec readPlane(MapReader& r) {
   o.ground.normal = normal;
   o.ground.offset = normal.dot(point);
   readPenalty(r, o.ground.stiffness, o.ground.damping, o.ground.friction);
-  o.ground.restitution = r.number("restitution", o.ground.restitution);
-  if (!(o.ground.restitution >= 0 && o.ground.restitution <= 1))
-    r.fail("restitution", "must be between 0 and 1 (the share of normal speed a piece keeps; 1: no restitution damper)");
+  readRestitution(r, o.ground.restitution);
   return o;
 }
 
@@ -134,6 +139,7 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
   if (o.type == ObstacleSpec::Type::Mesh && s.motion.type == RigidMotion::Type::Dynamic)
     r.fail("motion", "dynamic needs a box or a sphere (a mesh obstacle can be static, linear or pendulum)");
   readPenalty(r, s.stiffness, s.damping, s.friction);
+  readRestitution(r, s.restitution);
   return o;
 }
 

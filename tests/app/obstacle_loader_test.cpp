@@ -60,6 +60,7 @@ TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
     name: table
     size: [1, 2, 0.5]
     position: [0, 0, -0.25]
+    restitution: 0.6
   - type: sphere
     name: ball
     radius: 0.1
@@ -92,10 +93,12 @@ contact:
   EXPECT_EQ(box.type, app::ObstacleSpec::Type::Box);
   EXPECT_EQ(box.rigid.shape.halfExtents, sim::Vec3(0.5, 1, 0.25));
   EXPECT_EQ(box.rigid.motion.type, collide::RigidMotion::Type::Static);
+  EXPECT_EQ(box.rigid.restitution, 0.6);
   const auto& ball = s.obstacles[2];
   // mass = density x 4/3 pi r^3 = 4.18879 kg (1e-12 relative: one product)
   EXPECT_NEAR(ball.rigid.motion.mass, 1000 * 4.0 / 3.0 * M_PI * 1e-3, 1e-12 * 4.2);
   EXPECT_EQ(ball.rigid.motion.initial.velocity, sim::Vec3(1, 0, 0));
+  EXPECT_EQ(ball.rigid.restitution, 0.3);  // the default, as the plane's
   const auto& wrecker = s.obstacles[3];
   EXPECT_EQ(wrecker.rigid.motion.type, collide::RigidMotion::Type::Pendulum);
   EXPECT_NEAR(wrecker.rigid.motion.angle, M_PI / 6, 1e-15);  // one multiplication of rounding
@@ -129,6 +132,8 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
        ":11:13: obstacles[0].radius must be > 0, got -1"},
       {"bad_restitution", "obstacles:\n  - type: plane\n    restitution: 1.5\n",
        "obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
+      {"bad_box_restitution", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    restitution: -0.1\n",
+       ":13:18: obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
       {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method self stiffness"},

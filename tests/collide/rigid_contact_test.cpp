@@ -4,8 +4,12 @@
 #include "collide/rigid_contact.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include "collide/contact_scenes.hpp"
 #include "sim/fixed_region.hpp"
@@ -229,6 +233,158 @@ TEST(RigidContact, StaticMeshPressForceIsPressureTimesArea) {
     EXPECT_NEAR(total.z(), expected, 1e-9 * expected) << n;
     EXPECT_NEAR(std::hypot(total.x(), total.y()), 0.0, 1e-9 * expected) << n;
   }
+}
+
+}  // namespace
+}  // namespace fracture::collide
+
+// The restitution damper against rigid obstacles (restitution.hpp, wired in
+// rigid_contact.cpp): the lead's ground test (restitution_test.cpp) on a box's top face.
+namespace fracture::collide {
+namespace {
+
+// Sum over the block's bottom triangles of area^2 (m^4): the potential law's spring per
+// unit k is sum a_e^2 over the elements whose base is sunk (force k V a, V = a d).
+double bottomAreaSquares(const sim::TetMesh& m, double z) {
+  double s = 0;
+  for (const sim::Tet& t : m.elements)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<Vec3, 3> f;
+      int k = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip) f[k++] = m.world[t[i]];
+      const auto low = [z](const Vec3& x) { return std::abs(x.z() - z) < 1e-12; };
+      if (low(f[0]) && low(f[1]) && low(f[2])) s += std::pow(0.5 * (f[1] - f[0]).cross(f[2] - f[0]).norm(), 2);
+    }
+  return s;
+}
+
+struct Rebound {
+  double relative;  // the block's normal speed relative to the box after, over before
+  Vec3 momentum0, momentum1, angular0, angular1;
+  double scale;     // kg m/s: the momenta's size, for the conservation bound
+  double lost;      // J: start energy + work injected - end energy (the dissipation)
+  double relativeEnergy;  // J: the block's kinetic energy relative to the box before
+  sim::TetMesh mesh;      // the block at the end
+  RigidPose pose;         // the box at the end
+};
+
+// A 5 cm block falls flat at 1 m/s, without gravity, onto the top face of a box 100 times
+// softer than the block (paper law k = E/L/100, N/m^3; potential law the same spring k A
+// through k5 sum a_e^2), no other damping, no friction. The box is static, linear at
+// `box_velocity`, or dynamic of mass `box_mass`.
+Rebound boxRebound(double restitution, ContactLaw law, RigidMotion::Type type, const Vec3& box_velocity,
+                   double box_mass = 0, int cells = 2) {
+  sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
+  mat.psi = 0;
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  const double side = 0.05;
+  const Vec3 fall(0, 0, -0.2);
+  w.bodies.push_back(blockBody("b", cells, cells, cells, Vec3(side, side, side), mat, Vec3(0, 0, 1e-3), fall));
+  RigidObstacleSettings s;
+  s.name = "table";
+  s.shape.type = RigidShape::Type::Box;
+  s.shape.halfExtents = Vec3(0.2, 0.2, 0.05);
+  s.motion.type = type;
+  s.motion.initial.position = Vec3(0.025, 0.025, -0.05);  // top face at z = 0
+  s.motion.initial.velocity = box_velocity;
+  s.motion.mass = box_mass;
+  s.gravity = Vec3::Zero();
+  s.law = law;
+  s.damping = 0;
+  const double k3 = (mat.lambda + 2 * mat.mu) / side / 100;  // N/m^3
+  s.stiffness = law == ContactLaw::Paper ? k3 : k3 * side * side / bottomAreaSquares(w.bodies[0].mesh, 1e-3);
+  s.restitution = restitution;
+  w.externalForces.push_back(std::make_unique<RigidContact>(s));
+  w.monitor.energyCheckInterval = 0;  // a moving box injects work: checked below instead
+  w.initialize();
+  const auto& box = static_cast<const RigidContact&>(*w.externalForces[0]);
+  const Vec3 o(0.025, 0.025, 0);
+  const auto momenta = [&](Vec3& p, Vec3& l) {
+    p = testing::linearMomentum(w);
+    l = testing::angularMomentum(w, o);
+    if (box.dynamic()) {
+      const RigidBodyState& r = box.state();
+      p += r.mass * r.pose.velocity;
+      l += (r.pose.position - o).cross(r.mass * r.pose.velocity) + r.spin;
+    }
+  };
+  Rebound out;
+  momenta(out.momentum0, out.angular0);
+  const double before = (fall - box.pose().velocity).z();
+  const double start = w.energies().total() + box.rigidEnergy();
+  while (w.time < 0.2) w.step();
+  momenta(out.momentum1, out.angular1);
+  out.lost = start + box.injectedWork() - w.energies().total() - box.rigidEnergy();
+  out.relativeEnergy = 0.5 * 0.125 * before * before;
+  out.mesh = w.bodies[0].mesh;
+  out.pose = box.pose();
+  out.relative = (testing::bodyVelocity(w.bodies[0]) - box.pose().velocity).z() / -before;
+  out.scale = out.momentum0.norm() + (box_mass + 0.125) * box_velocity.norm();
+  return out;
+}
+
+TEST(RigidContact, ABlockOnAStaticBoxReboundsAtTheRestitutionAsked) {
+  // As the ground's (restitution_test.cpp): the block's own vibration and the step keep
+  // the rebound within a percent of the closed form: 0.01. Both laws: the potential law's
+  // spring k a^2 per element, the paper law's k a.
+  for (const ContactLaw law : {ContactLaw::Potential, ContactLaw::Paper})
+    for (const double e : {1.0, 0.7, 0.3}) {
+      const Rebound r = boxRebound(e, law, RigidMotion::Type::Static, Vec3::Zero());
+      std::printf("static box, %s law, restitution %.2f: rebound %.4f\n", law == ContactLaw::Paper ? "paper" : "potential",
+                  e, r.relative);
+      EXPECT_NEAR(r.relative, e, 0.01) << "asked " << e;
+    }
+}
+
+TEST(RigidContact, ABlockOnAMovingBoxReboundsAtTheRestitutionRelativeToIt) {
+  // The box sinks at 0.1 m/s and slides at 0.06 m/s in x under the block falling at
+  // 0.2 m/s: the approach is 0.1 m/s and the block leaves at -0.1 + 0.1 e. Measured
+  // against the ground the ratio would be (1 - e) / 2, far from e: the damper sees the
+  // speed relative to the surface. The box's path is fixed, so the energy is the
+  // start's plus the work it injected (J.u included) less what was dissipated, and the
+  // dissipation is frame-free: the block's relative kinetic energy times 1 - r^2 (r the
+  // relative rebound), to the block's vibration (a percent of it, as the ground's: 0.01).
+  for (const double e : {1.0, 0.7, 0.3}) {
+    const Rebound r = boxRebound(e, ContactLaw::Potential, RigidMotion::Type::Linear, Vec3(0.06, 0, -0.1));
+    std::printf("linear box, restitution %.2f: relative rebound %.4f, dissipated %.4f of the relative energy\n", e,
+                r.relative, r.lost / r.relativeEnergy);
+    EXPECT_NEAR(r.relative, e, 0.01) << "asked " << e;
+    EXPECT_NEAR(r.lost / r.relativeEnergy, 1 - r.relative * r.relative, 0.01) << "asked " << e;
+  }
+}
+
+TEST(RigidContact, ABlockOnADynamicBoxReboundsAtTheRestitutionAndConservesMomentum) {
+  // A free box of the block's mass (0.125 kg) at rest: the pair's reduced mass is half
+  // the block's, which the damper's w_n must include (with the block's alone it would
+  // damp sqrt(2) too hard: zeta 1.34 x 1.41, e 0.23 for 0.3 asked). The reaction -J on the
+  // box keeps the pair's momentum: symplectic Euler on both sides from the same forces,
+  // exact to rounding (1e-9 relative, as the sphere's test above).
+  for (const double e : {1.0, 0.3}) {
+    const Rebound r = boxRebound(e, ContactLaw::Potential, RigidMotion::Type::Dynamic, Vec3::Zero(), 0.125);
+    std::printf("dynamic box, restitution %.2f: relative rebound %.4f, momentum change %.3g, angular %.3g\n", e,
+                r.relative, (r.momentum1 - r.momentum0).norm(), (r.angular1 - r.angular0).norm());
+    EXPECT_NEAR(r.relative, e, 0.01) << "asked " << e;
+    EXPECT_LT((r.momentum1 - r.momentum0).norm(), 1e-9 * r.scale);
+    EXPECT_LT((r.angular1 - r.angular0).norm(), 1e-9 * r.scale * 0.05);
+  }
+}
+
+TEST(RigidContact, RestitutionGivesTheSameBitsForOneAndTwoThreads) {
+  // A 6 x 6 x 6 block (1296 elements: the elastic forces run in parallel chunks) on a
+  // dynamic box with the damper on: the fragments' sums are gathered in a fixed order.
+  auto run = [](int threads) {
+    tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
+    return boxRebound(0.3, ContactLaw::Potential, RigidMotion::Type::Dynamic, Vec3::Zero(), 0.125, 6);
+  };
+  const Rebound one = run(1), two = run(2);
+  ASSERT_EQ(one.mesh.nodeCount(), two.mesh.nodeCount());
+  EXPECT_LT(one.relative, 0.5);  // the damper acted (0.3 asked)
+  EXPECT_EQ(0, std::memcmp(one.mesh.world.data(), two.mesh.world.data(), one.mesh.nodeCount() * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(one.mesh.velocity.data(), two.mesh.velocity.data(), one.mesh.nodeCount() * sizeof(Vec3)));
+  EXPECT_EQ(one.pose.position, two.pose.position);
+  EXPECT_EQ(one.pose.velocity, two.pose.velocity);
 }
 
 }  // namespace
