@@ -1,6 +1,6 @@
 #pragma once
 // Restitution: how much of its normal speed a piece keeps when it bounces off a rigid
-// surface (the ground). docs/contact.md, "Restitution".
+// surface (the ground, a box, sphere or mesh obstacle). docs/contact.md, "Restitution".
 //
 // Why a second damper. The overlap penalty's damper (contact_law.hpp) is a pressure on the
 // elements in contact, capped so one step cannot reverse the contact nodes' approach; the
