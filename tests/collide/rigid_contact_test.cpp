@@ -274,7 +274,7 @@ struct Rebound {
 // through k5 sum a_e^2), no other damping, no friction. The box is static, linear at
 // `box_velocity`, or dynamic of mass `box_mass`.
 Rebound boxRebound(double restitution, ContactLaw law, RigidMotion::Type type, const Vec3& box_velocity,
-                   double box_mass = 0, int cells = 2) {
+                   double box_mass = 0, int cells = 2, bool mesh = false) {
   sim::Material mat = test::testMaterial(1e6, 0.25, 1000);
   mat.psi = 0;
   sim::World w;
@@ -286,6 +286,11 @@ Rebound boxRebound(double restitution, ContactLaw law, RigidMotion::Type type, c
   s.name = "table";
   s.shape.type = RigidShape::Type::Box;
   s.shape.halfExtents = Vec3(0.2, 0.2, 0.05);
+  if (mesh) {  // the same box as a triangle surface: node pressure k d A, spring k A
+    s.shape.type = RigidShape::Type::Mesh;
+    s.shape.surface = boxSurface(s.shape.halfExtents);
+    s.shape.radius = s.shape.halfExtents.norm();
+  }
   s.motion.type = type;
   s.motion.initial.position = Vec3(0.025, 0.025, -0.05);  // top face at z = 0
   s.motion.initial.velocity = box_velocity;
@@ -294,7 +299,8 @@ Rebound boxRebound(double restitution, ContactLaw law, RigidMotion::Type type, c
   s.law = law;
   s.damping = 0;
   const double k3 = (mat.lambda + 2 * mat.mu) / side / 100;  // N/m^3
-  s.stiffness = law == ContactLaw::Paper ? k3 : k3 * side * side / bottomAreaSquares(w.bodies[0].mesh, 1e-3);
+  const bool perArea = law == ContactLaw::Paper || mesh;  // k in N/m^3
+  s.stiffness = perArea ? k3 : k3 * side * side / bottomAreaSquares(w.bodies[0].mesh, 1e-3);
   s.restitution = restitution;
   w.externalForces.push_back(std::make_unique<RigidContact>(s));
   w.monitor.energyCheckInterval = 0;  // a moving box injects work: checked below instead
@@ -336,6 +342,17 @@ TEST(RigidContact, ABlockOnAStaticBoxReboundsAtTheRestitutionAsked) {
                   e, r.relative);
       EXPECT_NEAR(r.relative, e, 0.01) << "asked " << e;
     }
+}
+
+TEST(RigidContact, ABlockOnAStaticMeshReboundsAtTheRestitutionAsked) {
+  // The node contacts (mesh, and sphere: nodeContact) with the same box as a triangle
+  // surface. Measured 1.0000, 0.7010, 0.3008: the pressure k d A is linear in depth, as
+  // the ground's; the same bound 0.01 (the block's vibration and the step).
+  for (const double e : {1.0, 0.7, 0.3}) {
+    const Rebound r = boxRebound(e, ContactLaw::Potential, RigidMotion::Type::Static, Vec3::Zero(), 0, 2, true);
+    std::printf("static mesh, restitution %.2f: rebound %.4f\n", e, r.relative);
+    EXPECT_NEAR(r.relative, e, 0.01) << "asked " << e;
+  }
 }
 
 TEST(RigidContact, ABlockOnAMovingBoxReboundsAtTheRestitutionRelativeToIt) {
