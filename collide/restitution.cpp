@@ -148,7 +148,8 @@ void Restitution::begin(const sim::Body& body) {
   loads_.assign(labels_.count(body), Load{});
 }
 
-void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section) {
+void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section,
+                      const Vec3& surface_velocity) {
   const int32_t f = (*current_)[node];
   const double magnitude = normal_force.norm();
   if (f < 0 || !(magnitude > 0)) return;
@@ -157,9 +158,11 @@ void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point,
   load.moment += magnitude * point;
   load.magnitude += magnitude;
   load.section += section;
+  load.surface += magnitude * surface_velocity;
 }
 
-int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force) {
+int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force,
+                       const RigidCounterpart* other, std::vector<RestitutionLoad>* reactions) {
   if (!active() || !(step > 0) || current_ == nullptr) return 0;
   std::vector<uint8_t> wanted(loads_.size(), 0);
   bool any = false;
@@ -175,10 +178,18 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
     if (!r.valid || !(resultant > 0)) continue;
     const Vec3 n = l.force / resultant;
     const Vec3 p = l.moment / l.magnitude;
-    const double wn = r.inverseMassAlong(p, n);
-    const double q = reboundForce(zeta_, r.velocityAt(p).dot(n), wn, stiffness * l.section, resultant, step, 1);
+    double wn = r.inverseMassAlong(p, n);
+    if (other != nullptr) {  // the obstacle's mass is the pair's too
+      const Vec3 ro = (p - other->centre).cross(n);
+      wn += other->inverseMass + ro.dot(other->inverseInertia * ro);
+    }
+    // Relative to the surface (u = 0 for the ground).
+    const Vec3 surface = l.surface / l.magnitude;
+    const double q = reboundForce(zeta_, (r.velocityAt(p) - surface).dot(n), wn, stiffness * l.section, resultant,
+                                  step, 1);
     if (!(q > 0)) continue;  // approaching or resting: the penalty's own damper acts
     addKick(kick[f], r, -q * n, p);
+    if (reactions != nullptr) reactions->push_back({-q * n, p});
     ++count;
   }
   if (count > 0) addKicks(body.mesh, *current_, kick, motion, force);

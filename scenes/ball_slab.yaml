@@ -30,3 +30,4 @@ obstacles:
     position: [0.02, 0, 0.2]
     velocity: [0, 0, -3]
     friction: 0.4
+    restitution: 1       # off: against the soft foam the default 0.3 keeps the ball on the slab (docs/contact.md)

@@ -41,7 +41,7 @@ void readPenalty(MapReader& r, double& stiffness, double& damping, double& frict
   friction = r.nonNegative("friction", friction);
 }
 
-// `restitution`: a share in [0, 1] (collide/restitution.hpp).
+// `restitution` (collide/restitution.hpp): the same key, range and default for every obstacle.
 void readRestitution(MapReader& r, double& restitution) {
   restitution = r.number("restitution", restitution);
   if (!(restitution >= 0 && restitution <= 1))
@@ -139,6 +139,7 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
   if (o.type == ObstacleSpec::Type::Mesh && s.motion.type == RigidMotion::Type::Dynamic)
     r.fail("motion", "dynamic needs a box or a sphere (a mesh obstacle can be static, linear or pendulum)");
   readPenalty(r, s.stiffness, s.damping, s.friction);
+  readRestitution(r, s.restitution);
   return o;
 }
 
