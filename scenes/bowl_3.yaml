@@ -46,8 +46,8 @@
 # fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
 # toughest into few.
 name: bowl_3
-duration: 0.15
-frame_rate: 100
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
