@@ -6,14 +6,19 @@
 # so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
 # the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
 # 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does. The floor has the default `restitution: 0.3`
-# (since 2026-12-23; not in the paper: collide/restitution.hpp, README "Restitution"): a
-# damper on each piece's rigid rebound. Measured with it (2026-12-23, `nice -n 5 fracture
-# run <this scene> --no-render --profile --threads 1`, load 5): 2 fragments (67.9% and
-# 32.1%), 1916 -> 2028 elements, 32,818 steps, 22.7 s, smallest step 0.97 of the first,
-# no mass added; total energy 5.49 -> 0.70 J, falling at every frame; kinetic energy
-# 0.23 J at 0.15 s against 1.00 J without it (`restitution: 1`, which gives the bits of
-# the runs below). The paragraphs below predate it.
+# scaling (docs/integrators.md) now does.
+# Since 2026-12-23 the run lasts 1.2 s at 30 frames per second, to rest: the floor has
+# the default `restitution: 0.3` and the pieces the default `contact.restitution: 0.3`
+# (collide/restitution.hpp, README "Restitution"; not in the paper: a damper on each
+# piece's rigid rebound, without which the halves bounced until 1.9 s). Measured
+# (2026-12-23, `fracture run <this scene> --profile`, rendered, 2 threads, load 1.2 to
+# 1.5): 187 s (3 min 7 s of wall time), 262,919 steps, smallest step 0.97 of the first
+# 4.72e-6 s, no mass added; 2 fragments (67.9% and 32.1%), 1916 -> 2028 elements; total
+# energy 5.49 -> 0.50 J, falling at every frame; kinetic energy under 1% of its 5.0 J
+# peak from 0.87 s, 0.34% at 1.2 s (bench/scene_checks.py's at-rest test): the larger
+# half stands on its broken edge, the smaller lies on its side. Profile: viscous solve
+# 77%, fracture test 12%, ground 4%, fragment contact 1%, rendering and PNG 2%.
+# The paragraphs below predate the restitution damper and were 0.15 s runs.
 # Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): it breaks in
 # two (59.5% and 40.5%): 2 fragments, 2 over 1% of the bowl; 33,805 steps, 117 s; smallest step 0.94 of the first
@@ -22,8 +27,7 @@
 # 452,275 steps, 1352 s, the step never below 0.94 of its first; the two halves bounce
 # (kinetic energy 0.88 J at 0.2 s, 1.85 J at 0.4 s as they fall back, 0.42 J at 1 s) and
 # lie still from 1.9 s: kinetic energy under 1% of its 5.0 J peak from then on, 0.09%
-# (0.0043 J) at 2 s; total energy 5.49 -> 0.467 J, never rising between frames. This
-# scene stays at 0.15 s because it is the README's first run.
+# (0.0043 J) at 2 s; total energy 5.49 -> 0.467 J, never rising between frames.
 # The paragraph below was measured with snap_angle 0.25 and min_volume_fraction 0.25.
 # Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
 # --no-render`, 2 cores at load 6 to 8): it breaks in two (67% and 33%): 2 fragments;
