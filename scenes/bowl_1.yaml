@@ -6,7 +6,15 @@
 # so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
 # the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
 # 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# scaling (docs/integrators.md) now does.
+# Since 2026-12-23 the run lasts 1.2 s at 30 frames per second, to rest, with the default
+# restitution on the floor and between pieces (collide/restitution.hpp; not in the paper).
+# Measured (2026-12-23, `fracture run <copy at 1.2 s, 30 fps> --profile`, rendered, 2
+# threads, load 2 to 4, beside another run): 128 s, 254,268 steps, no mass added; it
+# stays whole (1 fragment), bounces, tips onto its side and lies still: kinetic energy
+# 0.19% of its 5.0 J peak at 1.2 s (it rose to 2.8% at 0.5 s as the bowl tipped over);
+# total energy 5.49 -> 0.57 J, falling at every frame. The paragraph below is a 0.15 s run.
+# Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): it stays whole,
 # 1 fragment; 31,785 steps, 57 s; smallest step 1.00 of the first
 # 4.72e-6 s; no mass added; total energy 5.49 -> 4.40 J, falling at every frame.
@@ -26,8 +34,8 @@
 # fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
 # toughest into few.
 name: bowl_1
-duration: 0.15
-frame_rate: 100
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
