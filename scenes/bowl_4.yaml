@@ -6,7 +6,16 @@
 # so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
 # the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
 # 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# scaling (docs/integrators.md) now does.
+# Since 2026-12-23 the run lasts 1.2 s at 30 frames per second, to rest, with the default
+# restitution on the floor and between pieces (collide/restitution.hpp; not in the paper).
+# Measured (2026-12-23, `fracture run <copy at 1.2 s, 30 fps> --profile`, rendered, 2
+# threads, load 3 to 5 beside a CI build): 733 s, 564,818 steps (the step falls to 0.45
+# of its first 4.72e-6 s after remeshing), no mass added; it shatters: 20 fragments, 13
+# over 1% of the bowl, 1916 -> 2545 elements; the pieces scatter and lie still: kinetic
+# energy under 1% of its 5.0 J peak from 0.9 s, 0.17% at 1.2 s; total energy 5.49 ->
+# 0.15 J, falling at every frame. The paragraphs below are 0.15 s runs.
+# Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): 22 fragments,
 # 12 over 1% of the bowl (the largest 16.7, 14.3, 11.9, 11.4, 10.7%); 33,993 steps, 159 s; smallest step 0.93 of the first
 # 4.72e-6 s; no mass added; total energy 5.49 -> 1.21 J, falling at every frame.
@@ -26,8 +35,8 @@
 # fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
 # toughest into few.
 name: bowl_4
-duration: 0.15
-frame_rate: 100
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
