@@ -6,7 +6,18 @@
 # so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
 # the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
 # 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does. Measured with the paper's snapping (`nice -n 10
+# scaling (docs/integrators.md) now does.
+# Since 2026-12-23 the run lasts 1.2 s at 30 frames per second, to rest, with the default
+# restitution on the floor and between pieces (collide/restitution.hpp; not in the paper).
+# Measured (2026-12-23, `fracture run <copy at 1.2 s, 30 fps> --profile`, rendered, 2
+# threads, nice 10 beside a CI build, load 3 to 5): 761 s, 271,087 steps, smallest step
+# 0.94 of the first, no mass added; a crack runs through the wall at the first impact but
+# the bowl holds together (1 fragment, 1916 -> 2027 elements), then rocks and lies still:
+# kinetic energy 0.10% of its 5.0 J peak at 1.2 s; total energy 5.49 -> 0.57 J, falling at
+# every frame. Unlike the paper's bowl #2 (and the 0.15 s runs below, which broke in two),
+# it does not come apart: the fragment counts at rest are 1, 1, 2, 20 for bowls 1 to 4,
+# not strictly rising. The paragraphs below are 0.15 s runs.
+# Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): a chip of under 1%
 # comes off: 2 fragments, 1 over 1% of the bowl; 67,794 steps, 219 s; the step fell to
 # 2.13e-6 s, 0.45 of the first 4.72e-6 s and below mass scaling's target 2.36e-6 s with
@@ -36,8 +47,8 @@
 # fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
 # toughest into few.
 name: bowl_2
-duration: 0.15
-frame_rate: 100
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
