@@ -14,9 +14,9 @@
 # 0.94 of the first, no mass added; a crack runs through the wall at the first impact but
 # the bowl holds together (1 fragment, 1916 -> 2027 elements), then rocks and lies still:
 # kinetic energy 0.10% of its 5.0 J peak at 1.2 s; total energy 5.49 -> 0.57 J, falling at
-# every frame. Unlike the paper's bowl #2 (and the 0.15 s runs below, which broke in two),
-# it does not come apart: the fragment counts at rest are 1, 1, 2, 20 for bowls 1 to 4,
-# not strictly rising. The paragraphs below are 0.15 s runs.
+# every frame. Unlike the paper's bowl #2, it does not come apart (the last 0.15 s run
+# below, with the paper's snapping, shed only a chip; the one before it broke in two):
+# the fragment counts at rest are 1, 1, 2, 20 for bowls 1 to 4, not strictly rising. The paragraphs below are 0.15 s runs.
 # Measured with the paper's snapping (`nice -n 10
 # fracture run <this scene> --no-render --profile`, load 9 to 14): a chip of under 1%
 # comes off: 2 fragments, 1 over 1% of the bowl; 67,794 steps, 219 s; the step fell to
