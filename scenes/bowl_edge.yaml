@@ -55,6 +55,13 @@
 # never it runs stably (checked to 0.03 s), and at the automatic step with self: never the
 # energy falls at every frame (15 fragments, 7 over 1%). Kept self: auto, so the pieces
 # collide with each other; the fault is in collide/, reported, not fixed in the scene.
+# Toward rest (2026-12-23): a copy with `duration: 1.5` and `frame_rate: 30`, with the
+# default restitution on the floor and between pieces (collide/restitution.hpp), rendered
+# (`fracture run COPY --profile`, 2 threads, load 1 to 2): 350 s, 1,048,624 steps, no
+# mass added; 13 fragments, 5 over 1%, 1916 -> 2184 elements; total energy 8.91 -> 0.61
+# J, falling at every frame. Not at rest: kinetic energy 3.6% of its 8.0 J peak at 1.5 s
+# (0.41% at 1.0 s), because one half keeps rolling on its rim (nothing resists rolling).
+# The scene stays 0.1 s long.
 name: bowl_edge
 duration: 0.1
 frame_rate: 200
