@@ -114,6 +114,14 @@ double reboundForce(double zeta, double speed, double inverse_mass, double sprin
   return std::min(c * speed, push);
 }
 
+PatchSpring patchSpring(const ContactPatch& patch, ContactLaw law) {
+  if (law != ContactLaw::Potential) return {patch.normal, patch.area};
+  Vec3 ga = Vec3::Zero();
+  for (int j = 0; j < 4; ++j) ga += patch.dV.gradient[j];
+  const double a = ga.norm();
+  return {a > 0 ? Vec3(-ga / a) : Vec3::Zero(), a * a};
+}
+
 namespace {
 
 // A rigid load J at p on a fragment, as the acceleration field it gives.
@@ -144,12 +152,17 @@ void addKicks(const sim::TetMesh& m, const std::vector<int32_t>& of, const std::
 Restitution::Restitution(double restitution) : zeta_(dampingRatioForRestitution(restitution)) {}
 
 void Restitution::begin(const sim::Body& body) {
-  current_ = &labels_.of(body);
-  loads_.assign(labels_.count(body), Load{});
+  body_ = &body;
+  current_ = nullptr;  // labelled at the first patch: a body touching nothing costs nothing
+  loads_.clear();
 }
 
 void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section,
                       const Vec3& surface_velocity) {
+  if (current_ == nullptr) {
+    current_ = &labels_.of(*body_);
+    loads_.assign(labels_.count(*body_), Load{});
+  }
   const int32_t f = (*current_)[node];
   const double magnitude = normal_force.norm();
   if (f < 0 || !(magnitude > 0)) return;
@@ -199,14 +212,19 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
 PairRestitution::PairRestitution(double restitution) : zeta_(dampingRatioForRestitution(restitution)) {}
 
 void PairRestitution::begin(std::span<const sim::Body> bodies) {
-  of_.clear();
-  for (const sim::Body& b : bodies) of_.push_back(&labels_.of(b));
+  bodies_ = bodies;
+  of_.assign(bodies.size(), nullptr);  // labelled at a body's first patch
   loads_.clear();
+}
+
+const std::vector<int32_t>& PairRestitution::labelsOf(std::size_t body) {
+  if (of_[body] == nullptr) of_[body] = &labels_.of(bodies_[body]);
+  return *of_[body];
 }
 
 void PairRestitution::add(std::size_t body_a, int32_t node_a, std::size_t body_b, int32_t node_b,
                           const Vec3& normal_force_on_a, const Vec3& point, double spring) {
-  const Side a{body_a, (*of_[body_a])[node_a]}, b{body_b, (*of_[body_b])[node_b]};
+  const Side a{body_a, labelsOf(body_a)[node_a]}, b{body_b, labelsOf(body_b)[node_b]};
   const double magnitude = normal_force_on_a.norm();
   if (a.second < 0 || b.second < 0 || a == b || !(magnitude > 0)) return;
   // One entry per unordered pair: the smaller side first, the force as on it.
@@ -223,6 +241,7 @@ int PairRestitution::apply(std::span<const sim::Body> bodies, double step, sim::
   std::vector<std::vector<uint8_t>> wanted(bodies.size());
   std::vector<std::vector<int>> sharing(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (of_[b] == nullptr) continue;  // no patch: no fragment of it is wanted
     const std::size_t count = labels_.count(bodies[b]);
     wanted[b].assign(count, 0);
     sharing[b].assign(count, 0);

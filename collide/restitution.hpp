@@ -43,6 +43,7 @@
 #include <utility>
 #include <vector>
 
+#include "collide/contact_law.hpp"
 #include "sim/body.hpp"
 #include "sim/external_force.hpp"
 
@@ -117,6 +118,15 @@ std::vector<FragmentMotion> fragmentMotions(const sim::TetMesh& mesh, const std:
 double reboundForce(double zeta, double speed, double inverse_mass, double spring, double push, double step,
                     int sharing);
 
+/// Where an overlap patch pushes its first side and how stiffly, for the damper: the
+/// potential law's force k V a along n = -sum_a dV/dx_i / a (a its norm) has the spring
+/// dF/d(depth) = k a^2 (dV/dd = a); the paper law's k V along its normal, k a.
+struct PatchSpring {
+  sim::Vec3 normal = sim::Vec3::Zero();  ///< unit, pushes the first side out (zero if a = 0)
+  double perStiffness = 0;               ///< spring / k: m^4 (potential) or m^2 (paper)
+};
+PatchSpring patchSpring(const ContactPatch& patch, ContactLaw law);
+
 /// One pass's contacts of one body with a surface (the ground, an obstacle), gathered patch by
 /// patch (in a fixed order: the sums, and so the bits, do not depend on threads), then
 /// turned into node forces.
@@ -154,7 +164,8 @@ private:
   };
   double zeta_ = 0;
   FragmentLabels labels_;
-  const std::vector<int32_t>* current_ = nullptr;
+  const sim::Body* body_ = nullptr;
+  const std::vector<int32_t>* current_ = nullptr;  // body_'s labels, once a patch came
   std::vector<Load> loads_;  // per fragment of the current body
 };
 
@@ -183,9 +194,11 @@ private:
     double magnitude = 0;
     double spring = 0;
   };
+  const std::vector<int32_t>& labelsOf(std::size_t body);
   double zeta_ = 0;
   FragmentLabels labels_;
-  std::vector<const std::vector<int32_t>*> of_;
+  std::span<const sim::Body> bodies_;
+  std::vector<const std::vector<int32_t>*> of_;  // per body, once it has a patch
   std::map<std::pair<Side, Side>, Load> loads_;
 };
 

@@ -167,18 +167,8 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
       }
       energy_ += response.energy;
       if (restitution_.active()) {
-        // The elastic push's direction and spring: the potential law's -sum dV/dx_i over
-        // the element's nodes (force k V a, a its norm, spring k a^2), the paper law's n
-        // (force k V, spring k a).
-        Vec3 n = patch.normal;
-        double section = patch.area;
-        if (potential()) {
-          Vec3 ga = Vec3::Zero();
-          for (int i = 0; i < 4; ++i) ga += patch.dV.gradient[i];
-          section = ga.squaredNorm();
-          n = section > 0 ? Vec3(-ga / std::sqrt(section)) : Vec3::Zero();
-        }
-        restitution_.add(t[0], response.normalForce * n, c, section, pose_.velocityAt(c));
+        const PatchSpring spring = patchSpring(patch, settings_.law);
+        restitution_.add(t[0], response.normalForce * spring.normal, c, spring.perStiffness, pose_.velocityAt(c));
       }
     }
     if (restitution_.active()) applyRestitution(bodies[b], b, force);

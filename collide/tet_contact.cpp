@@ -526,20 +526,15 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
       const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
       const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, lastStep_);
-      // The normal on side a and the patch's spring: potential law -sum_a dV/dx_i / a
-      // (a its norm), dF/dd = k a^2 (F = k V a, dV/dd = a); paper law its normal, k a.
-      Vec3 normal = patch.normal;
-      double spring = k * patch.area;
-      if (settings_.law == ContactLaw::Potential) {
-        Vec3 ga = Vec3::Zero();
-        for (int j = 0; j < 4; ++j) ga += patch.dV.gradient[j];
-        const double a = ga.norm();
-        normal = a > 0 ? Vec3(-ga / a) : Vec3::Zero();
-        spring = k * a * a;
+      Contact contact{i, r.force, r.energy, Vec3::Zero(), Vec3::Zero(), 0.0};
+      if (restitution_.active()) {  // what the pair damper needs (restitution.hpp)
+        const PatchSpring spring = patchSpring(patch, settings_.law);
+        contact.push = r.normalForce * spring.normal;
+        contact.spring = k * spring.perStiffness;
+        for (int j = 0; j < 4; ++j)
+          contact.point += patch.weight[j] * ba.mesh.world[ba.mesh.elements[p.a.element][j]];
       }
-      Vec3 point = Vec3::Zero();
-      for (int j = 0; j < 4; ++j) point += patch.weight[j] * ba.mesh.world[ba.mesh.elements[p.a.element][j]];
-      found[c].push_back({i, r.force, r.energy, r.normalForce * normal, point, spring});
+      found[c].push_back(contact);
     }
   });
 

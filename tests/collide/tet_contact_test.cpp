@@ -204,6 +204,21 @@ TEST(TetContact, BitIdenticalForOneAndTwoThreads) {
 namespace fracture::collide {
 namespace {
 
+// Appends `other`'s nodes (material positions and velocities) and elements to `m`, as
+// one body holds its fragments; returns the index of the first appended node.
+int32_t appendMesh(sim::TetMesh& m, const sim::TetMesh& other) {
+  const int32_t offset = static_cast<int32_t>(m.nodeCount());
+  for (std::size_t n = 0; n < other.nodeCount(); ++n) {
+    const int32_t id = m.addNode(other.material[n]);
+    m.velocity[id] = other.velocity[n];
+  }
+  for (sim::Tet t : other.elements) {
+    for (int32_t& i : t) i += offset;
+    m.elements.push_back(t);
+  }
+  return offset;
+}
+
 // Two blocks in one mesh (as fragments of one body are after fracture), thrown at each
 // other: with self contact (the body can break) they bounce; with it off they pass.
 sim::World fragmentsWorld(TetContactSettings::Self self, TetContactSettings s = {}) {
@@ -213,15 +228,7 @@ sim::World fragmentsWorld(TetContactSettings::Self self, TetContactSettings s = 
   sim::Body a = blockBody("a", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0, 0, 0), Vec3(1.5, 0, 0));
   const sim::Body b = blockBody("b", 3, 3, 3, Vec3(0.1, 0.1, 0.1), mat, Vec3(0.105, 0.02, 0), Vec3(-1.5, 0, 0));
   sim::TetMesh& m = a.mesh;
-  const int32_t offset = static_cast<int32_t>(m.nodeCount());
-  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
-    const int32_t id = m.addNode(b.mesh.material[n]);
-    m.velocity[id] = b.mesh.velocity[n];
-  }
-  for (sim::Tet t : b.mesh.elements) {
-    for (int32_t& i : t) i += offset;
-    m.elements.push_back(t);
-  }
+  appendMesh(m, b.mesh);
   m.initialize(mat);
   sim::World w;
   w.gravity = Vec3::Zero();
@@ -308,15 +315,7 @@ sim::World bridgedFragmentsWorld(TetContactSettings s) {
       if ((x[n] - p).squaredNorm() < (x[best] - p).squaredNorm()) best = n;
     return static_cast<int32_t>(best);
   };
-  const int32_t offset = static_cast<int32_t>(m.nodeCount());
-  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
-    const int32_t id = m.addNode(b.mesh.material[n]);
-    m.velocity[id] = b.mesh.velocity[n];
-  }
-  for (sim::Tet t : b.mesh.elements) {
-    for (int32_t& i : t) i += offset;
-    m.elements.push_back(t);
-  }
+  const int32_t offset = appendMesh(m, b.mesh);
   // The bridge: three corners of A's +x face and one of B's -x face.
   const double c = 0.1 / 3;  // the grid spacing
   sim::Tet bridge{nearest(m.material, Vec3(0.1, c, c), 0), nearest(m.material, Vec3(0.1, 2 * c, c), 0),
