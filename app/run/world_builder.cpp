@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/mesh_io/meshing.hpp"
+#include "app/mesh_io/region_surfaces.hpp"
 #include "app/mesh_io/structured_box.hpp"
 #include "app/mesh_io/surface_file.hpp"
 #include "app/run/start_overlap.hpp"
@@ -24,7 +25,7 @@ sim::Body placedBody(const Scene& scene, const BodySpec& spec, RawTetMesh raw, s
   body.name = spec.name;
   // Each element's material from the regions and CSG operands (after the reordering:
   // the indices follow the final element order).
-  const ElementMaterials materials = assignElementMaterials(spec, raw.nodes, raw.elements);
+  const ElementMaterials materials = assignElementMaterials(spec, raw.nodes, raw.elements, regionSurfaces(spec));
   body.material = scene.materials.at(materials.names[0]);
   for (std::size_t k = 1; k < materials.names.size(); ++k)
     body.regionMaterials.push_back(scene.materials.at(materials.names[k]));

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "sim/error.hpp"
 
@@ -57,21 +61,40 @@ bool shapeContains(const Shape& s, const Vec3& p) {
 }
 
 ElementMaterials assignElementMaterials(const BodySpec& body, const std::vector<Vec3>& nodes,
-                                        const std::vector<std::array<int32_t, 4>>& elements) {
+                                        const std::vector<std::array<int32_t, 4>>& elements,
+                                        const std::vector<std::shared_ptr<const sim::SurfaceInside>>& surfaces) {
+  // Each element's region (or -1), in parallel: a mesh region costs a pass over its
+  // triangles per centroid. Every element is decided alone, so threads change nothing.
+  for (std::size_t k = 0; k < body.regions.size(); ++k)
+    if (body.regions[k].shape.type == Shape::Type::SurfaceFile && (k >= surfaces.size() || !surfaces[k]))
+      throw std::logic_error(body.regions[k].key + ": a mesh region needs its surface (regionSurfaces)");
+  std::vector<int32_t> region(elements.size(), -1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, elements.size(), 256), [&](const auto& range) {
+    for (std::size_t e = range.begin(); e < range.end(); ++e) {
+      const auto& t = elements[e];
+      const Vec3 c = 0.25 * (nodes[t[0]] + nodes[t[1]] + nodes[t[2]] + nodes[t[3]]);
+      for (std::size_t k = 0; k < body.regions.size(); ++k) {
+        const sim::SurfaceInside* surface = k < surfaces.size() ? surfaces[k].get() : nullptr;
+        const Shape& shape = body.regions[k].shape;
+        if (surface ? surface->contains(toLocal(shape, c)) : shapeContains(shape, c)) {
+          region[e] = static_cast<int32_t>(k);
+          break;
+        }
+      }
+    }
+  });
   ElementMaterials out;
   out.names.push_back(body.material);
   std::vector<uint8_t> index(elements.size(), 0);
   bool mixed = false;
   for (std::size_t e = 0; e < elements.size(); ++e) {
-    const auto& t = elements[e];
-    const Vec3 c = 0.25 * (nodes[t[0]] + nodes[t[1]] + nodes[t[2]] + nodes[t[3]]);
     std::string name;
-    for (const MaterialRegion& r : body.regions)
-      if (shapeContains(r.shape, c)) {
-        name = r.material;
-        break;
-      }
-    if (name.empty()) name = operandMaterial(body.shape, c);
+    if (region[e] >= 0) {
+      name = body.regions[region[e]].material;
+    } else {
+      const auto& t = elements[e];
+      name = operandMaterial(body.shape, 0.25 * (nodes[t[0]] + nodes[t[1]] + nodes[t[2]] + nodes[t[3]]));
+    }
     if (name.empty() || name == body.material) continue;
     auto it = std::find(out.names.begin(), out.names.end(), name);
     if (it == out.names.end()) {

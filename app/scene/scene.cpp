@@ -126,7 +126,8 @@ Shape readShape(const std::string& file, const YAML::Node& node, const std::stri
   return s;
 }
 
-// `regions:` of a body: each {shape: {type: box|sphere|cylinder, ...}, material: NAME}.
+// `regions:` of a body: each {shape: {type: box|sphere|cylinder|mesh, ...}, material: NAME};
+// a mesh region is a surface file (.stl, .obj), read and checked closed at build time.
 std::vector<MaterialRegion> readRegions(MapReader& body, const Scene& scene, std::size_t& shapes) {
   std::vector<MaterialRegion> out;
   const auto items = body.sequence("regions");
@@ -134,11 +135,15 @@ std::vector<MaterialRegion> readRegions(MapReader& body, const Scene& scene, std
     MapReader rr(body.file(), items[k], body.keyPath("regions") + "[" + std::to_string(k) + "]");
     MaterialRegion region;
     region.where = rr.where();
-    if (!rr.has("shape")) rr.fail("shape", "is required: a region is a shape {type: box|sphere|cylinder, ...}");
+    region.key = body.keyPath("regions") + "[" + std::to_string(k) + "]";
+    if (!rr.has("shape")) rr.fail("shape", "is required: a region is a shape {type: box|sphere|cylinder|mesh, ...}");
     region.shape = readShape(body.file(), rr.get("shape"), rr.keyPath("shape"), 0, shapes, scene);
     const Shape::Type t = region.shape.type;
-    if (t != Shape::Type::Box && t != Shape::Type::Sphere && t != Shape::Type::Cylinder)
-      rr.fail("shape", "must be a box, sphere or cylinder");
+    if (t == Shape::Type::TetFile)
+      rr.fail("shape", "is a tetrahedral mesh file; a mesh region must be a closed triangle surface (.stl or .obj)");
+    if (t != Shape::Type::Box && t != Shape::Type::Sphere && t != Shape::Type::Cylinder &&
+        t != Shape::Type::SurfaceFile)
+      rr.fail("shape", "must be a box, sphere, cylinder or mesh (a closed .stl or .obj surface)");
     region.material = rr.string("material");
     if (!scene.materials.count(region.material))
       rr.fail("material", "names no material under materials: '" + region.material + "'");

@@ -46,12 +46,15 @@ struct Shape {
 };
 
 // A part of a body made of another material: elements whose centroid lies in `shape`
-// (a box, sphere or cylinder placed in the body's frame, like the body's shape) take
-// `material`; the first region that contains a centroid decides.
+// (a box, sphere, cylinder or closed triangle surface file, placed in the body's frame
+// like the body's shape) take `material`; the first region that contains a centroid
+// decides. A surface file is read and checked closed when the world is built
+// (app/mesh_io/region_surfaces.hpp): the scene types do not read meshes.
 struct MaterialRegion {
   Shape shape;
   std::string material;
   std::string where;
+  std::string key;  // "bodies[i].regions[k]", for errors found after parsing
 };
 
 struct BodySpec {

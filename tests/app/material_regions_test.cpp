@@ -9,8 +9,11 @@
 #include <fstream>
 #include <string>
 
+#include <tbb/global_control.h>
+
 #include "app/run/world_builder.hpp"
 #include "app/scene/scene.hpp"
+#include "support/closed_surfaces.hpp"
 #include "support/run_fracture.hpp"
 #include "support/scratch_folder.hpp"
 
@@ -107,6 +110,78 @@ TEST(Regions, ACsgOperandNamesItsMaterial) {
   EXPECT_GT(glue, 5);
 }
 
+// A surface as an OBJ file (faces 1-based), coordinates times `unit`.
+fs::path writeObj(const std::string& name, const test::ClosedSurface& s, double unit) {
+  const fs::path p = scratch() / name;
+  std::ofstream out(p);
+  out.precision(17);
+  for (const sim::Vec3& v : s.vertices) out << "v " << unit * v.x() << " " << unit * v.y() << " " << unit * v.z() << "\n";
+  for (const auto& t : s.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  return p;
+}
+
+// A block placed and turned in the world with a mesh region: an icosphere of 1280
+// triangles written in mm (scale 0.001), placed and turned in the body's frame. Each
+// element is hard exactly when its centroid is behind every face plane of the
+// polyhedron (the analytic inside of a convex shape, not the loader's winding number),
+// counted from the world-frame centroids through both placements.
+const char* kMeshRegionBody = R"(bodies:
+  - name: block
+    shape: {type: box, size: [0.4, 0.2, 0.2]}
+    mesh_size: 0.03
+    material: soft
+    position: [1, 2, 3]
+    orientation: {axis: [0, 0, 1], angle_deg: 90}
+    regions:
+      - shape: {type: mesh, path: ball.obj, scale: 0.001, position: [0.05, 0.01, 0],
+                orientation: {axis: [1, 1, 0], angle_deg: 30}}
+        material: hard
+)";
+
+TEST(Regions, AMeshRegionGivesItsMaterialToTheElementsWhoseCentroidIsInside) {
+  const test::ClosedSurface ball = test::icosphere(80, 3);  // mm
+  writeObj("ball.obj", ball, 1.0);
+  const fs::path p = write("mesh_region.yaml", std::string(kMaterials) + kMeshRegionBody);
+  const BuiltWorld built = buildWorld(loadScene(p.string()));
+  const sim::Body& b = built.world.bodies[0];
+  ASSERT_EQ(b.mesh.materialIndex.size(), b.mesh.elementCount());
+  const Eigen::Quaterniond body(Eigen::AngleAxisd(M_PI / 2, sim::Vec3::UnitZ()));
+  const Eigen::Quaterniond region(Eigen::AngleAxisd(M_PI / 6, sim::Vec3(1, 1, 0).normalized()));
+  int hard = 0, checked = 0;
+  for (std::size_t e = 0; e < b.mesh.elementCount(); ++e) {
+    const sim::Vec3 c = body.inverse() * (centroid(b.mesh, e) - sim::Vec3(1, 2, 3));  // body frame
+    const sim::Vec3 q = 1000 * (region.inverse() * (c - sim::Vec3(0.05, 0.01, 0)));  // mesh frame, mm
+    double farthest = -INFINITY;  // the largest signed distance to a face plane, mm
+    for (const auto& t : ball.triangles) {
+      const sim::Vec3 &x = ball.vertices[t[0]], &y = ball.vertices[t[1]], &z = ball.vertices[t[2]];
+      farthest = std::max(farthest, (y - x).cross(z - x).normalized().dot(q - x));
+    }
+    // Within 1e-6 mm of a face plane the reference's own rounding would decide: none are.
+    ASSERT_GT(std::abs(farthest), 1e-6) << "element " << e;
+    EXPECT_EQ(materialOf(b, e), farthest < 0 ? "hard" : "soft") << "element " << e << " at " << c.transpose();
+    hard += farthest < 0;
+    ++checked;
+  }
+  // The ball (about 2.1e-3 m^3 of the block's 1.6e-2) holds a good share of the elements.
+  EXPECT_GT(hard, 100);
+  EXPECT_LT(hard, int(b.mesh.elementCount()) / 2);
+  std::printf("mesh region: %d of %d elements hard\n", hard, checked);
+}
+
+// The elements are tested in parallel: the same materials on 1 and 2 threads.
+TEST(Regions, AMeshRegionGivesTheSameBitsOnOneAndTwoThreads) {
+  writeObj("ball.obj", test::icosphere(80, 3), 1.0);
+  const fs::path p = write("mesh_region_threads.yaml", std::string(kMaterials) + kMeshRegionBody);
+  const Scene scene = loadScene(p.string());
+  std::vector<uint8_t> index[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    index[threads - 1] = buildWorld(scene).world.bodies[0].mesh.materialIndex;
+  }
+  ASSERT_FALSE(index[0].empty());
+  EXPECT_EQ(index[0], index[1]);
+}
+
 // No regions: one material, and no per-element indices (the paper's body, same bits).
 TEST(Regions, ABodyWithoutRegionsHasOneMaterial) {
   const fs::path p = write("plain.yaml", std::string(kMaterials) + R"(bodies:
@@ -181,7 +256,9 @@ TEST(Regions, BadRegionsExitTwoNamingFileLineAndKey) {
        ":12:57: bodies[0].regions[0].material names no material under materials: 'steel'"},
       {"no_shape", "    regions:\n      - {material: hard}\n", ":12:9: bodies[0].regions[0].shape is required"},
       {"bowl", "    regions:\n      - {shape: {type: bowl, radius: 1, thickness: 0.1}, material: hard}\n",
-       "bodies[0].regions[0].shape must be a box, sphere or cylinder"},
+       "bodies[0].regions[0].shape must be a box, sphere, cylinder or mesh (a closed .stl or .obj surface)"},
+      {"missing_mesh", "    regions:\n      - {shape: {type: mesh, path: nowhere.stl}, material: hard}\n",
+       ":12:36: bodies[0].regions[0].shape.path names a file that does not exist"},
       {"no_material", "    regions:\n      - {shape: {type: sphere, radius: 1}}\n",
        "missing required key bodies[0].regions[0].material"},
   };
