@@ -15,7 +15,10 @@
 # and 31% of the pane that are the zigzag's two sides, with shards along the line (105
 # fragments, unchanged to 12 ms), total energy 2.57 -> 2.42 J, falling every frame.
 # Profile: body-body contact 57%, fracture test 11%, rendering 7%; 240 node splits.
-# SPLITS
+# Splits away from the crushed patch (over two ball radii from the point under the ball)
+# in the first 3 ms (tests/end_to_end/scored_pane_bent_test.cpp, which asserts them): 148
+# at nodes the polyline weakens and 8 outside its band, all within 0.017 m of the line
+# (one element past the band's edge), while the band holds 35 of the 802 nodes (4.4%).
 name: scored_pane_bent
 duration: 0.012
 frame_rate: 500
