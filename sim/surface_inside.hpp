@@ -17,7 +17,8 @@
 // parity would still need a rule for rays through edges and vertices; collide's
 // TriangleMeshDistance signs by the nearest triangle only within a reach.
 // Cost: one atan2 per triangle per point inside the bounding box (no hierarchy: a
-// region mesh has hundreds to a few thousand triangles, tested once per element at load).
+// region mesh has hundreds to a few thousand triangles, tested once per element at load),
+// about 17 ns of CPU per triangle (bench/bench_surface_inside.cpp).
 #include <array>
 #include <vector>
 
