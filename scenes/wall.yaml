@@ -28,18 +28,24 @@
 # elements, 422 -> 1426 nodes, 83,340 steps; the wall stands with a network of cracks
 # around the ball and a broken-out patch: 70 fragments, 13 over 1% of the wall (largest
 # 30%); 124 s with --no-render (71% of it fragment contact), 128 s rendered (640x360).
-# To rest (2026-12-23): a copy with `duration: 2.0` and `frame_rate: 30`, rendered (`nice
-# -n 10 fracture run COPY --profile`, load 5 to 8): 185,603 steps, 459 s, no mass added;
-# the wall comes down and its pieces scatter: 107 fragments, 22 over 1% of the wall,
-# 1253 -> 1876 elements; total energy never rising between frames by more than 0.13% of
-# its scale. With the ground's default `restitution: 0.3` (collide/restitution.hpp) the
-# kinetic energy at 2 s is 2.0% of its 5167 J peak (101 J; 8.6% at 1.8 s), against 22.7%
-# without it (the same copy on the build before, pieces still hopping 1.6 m high): not yet
-# the 1% at rest, with the last pieces still sliding and tumbling at 2 s. Profile: fragment
-# contact 52%, viscous solve 24%, fracture test 7%, rendering and PNG 6%, ground 5%.
+# Runs to rest (2026-12-23): 3 s at 30 fps (the video plays in real time). Measured on
+# this scene at 3 s, rendered (`nice -n 10 fracture --threads 1 run <this scene>
+# --profile`, load 8 to 12 beside other work): 291,152 steps, 41 min, step 1.80e-5 s at the
+# start and 1.03e-5 s at the smallest (0.57 of the first), no mass added. The wall comes
+# down and its pieces scatter: 119 fragments, 15 over 1% of the wall (19.6, 18.8, 8.5,
+# 7.1%, ...), 1253 -> 1962 elements, 422 -> 1713 nodes (the paper's wall ended at 6892 /
+# 8275, with the paper's 5 mm snapping, above). Kinetic energy 0.16% of its 4474 J peak at
+# 2.5 s and 0.11% at 3 s (at rest; 12% at 1.17 s, 1.6% at 1.87 s); total energy 21,100 ->
+# 4,526 J, falling at every frame (`python3 bench/scene_checks.py`: 3 of 3 for wall).
+# The ground's and the pieces' `restitution` are the default 0.3 (collide/restitution.hpp;
+# a 2 s copy without the damper still had 22.7% of its peak, pieces hopping 1.6 m high).
+# I looked at the frames: the debris lies on the floor, nothing sinks into it or passes
+# through another piece. The ball still rolls at 1.8 m/s at 3 s (a rigid obstacle: its
+# energy is not the bodies' kinetic energy, and nothing resists its rolling). Profile: fragment contact 46%,
+# viscous solve 24%, ground 14%, fracture test 6%, rendering and PNG 4%.
 name: wall
-duration: 0.1
-frame_rate: 150
+duration: 3.0
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md
   time_step: auto

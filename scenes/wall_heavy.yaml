@@ -16,14 +16,28 @@
 # surface than wall, 16.2 against 15.8 m^2); 70 s, 67% of it fragment contact.
 # With symplectic Euler's 13x more steps it gave 124 fragments (the cause of the
 # difference is not isolated).
+# Runs to rest (2026-12-23): 3 s at 30 fps (real time). Measured on this scene at 3 s,
+# rendered (`nice -n 10 fracture --threads 1 run <this scene> --profile`, load 8 to 12
+# beside other work): 218,710 steps, 32 min, step 2.77e-5 s at the start and 1.37e-5 s
+# at the smallest (0.49), no mass added. The wall shatters down to its fixed base: 109
+# fragments, 20 over 1% of the wall (17.0, 11.2, 11.1, 5.5%, ...), 1253 -> 2002
+# elements. Kinetic energy 0.997% of its 7504 J peak at 3 s: just at rest, on a plateau
+# near 75 J from 2.9 s, where four pieces of 0.1 to 0.7% of the wall, 11 to 12 m away,
+# still roll at 0.8 to 2.3 m/s (from the last two frames' PLY; nothing resists rolling);
+# total energy falling at every frame. Against wall.yaml's run of the same length
+# (`python3 bench/scene_checks.py`): more crack surface (19.0 against 17.7 m^2) and more
+# pieces over 1% (20 against 15), but fewer fragments in all (109 against 119), so the
+# check "more fragments than wall" fails; at 0.1 s it held (101 against 85, above). The
+# 25.5 t ball leaves the frame rolling at 4.2 m/s. Profile: fragment contact 36%, viscous
+# solve 31%, ground 15%, rendering and PNG 7%, fracture test 6%.
 # Before (symplectic Euler):
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
 # 1% of the wall (largest 19%); 169 s with --no-render (81% of it fragment contact),
 # 188 s rendered.
 name: wall_heavy
-duration: 0.1
-frame_rate: 150
+duration: 3.0
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md
   time_step: auto
