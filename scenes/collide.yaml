@@ -20,6 +20,19 @@
 # to 14: runs to its end, 48,841 steps, 171 s; smallest step 2.89e-6 s (0.61 of the
 # first), no mass added; 3832 -> 4061 elements, 5 fragments, 4 over 1% (31.4, 25.5,
 # 24.5, 18.5%); energy 13.18 -> 6.11 J, falling at every frame.
+# Runs to rest (2026-12-23): 1.2 s at 30 fps (real time), the camera drawn back to keep
+# the scattered pieces in view. Measured on this scene (`nice -n 10 fracture --threads 1
+# run <this scene> --profile`, rendered with the scene's earlier camera, load 4 to 12
+# beside other work; the frames then drawn again with `fracture render DIR --camera
+# 0.4,-1.25,0.6,0.4,0.2,0.05,40`, this camera): 411,868 steps, 50 min, step 4.72e-6 s at
+# the start and 2.89e-6 s at the smallest (0.61), no mass added; 3832 -> 4058 elements,
+# 5 fragments, 4 over 1% of the two bowls (31.4, 25.5, 24.5, 18.5%; all from the first
+# 0.15 s); kinetic energy 0.30% of its 11.5 J peak at 1.2 s (at rest; 6.1% at 1.0 s),
+# total energy 13.18 -> 1.19 J, falling at every frame (`python3 bench/scene_checks.py`:
+# 3 of 3). I looked at the frames: the orange bowl's two halves rest against each other
+# upside down, the crack between them open at the top; the grey bowl's halves lie 0.9 m
+# apart; nothing sinks into the floor or into another piece. Profile: fragment
+# contact 44%, viscous solve 40%, fracture test 9%, ground 2%, rendering 1%.
 # Everything below is at viscosity / 100 with symplectic Euler.
 # Step: automatic. Measured 2026-12-18 (this scene, mass scaling on by default,
 # `nice -n 10 fracture run scenes/collide.yaml --no-render`, 2 cores at load 7): ran to
@@ -52,8 +65,8 @@
 #  - wall time 134 s with --no-render, 149 s rendered (30 frames, 640x360, 4 spp); the
 #    two runs end in the same state hash.
 name: collide
-duration: 0.15
-frame_rate: 200
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
@@ -89,7 +102,7 @@ obstacles:
 render:
   resolution: [640, 360]
   spp: 4
-  camera: {position: [0.15, -0.6, 0.3], look_at: [0, 0, 0.1], fov_deg: 40}
+  camera: {position: [0.4, -1.25, 0.6], look_at: [0.4, 0.2, 0.05], fov_deg: 40}
   bodies:
     bowl_a: {color: [0.62, 0.30, 0.16], roughness: 0.5}
     bowl_b: {color: [0.45, 0.47, 0.5], roughness: 0.6}
