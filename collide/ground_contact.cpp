@@ -90,13 +90,16 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
       }
     });
     if (restitution_.active()) restitution_.begin(body);
+    if (rolling_.active()) rolling_.begin(body);
     for (const auto& chunk : found)
       for (const Push& p : chunk) {
         const sim::Tet& t = m.elements[p.element];
         for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
         if (restitution_.active()) restitution_.add(t[0], p.normalForce * s.normal, p.point, p.section);
+        if (rolling_.active()) rolling_.add(t[0], p.normalForce * s.normal, p.point);
       }
     if (restitution_.active()) restitution_.apply(body, law.stiffness, lastStep_, force[b]);
+    if (rolling_.active()) rolling_.apply(body, lastStep_, force[b]);
   }
 }
 

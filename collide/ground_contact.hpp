@@ -15,6 +15,7 @@
 
 #include "collide/contact_law.hpp"
 #include "collide/restitution.hpp"
+#include "collide/rolling_resistance.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -41,11 +42,16 @@ struct GroundSettings {
   // The share of normal speed a piece keeps when it bounces (collide/restitution.hpp):
   // a damper on each fragment's rigid motion while it leaves the ground. 1: none.
   double restitution = 0.3;
+  // Dimensionless coefficient of rolling resistance mu_r (collide/rolling_resistance.hpp):
+  // a couple of at most mu_r |F_n| R_eff against each fragment's rolling. 0: none (the
+  // paper has none).
+  double rollingResistance = 0;
 };
 
 class GroundContact : public sim::ExternalForce {
 public:
-  explicit GroundContact(GroundSettings settings) : settings_(settings), restitution_(settings.restitution) {}
+  explicit GroundContact(GroundSettings settings)
+      : settings_(settings), restitution_(settings.restitution), rolling_(settings.rollingResistance) {}
   std::string_view name() const override { return "ground"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
@@ -72,6 +78,7 @@ private:
   mutable std::map<const sim::Body*, double> stiffness_;
   double lastStep_ = 0;  // s, 0 before the first step
   Restitution restitution_;  // per-pass scratch and the fragments' labels (no state)
+  RollingResistance rolling_;  // the same, for the rolling resistance
 };
 
 }  // namespace fracture::collide

@@ -59,6 +59,8 @@ ObstacleSpec readPlane(MapReader& r) {
   o.ground.offset = normal.dot(point);
   readPenalty(r, o.ground.stiffness, o.ground.damping, o.ground.friction);
   readRestitution(r, o.ground.restitution);
+  // collide/rolling_resistance.hpp: dimensionless, 0 (the default) switches it off.
+  o.ground.rollingResistance = r.nonNegative("rolling_resistance", o.ground.rollingResistance);
   return o;
 }
 

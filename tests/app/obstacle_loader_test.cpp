@@ -56,6 +56,7 @@ TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
     damping: 0.3
     friction: 0.4
     restitution: 0.25
+    rolling_resistance: 0.02
   - type: box
     name: table
     size: [1, 2, 0.5]
@@ -89,6 +90,7 @@ contact:
   EXPECT_EQ(plane.ground.friction, 0.4);
   EXPECT_EQ(plane.ground.damping, 0.3);
   EXPECT_EQ(plane.ground.restitution, 0.25);
+  EXPECT_EQ(plane.ground.rollingResistance, 0.02);
   const auto& box = s.obstacles[1];
   EXPECT_EQ(box.type, app::ObstacleSpec::Type::Box);
   EXPECT_EQ(box.rigid.shape.halfExtents, sim::Vec3(0.5, 1, 0.25));
@@ -134,6 +136,8 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
        "obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
       {"bad_box_restitution", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    restitution: -0.1\n",
        ":13:18: obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
+      {"bad_rolling", "obstacles:\n  - type: plane\n    rolling_resistance: -0.1\n",
+       "obstacles[0].rolling_resistance must be >= 0, got -0.1"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
       {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method restitution self stiffness"},
