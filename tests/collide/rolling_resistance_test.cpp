@@ -212,15 +212,16 @@ TEST(RollingResistance, ACylinderRollingOnTheGroundDeceleratesAtTheLawsRate) {
   // automatic stiffness (far stiffer: it sinks in far less than the polygon's 0.15 mm
   // sagitta) the corners make it hop, its normal force swinging from 3.6 to 16 N about its
   // 4.6 N weight, and the added deceleration came out 33% above the law (at E = 2e7); on
-  // this softer ground (sink-in ~ the sagitta) measured 0.6747 against 0.6473 (+4.2%;
-  // +3.4% at E = 2e7, +5.0% at 1e6, so it grows as the piece softens; not separated further).
-  // Tolerance 8%: twice that, well inside mu_r's own 10% steps (0.1 against 0.11).
+  // this softer ground (k = 1e8 N/m^3, sink-in ~ the sagitta) measured 0.6747 against
+  // 0.6473 (+4.2%); with E = 5e6 +3.4%, 1e6 +5.0%; with E = 5e6 on k = 1e7 (sink-in ~5
+  // sagittas) -3.2%. Tolerance 8%: above that +-5% spread over the piece's and the ground's
+  // stiffness, below mu_r's own 10% steps (0.1 against 0.11).
   const Roll free = roll(0), resisted = roll(0.1);
   const double added = resisted.deceleration - free.deceleration;
   std::printf("cylinder: deceleration %.4f m/s^2 without, %.4f with mu_r 0.1: %.4f added, law %.4f "
               "((2/3) mu_r g = %.4f)\n",
               free.deceleration, resisted.deceleration, added, resisted.predicted, 2.0 / 3 * 0.1 * 9.81);
-  EXPECT_NEAR(added, resisted.predicted, 0.05 * resisted.predicted);
+  EXPECT_NEAR(added, resisted.predicted, 0.08 * resisted.predicted);
 }
 
 TEST(RollingResistance, SameBitsForOneAndTwoThreads) {
