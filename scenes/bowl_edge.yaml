@@ -61,10 +61,23 @@
 # mass added; 13 fragments, 5 over 1%, 1916 -> 2184 elements; total energy 8.91 -> 0.61
 # J, falling at every frame. Not at rest: kinetic energy 3.6% of its 8.0 J peak at 1.5 s
 # (0.41% at 1.0 s), because one half keeps rolling on its rim (nothing resists rolling).
-# The scene stays 0.1 s long.
+# Since 2026-12-23 the scene runs 1.5 s at 30 fps with `rolling_resistance: 0.1` on the
+# floor (collide/rolling_resistance.hpp, docs/contact.md): a departure from the paper,
+# which has no rolling resistance, and large for hard materials (whose coefficients are
+# of order 0.001 to 0.01), chosen to stop the halves rocking within 1.5 s. Measured (`nice -n 5 fracture
+# run COPY --profile --threads 1`, rendered, load 4 to 13, two other runs beside it):
+# 1,045,172 steps, 2,230 s, no mass added; 1916 -> 2268 elements, 6 fragments, 5 over 1%
+# (55.3, 30.7, 7.5, 3.7, 2.8%); total energy 8.91 -> 0.30 J, falling at every frame;
+# kinetic energy 0.035 J at 1.5 s, 0.43% of its 8.0 J peak (bench/scene_checks.py: 3 of 3
+# pass). The chips lie still by 1.5 s; the two halves still rock a little in the last
+# frames (about 0.05 J between them). The couple also acts through the impact, its
+# angular impulse mu_r R times the floor's: the fragments differ from the run without it
+# (13, 5 over 1%: 59.1, 32.5, 3.4, 2.3, 1.4%). Beside it, same command: 0.03 -> 11
+# fragments, 5 over 1% at 0.23 s (stopped there, not run to rest); 0.3 -> 4 fragments, 3 over 1% (76.8,
+# 15.7, 7.5%), kinetic energy 0.12% of its peak at 1.5 s (1,046,423 steps, 2,215 s).
 name: bowl_edge
-duration: 0.1
-frame_rate: 200
+duration: 1.5
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity: docs/integrators.md
   time_step: auto
@@ -89,6 +102,7 @@ obstacles:
     point: [0, 0, 0]
     normal: [0, 0, 1]
     friction: 0.4
+    rolling_resistance: 0.1 # not in the paper: stops the halves rolling on their rims
 render:
   resolution: [640, 360]
   spp: 4
