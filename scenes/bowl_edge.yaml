@@ -15,7 +15,7 @@
 # (0.96; the stiffer row's wave speed, 323 m/s against the bowls' 102, makes it 3.2x
 # smaller than theirs), no mass added, 392 s; 1916 -> 2184 elements, 13 fragments, 5 over
 # 1% (59.1, 32.5, 3.4, 2.3, 1.4%); energy 8.91 -> 1.83 J, falling at every frame.
-# Sequence (its contact sheet in the README): chips fly from the struck rim by 10 ms, a
+# Sequence (its contact sheet in the README until 2026-12-23): chips fly from the struck rim by 10 ms, a
 # crack runs across the wall and by 25 ms the bowl is two large pieces and chips, which
 # settle against each other on the floor. With snap_angle 0.25 and min_volume_fraction
 # 0.25 (this scene's until then; rendered, 218 s at load 7 to 9): 71,867 steps, 10
@@ -70,7 +70,7 @@
 # (55.3, 30.7, 7.5, 3.7, 2.8%); total energy 8.91 -> 0.30 J, falling at every frame;
 # kinetic energy 0.035 J at 1.5 s, 0.43% of its 8.0 J peak (bench/scene_checks.py: 3 of 3
 # pass). The chips lie still by 1.5 s; the two halves still rock a little in the last
-# frames (about 0.05 J between them). The couple also acts through the impact, its
+# frames (0.035 J of kinetic energy in all), apart from each other on the floor. The couple also acts through the impact, its
 # angular impulse mu_r R times the floor's: the fragments differ from the run without it
 # (13, 5 over 1%: 59.1, 32.5, 3.4, 2.3, 1.4%). Beside it, same command: 0.03 -> 11
 # fragments, 5 over 1% at 0.23 s (stopped there, not run to rest); 0.3 -> 4 fragments, 3 over 1% (76.8,
