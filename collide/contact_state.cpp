@@ -231,6 +231,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   // Gap certificates only save work: the restored run starts without any (the same bits).
   certificate_.clear();
   nodesSeen_.clear();
+  paths_.clear();
   pairsValid_ = valid;
   treesDeferred_ = false;
   if (restorable) {

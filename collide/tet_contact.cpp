@@ -241,6 +241,7 @@ void TetContact::rebuildPairs(std::span<const Body> bodies) {
   const auto t0 = Clock::now();
   reference_.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) reference_[b] = bodies[b].mesh.world;
+  paths_.clear();  // every certificate goes with the old reference; the paths start afresh
   if (listKnownEmpty(bodies)) {
     pairs_.clear();  // what the search would find
     if (broad_.built()) broad_.reset();
@@ -277,6 +278,7 @@ void TetContact::addForces(std::span<const Body> bodies, double, sim::NodeForces
   if (boundary_.size() != bodies.size()) {  // other bodies: no certificate applies
     nodesSeen_.clear();
     certificate_.clear();
+    paths_.clear();
   }
   if (changed) {
     snapshot();
@@ -372,6 +374,7 @@ void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements&
   prepared.resize(bodies.size());
   if (reach) reach->resize(bodies.size());
   const std::vector<Vec3> noReference;  // a body without reference positions: no certificate
+  const std::vector<double> noPaths;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
     prepared[b].resize(m.elementCount());
@@ -379,8 +382,9 @@ void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements&
     tbb::parallel_for(std::size_t(0), m.elementCount(), [&](std::size_t e) {
       if (!used[b][e]) return;
       prepared[b][e] = prepareTet(worldCorners(m, e));
-      if (reach) (*reach)[b][e] = elementReach(m.world, b < reference_.size() ? reference_[b] : noReference,
-                                               m.elements[e], prepared[b][e]);
+      if (reach)
+        (*reach)[b][e] = elementReach(m.world, b < reference_.size() ? reference_[b] : noReference, m.elements[e],
+                                      prepared[b][e], b < paths_.bodies() ? paths_.of(b) : noPaths);
     });
   }
 }
@@ -478,6 +482,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
     // without any.
     certificate_.clear();
     nodesSeen_.clear();
+    paths_.clear();
     bodyForce_.assign(bodies.size(), Vec3::Zero());
     energy_ = 0;
     stats_.lastContacts = 0;
@@ -485,6 +490,8 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
     return;
   }
   if (certificate_.size() != pairs_.size()) certificate_.assign(pairs_.size(), GapCertificate{});
+  if (!paths_.update(bodies))  // started afresh: the path bounds of the old sums are void
+    for (GapCertificate& c : certificate_) c.pathThreshold = -std::numeric_limits<double>::infinity();
   dropStaleCertificates(bodies);
   prepareElements(bodies, prepared_, &reach_);
   if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);

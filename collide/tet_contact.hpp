@@ -215,6 +215,7 @@ private:
   std::vector<GapCertificate> certificate_;         // [pair] (gap_certificate.hpp)
   std::vector<std::vector<ElementReach>> reach_;     // [body][element] this step
   std::vector<std::vector<sim::Tet>> nodesSeen_;     // [body][element] nodes at the last step
+  NodePaths paths_;  // the nodes' paths since the list was built (gap_certificate.hpp)
   // NodePenetration: (surface node, element of the other side) candidates from pairs_.
   struct NodeCandidate {
     int32_t nodeBody, node, tetBody, tet;
