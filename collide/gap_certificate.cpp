@@ -37,7 +37,7 @@ void NodePaths::clear() {
 }
 
 ElementReach elementReach(const std::vector<sim::Vec3>& x, const std::vector<sim::Vec3>& reference,
-                          const sim::Tet& nodes, const PreparedTet& tet, const std::vector<double>& path) {
+                          const sim::Tet& nodes, const std::vector<double>& path) {
   ElementReach r;
   double moved = 0;
   for (int32_t n : nodes) {
@@ -45,7 +45,7 @@ ElementReach elementReach(const std::vector<sim::Vec3>& x, const std::vector<sim
     moved = std::max(moved, (x[n] - reference[n]).norm());
   }
   r.moved = moved;
-  r.inflation = snapInflation(tet);
+  r.inflation = snapInflation(Tet{x[nodes[0]], x[nodes[1]], x[nodes[2]], x[nodes[3]]});
   bool paths = true;
   for (int32_t n : nodes) paths &= std::size_t(n) < path.size();
   if (paths) {

@@ -85,7 +85,7 @@ struct ElementReach {
 /// `x` the nodes' positions now, `reference` where the candidate list was built, `path`
 /// the nodes' paths (NodePaths::of; empty or short: no path bound).
 ElementReach elementReach(const std::vector<sim::Vec3>& x, const std::vector<sim::Vec3>& reference,
-                          const sim::Tet& nodes, const PreparedTet& tet, const std::vector<double>& path = {});
+                          const sim::Tet& nodes, const std::vector<double>& path = {});
 
 /// A pair found apart by `gap` (m, separationGap) now; default: none (never apart).
 struct GapCertificate {

@@ -1,5 +1,6 @@
 #include "collide/tet_contact.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -363,29 +364,49 @@ void TetContact::dropStaleCertificates(std::span<const Body> bodies) {
   }
 }
 
-void TetContact::prepareElements(std::span<const Body> bodies, PreparedElements& prepared,
-                                 std::vector<std::vector<ElementReach>>* reach) const {
-  std::vector<std::vector<uint8_t>> used(bodies.size());
+TetContact::ElementMask TetContact::elementsOf(std::span<const Body> bodies, const std::vector<std::size_t>* which) const {
+  ElementMask used(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b) used[b].assign(bodies[b].mesh.elementCount(), 0);
-  for (const CandidatePair& p : pairs_) {
+  const auto mark = [&](const CandidatePair& p) {
     used[p.a.body][p.a.element] = 1;
     used[p.b.body][p.b.element] = 1;
+  };
+  if (which) {
+    for (std::size_t i : *which) mark(pairs_[i]);
+  } else {
+    for (const CandidatePair& p : pairs_) mark(p);
   }
+  return used;
+}
+
+void TetContact::prepareElements(std::span<const Body> bodies, const ElementMask& used,
+                                 PreparedElements& prepared) const {
   prepared.resize(bodies.size());
-  if (reach) reach->resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const sim::TetMesh& m = bodies[b].mesh;
+    prepared[b].resize(m.elementCount());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.elementCount(), kChunk),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t e = r.begin(); e != r.end(); ++e)
+                          if (used[b][e]) prepared[b][e] = prepareTet(worldCorners(m, e));
+                      });
+  }
+}
+
+void TetContact::reachElements(std::span<const Body> bodies, const ElementMask& used) {
+  reach_.resize(bodies.size());
   const std::vector<Vec3> noReference;  // a body without reference positions: no certificate
   const std::vector<double> noPaths;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
-    prepared[b].resize(m.elementCount());
-    if (reach) (*reach)[b].resize(m.elementCount());
-    tbb::parallel_for(std::size_t(0), m.elementCount(), [&](std::size_t e) {
-      if (!used[b][e]) return;
-      prepared[b][e] = prepareTet(worldCorners(m, e));
-      if (reach)
-        (*reach)[b][e] = elementReach(m.world, b < reference_.size() ? reference_[b] : noReference, m.elements[e],
-                                      prepared[b][e], b < paths_.bodies() ? paths_.of(b) : noPaths);
-    });
+    const std::vector<Vec3>& reference = b < reference_.size() ? reference_[b] : noReference;
+    const std::vector<double>& path = b < paths_.bodies() ? paths_.of(b) : noPaths;
+    reach_[b].resize(m.elementCount());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.elementCount(), kChunk),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t e = r.begin(); e != r.end(); ++e)
+                          if (used[b][e]) reach_[b][e] = elementReach(m.world, reference, m.elements[e], path);
+                      });
   }
 }
 
@@ -400,7 +421,10 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
   // What separated the pair on the last step most often still does; the box test
   // otherwise (intersectTets's first), without building a result.
   if (separatedBy(pa, pb, separation == kNotSeparated ? kSeparatedByBoxes : separation)) return 0;
-  const TetIntersection inter = intersectTets(pa, pb);
+  // A pair apart on the last step (or new) tries the edge axes before it is clipped: most
+  // pairs no face plane separates are apart along one (collide/tet_intersection.hpp).
+  const TetIntersection inter =
+      intersectTets(pa, pb, separation == kNotSeparated ? EdgeAxes::Skip : EdgeAxes::Try);
   separation = inter.separation;
   if (inter.relation == TetRelation::Separated) return 0;
   const Tet& a = pa.world;
@@ -455,7 +479,7 @@ double TetContact::potentialEnergy(std::span<const Body> bodies) const {
   if (pairs_.empty()) return 0.0;  // the sum below over no chunk
   for (const Body& body : bodies) stiffnessOf(body);  // fill the cache before the parallel reads
   PreparedElements prepared;
-  prepareElements(bodies, prepared);
+  prepareElements(bodies, elementsOf(bodies, nullptr), prepared);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   std::vector<double> sum(chunks, 0.0);
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
@@ -493,27 +517,47 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   if (!paths_.update(bodies))  // started afresh: the path bounds of the old sums are void
     for (GapCertificate& c : certificate_) c.pathThreshold = -std::numeric_limits<double>::infinity();
   dropStaleCertificates(bodies);
-  prepareElements(bodies, prepared_, &reach_);
   if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
-  std::vector<std::vector<Contact>> found(chunks);
+  // The pairs a gap certificate shows apart first: what the test would find (no overlap,
+  // the allowance shrinks to 0), with only the elements' reach. Only the elements of the
+  // pairs left are prepared (about a third of them on wall.yaml); a prepared element is
+  // the same bits whichever pairs asked for it.
+  std::vector<uint8_t> skip(pairs_.size(), 0);
   std::vector<long long> skipped(chunks, 0);
+  if (settings_.gapCertificates) {
+    reachElements(bodies, elementsOf(bodies, nullptr));
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+      const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        const CandidatePair& p = pairs_[i];
+        if (!stillApart(certificate_[i], reach_[p.a.body][p.a.element], reach_[p.b.body][p.b.element])) continue;
+        skip[i] = 1;
+        if (allowance_[i] > 0) allowance_[i] = 0;  // min(allowance, 0); allowances are never negative
+        ++skipped[c];
+      }
+    });
+  }
+  std::vector<std::size_t> tested;
+  tested.reserve(pairs_.size());
+  for (std::size_t i = 0; i < pairs_.size(); ++i)
+    if (!skip[i]) tested.push_back(i);
+  prepareElements(bodies, elementsOf(bodies, &tested), prepared_);
+  if (!settings_.gapCertificates) reachElements(bodies, elementsOf(bodies, &tested));  // for the certificates made
+  const std::size_t testChunks = (tested.size() + kChunk - 1) / kChunk;
+  std::vector<std::vector<Contact>> found(testChunks);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i) {
+  tbb::parallel_for(std::size_t(0), testChunks, [&](std::size_t c) {
+    const std::size_t end = std::min(tested.size(), (c + 1) * kChunk);
+    for (std::size_t t = c * kChunk; t < end; ++t) {
+      const std::size_t i = tested[t];
       const CandidatePair& p = pairs_[i];
       const Body& ba = bodies[p.a.body];
       const Body& bb = bodies[p.b.body];
-      // The allowance shrinks to the overlap now (0 when apart); each pair is its own
-      // slot, so the parallel writes do not meet.
       const ElementReach& ra = reach_[p.a.body][p.a.element];
       const ElementReach& rb = reach_[p.b.body][p.b.element];
-      if (settings_.gapCertificates && stillApart(certificate_[i], ra, rb)) {  // what buildPatch would find: no overlap
-        allowance_[i] = std::min(allowance_[i], 0.0);
-        ++skipped[c];
-        continue;
-      }
+      // The allowance shrinks to the overlap now (0 when apart); each pair is its own
+      // slot, so the parallel writes do not meet.
       ContactPatch patch;
       const double overlap = buildPatch(bodies, prepared_, p, allowance_[i], separation_[i], patch);
       allowance_[i] = std::min(allowance_[i], overlap);

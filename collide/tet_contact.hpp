@@ -176,14 +176,18 @@ private:
   /// The law's view of pair p at the current positions with overlap allowance `allowed`
   /// (patch.volume = 0 when it does not touch beyond it); returns the whole overlap
   /// volume (0 when apart), which the allowance shrinks to.
-  /// [body][element] the elements of the candidate pairs prepared at the current
-  /// positions (prepareTet: box, own frame, face planes), the others left default: each
-  /// element meets many others, and this is what intersectTets would compute for it in
-  /// every one of those pairs.
+  /// [body][element] the elements of the pairs to be tested, prepared at the current
+  /// positions (prepareTet: box, own frame, face planes), the others left as they were:
+  /// each element meets many others, and this is what intersectTets would compute for it
+  /// in every one of those pairs.
   using PreparedElements = std::vector<std::vector<PreparedTet>>;
-  /// With `reach`, also each prepared element's ElementReach (gap certificates).
-  void prepareElements(std::span<const sim::Body> bodies, PreparedElements& prepared,
-                       std::vector<std::vector<ElementReach>>* reach = nullptr) const;
+  using ElementMask = std::vector<std::vector<uint8_t>>;  // [body][element] 1: wanted
+  /// The elements of the pairs `which` (indices into pairs_; all pairs when null).
+  ElementMask elementsOf(std::span<const sim::Body> bodies, const std::vector<std::size_t>* which) const;
+  /// Prepares the `used` elements (the others are left as they were).
+  void prepareElements(std::span<const sim::Body> bodies, const ElementMask& used, PreparedElements& prepared) const;
+  /// reach_ of the `used` elements (gap certificates), at the current positions.
+  void reachElements(std::span<const sim::Body> bodies, const ElementMask& used);
   /// Certificates of pairs with an element whose nodes differ from the last step's dropped.
   void dropStaleCertificates(std::span<const sim::Body> bodies);
   /// `separation`: the test that separated the pair last (TetIntersection::separation),

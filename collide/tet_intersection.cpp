@@ -1,5 +1,7 @@
 #include "collide/tet_intersection.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -234,13 +236,59 @@ Tet inFrameOf(const PreparedTet& a, const PreparedTet& b) {
   return local;
 }
 
+// Edge axis k (A's edge k / 6 across B's edge k % 6), unnormalised, and the gap along
+// it times its length: the larger of the two orders of the tets' projections.
+double scaledEdgeGap(const Tet& a, const Tet& b, int k, Vec3& axis) {
+  const int i = k / 6, j = k % 6;
+  axis = (a[kTetEdges[i][1]] - a[kTetEdges[i][0]]).cross(b[kTetEdges[j][1]] - b[kTetEdges[j][0]]);
+  double a_lo = axis.dot(a[0]), a_hi = a_lo, b_lo = axis.dot(b[0]), b_hi = b_lo;
+  for (int v = 1; v < 4; ++v) {
+    const double pa = axis.dot(a[v]), pb = axis.dot(b[v]);
+    a_lo = std::min(a_lo, pa);
+    a_hi = std::max(a_hi, pa);
+    b_lo = std::min(b_lo, pb);
+    b_hi = std::max(b_hi, pb);
+  }
+  return std::max(b_lo - a_hi, a_lo - b_hi);
+}
+
+// Twice the snapping's reach (edgeSeparation), m.
+double edgeReach(const PreparedTet& a, const PreparedTet& b, double eps) {
+  return 2 * eps * (1 + snapInflation(a) + snapInflation(b));
+}
+
+// Apart along the axis by more than `reach` (both sides squared: no square root; false
+// for a zero axis, NaN or infinite reach).
+bool apartBeyond(double scaled_gap, const Vec3& axis, double reach) {
+  return scaled_gap > 0 && scaled_gap * scaled_gap > reach * reach * axis.squaredNorm();
+}
+
+// edgeSeparation with A's frame and eps already at hand.
+std::int8_t edgeSeparationIn(const Tet& a, const Tet& b, double reach) {
+  if (!(reach < std::numeric_limits<double>::infinity())) return kNotSeparated;  // a flat tet
+  Vec3 axis;
+  for (int k = 0; k < 36; ++k)
+    if (apartBeyond(scaledEdgeGap(a, b, k, axis), axis, reach)) return static_cast<std::int8_t>(kSeparatedByEdges + k);
+  return kNotSeparated;
+}
+
 }  // namespace
+
+std::int8_t edgeSeparation(const PreparedTet& a, const PreparedTet& b) {
+  const double eps = kContactRelativeTolerance * pairLength(a, b);
+  return edgeSeparationIn(a.local, inFrameOf(a, b), edgeReach(a, b, eps));
+}
 
 bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation) {
   if (separation == kSeparatedByBoxes) return boxesApart(a, b);
-  if (separation < kSeparatedByBoxes || separation > kSeparatedByPlaneOfB + 3) return false;
+  if (separation < kSeparatedByBoxes || separation > kLastSeparation) return false;
   const double eps = kContactRelativeTolerance * pairLength(a, b);
   const Tet b_local = inFrameOf(a, b);
+  if (separation >= kSeparatedByEdges) {
+    Vec3 axis;
+    const double gap = scaledEdgeGap(a.local, b_local, separation - kSeparatedByEdges, axis);
+    return apartBeyond(gap, axis, edgeReach(a, b, eps));
+  }
   if (separation < kSeparatedByPlaneOfB) {
     const int f = separation - kSeparatedByPlaneOfA;
     return allOutside(a.planes.normal[f], a.planes.offset[f], b_local, eps);
@@ -256,9 +304,15 @@ double separationGap(const PreparedTet& a, const PreparedTet& b, int separation)
     const Vec3 gap = (b.lo - a.hi).cwiseMax(a.lo - b.hi);
     return gap.maxCoeff();
   }
-  if (separation < kSeparatedByBoxes || separation > kSeparatedByPlaneOfB + 3)
+  if (separation < kSeparatedByBoxes || separation > kLastSeparation)
     return -std::numeric_limits<double>::infinity();
   const Tet b_local = inFrameOf(a, b);
+  if (separation >= kSeparatedByEdges) {
+    Vec3 axis;
+    const double scaled = scaledEdgeGap(a.local, b_local, separation - kSeparatedByEdges, axis);
+    const double length = axis.norm();
+    return length > 0 ? scaled / length : -std::numeric_limits<double>::infinity();
+  }
   Vec3 normal;
   double offset;
   const Tet* near = &a.local;
@@ -286,7 +340,15 @@ double snapInflation(const PreparedTet& t) {
   return 20.0 * extent * extent * extent / flatness;
 }
 
-TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb) {
+double snapInflation(const Tet& world) {
+  PreparedTet t = boxOnly(world);
+  Tet local;
+  for (int i = 0; i < 4; ++i) local[i] = world[i] - world[0];
+  t.vol6 = sixSignedVolume(local);
+  return snapInflation(t);
+}
+
+TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb, EdgeAxes edges) {
   TetIntersection result;
   result.origin = pa.world[0];
 
@@ -346,6 +408,13 @@ TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb) {
     result.relation = TetRelation::BInsideA;
     appendWholeTet(b, positive_b, FaceSource::B, result);
   } else {
+    if (edges == EdgeAxes::Try) {
+      const std::int8_t edge = edgeSeparationIn(a, b, edgeReach(pa, pb, eps));
+      if (edge != kNotSeparated) {
+        result.separation = edge;
+        return result;
+      }
+    }
     result.relation = TetRelation::Clipped;
     ClipPolyhedron p;
     initTet(p, a, positive_a);

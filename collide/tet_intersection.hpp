@@ -30,6 +30,13 @@ inline constexpr std::int8_t kNotSeparated = -1;
 inline constexpr std::int8_t kSeparatedByBoxes = 0;
 inline constexpr std::int8_t kSeparatedByPlaneOfA = 1;  ///< + face, 1..4
 inline constexpr std::int8_t kSeparatedByPlaneOfB = 5;  ///< + face, 5..8
+/// + 6 i + j, 9..44: the axis across edge i of A and edge j of B (kTetEdges), beyond the
+/// snapping's reach (edgeSeparation).
+inline constexpr std::int8_t kSeparatedByEdges = 9;
+inline constexpr std::int8_t kLastSeparation = kSeparatedByEdges + 35;
+
+/// A tet's six edges as pairs of corners.
+inline constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 /// Which tet's face a polygon of the intersection lies on.
 enum class FaceSource : std::uint8_t { A, B };
@@ -68,8 +75,9 @@ struct TetIntersection {
   std::array<IntersectionPolygon, kMaxIntersectionPolygons> polygon;
   int count = 0;
   /// Which test found the tets Separated: kSeparatedByBoxes, kSeparatedByPlaneOfA + f or
-  /// kSeparatedByPlaneOfB + f (the face plane opposite vertex f); kNotSeparated otherwise
-  /// (a degenerate tet, or touching or overlapping).
+  /// kSeparatedByPlaneOfB + f (the face plane opposite vertex f), kSeparatedByEdges + k
+  /// (only when asked for, EdgeAxes::Try); kNotSeparated otherwise (a degenerate tet, or
+  /// touching or overlapping).
   std::int8_t separation = -1;
   /// Set if a fixed-size buffer would have overflowed (never seen; the polygons are then
   /// incomplete and overlapMoments reports no overlap rather than a wrong one).
@@ -103,19 +111,33 @@ PreparedTet prepareTet(const Tet& world);
 bool boxesApart(const PreparedTet& a, const PreparedTet& b);
 
 /// True when test `separation` (a TetIntersection::separation, kSeparatedByBoxes to
-/// kSeparatedByPlaneOfB + 3) separates a and b, computed as intersectTets computes it:
-/// then intersectTets(a, b) is Separated. False for kNotSeparated. A contact step first
-/// tries the test that separated the pair on the step before: pairs that stay apart
-/// mostly stay apart by the same plane, and one plane costs a sixteenth of all eight.
+/// kLastSeparation) separates a and b, computed as intersectTets computes it: then
+/// intersectTets(a, b) is Separated (a box or face test), or has no volume (an edge axis:
+/// edgeSeparation). False for kNotSeparated. A contact step first tries the test that
+/// separated the pair on the step before: pairs that stay apart mostly stay apart by the
+/// same plane, and one plane costs a sixteenth of all eight.
 bool separatedBy(const PreparedTet& a, const PreparedTet& b, int separation);
 
 /// The room test `separation` (as in separatedBy) finds between a and b, m: along the
 /// box axes (kSeparatedByBoxes: the widest of the three box gaps) or along the unit
-/// normal of the face plane, how far the nearest vertex of the far tet lies beyond the
-/// farthest vertex of the near one. Positive: that plane separates the closed tets by
-/// this much (up to rounding, a few ulp of the pair's size); zero or negative: the test
-/// does not separate them. kNotSeparated gives -infinity.
+/// normal of the face plane or edge axis, how far the nearest vertex of the far tet lies
+/// beyond the farthest vertex of the near one. Positive: that plane separates the closed
+/// tets by this much (up to rounding, a few ulp of the pair's size); zero or negative: the
+/// test does not separate them. kNotSeparated gives -infinity.
 double separationGap(const PreparedTet& a, const PreparedTet& b, int separation);
+
+/// The first of the 36 edge-edge axes (A's edge i x B's edge j, kTetEdges) along which a
+/// and b lie apart by more than twice the snapping's reach, 2 eps (1 + snapInflation(a)
+/// + snapInflation(b)), eps = kContactRelativeTolerance L: kSeparatedByEdges + 6 i + j,
+/// or kNotSeparated. Face planes and boxes do not separate every pair of disjoint tets;
+/// these axes complete the separating-axis test. Beyond that reach no vertex of
+/// intersectTets's clip survives (every vertex it keeps or makes lies in A and in B with
+/// its planes moved out by eps, which lies within eps snapInflation(B) of B; the same
+/// argument as the gap certificates', collide/gap_certificate.hpp) and neither tet lies
+/// in the other, so intersectTets finds no volume; measured on wall.yaml, 98% of the
+/// pairs whose clip found nothing were apart along an edge axis by more than 1e-6 of
+/// their size, most by more than 1e-3.
+std::int8_t edgeSeparation(const PreparedTet& a, const PreparedTet& b);
 
 /// How far intersectTets's snapping can reach out of a tet: moving all four face planes
 /// of t out by eps (a vertex within eps of a plane counts as inside it) gives the tet
@@ -125,10 +147,19 @@ double separationGap(const PreparedTet& a, const PreparedTet& b, int separation)
 /// (longest edge)^2, r = 3 volume / area): 18 extent^3 / |vol6|, rounded up to 20.
 /// Infinite for a flat tet.
 double snapInflation(const PreparedTet& t);
+/// The same of a tet's world corners, without preparing the rest (the same bits as
+/// snapInflation(prepareTet(world))).
+double snapInflation(const Tet& world);
+
+/// Whether intersectTets tries the edge axes (edgeSeparation) before it clips.
+enum class EdgeAxes : std::uint8_t { Skip, Try };
 
 /// intersectTets(a.world, b.world), bit for bit (intersectTets is this with both prepared
 /// on the spot). A's planes are tried before B's: which plane separates does not change
-/// the result, and A's cost nothing here while B's must be built in A's frame.
-TetIntersection intersectTets(const PreparedTet& a, const PreparedTet& b);
+/// the result, and A's cost nothing here while B's must be built in A's frame. With
+/// EdgeAxes::Try a pair that no box or face test separates but an edge axis does
+/// (edgeSeparation) is Separated too: where intersectTets would have clipped it to no
+/// volume. Worth it for pairs likely apart (the 36 axes cost about one clip).
+TetIntersection intersectTets(const PreparedTet& a, const PreparedTet& b, EdgeAxes edges = EdgeAxes::Skip);
 
 }  // namespace fracture::collide

@@ -26,7 +26,7 @@ using testing::translated;
 // where they were when the candidate list was built.
 ElementReach reachOf(const Tet& now, const Tet& reference) {
   const std::vector<sim::Vec3> x(now.begin(), now.end()), x0(reference.begin(), reference.end());
-  return elementReach(x, x0, sim::Tet{0, 1, 2, 3}, prepareTet(now));
+  return elementReach(x, x0, sim::Tet{0, 1, 2, 3});
 }
 
 // The unit direction (world) along which test `s` measured the gap from A towards B, and
@@ -226,7 +226,7 @@ TEST(GapCertificate, RespectsTheSnappingReachOfSlivers) {
   const GapCertificate none = certify(0.0, 1.0, reachOf(a, a), reachOf(a, a));
   EXPECT_FALSE(stillApart(none, reachOf(a, a), reachOf(a, a)));
   const std::vector<sim::Vec3> x(a.begin(), a.end()), partial(a.begin(), a.begin() + 3);
-  EXPECT_EQ(elementReach(x, partial, sim::Tet{0, 1, 2, 3}, prepareTet(a)).moved, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(elementReach(x, partial, sim::Tet{0, 1, 2, 3}).moved, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
