@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -227,6 +228,95 @@ TEST(GapCertificate, RespectsTheSnappingReachOfSlivers) {
   EXPECT_FALSE(stillApart(none, reachOf(a, a), reachOf(a, a)));
   const std::vector<sim::Vec3> x(a.begin(), a.end()), partial(a.begin(), a.begin() + 3);
   EXPECT_EQ(elementReach(x, partial, sim::Tet{0, 1, 2, 3}).moved, std::numeric_limits<double>::infinity());
+}
+
+// NodePaths: between any two calls a node's path grows by at least its displacement
+// (a random walk of steps from 1e-6 to 1, 300 calls), a node added later starts at 0,
+// and fewer nodes start the paths afresh.
+TEST(NodePaths, GrowByAtLeastEachDisplacementBetweenCalls) {
+  Random random(3);
+  std::vector<sim::Body> body(1);
+  std::vector<sim::Vec3>& x = body[0].mesh.world;
+  x.assign(6, sim::Vec3::Zero());
+  NodePaths paths;
+  EXPECT_FALSE(paths.update(body));  // the first call starts them
+  std::vector<std::vector<sim::Vec3>> seen;
+  std::vector<std::vector<double>> walked;
+  for (int call = 0; call < 300; ++call) {
+    for (sim::Vec3& p : x) p += std::pow(10.0, -6 + 6 * random.uniform(0.0, 1.0)) * random.point(1.0);
+    if (call == 100) x.push_back(sim::Vec3(5, 5, 5));
+    ASSERT_TRUE(paths.update(body));
+    seen.push_back(x);
+    walked.push_back(paths.of(0));
+  }
+  EXPECT_EQ(walked[100][6], 0.0);
+  for (std::size_t n = 0; n < seen.size(); n += 7)
+    for (std::size_t m = n + 1; m < seen.size(); m += 3)
+      for (std::size_t i = 0; i < seen[n].size(); ++i)
+        // Up to the sums' rounding, which the certificate's slack (1e-9 of the paths) covers.
+        ASSERT_GE(walked[m][i] - walked[n][i] + 1e-9 * (walked[m][i] + walked[n][i]), (seen[m][i] - seen[n][i]).norm())
+            << n << " " << m;
+  x.pop_back();
+  EXPECT_FALSE(paths.update(body));
+  EXPECT_EQ(paths.of(0)[0], 0.0);
+}
+
+// The path bound, where the reference bound has no room: B first drifts sideways by
+// three times the pair's gap (away from the reference the list was built at), is
+// certified there, then slides straight at A by fractions of the gap. The reference
+// bound alone never calls these apart; the path bound calls the short slides apart, and
+// every pair it calls apart has exactly zero volume.
+TEST(GapCertificate, PathBoundKeepsTheRoomOfAPairThatDriftedAndNeverSkipsAnOverlap) {
+  Random random(17);
+  int skipped = 0, byReference = 0, tried = 0;
+  for (const Pair& p : pairs()) {
+    const PreparedTet a0 = prepareTet(p.a), b0 = prepareTet(p.b);
+    for (int s = kSeparatedByBoxes; s <= kSeparatedByPlaneOfB + 3; ++s) {
+      const double gap = separationGap(a0, b0, s);
+      if (!(gap > 0)) continue;
+      const Vector3d towards = -gapDirection(a0, b0, s);
+      Vector3d side = random.point(1.0).cross(towards);
+      if (!(side.norm() > 1e-3)) continue;
+      side = 3 * gap * side.normalized();
+      // Nodes 0..3 A, 4..7 B, at the reference (where the list was built).
+      std::vector<sim::Body> body(1);
+      std::vector<sim::Vec3>& x = body[0].mesh.world;
+      for (const Tet* t : {&p.a, &p.b}) x.insert(x.end(), t->begin(), t->end());
+      const std::vector<sim::Vec3> reference = x;
+      NodePaths paths;
+      paths.update(body);
+      for (int k = 4; k < 8; ++k) x[k] += side;  // the drift, in one step
+      paths.update(body);
+      const Tet drifted = translated(p.b, side);
+      const PreparedTet b1 = prepareTet(drifted);
+      const double gapNow = separationGap(a0, b1, s);
+      if (!(gapNow > 0)) continue;
+      const double length = (a0.hi.cwiseMax(b1.hi) - a0.lo.cwiseMin(b1.lo)).maxCoeff();
+      const sim::Tet na{0, 1, 2, 3}, nb{4, 5, 6, 7};
+      const GapCertificate c =
+          certify(gapNow, length, elementReach(x, reference, na, paths.of(0)), elementReach(x, reference, nb, paths.of(0)));
+      GapCertificate referenceOnly = c;
+      referenceOnly.pathThreshold = -std::numeric_limits<double>::infinity();
+      for (double f : {0.3, 0.5, 0.9, 0.999, 1 - 1e-9, 1.0, 1.01}) {
+        ++tried;
+        std::vector<sim::Body> later = body;
+        NodePaths walk = paths;
+        for (int k = 4; k < 8; ++k) later[0].mesh.world[k] += f * gapNow * towards;
+        walk.update(later);
+        const std::vector<sim::Vec3>& y = later[0].mesh.world;
+        const ElementReach ra = elementReach(y, reference, na, walk.of(0)), rb = elementReach(y, reference, nb, walk.of(0));
+        byReference += stillApart(referenceOnly, ra, rb);
+        if (!stillApart(c, ra, rb)) continue;
+        ++skipped;
+        ASSERT_LT(f, 1.0);
+        ASSERT_EQ(overlapVolume(p.a, translated(drifted, f * gapNow * towards)).volume, 0.0) << s << " " << f;
+      }
+    }
+  }
+  std::printf("drifted pairs: %d of %d slides skipped by the path bound, %d by the reference bound\n", skipped, tried,
+              byReference);
+  EXPECT_EQ(byReference, 0);
+  EXPECT_GT(skipped, tried / 4);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // Tests of the per-element preparation and the early-outs of the tet-tet intersection
-// (collide/tet_intersection.hpp: prepareTet, boxesApart, separatedBy), which the fragment
+// (collide/tet_intersection.hpp: prepareTet, boxesApart, separatedBy, edgeSeparation), which the fragment
 // contact's narrow phase runs before, or instead of, the clipping. They must never drop a
 // pair that overlaps, and the prepared path must give the same bits as the plain one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -140,6 +141,98 @@ TEST(PreparedTets, TheNamedSeparationConfirmsItself) {
     ++named;
   }
   EXPECT_GT(named, 1000);
+}
+
+// The edge axis k's unit direction (world) from A towards B, and the gap along it.
+Vector3d edgeDirection(const Tet& a, const Tet& b, int k, double* gap) {
+  const int i = k / 6, j = k % 6;
+  const Vector3d n = (a[kTetEdges[i][1]] - a[kTetEdges[i][0]]).cross(b[kTetEdges[j][1]] - b[kTetEdges[j][0]]).normalized();
+  double a_lo = 1e300, a_hi = -1e300, b_lo = 1e300, b_hi = -1e300;
+  for (int v = 0; v < 4; ++v) {
+    a_lo = std::min(a_lo, n.dot(a[v]));
+    a_hi = std::max(a_hi, n.dot(a[v]));
+    b_lo = std::min(b_lo, n.dot(b[v]));
+    b_hi = std::max(b_hi, n.dot(b[v]));
+  }
+  *gap = std::max(b_lo - a_hi, a_lo - b_hi);
+  return b_lo - a_hi >= a_lo - b_hi ? n : Vector3d(-n);
+}
+
+// A pair the edge axes call apart has no volume by the clip (brute force: the whole
+// intersection built and summed), the clip leaves no polygon at all, intersectTets with
+// the axes says Separated by that axis, and separatedBy and separationGap confirm it.
+// Many of these pairs no box or face test separates (those the narrow phase used to clip).
+TEST(EdgeAxes, PairsTheyCallApartHaveNoVolume) {
+  int claims = 0, onlyByEdges = 0, overlapping = 0;
+  for (const Case& c : cases()) {
+    const PreparedTet a = prepareTet(c.a), b = prepareTet(c.b);
+    const double volume = overlapVolume(c.a, c.b).volume;
+    overlapping += volume > 0;
+    // Trying the axes never changes a volume.
+    ASSERT_EQ(overlapMoments(intersectTets(a, b, EdgeAxes::Try), c.a, c.b).volume, volume);
+    const std::int8_t e = edgeSeparation(a, b);
+    if (e == kNotSeparated) continue;
+    ++claims;
+    ASSERT_GE(e, kSeparatedByEdges);
+    ASSERT_LE(e, kLastSeparation);
+    ASSERT_EQ(volume, 0.0);
+    const TetIntersection plain = intersectTets(a, b);
+    if (plain.relation != TetRelation::Separated) {
+      ++onlyByEdges;
+      ASSERT_EQ(plain.count, 0);  // no vertex of the clip survived
+      const TetIntersection tried = intersectTets(a, b, EdgeAxes::Try);
+      ASSERT_EQ(tried.relation, TetRelation::Separated);
+      ASSERT_EQ(tried.separation, e);
+    }
+    ASSERT_TRUE(separatedBy(a, b, e));
+    ASSERT_GT(separationGap(a, b, e), 0.0);
+  }
+  // Counts from this seed (not tuned, only not empty).
+  std::printf("edge axes: %d pairs called apart, %d of them by no box or face test\n", claims, onlyByEdges);
+  EXPECT_GT(claims, 1000);
+  EXPECT_GT(onlyByEdges, 100);
+  EXPECT_GT(overlapping, 1000);
+}
+
+// The adversarial motion: B slides straight at A along the edge axis that found them
+// apart, by fractions of the gap up to just past it. Whenever the axes still say apart,
+// the clipped volume is exactly zero; slides just past the gap do overlap (else the test
+// would not reach the edge).
+TEST(EdgeAxes, NoPairClosingStraightInIsCalledApartWithVolume) {
+  int apart = 0, overlapAfter = 0;
+  for (const Case& c : cases()) {
+    const std::int8_t e = edgeSeparation(prepareTet(c.a), prepareTet(c.b));
+    if (e == kNotSeparated) continue;
+    double gap = 0;
+    const Vector3d towards = -edgeDirection(c.a, c.b, e - kSeparatedByEdges, &gap);
+    for (double f : {0.5, 0.9, 0.999, 0.999999, 1 - 1e-9, 1 - 1e-12, 1.0, 1 + 1e-9, 1.01}) {
+      const Tet moved = testing::translated(c.b, f * gap * towards);
+      const double volume = overlapVolume(c.a, moved).volume;
+      overlapAfter += volume > 0;
+      if (edgeSeparation(prepareTet(c.a), prepareTet(moved)) == kNotSeparated) continue;
+      ++apart;
+      ASSERT_EQ(volume, 0.0) << "slide " << f;
+    }
+  }
+  std::printf("edge axes, closing straight in: %d slides called apart, %d overlap\n", apart, overlapAfter);
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(overlapAfter, 100);
+}
+
+// Pairs with a common interior point are never apart along an edge axis.
+TEST(EdgeAxes, PairsWithACommonInteriorPointAreNeverApart) {
+  int checked = 0;
+  Random random(99);
+  for (const Case& c : cases()) {
+    bool common = false;
+    for (int k = 0; k < 64 && !common; ++k) common = naiveInside(c.b, random.pointIn(c.a));
+    if (!common) continue;
+    ++checked;
+    const PreparedTet a = prepareTet(c.a), b = prepareTet(c.b);
+    ASSERT_EQ(edgeSeparation(a, b), kNotSeparated);
+    for (int s = kSeparatedByEdges; s <= kLastSeparation; ++s) ASSERT_FALSE(separatedBy(a, b, s)) << s;
+  }
+  EXPECT_GT(checked, 1000);
 }
 
 }  // namespace
