@@ -33,6 +33,21 @@
 # potential the run stopped at 18.1 ms with an inverted element (det F = -8.9e-4); at
 # the imex step above it runs to the end. With fragment contact off: 150 fragments, 6
 # over 1% (pieces then passed through each other).
+# Toward rest (2026-12-23; the scene stays 0.04 s at 800 fps). A copy at 0.8 s and 30 fps
+# (`nice -n 10 fracture --threads 2 run COPY --profile`, rendered, load 2 to 10) stopped
+# at 20.05 ms (step 8748): an element crushed over many steps inverted (St.
+# Venant-Kirchhoff's collapse; the step sequence differs from the 800 fps run's, which
+# runs through). The same copy with `model: stable_neo_hookean` (not the paper's law)
+# ran to its end: 413,709 steps, 21 min, smallest step 1.93e-6 s (0.38 of the first),
+# 3.9e-5 kg of mass added (3e-6 of the bodies'); 85 fragments, 15 over 1% (17.2, 14.7,
+# 10.3%, ...), 1620 -> 2372 elements; total energy 355 -> 106 J, falling every frame;
+# 17 fragments within 0.1 m of the impact average 8.5 cm^3 against 68.5 cm^3 farther out.
+# Not at rest: kinetic energy 2.6% of its 14.7 J peak at 0.8 s, on a plateau near 2.4%
+# from 0.7 s: shards up to 5 m out still roll or slide at 0.7 to 2.3 m/s (the last two
+# frames' PLY), and the floor has no rolling resistance here. Seen in the frames: the
+# soft slab (Table 1's E, 270x below real glass) throws the 10 kg weight back up to
+# about 0.95 m after it breaks through (its height from run.jsonl: 0.106 m at 33 ms,
+# 0.93 m at 0.37 s); the paper's weight punches through. Not adopted.
 name: glass_slab
 duration: 0.04
 frame_rate: 800
