@@ -42,6 +42,13 @@ void place(const DimTags& dt, const Placement& p) {
   if (p.position.norm() != 0) gmsh::model::occ::translate(dt, p.position.x(), p.position.y(), p.position.z());
 }
 
+// Whether an operand below s (not s itself) names its own material.
+bool namesAMaterial(const Shape& s) {
+  for (const Shape& c : s.children)
+    if (!c.material.empty() || namesAMaterial(c)) return true;
+  return false;
+}
+
 DimTags buildOcc(const Shape& s) {
   namespace occ = gmsh::model::occ;
   DimTags out;
@@ -72,7 +79,12 @@ DimTags buildOcc(const Shape& s) {
         tools.insert(tools.end(), t.begin(), t.end());
       }
       std::vector<DimTags> map;
-      if (s.type == Shape::Type::Union) occ::fuse(base, tools, out, map);
+      // A union whose operands name materials is cut into its pieces (gmsh's boolean
+      // fragments: the overlaps become volumes of their own) and not fused, so the faces
+      // between operands stay in the model and the mesh conforms to them: no element
+      // straddles two operands' materials. A union of one material is fused as before.
+      if (s.type == Shape::Type::Union && namesAMaterial(s)) occ::fragment(base, tools, out, map);
+      else if (s.type == Shape::Type::Union) occ::fuse(base, tools, out, map);
       if (s.type == Shape::Type::Difference) occ::cut(base, tools, out, map);
       if (s.type == Shape::Type::Intersection) occ::intersect(base, tools, out, map);
       break;

@@ -4,9 +4,11 @@
 // triangle surfaces: sim/surface_inside.hpp) that contains the element's centroid,
 // else the innermost CSG operand naming a `material:` that contains it, else the
 // body's `material:`. Centroids decide, in the body's frame, before placement.
-// The mesh follows region boundaries only where the mesher puts element faces there:
-// gmsh's union (a fuse) removes the faces between operands, so an interface is as
-// jagged as the elements that straddle it (README, scene format).
+// The mesh follows CSG operands' faces: a union whose operands name materials is split
+// by gmsh's fragments, not fused (app/mesh_io/meshing.cpp), so an operand's elements lie
+// inside it and its centroid test is exact. Regions are not cut into the mesh: their
+// boundaries are as jagged as the elements that straddle them, unless the mesher puts
+// element faces there (mesher: structured on its grid; README, scene format).
 #include <cstdint>
 #include <memory>
 #include <string>

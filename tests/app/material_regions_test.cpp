@@ -106,6 +106,16 @@ TEST(Regions, ACsgOperandNamesItsMaterial) {
     const bool inCylinder = std::abs(c.z() - 0.1) <= 0.1 && c.head<2>().norm() <= 0.08;
     EXPECT_EQ(materialOf(b, e), inCylinder ? "glue" : "hard") << e;
     glue += inCylinder;
+    // The mesh conforms to the operands' faces (app/mesh_io/meshing.cpp): a glue element
+    // has every node in the cylinder (its nodes lie on or inside the curved face, to
+    // gmsh's rounding, 1e-9 m), a hard one none strictly inside it.
+    for (int32_t n : b.mesh.elements[e]) {
+      const sim::Vec3& x = b.mesh.material[n];
+      const bool inside = std::abs(x.z() - 0.1) < 0.1 - 1e-9 && x.head<2>().norm() < 0.08 - 1e-9;
+      const bool within = std::abs(x.z() - 0.1) <= 0.1 + 1e-9 && x.head<2>().norm() <= 0.08 + 1e-9;
+      if (inCylinder) EXPECT_TRUE(within) << e;
+      else EXPECT_FALSE(inside) << e;
+    }
   }
   EXPECT_GT(glue, 5);
 }

@@ -62,6 +62,51 @@ TEST(Meshing, CsgDifferenceRemovesTheTool) {
   EXPECT_NEAR(volume(app::meshShape(diff, 0.02)), expected, 0.03 * expected);
 }
 
+// Elements with nodes on both sides of the plane x = x0 by more than 1e-9 m (rounding of
+// gmsh's coordinates, far below any element).
+int straddling(const app::RawTetMesh& m, double x0) {
+  int count = 0;
+  for (const auto& t : m.elements) {
+    bool below = false, above = false;
+    for (int32_t n : t) {
+      below = below || m.nodes[n].x() < x0 - 1e-9;
+      above = above || m.nodes[n].x() > x0 + 1e-9;
+    }
+    count += below && above;
+  }
+  return count;
+}
+
+// A union whose operands name materials is meshed conforming to the faces between them
+// (gmsh's fragments), so no element straddles two materials; of one material it is fused
+// as before, and elements cross where the operands met. Two boxes meeting at x = 0.03, off
+// the 0.04 m element grid on purpose.
+TEST(Meshing, AUnionOfMaterialsConformsToTheFacesBetweenItsOperands) {
+  Shape left = primitive(Shape::Type::Box), right = primitive(Shape::Type::Box);
+  left.size = sim::Vec3(0.13, 0.1, 0.1);
+  left.placement.position = sim::Vec3(-0.035, 0, 0);  // x from -0.1 to 0.03
+  right.size = sim::Vec3(0.07, 0.1, 0.1);
+  right.placement.position = sim::Vec3(0.065, 0, 0);  // x from 0.03 to 0.1
+  Shape fused = primitive(Shape::Type::Union);
+  fused.children = {left, right};
+  Shape mixed = fused;
+  mixed.children[1].material = "glue";
+  const app::RawTetMesh one = app::meshShape(fused, 0.04), two = app::meshShape(mixed, 0.04);
+  EXPECT_GT(straddling(one, 0.03), 0);  // fused: the interface is not in the model
+  EXPECT_EQ(straddling(two, 0.03), 0);
+  // Planar faces: both volumes exact up to rounding, the pieces neither lost nor doubled.
+  EXPECT_NEAR(volume(one), 0.2 * 0.1 * 0.1, 1e-12);
+  EXPECT_NEAR(volume(two), 0.2 * 0.1 * 0.1, 1e-12);
+  // Overlapping operands: the overlap is a piece of its own, counted once.
+  Shape overlap = mixed;
+  overlap.children[1].size = sim::Vec3(0.11, 0.1, 0.1);
+  overlap.children[1].placement.position = sim::Vec3(0.045, 0, 0);  // x from -0.01 to 0.1
+  const app::RawTetMesh three = app::meshShape(overlap, 0.04);
+  EXPECT_NEAR(volume(three), 0.2 * 0.1 * 0.1, 1e-12);
+  EXPECT_EQ(straddling(three, -0.01), 0);
+  EXPECT_EQ(straddling(three, 0.03), 0);
+}
+
 TEST(Meshing, ClosedObjSurfaceIsTetrahedralized) {
   const auto dir = std::filesystem::temp_directory_path() / ("fracture_mesh_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
