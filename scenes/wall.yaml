@@ -33,15 +33,17 @@
 # --profile`, load 8 to 12 beside other work): 291,152 steps, 41 min, step 1.80e-5 s at the
 # start and 1.03e-5 s at the smallest (0.57 of the first), no mass added. The wall comes
 # down and its pieces scatter: 119 fragments, 15 over 1% of the wall (19.6, 18.8, 8.5,
-# 7.1%, ...), 1253 -> 1962 elements, 422 -> 1713 nodes (the paper's wall ended at 6892 /
-# 8275, with the paper's 5 mm snapping, above). Kinetic energy 0.16% of its 4474 J peak at
+# 7.1%, ...), 1253 -> 1962 elements, 422 -> 1713 nodes (the paper's wall ended at 6892
+# nodes / 8275 elements; this scene's wider snapping, above, grows the mesh less). Kinetic energy 0.16% of its 4474 J peak at
 # 2.5 s and 0.11% at 3 s (at rest; 12% at 1.17 s, 1.6% at 1.87 s); total energy 21,100 ->
 # 4,526 J, falling at every frame (`python3 bench/scene_checks.py`: 3 of 3 for wall).
 # The ground's and the pieces' `restitution` are the default 0.3 (collide/restitution.hpp;
 # a 2 s copy without the damper still had 22.7% of its peak, pieces hopping 1.6 m high).
 # I looked at the frames: the debris lies on the floor, nothing sinks into it or passes
 # through another piece. The ball still rolls at 1.8 m/s at 3 s (a rigid obstacle: its
-# energy is not the bodies' kinetic energy, and nothing resists its rolling). Profile: fragment contact 46%,
+# energy is not the bodies' kinetic energy, and nothing resists its rolling). Profile (on
+# the build before the contact's edge axes and path bounds, which keep the bits and cut
+# fragment contact by about 16% on one thread, docs/contact.md): fragment contact 46%,
 # viscous solve 24%, ground 14%, fracture test 6%, rendering and PNG 4%.
 name: wall
 duration: 3.0
