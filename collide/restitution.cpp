@@ -151,14 +151,14 @@ void addKicks(const sim::TetMesh& m, const std::vector<int32_t>& of, const std::
 
 Restitution::Restitution(double restitution) : zeta_(dampingRatioForRestitution(restitution)) {}
 
-void Restitution::begin(const sim::Body& body) {
+void FragmentContacts::begin(const sim::Body& body) {
   body_ = &body;
   current_ = nullptr;  // labelled at the first patch: a body touching nothing costs nothing
   loads_.clear();
 }
 
-void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section,
-                      const Vec3& surface_velocity) {
+void FragmentContacts::add(int32_t node, const Vec3& normal_force, const Vec3& point, double section,
+                           const Vec3& surface_velocity) {
   if (current_ == nullptr) {
     current_ = &labels_.of(*body_);
     loads_.assign(labels_.count(*body_), Load{});
@@ -174,18 +174,25 @@ void Restitution::add(int32_t node, const Vec3& normal_force, const Vec3& point,
   load.surface += magnitude * surface_velocity;
 }
 
-int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force,
-                       const RigidCounterpart* other, std::vector<RestitutionLoad>* reactions) {
-  if (!active() || !(step > 0) || current_ == nullptr) return 0;
+std::vector<FragmentMotion> FragmentContacts::motions(const sim::TetMesh& mesh) const {
+  if (current_ == nullptr) return {};
   std::vector<uint8_t> wanted(loads_.size(), 0);
   bool any = false;
   for (std::size_t f = 0; f < loads_.size(); ++f) any = (wanted[f] = loads_[f].magnitude > 0) || any;
-  if (!any) return 0;
-  const std::vector<FragmentMotion> motion = fragmentMotions(body.mesh, *current_, wanted);
-  std::vector<Kick> kick(loads_.size());
+  if (!any) return {};
+  return fragmentMotions(mesh, *current_, wanted);
+}
+
+int Restitution::apply(const sim::Body& body, double stiffness, double step, std::vector<Vec3>& force,
+                       const RigidCounterpart* other, std::vector<RestitutionLoad>* reactions) {
+  if (!active() || !(step > 0)) return 0;
+  const std::vector<FragmentMotion> motion = contacts_.motions(body.mesh);
+  if (motion.empty()) return 0;
+  const std::vector<FragmentContacts::Load>& loads = contacts_.loads();
+  std::vector<Kick> kick(loads.size());
   int count = 0;
-  for (std::size_t f = 0; f < loads_.size(); ++f) {
-    const Load& l = loads_[f];
+  for (std::size_t f = 0; f < loads.size(); ++f) {
+    const FragmentContacts::Load& l = loads[f];
     const FragmentMotion& r = motion[f];
     const double resultant = l.force.norm();
     if (!r.valid || !(resultant > 0)) continue;
@@ -205,7 +212,7 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
     if (reactions != nullptr) reactions->push_back({-q * n, p});
     ++count;
   }
-  if (count > 0) addKicks(body.mesh, *current_, kick, motion, force);
+  if (count > 0) addKicks(body.mesh, contacts_.nodeFragment(), kick, motion, force);
   return count;
 }
 

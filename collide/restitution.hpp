@@ -111,6 +111,39 @@ struct FragmentMotion {
 std::vector<FragmentMotion> fragmentMotions(const sim::TetMesh& mesh, const std::vector<int32_t>& node_fragment,
                                             const std::vector<uint8_t>& wanted);
 
+/// One pass's contacts of one body with one surface (the ground, an obstacle), summed per
+/// fragment patch by patch in a fixed order (the sums, and so the bits, do not depend on
+/// threads): the gather the restitution damper and the rolling resistance share.
+class FragmentContacts {
+public:
+  struct Load {
+    sim::Vec3 force = sim::Vec3::Zero();    // resultant normal force, N
+    sim::Vec3 moment = sim::Vec3::Zero();   // sum |f| p, N m
+    double magnitude = 0;                   // sum |f|, N
+    double section = 0;                     // m^2 (or m^4)
+    sim::Vec3 surface = sim::Vec3::Zero();  // sum |f| u, N m/s
+  };
+  /// Starts gathering for `body` (node fragments cached by mesh version).
+  void begin(const sim::Body& body);
+  /// A patch: one of the body's nodes (names the fragment), the elastic normal force it
+  /// gets from the surface (N, a vector), where it acts, its spring per unit k (see
+  /// Restitution::add) and the surface's velocity at `point`.
+  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point, double section = 0,
+           const sim::Vec3& surface_velocity = sim::Vec3::Zero());
+  /// Per fragment; empty until a patch came.
+  const std::vector<Load>& loads() const { return loads_; }
+  /// The body's node fragments (valid once a patch came).
+  const std::vector<int32_t>& nodeFragment() const { return *current_; }
+  /// The rigid motions of the fragments with a load; empty when none has one.
+  std::vector<FragmentMotion> motions(const sim::TetMesh& mesh) const;
+
+private:
+  FragmentLabels labels_;
+  const sim::Body* body_ = nullptr;
+  const std::vector<int32_t>* current_ = nullptr;  // body_'s labels, once a patch came
+  std::vector<Load> loads_;
+};
+
 /// The law: the damper's force q (N, >= 0) on a contact separating at `speed` (m/s, > 0),
 /// meeting the inverse mass w_n, with spring K (N/m) and elastic push |F| (N), the cap
 /// shared among `sharing` contacts of the same piece: min(min(2 zeta sqrt(K / w_n),
@@ -138,14 +171,16 @@ public:
   double dampingRatio() const { return zeta_; }
 
   /// Starts gathering for `body` (node fragments cached by mesh version).
-  void begin(const sim::Body& body);
+  void begin(const sim::Body& body) { contacts_.begin(body); }
   /// A patch of the body: one of its nodes (names the fragment), the elastic normal force
   /// it gets from the surface (N, a vector), where that force acts, the patch's spring per
   /// unit k, dF/d(depth) / k (its section by the surface, m^2, for a force k V or k d A;
   /// the section squared, m^4, for the potential law's k V dV/dx), and the surface's
   /// velocity at `point` (m/s; zero for the ground).
   void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point, double section,
-           const sim::Vec3& surface_velocity = sim::Vec3::Zero());
+           const sim::Vec3& surface_velocity = sim::Vec3::Zero()) {
+    contacts_.add(node, normal_force, point, section, surface_velocity);
+  }
   /// Adds the damper's node forces for every fragment gathered since begin(). `stiffness`
   /// k (N/m^3, or N/m^5 with sections squared), `step` the largest step so far (0: off),
   /// `other` the dynamic obstacle pressed on (null: a surface of fixed path). Each load J
@@ -155,18 +190,8 @@ public:
             const RigidCounterpart* other = nullptr, std::vector<RestitutionLoad>* reactions = nullptr);
 
 private:
-  struct Load {
-    sim::Vec3 force = sim::Vec3::Zero();   // resultant normal force, N
-    sim::Vec3 moment = sim::Vec3::Zero();  // sum |f| p, N m
-    double magnitude = 0;                  // sum |f|, N
-    double section = 0;                    // m^2 (or m^4)
-    sim::Vec3 surface = sim::Vec3::Zero(); // sum |f| u, N m/s
-  };
   double zeta_ = 0;
-  FragmentLabels labels_;
-  const sim::Body* body_ = nullptr;
-  const std::vector<int32_t>* current_ = nullptr;  // body_'s labels, once a patch came
-  std::vector<Load> loads_;  // per fragment of the current body
+  FragmentContacts contacts_;
 };
 
 /// The same damper between two fragments (of one body or of two) pressed together:

@@ -14,39 +14,17 @@ double rollingTorque(double coefficient, double push, double lever, double spin,
   return std::min(coefficient * push * lever, 0.5 * spin / (step * inverse_inertia));
 }
 
-void RollingResistance::begin(const sim::Body& body) {
-  body_ = &body;
-  current_ = nullptr;  // labelled at the first patch: a body touching nothing costs nothing
-  loads_.clear();
-}
-
-void RollingResistance::add(int32_t node, const Vec3& normal_force, const Vec3& point) {
-  if (current_ == nullptr) {
-    current_ = &labels_.of(*body_);
-    loads_.assign(labels_.count(*body_), Load{});
-  }
-  const int32_t f = (*current_)[node];
-  const double magnitude = normal_force.norm();
-  if (f < 0 || !(magnitude > 0)) return;
-  Load& load = loads_[f];
-  load.force += normal_force;
-  load.moment += magnitude * point;
-  load.magnitude += magnitude;
-}
-
 int RollingResistance::apply(const sim::Body& body, double step, std::vector<Vec3>& force) {
-  if (!active() || !(step > 0) || current_ == nullptr) return 0;
-  std::vector<uint8_t> wanted(loads_.size(), 0);
-  bool any = false;
-  for (std::size_t f = 0; f < loads_.size(); ++f) any = (wanted[f] = loads_[f].magnitude > 0) || any;
-  if (!any) return 0;
+  if (!active() || !(step > 0)) return 0;
   const sim::TetMesh& m = body.mesh;
-  const std::vector<FragmentMotion> motion = fragmentMotions(m, *current_, wanted);
-  std::vector<Vec3> alpha(loads_.size(), Vec3::Zero());  // I^-1 T per fragment, 1/s^2
-  std::vector<uint8_t> on(loads_.size(), 0);
+  const std::vector<FragmentMotion> motion = contacts_.motions(m);
+  if (motion.empty()) return 0;
+  const std::vector<FragmentContacts::Load>& loads = contacts_.loads();
+  std::vector<Vec3> alpha(loads.size(), Vec3::Zero());  // I^-1 T per fragment, 1/s^2
+  std::vector<uint8_t> on(loads.size(), 0);
   int count = 0;
-  for (std::size_t f = 0; f < loads_.size(); ++f) {
-    const Load& l = loads_[f];
+  for (std::size_t f = 0; f < loads.size(); ++f) {
+    const FragmentContacts::Load& l = loads[f];
     const FragmentMotion& r = motion[f];
     const double resultant = l.force.norm();
     if (!r.valid || !(resultant > 0)) continue;
@@ -66,7 +44,7 @@ int RollingResistance::apply(const sim::Body& body, double step, std::vector<Vec
   if (count == 0) return 0;
   // Node i of a turned fragment gets m_i alpha x (x_i - c): a couple, no strain.
   for (std::size_t i = 0; i < m.nodeCount(); ++i) {
-    const int32_t f = (*current_)[i];
+    const int32_t f = contacts_.nodeFragment()[i];
     if (f < 0 || !on[f]) continue;
     force[i] += m.mass[i] * alpha[f].cross(m.world[i] - motion[f].centre);
   }

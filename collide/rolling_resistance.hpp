@@ -53,25 +53,19 @@ public:
   bool active() const { return coefficient_ > 0; }
 
   /// Starts gathering for `body` (node fragments cached by mesh version).
-  void begin(const sim::Body& body);
+  void begin(const sim::Body& body) { contacts_.begin(body); }
   /// A patch of the body: one of its nodes (names the fragment), the elastic normal force
   /// it gets from the surface (N, a vector) and where that force acts.
-  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point);
+  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point) {
+    contacts_.add(node, normal_force, point);
+  }
   /// Adds the couples' node forces for every fragment gathered since begin(); `step` the
   /// largest step so far (0: off). Returns the number of fragments that got a couple.
   int apply(const sim::Body& body, double step, std::vector<sim::Vec3>& force);
 
 private:
-  struct Load {
-    sim::Vec3 force = sim::Vec3::Zero();   // resultant normal force, N
-    sim::Vec3 moment = sim::Vec3::Zero();  // sum |f| p, N m
-    double magnitude = 0;                  // sum |f|, N
-  };
   double coefficient_ = 0;
-  FragmentLabels labels_;
-  const sim::Body* body_ = nullptr;
-  const std::vector<int32_t>* current_ = nullptr;  // body_'s labels, once a patch came
-  std::vector<Load> loads_;                        // per fragment of the current body
+  FragmentContacts contacts_;  // the restitution damper's gather (restitution.hpp)
 };
 
 }  // namespace fracture::collide
