@@ -88,6 +88,47 @@ double applySystem(const TetMesh& mesh, double h, const ElementBlocks& blocks, c
   })[0];
 }
 
+// The warm start: the velocity change of a step is a smooth function of time, sampled
+// every step (a rigid part's is exactly h g; the rest changes over many steps at the
+// stable step), so the polynomial through the last steps' answers, each divided by its
+// own step and taken at the next, starts conjugate gradients far closer than 0. With
+// the last k answers dv_j (j = 1 the latest) it is
+//   dv_0 ~ h sum_j (-1)^(j+1) C(k, j) dv_j / h_j,
+// exact for a dv / h that is a polynomial of degree k - 1 in the step count. Nodes
+// added since (splits append them) start from fewer answers, new ones at 0. The answer
+// is the same to the tolerance either way; only the iterations differ.
+bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std::vector<Vec3>& dv) {
+  const std::size_t k = ws.history.size();
+  if (k == 0 || ws.history[0].dv.size() > mesh.nodeCount()) return false;
+  std::array<std::array<double, kWarmStartDepth>, kWarmStartDepth + 1> coefficient{};  // [answers used][j]
+  for (std::size_t used = 1; used <= k; ++used) {
+    double binomial = 1;  // C(used, j)
+    for (std::size_t j = 1; j <= used; ++j) {
+      binomial = binomial * double(used - j + 1) / double(j);
+      coefficient[used][j - 1] = (j % 2 ? 1.0 : -1.0) * binomial * h / ws.history[j - 1].h;
+    }
+  }
+  const std::size_t kept = ws.history[0].dv.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t n = r.begin(); n < r.end(); ++n) {
+      dv[n] = Vec3::Zero();
+      if (!active(mesh, n)) continue;
+      std::size_t used = 0;  // answers that know node n: the history only grows in nodes
+      while (used < k && n < ws.history[used].dv.size()) ++used;
+      for (std::size_t j = 0; j < used; ++j) dv[n] += coefficient[used][j] * ws.history[j].dv[n];
+    }
+  });
+  return true;
+}
+
+// Keeps this step's answer for the next steps' warm start (latest first).
+void remember(const TetMesh& mesh, double h, const std::vector<Vec3>& dv, ViscousSolveScratch& ws) {
+  if (ws.history.size() < kWarmStartDepth) ws.history.emplace_back();
+  std::rotate(ws.history.rbegin(), ws.history.rbegin() + 1, ws.history.rend());  // the oldest comes first
+  ws.history[0].dv.assign(dv.begin(), dv.begin() + static_cast<std::ptrdiff_t>(mesh.nodeCount()));
+  ws.history[0].h = h;
+}
+
 }  // namespace
 
 ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h, const std::vector<Vec3>& hf,
@@ -99,24 +140,46 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h,
   ws.r.resize(nn), ws.z.resize(nn), ws.p.resize(nn), ws.q.resize(nn);
   scratch.blocks.refresh(mesh);  // current after the step's force pass: a version check
   prepareSystem(mesh, m, h, scratch.blocks, ws);
-  // r = b (masked), z = P r, p = z; sums |b|_{M^-1}^2 and r . z.
-  const auto [bNormSq, rz0] = chunkedSums<2>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
-    double norm = 0, dotRZ = 0;
-    for (std::size_t n = b; n < e; ++n) {
-      ws.r[n] = active(mesh, n) ? hf[n] : Vec3::Zero();
-      ws.z[n] = ws.blockInverse[n] * ws.r[n];
-      ws.p[n] = ws.z[n];
-      if (active(mesh, n)) norm += ws.r[n].squaredNorm() / mesh.mass[n];
-      dotRZ += ws.r[n].dot(ws.z[n]);
-    }
-    return std::array<double, 2>{norm, dotRZ};
-  });
+  // |b|_{M^-1}^2, b = h f on free nodes: the scale the tolerance is relative to.
+  const double bNormSq = chunkedSums<1>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+    double norm = 0;
+    for (std::size_t n = b; n < e; ++n)
+      if (active(mesh, n)) norm += hf[n].squaredNorm() / mesh.mass[n];
+    return std::array<double, 1>{norm};
+  })[0];
   if (!(bNormSq > 0)) {
     out.converged = std::isfinite(bNormSq);
+    remember(mesh, h, dv, ws);
     return out;
   }
-  double rz = rz0;
   const double bNorm = std::sqrt(bNormSq);
+  // The start: the last step's dv times h / h_last (warmStart), else 0. r = b - A dv.
+  const bool warm = warmStart(mesh, h, ws, dv);
+  if (warm) applySystem(mesh, h, scratch.blocks, dv, ws);
+  auto residualFrom = [&](bool fromGuess) {
+    return chunkedSums<2>(nn, ws.partial, [&](std::size_t b, std::size_t e) {
+      double norm = 0, dotRZ = 0;
+      for (std::size_t n = b; n < e; ++n) {
+        ws.r[n] = !active(mesh, n) ? Vec3::Zero() : fromGuess ? Vec3(hf[n] - ws.q[n]) : hf[n];
+        ws.z[n] = ws.blockInverse[n] * ws.r[n];
+        ws.p[n] = ws.z[n];
+        if (active(mesh, n)) norm += ws.r[n].squaredNorm() / mesh.mass[n];
+        dotRZ += ws.r[n].dot(ws.z[n]);
+      }
+      return std::array<double, 2>{norm, dotRZ};
+    });
+  };
+  std::array<double, 2> start = residualFrom(warm);  // |r|_{M^-1}^2, r . z
+  if (warm && !(start[0] < bNormSq)) {  // the guess is no better than 0: start from 0
+    dv.assign(nn, Vec3::Zero());
+    start = residualFrom(false);
+  }
+  out.residual = std::sqrt(start[0]) / bNorm;
+  if (out.residual <= tolerance) {  // the guess already solves it
+    remember(mesh, h, dv, ws);
+    return out;
+  }
+  double rz = start[1];
   out.converged = false;
   for (int it = 1; it <= maxIterations; ++it) {
     const double pq = applySystem(mesh, h, scratch.blocks, ws.p, ws);
@@ -147,6 +210,7 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h,
       for (std::size_t n = r.begin(); n < r.end(); ++n) ws.p[n] = ws.z[n] + beta * ws.p[n];
     });
   }
+  remember(mesh, h, dv, ws);
   return out;
 }
 

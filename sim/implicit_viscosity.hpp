@@ -16,8 +16,9 @@
 // force kernel with the elastic moduli set to zero). The preconditioner is
 // block Jacobi: each node's 3x3 diagonal block of M + h D,
 //   m_n I + h sum_e vol_e ((phi + psi) w w^T + psi |g|^2 F F^T),  w = F g,
-// g the node's shape gradient in element e. Fixed nodes keep dv = 0 (their rows and
-// columns leave the system). Every reduction sums fixed node chunks in a fixed order,
+// g the node's shape gradient in element e. It starts from the last steps' answers
+// extrapolated (the warm start, implicit_viscosity.cpp). Fixed nodes keep dv = 0 (their
+// rows and columns leave the system). Every reduction sums fixed node chunks in a fixed order,
 // so the result is bit-identical for any number of threads.
 #include <vector>
 
@@ -32,6 +33,9 @@ struct ViscousSolve {
   bool converged = true;
 };
 
+// How many earlier answers the warm start extrapolates from (implicit_viscosity.cpp).
+inline constexpr std::size_t kWarmStartDepth = 3;
+
 // Scratch kept between steps, so no step allocates once sizes settle.
 struct ViscousSolveScratch {
   std::vector<Vec3> r, z, p, q;
@@ -40,6 +44,11 @@ struct ViscousSolveScratch {
   std::vector<Mat3> blockInverse;    // per node: inverse of the 3x3 diagonal block (0 for fixed)
   std::vector<double> cornerBlock;   // #E*4*6: the elements' diagonal-block contributions
   std::vector<double> partial;       // per node chunk, for fixed-order reductions
+  struct Answer {
+    std::vector<Vec3> dv;
+    double h = 0;
+  };
+  std::vector<Answer> history;       // the last solves' dv and step, latest first (warm start)
 };
 
 // Relative tolerance on the residual, in the M^-1 norm: |r|_{M^-1} <= tol |h f|_{M^-1}.

@@ -189,6 +189,18 @@ void World::saveState(StateWriter& out) const {
     out.string(b.name);
     saveMesh(b.mesh, out, !b.regionMaterials.empty());
   }
+  // The viscous solve's warm start (implicit_viscosity.cpp): its start changes the
+  // answer's last bits, so a resumed run needs it to match the uninterrupted one. Only
+  // imex has it (the integrator is the scene's, so a load reads what the save wrote).
+  for (std::size_t b = 0; integrator == Integrator::Imex && b < bodies.size(); ++b) {
+    const ViscousSolveScratch none;
+    const ViscousSolveScratch& ws = b < solveScratch_.size() ? solveScratch_[b] : none;
+    out.value<std::uint64_t>(ws.history.size());
+    for (const auto& a : ws.history) {
+      out.array(a.dv);
+      out.value(a.h);
+    }
+  }
   out.value<std::uint64_t>(externalForces.size());
   for (const auto& f : externalForces) saveBlob(*f, out, bodies);
   out.value<std::uint64_t>(postStepStages.size());
@@ -207,6 +219,19 @@ void World::loadState(StateReader& in) {
     in.expect(name == b.name, "it holds body '" + name + "' where the scene has '" + b.name + "'");
     loadMesh(b.mesh, in, b.name, b.materials().size());
     b.scratch = ForceScratch{};  // rebuilt from the restored mesh at the next force pass
+  }
+  solveScratch_.assign(bodies.size(), ViscousSolveScratch{});
+  for (std::size_t b = 0; integrator == Integrator::Imex && b < bodies.size(); ++b) {
+    auto& history = solveScratch_[b].history;
+    const auto k = in.value<std::uint64_t>();
+    in.expect(k <= kWarmStartDepth, "the viscous warm start of body '" + bodies[b].name + "' is too deep");
+    history.resize(k);
+    for (auto& a : history) {
+      in.array(a.dv);
+      in.value(a.h);
+      in.expect(a.dv.size() <= bodies[b].mesh.nodeCount() && a.h > 0,
+                "the viscous warm start of body '" + bodies[b].name + "' does not fit its mesh");
+    }
   }
   in.expect(in.value<std::uint64_t>() == externalForces.size(), "it holds a different set of contact forces");
   for (auto& f : externalForces) loadBlob(*f, in, bodies);

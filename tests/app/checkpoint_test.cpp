@@ -258,6 +258,24 @@ TEST(Checkpoint, ResumedRunWithObstaclesAndFrictionMatches) {
   expectSameRun(dir / "full", dir / "part", 4, true);
 }
 
+// The tearing slab under imex: the viscous solve starts from the last answers
+// (sim/implicit_viscosity.cpp, the warm start), which the checkpoint must carry, or the
+// resumed solve starts elsewhere and ends other bits (within its tolerance).
+TEST(Checkpoint, ResumedImexRunWithItsWarmStartMatches) {
+  const fs::path dir = scratch("imex");
+  std::string text = kTearScene;
+  text += "integrator: {method: imex}\n";
+  std::ofstream(dir / "tear.yaml") << text;
+  const std::string scene = (dir / "tear.yaml").string();
+  ASSERT_EQ(0, runFracture("run" + kRender + scene + " -o " + (dir / "full").string()).exitCode);
+  ASSERT_NE(slurp(dir / "full" / "run.jsonl").find("\"integrator\":\"imex\""), std::string::npos);
+  ASSERT_EQ(0, runFracture("run" + kRender + scene + " --frames 3 --checkpoint-every 3 -o " + (dir / "part").string())
+                   .exitCode);
+  const auto resumed = runFracture("run -q " + scene + " --resume " + (dir / "part").string());
+  ASSERT_EQ(0, resumed.exitCode) << resumed.output;
+  expectSameRun(dir / "full", dir / "part", 6, false);
+}
+
 TEST(Checkpoint, BadCheckpointsAreRefusedWithExitTwo) {
   const fs::path dir = scratch("bad");
   std::ofstream(dir / "tear.yaml") << kTearScene;

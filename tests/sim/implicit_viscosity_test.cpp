@@ -181,6 +181,111 @@ TEST(ImexDamping, SolveMeetsItsToleranceOnTheTrueResidual) {
   EXPECT_LE(std::sqrt(r2 / b2), 2 * sim::kViscousSolveTolerance);
 }
 
+// The warm start extrapolates the last three answers with a quadratic in the step count
+// (sim/implicit_viscosity.cpp). The system here is fixed (same mesh, same h), so for a
+// right-hand side quadratic in k the answer is quadratic in k too: from the fourth solve
+// on the start is the answer, to the earlier solves' error (1e-13 asked, times the
+// extrapolation's weights 3 + 3 + 1) far under the tolerance, and no iteration is needed.
+// A cold start (fresh scratch) of the same fourth system needs many.
+TEST(ImexDamping, WarmStartPredictsAnAnswerQuadraticInTheStepCount) {
+  const sim::Material m = clay();
+  sim::TetMesh mesh = deformedBlock(m);
+  mesh.fixed[0] = 1;
+  const std::size_t nn = mesh.nodeCount();
+  const double h = 3e-6;
+  const auto a = randomField(nn, 21, 1e-3), b = randomField(nn, 22, 1e-4), c = randomField(nn, 23, 1e-5);
+  auto rhs = [&](double k) {
+    std::vector<Vec3> hf(nn);
+    for (std::size_t n = 0; n < nn; ++n) hf[n] = a[n] + k * b[n] + k * k * c[n];
+    return hf;
+  };
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> dv;
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(sim::solveViscousStep(mesh, m, h, rhs(k), scratch, ws, dv, 1e-13).converged);
+  const sim::ViscousSolve warm = sim::solveViscousStep(mesh, m, h, rhs(3), scratch, ws, dv);
+  EXPECT_TRUE(warm.converged);
+  EXPECT_EQ(warm.iterations, 0);
+  EXPECT_LE(warm.residual, 1e-11);
+  EXPECT_EQ(dv[0], Vec3::Zero());
+
+  sim::ForceScratch coldScratch;
+  sim::ViscousSolveScratch cold;
+  std::vector<Vec3> dvCold;
+  const sim::ViscousSolve fresh = sim::solveViscousStep(mesh, m, h, rhs(3), coldScratch, cold, dvCold);
+  EXPECT_GT(fresh.iterations, 3);
+  // Both answers within the tolerance of the true one, so of each other: |e|_M <= tol |b|_{M^-1}.
+  double e2 = 0, b2 = 0;
+  const auto hf3 = rhs(3);
+  for (std::size_t n = 1; n < nn; ++n) {
+    e2 += mesh.mass[n] * (dv[n] - dvCold[n]).squaredNorm();
+    b2 += hf3[n].squaredNorm() / mesh.mass[n];
+  }
+  EXPECT_LE(std::sqrt(e2 / b2), 2 * sim::kViscousSolveTolerance);
+}
+
+// A start worse than 0 (here the last answer of a system whose right-hand side flipped
+// sign) is dropped: the solve starts from 0 and takes the cold start's iterations.
+TEST(ImexDamping, WarmStartWorseThanZeroIsDropped) {
+  const sim::Material m = clay();
+  const sim::TetMesh mesh = deformedBlock(m);
+  const std::size_t nn = mesh.nodeCount();
+  const double h = 3e-6;
+  auto hf = randomField(nn, 11, 1e-3);
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> dv;
+  ASSERT_TRUE(sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv).converged);
+  for (auto& x : hf) x = -x;
+  const sim::ViscousSolve flipped = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
+  sim::ForceScratch coldScratch;
+  sim::ViscousSolveScratch cold;
+  std::vector<Vec3> dvCold;
+  const sim::ViscousSolve fresh = sim::solveViscousStep(mesh, m, h, hf, coldScratch, cold, dvCold);
+  EXPECT_TRUE(flipped.converged);
+  EXPECT_EQ(flipped.iterations, fresh.iterations);
+  for (std::size_t n = 0; n < nn; ++n) EXPECT_EQ(dv[n], dvCold[n]) << n;
+}
+
+// On a whole run the warm start cuts the iterations and leaves the motion within the
+// solve's own tolerance: the damped bar over 400 automatic imex steps, once as World
+// runs it and once with the warm start forgotten before every solve (a cold start each
+// step). The tip moves by about 1e-4 m; both are within tolerance of the exact solve at
+// every step (1e-6 of its velocity change in the kinetic-energy norm), so the tips
+// differ by that order: under 1e-6 of the tip's displacement (measured 6e-10 of it, with
+// 644 iterations against 1,600).
+TEST(Imex, WarmStartCutsTheIterationsAndKeepsTheMotion) {
+  const sim::Material m = clay();
+  auto run = [&](bool forget, long& iterations) {
+    sim::TetMesh mesh = bar(m);
+    const double h = 2e-5;
+    sim::ForceScratch scratch;
+    sim::ViscousSolveScratch ws;
+    std::vector<Vec3> f, hf(mesh.nodeCount()), dv;
+    iterations = 0;
+    for (int i = 0; i < 400; ++i) {
+      f.assign(mesh.nodeCount(), Vec3::Zero());
+      sim::addInternalForces(mesh, m, scratch, f);
+      for (std::size_t n = 0; n < mesh.nodeCount(); ++n) hf[n] = h * f[n];
+      if (forget) ws.history.clear();
+      const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
+      EXPECT_TRUE(s.converged);
+      iterations += s.iterations;
+      for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
+        if (mesh.fixed[n]) continue;
+        mesh.velocity[n] += dv[n];
+        mesh.world[n] += h * mesh.velocity[n];
+      }
+    }
+    const std::size_t tip = tipNode(mesh);
+    return mesh.world[tip].x() - mesh.material[tip].x();
+  };
+  long warmIterations = 0, coldIterations = 0;
+  const double warm = run(false, warmIterations), cold = run(true, coldIterations);
+  EXPECT_LT(double(warmIterations), 0.7 * double(coldIterations));
+  EXPECT_NEAR(warm, cold, sim::kViscousSolveTolerance * std::abs(cold));
+}
+
 TEST(ImexDamping, SolveReportsFailureWhenItRunsOutOfIterations) {
   // Two iterations cannot reach the tolerance (1e-6) on this system: the solve
   // must say so (World then stops the run through the stability monitor).
