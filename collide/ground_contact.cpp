@@ -89,17 +89,21 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
         found[c].push_back({e, r.force, r.normalForce, o.centroid, o.cross_section});
       }
     });
-    if (restitution_.active()) restitution_.begin(body);
-    if (rolling_.active()) rolling_.begin(body);
+    // One gather per fragment, and one pass for the fragments' rigid motions, serve both
+    // the restitution damper and the rolling resistance: the damper's node forces do not
+    // move the mesh, so the couple's motions are the damper's, bit for bit.
+    const bool gather = restitution_.active() || rolling_.active();
+    if (gather) contacts_.begin(body);
     for (const auto& chunk : found)
       for (const Push& p : chunk) {
         const sim::Tet& t = m.elements[p.element];
         for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
-        if (restitution_.active()) restitution_.add(t[0], p.normalForce * s.normal, p.point, p.section);
-        if (rolling_.active()) rolling_.add(t[0], p.normalForce * s.normal, p.point);
+        if (gather) contacts_.add(t[0], p.normalForce * s.normal, p.point, p.section);
       }
-    if (restitution_.active()) restitution_.apply(body, law.stiffness, lastStep_, force[b]);
-    if (rolling_.active()) rolling_.apply(body, lastStep_, force[b]);
+    if (!gather || !(lastStep_ > 0)) continue;
+    const std::vector<FragmentMotion> motion = contacts_.motions(m);
+    restitution_.apply(body, contacts_, motion, law.stiffness, lastStep_, force[b]);
+    rolling_.apply(body, contacts_, motion, lastStep_, force[b]);
   }
 }
 

@@ -77,8 +77,9 @@ private:
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
   double lastStep_ = 0;  // s, 0 before the first step
-  Restitution restitution_;  // per-pass scratch and the fragments' labels (no state)
-  RollingResistance rolling_;  // the same, for the rolling resistance
+  Restitution restitution_;    // the damper's law (its own gather unused here)
+  RollingResistance rolling_;  // the rolling resistance's law (the same)
+  FragmentContacts contacts_;  // per-pass scratch and the fragments' labels (no state), for both
 };
 
 }  // namespace fracture::collide

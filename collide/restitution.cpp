@@ -188,7 +188,15 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
   if (!active() || !(step > 0)) return 0;
   const std::vector<FragmentMotion> motion = contacts_.motions(body.mesh);
   if (motion.empty()) return 0;
-  const std::vector<FragmentContacts::Load>& loads = contacts_.loads();
+  return apply(body, contacts_, motion, stiffness, step, force, other, reactions);
+}
+
+int Restitution::apply(const sim::Body& body, const FragmentContacts& contacts,
+                       const std::vector<FragmentMotion>& motion, double stiffness, double step,
+                       std::vector<Vec3>& force, const RigidCounterpart* other,
+                       std::vector<RestitutionLoad>* reactions) const {
+  if (!active() || !(step > 0) || motion.empty()) return 0;
+  const std::vector<FragmentContacts::Load>& loads = contacts.loads();
   std::vector<Kick> kick(loads.size());
   int count = 0;
   for (std::size_t f = 0; f < loads.size(); ++f) {
@@ -212,7 +220,7 @@ int Restitution::apply(const sim::Body& body, double stiffness, double step, std
     if (reactions != nullptr) reactions->push_back({-q * n, p});
     ++count;
   }
-  if (count > 0) addKicks(body.mesh, contacts_.nodeFragment(), kick, motion, force);
+  if (count > 0) addKicks(body.mesh, contacts.nodeFragment(), kick, motion, force);
   return count;
 }
 

@@ -188,6 +188,12 @@ public:
   /// got a force (for tests).
   int apply(const sim::Body& body, double stiffness, double step, std::vector<sim::Vec3>& force,
             const RigidCounterpart* other = nullptr, std::vector<RestitutionLoad>* reactions = nullptr);
+  /// The same from a gather the caller made and shares (GroundContact: one gather and one
+  /// motions pass per step for this damper and the rolling resistance): `contacts` gathered
+  /// for `body`, `motion` = contacts.motions(body.mesh), not empty.
+  int apply(const sim::Body& body, const FragmentContacts& contacts, const std::vector<FragmentMotion>& motion,
+            double stiffness, double step, std::vector<sim::Vec3>& force, const RigidCounterpart* other = nullptr,
+            std::vector<RestitutionLoad>* reactions = nullptr) const;
 
 private:
   double zeta_ = 0;

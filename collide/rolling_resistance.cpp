@@ -16,10 +16,14 @@ double rollingTorque(double coefficient, double push, double lever, double spin,
 
 int RollingResistance::apply(const sim::Body& body, double step, std::vector<Vec3>& force) {
   if (!active() || !(step > 0)) return 0;
+  return apply(body, contacts_, contacts_.motions(body.mesh), step, force);
+}
+
+int RollingResistance::apply(const sim::Body& body, const FragmentContacts& contacts,
+                             const std::vector<FragmentMotion>& motion, double step, std::vector<Vec3>& force) const {
+  if (!active() || !(step > 0) || motion.empty()) return 0;
   const sim::TetMesh& m = body.mesh;
-  const std::vector<FragmentMotion> motion = contacts_.motions(m);
-  if (motion.empty()) return 0;
-  const std::vector<FragmentContacts::Load>& loads = contacts_.loads();
+  const std::vector<FragmentContacts::Load>& loads = contacts.loads();
   std::vector<Vec3> alpha(loads.size(), Vec3::Zero());  // I^-1 T per fragment, 1/s^2
   std::vector<uint8_t> on(loads.size(), 0);
   int count = 0;
@@ -44,7 +48,7 @@ int RollingResistance::apply(const sim::Body& body, double step, std::vector<Vec
   if (count == 0) return 0;
   // Node i of a turned fragment gets m_i alpha x (x_i - c): a couple, no strain.
   for (std::size_t i = 0; i < m.nodeCount(); ++i) {
-    const int32_t f = contacts_.nodeFragment()[i];
+    const int32_t f = contacts.nodeFragment()[i];
     if (f < 0 || !on[f]) continue;
     force[i] += m.mass[i] * alpha[f].cross(m.world[i] - motion[f].centre);
   }

@@ -62,6 +62,10 @@ public:
   /// Adds the couples' node forces for every fragment gathered since begin(); `step` the
   /// largest step so far (0: off). Returns the number of fragments that got a couple.
   int apply(const sim::Body& body, double step, std::vector<sim::Vec3>& force);
+  /// The same from a gather the caller made and shares with the restitution damper
+  /// (GroundContact): `contacts` gathered for `body`, `motion` = contacts.motions(body.mesh).
+  int apply(const sim::Body& body, const FragmentContacts& contacts, const std::vector<FragmentMotion>& motion,
+            double step, std::vector<sim::Vec3>& force) const;
 
 private:
   double coefficient_ = 0;

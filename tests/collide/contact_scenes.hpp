@@ -28,6 +28,21 @@ inline sim::Body blockBody(const std::string& name, int nx, int ny, int nz, cons
   return b;
 }
 
+// Appends `other`'s nodes (material positions and velocities) and elements to `m`, as
+// one body holds its fragments; returns the index of the first appended node.
+inline int32_t appendMesh(sim::TetMesh& m, const sim::TetMesh& other) {
+  const int32_t offset = static_cast<int32_t>(m.nodeCount());
+  for (std::size_t n = 0; n < other.nodeCount(); ++n) {
+    const int32_t id = m.addNode(other.material[n]);
+    m.velocity[id] = other.velocity[n];
+  }
+  for (sim::Tet t : other.elements) {
+    for (int32_t& i : t) i += offset;
+    m.elements.push_back(t);
+  }
+  return offset;
+}
+
 inline sim::Vec3 linearMomentum(const sim::World& w) {
   sim::Vec3 p = sim::Vec3::Zero();
   for (const sim::Body& b : w.bodies)

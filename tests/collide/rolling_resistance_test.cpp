@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -138,6 +139,55 @@ TEST(RollingResistance, NothingForAPieceAtRestSlidingOrSpinningAboutTheNormalOrP
   EXPECT_FALSE(RollingResistance(0).active());
   EXPECT_EQ(rollingTorque(0.1, 5, -0.01, 1, 1, 1e-5), 0);
   EXPECT_EQ(rollingTorque(0.1, 5, 0.01, 0, 1, 1e-5), 0);  // centre below the contact: no lever
+}
+
+// GroundContact gathers a body's contacts once per pass and computes its fragments' rigid
+// motions once for both the restitution damper and the rolling resistance (the apply
+// overloads that take a FragmentContacts and its motions). Against each with its own
+// gather and motions, as the ground ran them before: the same node forces, bit for bit,
+// on a body of two fragments, one leaving the ground while rolling (the damper and the
+// couple both act) and one pressed onto it while rolling (the couple alone).
+TEST(RollingResistance, ASharedGatherGivesTheBitsOfSeparateOnes) {
+  sim::Body b = movingBlock(Vec3(0.3, -0.1, 0.4), Vec3(1, -2, 0.5));
+  sim::Body other = movingBlock(Vec3(-0.2, 0, -0.3), Vec3(0, 3, 0.2));
+  for (Vec3& x : other.mesh.material) x.x() += 0.2;  // beside it: a rigid field still
+  const int32_t offset = testing::appendMesh(b.mesh, other.mesh);
+  b.mesh.initialize(b.material);
+  const sim::TetMesh& m = b.mesh;
+  struct Patch {
+    int32_t node;
+    Vec3 force, point;
+    double section;
+  };
+  const std::vector<Patch> patches{{0, Vec3(0, 0, 3.0), Vec3(0.01, 0.01, 0), 2e-4},
+                                   {5, Vec3(0.1, 0, 2.0), Vec3(0.05, 0.03, 0), 1e-4},
+                                   {offset, Vec3(0, 0, 4.0), Vec3(0.22, 0.02, 0), 3e-4}};
+  const double k = 1e9, h = 1e-5, mu = 0.1;
+  std::vector<Vec3> separate(m.nodeCount(), Vec3::Zero()), shared = separate;
+  Restitution damper(0.3);
+  RollingResistance rolling(mu);
+  damper.begin(b);
+  rolling.begin(b);
+  for (const Patch& p : patches) {
+    damper.add(p.node, p.force, p.point, p.section);
+    rolling.add(p.node, p.force, p.point);
+  }
+  const int damped = damper.apply(b, k, h, separate);
+  const int turned = rolling.apply(b, h, separate);
+  EXPECT_EQ(damped, 1);  // the first fragment leaves the ground, the second approaches it
+  EXPECT_EQ(turned, 2);
+
+  FragmentContacts contacts;
+  contacts.begin(b);
+  for (const Patch& p : patches) contacts.add(p.node, p.force, p.point, p.section);
+  const std::vector<FragmentMotion> motion = contacts.motions(m);
+  ASSERT_EQ(motion.size(), 2u);
+  EXPECT_EQ(damper.apply(b, contacts, motion, k, h, shared), damped);
+  EXPECT_EQ(rolling.apply(b, contacts, motion, h, shared), turned);
+  ASSERT_EQ(std::memcmp(separate.data(), shared.data(), separate.size() * sizeof(Vec3)), 0);
+  double largest = 0;
+  for (const Vec3& f : shared) largest = std::max(largest, f.norm());
+  EXPECT_GT(largest, 0);
 }
 
 // A solid cylinder of radius R along y: a 10 x 2 x 10 box mesh whose x-z square is mapped

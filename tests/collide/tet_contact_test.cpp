@@ -204,20 +204,7 @@ TEST(TetContact, BitIdenticalForOneAndTwoThreads) {
 namespace fracture::collide {
 namespace {
 
-// Appends `other`'s nodes (material positions and velocities) and elements to `m`, as
-// one body holds its fragments; returns the index of the first appended node.
-int32_t appendMesh(sim::TetMesh& m, const sim::TetMesh& other) {
-  const int32_t offset = static_cast<int32_t>(m.nodeCount());
-  for (std::size_t n = 0; n < other.nodeCount(); ++n) {
-    const int32_t id = m.addNode(other.material[n]);
-    m.velocity[id] = other.velocity[n];
-  }
-  for (sim::Tet t : other.elements) {
-    for (int32_t& i : t) i += offset;
-    m.elements.push_back(t);
-  }
-  return offset;
-}
+using testing::appendMesh;
 
 // Two blocks in one mesh (as fragments of one body are after fracture), thrown at each
 // other: with self contact (the body can break) they bounce; with it off they pass.
@@ -388,8 +375,6 @@ TEST(TetContact, ALoneOneFragmentBodyIsNotSearchedAndKeepsTheBits) {
     ASSERT_EQ(std::memcmp(x[0][k].data(), x[1][k].data(), x[0][k].size() * sizeof(Vec3)), 0) << "step " << k;
     ASSERT_EQ(state[0][k], state[1][k]) << "step " << k;
   }
-  // While alone and whole: the list was renewed as the body fell past the margin (one
-  // rebuild at the start, more after), never by a search.
   // While alone and whole: the list was renewed as the body fell past the margin (20
   // rebuilds in 40 steps measured) and patched after the split, never by a search.
   EXPECT_GE(lone[1].rebuilds, 10);
