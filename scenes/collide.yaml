@@ -5,8 +5,42 @@
 # tipped -30 degrees about x, 1.5 cm aside in y and 1 cm higher, so the rims meet
 # off-centre and at an angle (not a mirror image). Same bowl and material as bowl_edge.yaml
 # and bowl_3.yaml (Table 1 bowl elasticity, density and viscosity, toughness 33.1 =
-# bowl #3). Table 1's Fig. 14 row (lambda 0, mu 9.21e8,
-# psi 9.2, rho 705, tau 73.6) is for the paper's stiff letters, not used.
+# bowl #3). Table 1's Fig. 14 row (lambda 0, mu 9.21e8, phi 0, psi 9.2, rho 705,
+# tau 73.6; the paper's stiff letters) is not used: measured 2026-12-23 on a copy of this
+# scene with all six values swapped in and all else kept (`fracture check COPY`; then
+# `nice -n 5 fracture --threads 1 run COPY --no-render --profile`, the copy at 0.15 s and
+# 100 fps, load 6 to 9 with other work beside it):
+#  - step: E = 1.84e9 Pa (193x), wave speed 1616 m/s (15.8x), so the automatic step is
+#    2.99e-7 s (imex; bound 3.32e-7, 92% of it the elements), 15.8x below this scene's 4.72e-6 s.
+#    `method: auto` would pick symplectic Euler (bound 3.22e-7 s; imex gains only 1.03x
+#    at psi 9.2, under its 3x rule). check's estimate: 502,396 steps for 0.15 s and
+#    4,019,165 for 1.2 s (this scene: 254,255). Its first 10 ms, back to back at load 6
+#    to 7: symplectic Euler 37,615 steps, 159 s, 170 fragments; imex 36,260, 151 s, 167
+#    (contact 78% and 63% of the time there), so auto would not be cheaper through the
+#    impact; the copy keeps imex, as this scene.
+#  - the 0.15 s run: runs to its end, 553,504 steps, 33.5 min; step 2.99e-7 s at the
+#    start, 2.71e-7 s from the first splits on (0.91; dt at frame ends), no mass added;
+#    3832 -> 5752 elements, 1330 -> 4159 nodes; energy 9.17 -> 3.79 J, falling at every
+#    frame (`bench/scene_checks.py`: ran to its end, energy never rises; at rest fails,
+#    kinetic energy still 32% of its peak at 0.15 s). Profile: viscous solve 39%,
+#    fragment contact 30%, fracture test 20% (largest v+/tau 2.11).
+#  - it shatters: 167 fragments at 10 ms, 185 from 60 ms on (none after), 25 over 1% of
+#    the two bowls (largest 9.3, 5.9, 5.5, 4.2%) and 94 under 0.1%; bowl_a 95 pieces (20
+#    over 1% of it, largest 11.0%), bowl_b 90 (14, largest 18.5%). The frames: the orange
+#    rim crumbles where the rims meet, the grey bowl cracks across into curved plates,
+#    and the pieces heap where the bowls met under a spray of chips, where this scene's
+#    bowls each split in two and fly apart (5 fragments, 4 over 1%: 31.4, 25.5, 24.5,
+#    18.5%). Why: the impact stress rho c v / 2 (v = 7.5 m/s closing) is 4.3e6 Pa, 6x the
+#    strength tau means at this mesh (6.85e5 Pa, `fracture check`; fracture energy
+#    9.3 J/m^2), where the bowl row's 3.9e5 Pa is 1.3x its 3.08e5 Pa.
+#  - cost to 1.2 s: about 4.4 million steps (10.8x this scene's 411,868), 4.5 h at the
+#    0.15 s run's 275 steps/s and up to 9 h at the rate this scene's whole 1.2 s ran
+#    (137 steps/s, resting contact), against 50 min; not run, so whether the 185 pieces
+#    come to rest by 1.2 s is not known.
+#  The scene keeps the bowl row: the Fig. 14 row is the letters' material, a different
+#  body, and on these 1.5 cm bowls it turns "two bowls break each other" into a shatter
+#  into mesh-sized chips at 5 to 10x the cost of the run to rest. It runs stably
+#  (energy falling, no mass added), so a 0.15 s variant is affordable (about 35 min).
 # Tried first: a clay block (6 cm cube, edge first) against the bowl at 4 m/s each: the
 # bowl's rim broke, the block bounced off intact; a bowl's rim against the other's
 # outer wall (tipped 60 degrees about y): only the rim-struck bowl broke.
