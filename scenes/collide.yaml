@@ -3,21 +3,22 @@
 # either touches the floor (4-5 cm below them); the pieces fly apart and fall.
 # bowl_a (orange) moves at +4 m/s, tipped 20 degrees about x; bowl_b (grey) at -3.5 m/s,
 # tipped -30 degrees about x, 1.5 cm aside in y and 1 cm higher, so the rims meet
-# off-centre and at an angle (not a mirror image). Same bowl and material as bowl_edge.yaml
-# and bowl_3.yaml (Table 1 bowl elasticity, density and viscosity, toughness 33.1 =
-# bowl #3). Table 1's Fig. 14 row (lambda 0, mu 9.21e8, phi 0, psi 9.2, rho 705,
-# tau 73.6; the paper's stiff letters) is not used: measured 2026-12-23 on a copy of this
+# off-centre and at an angle (not a mirror image). Same bowl as bowl_3.yaml and
+# bowl_edge.yaml, material as bowl_3.yaml (Table 1 bowl elasticity, density and
+# viscosity, toughness 33.1 = bowl #3; bowl_edge has since taken its own Fig. 13 row).
+# Table 1's Fig. 14 row (lambda 0, mu 9.21e8, phi 0, psi 9.2, rho 705, tau 73.6; the
+# paper's stiff letters) is not used: measured 2026-12-23 on a copy of this
 # scene with all six values swapped in and all else kept (`fracture check COPY`; then
 # `nice -n 5 fracture --threads 1 run COPY --no-render --profile`, the copy at 0.15 s and
 # 100 fps, load 6 to 9 with other work beside it):
 #  - step: E = 1.84e9 Pa (193x), wave speed 1616 m/s (15.8x), so the automatic step is
-#    2.99e-7 s (imex; bound 3.32e-7, 92% of it the elements), 15.8x below this scene's 4.72e-6 s.
-#    `method: auto` would pick symplectic Euler (bound 3.22e-7 s; imex gains only 1.03x
-#    at psi 9.2, under its 3x rule). check's estimate: 502,396 steps for 0.15 s and
-#    4,019,165 for 1.2 s (this scene: 254,255). Its first 10 ms, back to back at load 6
-#    to 7: symplectic Euler 37,615 steps, 159 s, 170 fragments; imex 36,260, 151 s, 167
-#    (contact 78% and 63% of the time there), so auto would not be cheaper through the
-#    impact; the copy keeps imex, as this scene.
+#    2.99e-7 s (imex; bound 3.32e-7, 92% of it the elements), 15.8x below this scene's
+#    4.72e-6 s. `method: auto` would pick symplectic Euler (bound 3.22e-7 s; imex gains
+#    only 1.03x at psi 9.2, under its 3x rule). check's estimate: 502,396 steps for
+#    0.15 s and 4,019,165 for 1.2 s (this scene: 254,255). Its first 10 ms, back to back
+#    at load 6 to 7: symplectic Euler 37,615 steps, 159 s, 170 fragments; imex 36,260,
+#    151 s, 167 (contact 78% and 63% of the time there), so auto would not be cheaper
+#    through the impact; the copy keeps imex, as this scene.
 #  - the 0.15 s run: runs to its end, 553,504 steps, 33.5 min; step 2.99e-7 s at the
 #    start, 2.71e-7 s from the first splits on (0.91; dt at frame ends), no mass added;
 #    3832 -> 5752 elements, 1330 -> 4159 nodes; energy 9.17 -> 3.79 J, falling at every
