@@ -106,11 +106,13 @@ CameraSettings defaultCamera(const Bounds& bounds, int width, int height, float 
   return orbitCamera(bounds, 0, 1, width, height, verticalFovDegrees);
 }
 
+CameraSettings resolveCameraSettings(const RenderSettings& settings, const Bounds& bounds) {
+  if (settings.camera.mode == CameraSettings::Mode::Manual) return settings.camera;
+  return defaultCamera(bounds, settings.width, settings.height, settings.camera.verticalFovDegrees);
+}
+
 Camera resolveCamera(const RenderSettings& settings, const Bounds& bounds) {
-  if (settings.camera.mode == CameraSettings::Mode::Manual)
-    return Camera(settings.camera, settings.width, settings.height);
-  return Camera(defaultCamera(bounds, settings.width, settings.height, settings.camera.verticalFovDegrees),
-                settings.width, settings.height);
+  return Camera(resolveCameraSettings(settings, bounds), settings.width, settings.height);
 }
 
 }  // namespace fracture::render

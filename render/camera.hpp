@@ -60,5 +60,7 @@ CameraSettings orbitCamera(const Bounds& bounds, int i, int n, int width, int he
 
 // The camera a backend uses for settings: Manual as given, Auto via defaultCamera().
 Camera resolveCamera(const RenderSettings& settings, const Bounds& bounds);
+// The camera resolveCamera() builds, as settings (Manual: settings.camera as given).
+CameraSettings resolveCameraSettings(const RenderSettings& settings, const Bounds& bounds);
 
 }  // namespace fracture::render

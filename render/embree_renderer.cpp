@@ -141,7 +141,7 @@ void traceVisibility(const FrameContext& f, const SurfaceHit (&hits)[kPacket],
     if (hits[lane].kind == SurfaceHit::None || hits[lane].geometricNormal.dot(dirs[lane]) <= 0.0f) continue;
     // Offset along the geometric normal (not along the ray) so grazing rays do not
     // re-hit their own triangle: no shadow acne.
-    const Eigen::Vector3f o = hits[lane].position + f.lighting.rayEpsilon * hits[lane].geometricNormal;
+    const Eigen::Vector3f o = hits[lane].position + rayOffset(f.lighting, hits[lane].position) * hits[lane].geometricNormal;
     // The ground blocks the sun, but not sky light: an unshadowed floor is bright, and
     // counting it as an occluder would darken every wall twice (skyShape in
     // shadeSurface already dims downward faces).
@@ -187,7 +187,7 @@ void traceThroughGlass(const FrameContext& f, const int (&primaryValid)[kPacket]
           glassInterface(f.lighting, f.geometry.materials[h.material], h.shadingNormal, -dir, transmittance));
       throughput[lane] = throughput[lane].cwiseProduct(transmittance);
       // Start just behind the surface (the geometric normal faces the eye).
-      const Eigen::Vector3f o = h.position - f.lighting.rayEpsilon * h.geometricNormal;
+      const Eigen::Vector3f o = h.position - rayOffset(f.lighting, h.position) * h.geometricNormal;
       rh.ray.org_x[lane] = o.x();
       rh.ray.org_y[lane] = o.y();
       rh.ray.org_z[lane] = o.z();

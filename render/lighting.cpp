@@ -53,7 +53,17 @@ float specularExponent(float roughness) {
   return std::max(2.0f / (r * r * r * r) - 2.0f, 1.0f);
 }
 
-ResolvedLighting resolveLighting(const RenderSettings& settings, const Bounds& bounds) {
+LookExtent resolveLookExtent(const RenderSettings& settings, const CameraSettings& camera) {
+  if (settings.look.radius > 0.0f && std::isfinite(settings.look.radius) && settings.look.center.allFinite())
+    return settings.look;
+  // The half height of the view at the look-at point, with defaultCamera()'s 12% margin:
+  // for a camera framed on a bounding sphere this is about that sphere's radius.
+  const float fov = std::clamp(camera.verticalFovDegrees, 1.0f, 170.0f) * std::numbers::pi_v<float> / 180.0f;
+  const float radius = (camera.position - camera.lookAt).norm() * 0.88f * std::tan(0.5f * fov);
+  return {camera.lookAt, std::isfinite(radius) && radius > 0.0f ? radius : 1.0f};
+}
+
+ResolvedLighting resolveLighting(const RenderSettings& settings, const CameraSettings& camera) {
   ResolvedLighting l;
   l.sunDirection = settings.sun.direction.norm() > 0.0f ? settings.sun.direction.normalized()
                                                          : Eigen::Vector3f::UnitZ();
@@ -62,12 +72,10 @@ ResolvedLighting resolveLighting(const RenderSettings& settings, const Bounds& b
                             std::numbers::pi_v<float> / 180.0f);
   l.skyRadiance = settings.sky.color * settings.sky.intensity;
   l.ambientOcclusion = settings.sky.ambientOcclusion;
-  l.sceneRadius = bounds.empty() || !(bounds.radius() > 0.0f) ? 1.0f : bounds.radius();
-  l.sceneCenter = bounds.empty() ? Eigen::Vector3f::Zero() : bounds.center();
+  const LookExtent look = resolveLookExtent(settings, camera);
+  l.sceneRadius = look.radius;
+  l.sceneCenter = look.center;
   l.aoDistance = settings.sky.aoDistance > 0.0f ? settings.sky.aoDistance : 0.6f * l.sceneRadius;
-  // Relative to the scene and to how far it is from the origin, because float spacing
-  // grows with magnitude (no acne on a scene far from the origin).
-  l.rayEpsilon = 2e-5f * l.sceneRadius + 4e-6f * l.sceneCenter.norm();
   l.groundEnabled = settings.ground.enabled;
   l.groundHeight = settings.ground.height;
   l.checkerSize = settings.ground.checkerSize > 0.0f ? settings.ground.checkerSize

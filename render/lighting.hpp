@@ -11,7 +11,9 @@
 
 namespace fracture::render {
 
-// Settings with every "0 = derive from the scene" resolved for one frame.
+// Settings with every "0 = derive from the look extent" resolved. Nothing here depends
+// on the frame's geometry, only on the settings and the camera, so a fixed camera
+// gives the same lighting, floor and fog in every frame of an animation.
 struct ResolvedLighting {
   Eigen::Vector3f sunDirection;  // unit, towards the sun
   Eigen::Vector3f sunRadiance;   // color * intensity
@@ -19,9 +21,8 @@ struct ResolvedLighting {
   Eigen::Vector3f skyRadiance;   // color * intensity
   bool ambientOcclusion;
   float aoDistance;              // m
-  float sceneRadius;             // m, > 0
-  Eigen::Vector3f sceneCenter;   // world, m
-  float rayEpsilon;              // m; offset of secondary ray origins off the surface
+  float sceneRadius;             // m, > 0: the look radius (LookExtent)
+  Eigen::Vector3f sceneCenter;   // world, m: the look centre
   bool groundEnabled;
   float groundHeight;            // m
   float checkerSize;             // m
@@ -30,7 +31,17 @@ struct ResolvedLighting {
   Background background;
 };
 
-ResolvedLighting resolveLighting(const RenderSettings& settings, const Bounds& bounds);
+// settings.look if its radius is > 0, else the one derived from `camera` (the resolved
+// camera of the frame: resolveCameraSettings()).
+LookExtent resolveLookExtent(const RenderSettings& settings, const CameraSettings& camera);
+ResolvedLighting resolveLighting(const RenderSettings& settings, const CameraSettings& camera);
+
+// Offset of a secondary ray's origin off the surface at `x_world`, m: relative to the
+// look radius and to the point's distance from the origin, because float spacing grows
+// with magnitude (no acne on a chip far from the origin, nor on a scene far from it).
+inline float rayOffset(const ResolvedLighting& lighting, const Eigen::Vector3f& x_world) {
+  return 2e-5f * lighting.sceneRadius + 4e-6f * x_world.norm();
+}
 
 // Colour of the sky seen along a unit direction.
 Eigen::Vector3f backgroundRadiance(const ResolvedLighting& lighting, const Eigen::Vector3f& direction);

@@ -78,8 +78,9 @@ RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const Re
 
 PreparedFrame prepareFrame(std::span<const SurfaceMesh> meshes, const RenderSettings& settings) {
   RenderGeometry geometry = buildRenderGeometry(meshes, settings);
-  const Bounds bounds = geometry.bounds;
-  return {std::move(geometry), resolveCamera(settings, bounds), resolveLighting(settings, bounds)};
+  // Only an Auto camera looks at the geometry; the lighting looks at the camera alone.
+  const CameraSettings camera = resolveCameraSettings(settings, geometry.bounds);
+  return {std::move(geometry), Camera(camera, settings.width, settings.height), resolveLighting(settings, camera)};
 }
 
 }  // namespace fracture::render

@@ -32,9 +32,10 @@ struct RenderGeometry {
 // settings.bodyMaterials fall back to the tag materials.
 RenderGeometry buildRenderGeometry(std::span<const SurfaceMesh> meshes, const RenderSettings& settings);
 
-// What both backends resolve before they draw a frame: the geometry, and the camera and
-// lighting fitted to its bounds (so a render of the same frame by either backend frames
-// and lights it the same way).
+// What both backends resolve before they draw a frame: the geometry, the camera (fitted
+// to the geometry's bounds only in Auto mode) and the lighting, floor and fog, which
+// follow the camera and never the geometry (so a fixed camera gives the same floor in
+// every frame, and either backend frames and lights a frame the same way).
 struct PreparedFrame {
   RenderGeometry geometry;
   Camera camera;

@@ -1,7 +1,10 @@
 #pragma once
 // Plain settings for one rendered frame. Every default is chosen to look good on a
-// scene of any size: lengths that depend on scale (AO distance, checker size) default
-// to 0 = "derive from the scene bounds".
+// scene of any size: lengths that depend on scale (AO distance, checker size, floor
+// fade, the sun's shadow frustum) default to 0 = "derive from the look extent"
+// (LookExtent below), which comes from the camera, never from the frame's geometry:
+// with a fixed camera the floor, its checker and the fog do not change between frames
+// of an animation however far a chip flies (docs/render.md, "The look is fixed").
 
 #include "render/surface_mesh.hpp"
 
@@ -35,7 +38,7 @@ struct SkyLight {
   Eigen::Vector3f color{0.62f, 0.74f, 1.0f};  // linear RGB
   float intensity = 0.5f;
   bool ambientOcclusion = true;
-  float aoDistance = 0.0f;  // m; 0 = 0.6 x scene bounding radius
+  float aoDistance = 0.0f;  // m; 0 = 0.6 x the look radius
   int aoSamples = 2;        // occlusion rays per camera sample (Embree), 1..8
 };
 
@@ -51,13 +54,23 @@ struct Material {
 struct GroundSettings {
   bool enabled = true;
   float height = 0.0f;          // the plane z = height, m
-  float checkerSize = 0.0f;     // m; 0 = about half the scene radius (1-2-5 steps)
+  float checkerSize = 0.0f;     // m; 0 = about half the look radius (1-2-5 steps)
   float checkerContrast = 0.10f; // relative albedo change between squares
 };
 
 struct Background {
   Eigen::Vector3f zenith{0.18f, 0.30f, 0.55f};   // linear RGB straight up
   Eigen::Vector3f horizon{0.50f, 0.55f, 0.62f};  // linear RGB at the horizon (floor fades into it)
+};
+
+// The sphere that sets the scene's scale-dependent lengths. radius 0 = derive it from
+// the camera: centred on its look-at point, radius = the half height of the view
+// there (with the 12% margin defaultCamera() leaves), so an automatic camera framed on
+// some bounds gives about those bounds' radius. Set it (with a Manual camera) to keep
+// the look of several shots the same.
+struct LookExtent {
+  Eigen::Vector3f center{0.0f, 0.0f, 0.0f};  // world, m; used only when radius > 0
+  float radius = 0.0f;                       // m
 };
 
 struct RenderSettings {
@@ -69,6 +82,7 @@ struct RenderSettings {
   SkyLight sky;
   GroundSettings ground;
   Background background;
+  LookExtent look;
   float exposure = 1.0f;  // linear multiplier before the sRGB encode
   // Above 0.8 values roll off smoothly towards 1 instead of clipping, so a sunlit
   // white face keeps its shape.
