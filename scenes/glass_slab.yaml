@@ -1,6 +1,42 @@
 # Paper Fig. 1: a slab of glass on two supports, shattered by a heavy weight dropped
 # onto it (a 10.1 kg sphere, density 19300, a dynamic rigid body arriving at 8 m/s
 # just off the centre): many small pieces near the impact, radial cracks farther out.
+# The scene now (2026-12-23): 1.2 s at 30 fps, ending at rest, with two departures
+# from the paper beside those below (Material, snapping, contact):
+# - `model: stable_neo_hookean` (docs/method.md) instead of the paper's St. Venant-
+#   Kirchhoff law, because StVK inverts: a 0.8 s, 30 fps copy with StVK stopped at
+#   20.05 ms (step 8748) when an element crushed over many steps inverted (StVK loses its
+#   resistance to compression below about 30% of the rest volume, as the paper notes;
+#   the 0.04 s, 800 fps run below ran through on another step sequence). The option has
+#   the same small-strain law (Table 1's lambda and mu) and pushes a crushed element back;
+# - `rolling_resistance: 0.05` on the floor (collide/rolling_resistance.hpp,
+#   docs/contact.md; the paper has none): without it the stable Neo-Hookean copy ended
+#   at 2.6% of its peak kinetic energy at 0.8 s, shards still rolling (last paragraph).
+# Measured: `nice -n 5 fracture --threads 1 run COPY --profile --checkpoint-every 3
+# --frames 24` (rendered), then `... run COPY --resume DIR` on to 1.2 s (the same bits as
+# one run, README "Checkpoints and resume"), load 3 to 9 with a 0.1 copy and other runs
+# beside it: 621,369 steps, 74.5 min (51.5 min to 0.8 s); first step 5.12e-6 s, smallest
+# 1.93e-6 s (0.38 of the first), 3.9e-5 kg of mass added (3.2e-6 of the slab's);
+# 1620 -> 2377 elements, 90 fragments, 15 over 1% (17.2, 14.7, 10.3, 9.9, 7.5, 7.2, 6.1,
+# 5.4, 3.1, 2.8, 2.3, 1.3, 1.3, 1.2, 1.1%); total energy
+# 355.4 -> 10.7 J, falling at every frame; kinetic energy 0.034 J at 1.2 s, 0.23% of
+# its 14.5 J peak (2.32% at 0.8 s). bench/scene_checks.py: 4 of 4 pass (ran to the end,
+# energy never rises, at rest, and 14 fragments within 0.1 m of the impact average
+# 11.3 cm^3 against 61.1 cm^3 for the 76 farther out).
+# Seen in the frames (two 8-frame sheets and frames 12, 24, 36 at full size): the slab
+#   breaks through by 33 ms, crushed small under the weight, long strips and plates
+#   farther out; the weight is thrown back up to 0.58 m (Table 1's soft E; 90 fragments
+#   from 33 ms on), lands on the floor beside the right support at 0.7 s and rolls on out of the
+#   picture at 0.44 m/s (a rigid sphere: no rolling resistance on obstacles yet). From
+#   0.9 s the pieces in view lie still on the floor and supports (frames 35 and 36
+#   differ in 0.85% of pixels, `fracture diff`); nothing is seen through the floor or
+#   another piece (lowest surface vertex 0.6 mm under the floor, the penalty's sink).
+#   Out of view two crumbs of 0.15% and 0.18% of the slab, 3.5 and 6 m out, still
+#   roll at 1.0 and 1.3 m/s at 1.2 s (last two frames' PLY).
+# Beside it, the same command with `rolling_resistance: 0.1` (as bowl_edge): 103 fragments, 17 over 1%;
+#   kinetic energy 1.03% of its 14.1 J peak at 1.2 s (2.75% at 0.8 s), just short of
+#   rest, and a crumb of 0.01% of the slab 11 m up at 11.5 m/s at 1.2 s, thrown there;
+#   so the smaller value, closer to hard materials' 0.001 to 0.01, is the scene's.
 # Material: Table 1's glass elasticity and density (lambda = mu = 1.04e8, phi 0,
 # rho 2588), but:
 # - toughness 200 N instead of Table 1's 10140: with 3 cm elements 10140 N (a 4 kg ball at 5 m/s)
@@ -10,7 +46,7 @@
 # - the step is automatic, with the viscous stress implicit (`method: imex`,
 #   docs/integrators.md), so Table 1's psi 6760 is used unchanged (with symplectic Euler
 #   it bounded the step at 3.5e-7 s and the scene ran at psi 676). Measured 2026-12-18,
-#   `nice -n 5 fracture run <this scene> --no-render --profile` (load 12): first step
+#   `nice -n 5 fracture run <this scene> --no-render --profile` (then 0.04 s at 800 fps, StVK; load 12): first step
 #   5.12e-6 s, smallest 2.53e-6 s (0.49 of the first: mass scaling's target, no mass
 #   added), 15,704 steps, ran to the end; 84 fragments, the largest 23% and 21% of the
 #   slab, 22 within 0.1 m of the impact with a mean volume 16x below the farther ones';
@@ -33,7 +69,7 @@
 # potential the run stopped at 18.1 ms with an inverted element (det F = -8.9e-4); at
 # the imex step above it runs to the end. With fragment contact off: 150 fragments, 6
 # over 1% (pieces then passed through each other).
-# Toward rest (2026-12-23; the scene stays 0.04 s at 800 fps). A copy at 0.8 s and 30 fps
+# Toward rest (2026-12-23, before the scene became 1.2 s; it was then 0.04 s at 800 fps). A copy at 0.8 s and 30 fps
 # (`nice -n 10 fracture --threads 2 run COPY --profile`, rendered, load 2 to 10) stopped
 # at 20.05 ms (step 8748): an element crushed over many steps inverted (St.
 # Venant-Kirchhoff's collapse; the step sequence differs from the 800 fps run's, which
@@ -49,8 +85,8 @@
 # about 0.95 m after it breaks through (its height from run.jsonl: 0.106 m at 33 ms,
 # 0.93 m at 0.37 s); the paper's weight punches through. Not adopted.
 name: glass_slab
-duration: 0.04
-frame_rate: 800
+duration: 1.2
+frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md
   time_step: auto
@@ -60,6 +96,7 @@ materials:
     mu: 1.04e8
     phi: 0
     psi: 6760 # Table 1
+    model: stable_neo_hookean # not the paper's StVK, which inverts here (header)
     density: 2588
     toughness: 200
 fracture:
@@ -77,6 +114,7 @@ obstacles:
     point: [0, 0, 0]
     normal: [0, 0, 1]
     friction: 0.5
+    rolling_resistance: 0.05 # not in the paper: stops the shards rolling (header)
   - type: box
     name: support_left
     size: [0.06, 0.5, 0.1]
