@@ -14,7 +14,7 @@
 #   at 2.6% of its peak kinetic energy at 0.8 s, shards still rolling (last paragraph).
 # Measured: `nice -n 5 fracture --threads 1 run COPY --profile --checkpoint-every 3
 # --frames 24` (rendered), then `... run COPY --resume DIR` on to 1.2 s (the same bits as
-# one run, README "Checkpoints and resume"), load 3 to 9 with a 0.1 copy and other runs
+# one run, README "Checkpoints and resume"; COPY had this file's keys and values), load 3 to 9 with a 0.1 copy and other runs
 # beside it: 621,369 steps, 74.5 min (51.5 min to 0.8 s); first step 5.12e-6 s, smallest
 # 1.93e-6 s (0.38 of the first), 3.9e-5 kg of mass added (3.2e-6 of the slab's);
 # 1620 -> 2377 elements, 90 fragments, 15 over 1% (17.2, 14.7, 10.3, 9.9, 7.5, 7.2, 6.1,
