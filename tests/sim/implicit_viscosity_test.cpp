@@ -90,8 +90,10 @@ double barTipAt(sim::Integrator integrator, double step, double T, const sim::Ma
 
 // The bar's tip after T stepped by hand with the imex step of World::integrateImex
 // (sim/world.cpp: force pass, solve, v += dv, x += h v): `steps` steps of T / steps,
-// solved to tolerance tol.
-double barTipByHand(const sim::Material& m, long steps, double T, double tol) {
+// solved to tolerance tol; `coldStart` forgets the warm start before every solve, and
+// `iterations` (if given) receives the conjugate-gradient iterations of all steps.
+double barTipByHand(const sim::Material& m, long steps, double T, double tol, bool coldStart = false,
+                    long* iterations = nullptr) {
   const double h = T / double(steps);
   sim::TetMesh mesh = bar(m);
   sim::ForceScratch scratch;
@@ -101,8 +103,10 @@ double barTipByHand(const sim::Material& m, long steps, double T, double tol) {
     f.assign(mesh.nodeCount(), Vec3::Zero());
     sim::addInternalForces(mesh, m, scratch, f);
     for (std::size_t n = 0; n < mesh.nodeCount(); ++n) hf[n] = h * f[n];
+    if (coldStart) ws.history.clear();
     const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv, tol);
     if (!s.converged) return NAN;
+    if (iterations) *iterations += s.iterations;
     for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
       if (mesh.fixed[n]) continue;
       mesh.velocity[n] += dv[n];
@@ -248,40 +252,21 @@ TEST(ImexDamping, WarmStartWorseThanZeroIsDropped) {
 }
 
 // On a whole run the warm start cuts the iterations and leaves the motion within the
-// solve's own tolerance: the damped bar over 400 automatic imex steps, once as World
-// runs it and once with the warm start forgotten before every solve (a cold start each
-// step). The tip moves by about 1e-4 m; both are within tolerance of the exact solve at
+// solve's own tolerance: the clamped clay bar over 400 imex steps of 2e-5 s, stepped as
+// World::integrateImex does (barTipByHand), once with the warm start and once with it
+// forgotten before every solve (a cold start each step). The tip starts 1e-4 m out and
+// is 3.4e-5 m out at the end; both runs are within tolerance of the exact solve at
 // every step (1e-6 of its velocity change in the kinetic-energy norm), so the tips
 // differ by that order: under 1e-6 of the tip's displacement (measured 6e-10 of it, with
 // 644 iterations against 1,600).
 TEST(Imex, WarmStartCutsTheIterationsAndKeepsTheMotion) {
   const sim::Material m = clay();
-  auto run = [&](bool forget, long& iterations) {
-    sim::TetMesh mesh = bar(m);
-    const double h = 2e-5;
-    sim::ForceScratch scratch;
-    sim::ViscousSolveScratch ws;
-    std::vector<Vec3> f, hf(mesh.nodeCount()), dv;
-    iterations = 0;
-    for (int i = 0; i < 400; ++i) {
-      f.assign(mesh.nodeCount(), Vec3::Zero());
-      sim::addInternalForces(mesh, m, scratch, f);
-      for (std::size_t n = 0; n < mesh.nodeCount(); ++n) hf[n] = h * f[n];
-      if (forget) ws.history.clear();
-      const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
-      EXPECT_TRUE(s.converged);
-      iterations += s.iterations;
-      for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
-        if (mesh.fixed[n]) continue;
-        mesh.velocity[n] += dv[n];
-        mesh.world[n] += h * mesh.velocity[n];
-      }
-    }
-    const std::size_t tip = tipNode(mesh);
-    return mesh.world[tip].x() - mesh.material[tip].x();
-  };
+  const long steps = 400;
+  const double T = steps * 2e-5;
   long warmIterations = 0, coldIterations = 0;
-  const double warm = run(false, warmIterations), cold = run(true, coldIterations);
+  const double warm = barTipByHand(m, steps, T, sim::kViscousSolveTolerance, false, &warmIterations);
+  const double cold = barTipByHand(m, steps, T, sim::kViscousSolveTolerance, true, &coldIterations);
+  ASSERT_TRUE(std::isfinite(warm) && std::isfinite(cold));
   EXPECT_LT(double(warmIterations), 0.7 * double(coldIterations));
   EXPECT_NEAR(warm, cold, sim::kViscousSolveTolerance * std::abs(cold));
 }
