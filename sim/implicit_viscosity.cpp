@@ -153,7 +153,7 @@ ViscousSolve solveViscousStep(const TetMesh& mesh, const Materials& m, double h,
     return out;
   }
   const double bNorm = std::sqrt(bNormSq);
-  // The start: the last step's dv times h / h_last (warmStart), else 0. r = b - A dv.
+  // The start: the last answers extrapolated (warmStart), else 0. r = b - A dv.
   const bool warm = warmStart(mesh, h, ws, dv);
   if (warm) applySystem(mesh, h, scratch.blocks, dv, ws);
   auto residualFrom = [&](bool fromGuess) {
