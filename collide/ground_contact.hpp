@@ -77,8 +77,8 @@ private:
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
   double lastStep_ = 0;  // s, 0 before the first step
-  Restitution restitution_;    // the damper's law (its own gather unused here)
-  RollingResistance rolling_;  // the rolling resistance's law (the same)
+  Restitution restitution_;    // the damper's law (its own gather, for rigid_contact, unused here)
+  RollingResistance rolling_;  // the rolling resistance's law
   FragmentContacts contacts_;  // per-pass scratch and the fragments' labels (no state), for both
 };
 

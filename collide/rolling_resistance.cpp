@@ -14,11 +14,6 @@ double rollingTorque(double coefficient, double push, double lever, double spin,
   return std::min(coefficient * push * lever, 0.5 * spin / (step * inverse_inertia));
 }
 
-int RollingResistance::apply(const sim::Body& body, double step, std::vector<Vec3>& force) {
-  if (!active() || !(step > 0)) return 0;
-  return apply(body, contacts_, contacts_.motions(body.mesh), step, force);
-}
-
 int RollingResistance::apply(const sim::Body& body, const FragmentContacts& contacts,
                              const std::vector<FragmentMotion>& motion, double step, std::vector<Vec3>& force) const {
   if (!active() || !(step > 0) || motion.empty()) return 0;

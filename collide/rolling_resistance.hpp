@@ -43,33 +43,22 @@ namespace fracture::collide {
 double rollingTorque(double coefficient, double push, double lever, double spin, double inverse_inertia,
                      double step);
 
-/// One pass's contacts of one body with one surface (the ground), gathered patch by patch in
-/// a fixed order (the sums, and so the bits, do not depend on threads), then turned into
-/// node forces.
+/// The law, turned into node forces from a gather the caller made (FragmentContacts,
+/// restitution.hpp: GroundContact shares one with the restitution damper).
 class RollingResistance {
 public:
   /// `coefficient` mu_r >= 0 (dimensionless); 0 switches it off.
   explicit RollingResistance(double coefficient = 0) : coefficient_(coefficient) {}
   bool active() const { return coefficient_ > 0; }
 
-  /// Starts gathering for `body` (node fragments cached by mesh version).
-  void begin(const sim::Body& body) { contacts_.begin(body); }
-  /// A patch of the body: one of its nodes (names the fragment), the elastic normal force
-  /// it gets from the surface (N, a vector) and where that force acts.
-  void add(int32_t node, const sim::Vec3& normal_force, const sim::Vec3& point) {
-    contacts_.add(node, normal_force, point);
-  }
-  /// Adds the couples' node forces for every fragment gathered since begin(); `step` the
-  /// largest step so far (0: off). Returns the number of fragments that got a couple.
-  int apply(const sim::Body& body, double step, std::vector<sim::Vec3>& force);
-  /// The same from a gather the caller made and shares with the restitution damper
-  /// (GroundContact): `contacts` gathered for `body`, `motion` = contacts.motions(body.mesh).
+  /// Adds the couples' node forces for every fragment `contacts` gathered for `body`;
+  /// `motion` = contacts.motions(body.mesh), `step` the largest step so far (0: off).
+  /// Returns the number of fragments that got a couple.
   int apply(const sim::Body& body, const FragmentContacts& contacts, const std::vector<FragmentMotion>& motion,
             double step, std::vector<sim::Vec3>& force) const;
 
 private:
   double coefficient_ = 0;
-  FragmentContacts contacts_;  // the restitution damper's gather (restitution.hpp)
 };
 
 }  // namespace fracture::collide

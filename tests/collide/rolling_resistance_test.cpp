@@ -48,18 +48,25 @@ Sums sums(const sim::TetMesh& m, const std::vector<Vec3>& f) {
   return s;
 }
 
+// One patch gathered and the couple applied, as GroundContact does it.
+int applyOnePatch(const RollingResistance& r, const sim::Body& b, int32_t node, const Vec3& normal_force,
+                  const Vec3& point, double step, std::vector<Vec3>& f) {
+  FragmentContacts contacts;
+  contacts.begin(b);
+  contacts.add(node, normal_force, point);
+  return r.apply(b, contacts, contacts.motions(b.mesh), step, f);
+}
+
 TEST(RollingResistance, NodeForcesAreARigidCoupleAgainstTheRolling) {
   // Spinning about (1, -2, 0.5) and moving, pressed up by 5 N at a point of its base.
   const Vec3 spin(1, -2, 0.5);
   sim::Body b = movingBlock(Vec3(0.3, -0.1, 0.0), spin);
   const sim::TetMesh& m = b.mesh;
   const double mu = 0.05, push = 5.0;
-  RollingResistance r(mu);
-  r.begin(b);
+  const RollingResistance r(mu);
   const Vec3 point(0.031, 0.018, 0);
-  r.add(0, Vec3(0, 0, push), point);
   std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
-  ASSERT_EQ(r.apply(b, 1e-6, f), 1);
+  ASSERT_EQ(applyOnePatch(r, b, 0, Vec3(0, 0, push), point, 1e-6, f), 1);
   const Sums s = sums(m, f);
   // The couple -tau u, u the rolling part of the spin (no z part), tau = mu |F| R_eff with
   // R_eff the centre's height 0.02 m (the cap 0.5 |w_t| / (h u.I^-1 u) is ~1e4 larger at
@@ -95,11 +102,9 @@ TEST(RollingResistance, OneStepNeverReversesTheRolling) {
   sim::Body b = movingBlock(Vec3::Zero(), spin);
   sim::TetMesh& m = b.mesh;
   const double h = 1e-3;
-  RollingResistance r(1.0);
-  r.begin(b);
-  r.add(3, Vec3(0, 0, 1e6), Vec3(0.03, 0.02, 0));
+  const RollingResistance r(1.0);
   std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
-  ASSERT_EQ(r.apply(b, h, f), 1);
+  ASSERT_EQ(applyOnePatch(r, b, 3, Vec3(0, 0, 1e6), Vec3(0.03, 0.02, 0), h, f), 1);
   const Vec3 before = angularVelocity(m);
   const Vec3 u = Vec3(before.x(), before.y(), 0).normalized();
   for (std::size_t n = 0; n < m.nodeCount(); ++n) m.velocity[n] += h * f[n] / m.mass[n];
@@ -120,11 +125,9 @@ TEST(RollingResistance, NothingForAPieceAtRestSlidingOrSpinningAboutTheNormalOrP
                         Case{"pinned", Vec3::Zero(), Vec3(0, 2, 0), true}}) {
     sim::Body b = movingBlock(c.velocity, c.spin);
     if (c.pinned) b.mesh.fixed[5] = 1;  // no rigid motion to resist
-    RollingResistance r(0.5);
-    r.begin(b);
-    r.add(0, Vec3(0, 0, 5.0), Vec3(0.03, 0.02, 0));
+    const RollingResistance r(0.5);
     std::vector<Vec3> f(b.mesh.nodeCount(), Vec3::Zero());
-    const int count = r.apply(b, 1e-5, f);
+    const int count = applyOnePatch(r, b, 0, Vec3(0, 0, 5.0), Vec3(0.03, 0.02, 0), 1e-5, f);
     if (c.velocity.norm() > 0 && !c.pinned) {
       // Sliding or spinning about n: w from the nodes' angular momentum carries a rolling
       // part of rounding size (1e-16 of the motion's scale), and the cap
@@ -165,15 +168,16 @@ TEST(RollingResistance, ASharedGatherGivesTheBitsOfSeparateOnes) {
   const double k = 1e9, h = 1e-5, mu = 0.1;
   std::vector<Vec3> separate(m.nodeCount(), Vec3::Zero()), shared = separate;
   Restitution damper(0.3);
-  RollingResistance rolling(mu);
+  const RollingResistance rolling(mu);
+  FragmentContacts own;  // the couple's own gather and motions, taken after the damper's apply
   damper.begin(b);
-  rolling.begin(b);
+  own.begin(b);
   for (const Patch& p : patches) {
     damper.add(p.node, p.force, p.point, p.section);
-    rolling.add(p.node, p.force, p.point);
+    own.add(p.node, p.force, p.point);
   }
   const int damped = damper.apply(b, k, h, separate);
-  const int turned = rolling.apply(b, h, separate);
+  const int turned = rolling.apply(b, own, own.motions(m), h, separate);
   EXPECT_EQ(damped, 1);  // the first fragment leaves the ground, the second approaches it
   EXPECT_EQ(turned, 2);
 

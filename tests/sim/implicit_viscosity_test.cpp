@@ -210,7 +210,7 @@ TEST(ImexDamping, WarmStartPredictsAnAnswerQuadraticInTheStepCount) {
   const sim::ViscousSolve warm = sim::solveViscousStep(mesh, m, h, rhs(3), scratch, ws, dv);
   EXPECT_TRUE(warm.converged);
   EXPECT_EQ(warm.iterations, 0);
-  EXPECT_LE(warm.residual, 1e-11);
+  EXPECT_LE(warm.residual, 1e-12);  // 7e-13 from the weights, rounding on top (measured 1.0e-13)
   EXPECT_EQ(dv[0], Vec3::Zero());
 
   sim::ForceScratch coldScratch;
