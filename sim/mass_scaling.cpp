@@ -28,7 +28,8 @@ double omegaSqForStep(Integrator integrator, double dampingTime, double safety, 
   return lo * lo;
 }
 
-MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget) {
+MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget,
+                              AddedMassVelocity velocity) {
   MassScalingResult result;
   if (!(omegaSqCap > 0)) return result;
   // Candidates with their exact unscaled bound lambda_max(K_e) / (rho vol / 4): stored
@@ -87,7 +88,8 @@ MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqC
     const double before = mesh.mass[n];
     mesh.mass[n] = mesh.lumpedMass(n, m);
     // m v = (m + dm) v': momentum kept, kinetic energy scaled by m / (m + dm) < 1.
-    if (!mesh.fixed[n] && mesh.mass[n] > 0) mesh.velocity[n] *= before / mesh.mass[n];
+    if (velocity == AddedMassVelocity::KeepMomentum && !mesh.fixed[n] && mesh.mass[n] > 0)
+      mesh.velocity[n] *= before / mesh.mass[n];
   }
   return result;
 }

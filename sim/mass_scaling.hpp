@@ -21,10 +21,13 @@ class Materials;
 struct MassScalingSettings {
   bool enabled = true;
   // Target step h_target = targetFraction x the first automatic step. The first step is
-  // set by the stiffest element of the meshed (unremeshed) body, so no element is
-  // scaled at the start and a run whose step never halves is the paper's bit for bit;
-  // one half leaves room under issue 15's target (the step never below 1/3 of its
-  // first) for the contact terms that the element bounds do not include.
+  // set by the stiffest element of the meshed (unremeshed) body, so with a fraction up to
+  // 1 no element is scaled at the start and a run whose step never halves is the paper's
+  // bit for bit; one half (the default) leaves room under issue 15's target (the step
+  // never below 1/3 of its first) for the contact terms that the element bounds do not
+  // include. Above 1, the mesh's stiffest elements (a gmsh bowl's few flat ones) get mass
+  // at the start so the step can be that many times the first; the contact terms and the
+  // budget may hold it lower (docs/integrators.md, "Mass scaling").
   double targetFraction = 0.5;
   // Budget per body: at most this fraction of the body's own (unscaled) mass is added.
   // Once spent, the step is allowed to fall (World reports it once).
@@ -42,11 +45,17 @@ struct MassScalingResult {
   bool budgetExhausted = false;  // some element stays above omegaSqCap
 };
 
+// How a node that gains mass moves on: during a run it keeps its momentum, m v =
+// (m + dm) v' (its kinetic energy falls by m / (m + dm), it never rises); at the start
+// the added mass is part of the initial condition and moves at the scene's velocity.
+enum class AddedMassVelocity { KeepMomentum, Initial };
+
 // Scales every element of `mesh` whose own bound is above omegaSqCap (1/s^2) so that it
 // equals the cap, adding at most `budget` kg; when the elements need more, they are
 // scaled to the lowest common cap that fits the budget. Recomputes the masses of the
-// corners it touched and scales their velocities so momentum is conserved. Sequential,
-// in element order: the same bits for any thread count.
-MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget);
+// corners it touched and, with KeepMomentum, scales their velocities so momentum is
+// conserved. Sequential, in element order: the same bits for any thread count.
+MassScalingResult scaleMasses(TetMesh& mesh, const Materials& m, double omegaSqCap, double budget,
+                              AddedMassVelocity velocity = AddedMassVelocity::KeepMomentum);
 
 }  // namespace fracture::sim

@@ -93,9 +93,13 @@ void World::refreshStep() {
   StepBound bound = stableStepBound();
   const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
   if (massScaling.enabled && bound.step > 0 && std::isfinite(bound.step)) {
-    if (!(massTarget_ > 0))
-      massTarget_ = massScaling.targetFraction * safety * bound.step;  // from the first automatic step
-    else if (safety * bound.step < massTarget_ && applyMassScaling())
+    // The target comes from the first automatic step. A target_fraction above 1 asks for
+    // a longer step than the mesh as meshed allows: its stiffest elements get mass at the
+    // start, moving at the scene's initial velocity (sim/mass_scaling.hpp).
+    const bool atStart = !(massTarget_ > 0);
+    if (atStart) massTarget_ = massScaling.targetFraction * safety * bound.step;
+    if (safety * bound.step < massTarget_ &&
+        applyMassScaling(atStart ? AddedMassVelocity::Initial : AddedMassVelocity::KeepMomentum))
       bound = stableStepBound();
   }
   if (!(bound.step > 0) || !std::isfinite(bound.step)) {
@@ -113,7 +117,7 @@ void World::refreshStep() {
   dt_ = safety * bound.step;  // = automaticStep()
 }
 
-bool World::applyMassScaling() {
+bool World::applyMassScaling(AddedMassVelocity velocity) {
   const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
   omegaSqCap_.resize(bodies.size(), -1.0);
   bool scaled = false;
@@ -131,7 +135,7 @@ bool World::applyMassScaling() {
     if (!(cap > 0) || !(*std::max_element(mesh.omegaSqBound.begin(), mesh.omegaSqBound.end()) > cap)) continue;
     const double added = mesh.addedMass(body.materials());
     const double budget = std::max(0.0, massScaling.maxAddedMassFraction * (mesh.totalMass() - added) - added);
-    const MassScalingResult r = scaleMasses(mesh, body.materials(), cap, budget);
+    const MassScalingResult r = scaleMasses(mesh, body.materials(), cap, budget, velocity);
     scaled = scaled || r.elementsScaled > 0;
     if (r.budgetExhausted && massScalingWarning.empty()) {
       std::ostringstream s;

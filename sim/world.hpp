@@ -112,7 +112,7 @@ private:
   void computeForces(NodeForces& force);
   void integrateImex(double h);
   void refreshStep();
-  bool applyMassScaling();
+  bool applyMassScaling(AddedMassVelocity velocity);
   void checkBudget() const;
 
   double dt_ = 0;

@@ -218,7 +218,6 @@ sim::MassScalingSettings readMassScaling(MapReader& ir) {
   }
   MapReader r = ir.map("mass_scaling");
   m.targetFraction = r.positive("target_fraction", m.targetFraction);
-  if (m.targetFraction > 1) r.fail("target_fraction", "must be in (0, 1], got " + std::to_string(m.targetFraction));
   m.maxAddedMassFraction = r.nonNegative("max_added_mass", m.maxAddedMassFraction);
   if (m.maxAddedMassFraction > 1)
     r.fail("max_added_mass", "must be a fraction of the body's mass in [0, 1], got " +

@@ -303,12 +303,15 @@ TEST(MassScalingScene, OffAndSettingsAreRead) {
   r = check("integrator: {mass_scaling: {target_fraction: 0.25, max_added_mass: 0.02}}");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("(0.25 of the first), at most 0.02 of each"), std::string::npos) << r.output;
+  // Above 1: a longer step than the mesh as meshed allows, by mass at the start.
+  r = check("integrator: {mass_scaling: {target_fraction: 4}}");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("(4 of the first)"), std::string::npos) << r.output;
 }
 
 TEST(MassScalingScene, BadValuesNameTheKeyAndExitTwo) {
   const std::pair<const char*, const char*> cases[] = {
       {"integrator: {mass_scaling: maybe}", "integrator.mass_scaling must be true or false"},
-      {"integrator: {mass_scaling: {target_fraction: 2}}", "target_fraction must be in (0, 1]"},
       {"integrator: {mass_scaling: {target_fraction: -1}}", "target_fraction must be > 0"},
       {"integrator: {mass_scaling: {max_added_mass: 5}}", "max_added_mass must be a fraction"},
       {"integrator: {mass_scaling: {budget: 0.1}}", "unknown key"},

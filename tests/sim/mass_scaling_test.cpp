@@ -233,6 +233,41 @@ TEST(MassScaling, RemeshedSliversNoLongerCutTheWorldsStep) {
   EXPECT_TRUE(on.world.massScalingWarning.empty()) << on.world.massScalingWarning;
 }
 
+// target_fraction above 1: the stiffest elements of the mesh as built get mass at the
+// start, the added mass moving at the initial velocity, and the step starts at the target.
+TEST(MassScaling, ATargetAboveTheFirstStepScalesTheStiffestElementsAtTheStart) {
+  auto build = [](World& w, double fraction, double budget) {
+    Body body;
+    body.name = "block";
+    body.material = clay();
+    body.mesh = slicedBlock(body.material, 0, 3);  // jittered: its elements' bounds differ
+    for (Vec3& v : body.mesh.velocity) v = Vec3(0.3, -0.1, 0.2);
+    w.bodies.push_back(std::move(body));
+    w.gravity = Vec3::Zero();
+    w.massScaling.targetFraction = fraction;
+    w.massScaling.maxAddedMassFraction = budget;
+    w.initialize();
+  };
+  World plain, scaled, poor;
+  build(plain, 1.0, 0.01);  // up to 1 nothing is scaled: the first step is the mesh's
+  build(scaled, 2.0, 0.5);
+  build(poor, 2.0, 0.0);  // no budget: the mesh's step, and the warning
+  const double first = plain.timeStep();
+  EXPECT_EQ(plain.addedMass(), 0);
+  EXPECT_EQ(scaled.massScalingTarget(), 2.0 * first);
+  // No contact or damping here, so the elements alone set the step; each scaled one sits
+  // at the cap, whose own step is the target to omegaSqForStep's bisection (1e-9 of w).
+  EXPECT_GE(scaled.timeStep(), 2.0 * first * (1 - 1e-8));
+  EXPECT_LE(scaled.timeStep(), 2.0 * first * (1 + 1e-8));
+  EXPECT_GT(scaled.addedMassFraction(), 0);
+  EXPECT_LE(scaled.addedMassFraction(), 0.5);
+  // The added mass is part of the initial condition: every node keeps the scene's velocity.
+  for (const Vec3& v : scaled.bodies[0].mesh.velocity) EXPECT_EQ(v, Vec3(0.3, -0.1, 0.2));
+  EXPECT_EQ(poor.timeStep(), first);
+  EXPECT_EQ(poor.addedMass(), 0);
+  EXPECT_FALSE(poor.massScalingWarning.empty());
+}
+
 TEST(MassScaling, ScaledRunsAreBitIdenticalForOneAndTwoThreads) {
   for (Integrator integrator : {Integrator::SymplecticEuler, Integrator::Imex}) {
     auto run = [&](int threads) {
