@@ -8,6 +8,7 @@
 #include "collide/halfspace_overlap.hpp"
 #include "collide/kuhn_tets.hpp"
 #include "collide/mesh_obstacle_overlap.hpp"
+#include "collide/rolling_resistance.hpp"
 
 namespace fracture::collide {
 
@@ -54,6 +55,14 @@ double inverseMassAlong(const RigidContact* side, const Vec3& point, const Vec3&
 
 Vec3 velocityAt(const RigidContact* side, const Vec3& point) {
   return side == nullptr ? Vec3::Zero() : side->pose().velocityAt(point);
+}
+
+// 1/(kg m^2): a side's u.I^-1 u (world frame); 0 for a side that does not respond.
+double inverseInertiaAbout(const RigidContact* side, const Vec3& u) {
+  if (side == nullptr || !side->dynamic()) return 0;
+  const RigidBodyState& s = side->state();
+  const Vec3 local = s.pose.orientation.toRotationMatrix().transpose() * u;
+  return local.dot(s.inertiaBody.inverse() * local);
 }
 
 bool scripted(const RigidContact* side) {
@@ -176,8 +185,33 @@ ObstacleContact::ObstacleContact(std::vector<RigidContact*> obstacles, std::vect
 
 ObstacleContact::~ObstacleContact() = default;
 
+void ObstacleContact::roll(RigidContact& a, RigidContact* b, const RigidOverlap& overlap, double push) {
+  const bool b_dynamic = b != nullptr && b->dynamic();
+  const double coefficient =
+      std::max(a.dynamic() ? a.settings().rollingResistance : 0.0, b_dynamic ? b->settings().rollingResistance : 0.0);
+  if (!(coefficient > 0)) return;
+  const Vec3& n = overlap.normal;  // towards a
+  const Vec3 relative = a.pose().angularVelocity - (b != nullptr ? b->pose().angularVelocity : Vec3::Zero());
+  const Vec3 rolling = relative - relative.dot(n) * n;  // w_t, relative to the other side
+  const double spin = rolling.norm();
+  if (!(spin > 0)) return;
+  const Vec3 u = rolling / spin;
+  // The lever: the rolling side's centre height over the contact (a's if it responds).
+  const double lever = a.dynamic() ? std::max(0.0, (a.pose().position - overlap.point).dot(n))
+                                   : std::max(0.0, (overlap.point - b->pose().position).dot(n));
+  const double tau =
+      rollingTorque(coefficient, push, lever, spin, inverseInertiaAbout(&a, u) + inverseInertiaAbout(b, u), lastStep_);
+  if (!(tau > 0)) return;
+  const Vec3 couple = -tau * u;  // on a; -couple on b: the pair's angular momentum balances
+  if (a.dynamic()) a.addWrench(Vec3::Zero(), couple);
+  if (b_dynamic) b->addWrench(Vec3::Zero(), -couple);
+  // A scripted side's couple does its work as its force does (respond, below).
+  if (scripted(&a)) power_ -= couple.dot(a.pose().angularVelocity);
+  if (scripted(b)) power_ += couple.dot(b->pose().angularVelocity);
+}
+
 void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_friction, double largest_section,
-                              const RigidOverlap& overlap) {
+                              const RigidOverlap& overlap, bool rolls) {
   if (!(overlap.volume > 0) || !(lastStep_ > 0)) return;
   const Vec3& p = overlap.point;
   const Vec3 v = velocityAt(&a, p) - velocityAt(b, p);
@@ -202,6 +236,7 @@ void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_fri
   if (scripted(b)) power_ += f.dot(velocityAt(b, p));
   energy_ += r.energy;
   ++contacts_;
+  if (rolls) roll(a, b, overlap, r.normalForce);
 }
 
 void ObstacleContact::addForces(std::span<const sim::Body>, double, sim::NodeForces&) {
@@ -256,7 +291,7 @@ void ObstacleContact::touch(std::size_t i, std::size_t j) {
     } else if (sa.type == Type::Box) {
       // Eight corner springs of k d: all pressed at once they ring at the contact frequency.
       for (const RigidOverlap& corner : boxMeshCorners(a.pose(), sa.halfExtents, b.pose(), field))
-        respond(a, &b, 0, 8.0, corner);
+        respond(a, &b, 0, 8.0, corner, false);
     }
   }
 }

@@ -62,9 +62,12 @@ public:
   std::size_t lastContacts() const { return contacts_; }
 
 private:
-  // The law on one overlap between a and b (b null: a plane, whose friction is given).
+  // The law on one overlap between a and b (b null: a plane, whose friction is given);
+  // `rolls`: with rolling resistance (not for one of a box's corner springs).
   void respond(RigidContact& a, RigidContact* b, double plane_friction, double largest_section,
-               const RigidOverlap& overlap);
+               const RigidOverlap& overlap, bool rolls = true);
+  // Rolling resistance on that overlap, pressed with `push` (N): the couples.
+  void roll(RigidContact& a, RigidContact* b, const RigidOverlap& overlap, double push);
   // The depth-field law (box against box) between a and b.
   void respondField(RigidContact& a, RigidContact& b, double largest_section, const RigidFieldOverlap& overlap);
   // Obstacles i and j, whichever shapes they are.

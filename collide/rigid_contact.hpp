@@ -59,6 +59,10 @@ struct RigidObstacleSettings {
   /// The share of normal speed a piece keeps when it leaves the obstacle
   /// (collide/restitution.hpp); 1: no restitution damper. As the ground's.
   double restitution = 0.3;
+  /// Dynamic only: the coefficient mu_r of rolling resistance where it presses on a plane,
+  /// another obstacle or a mesh (collide/obstacle_contact.hpp, the law of
+  /// collide/rolling_resistance.hpp; dimensionless); 0: off.
+  double rollingResistance = 0;
 };
 
 class RigidContact : public sim::ExternalForce {

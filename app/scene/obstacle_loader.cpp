@@ -142,6 +142,11 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
     r.fail("motion", "dynamic needs a box or a sphere (a mesh obstacle can be static, linear or pendulum)");
   readPenalty(r, s.stiffness, s.damping, s.friction);
   readRestitution(r, s.restitution);
+  // collide/obstacle_contact.hpp: dimensionless, 0 (the default) switches it off; only a
+  // dynamic obstacle turns under its couple.
+  if (r.has("rolling_resistance") && s.motion.type != RigidMotion::Type::Dynamic)
+    r.fail("rolling_resistance", "applies only to an obstacle with motion: dynamic (it resists that obstacle's rolling)");
+  s.rollingResistance = r.nonNegative("rolling_resistance", s.rollingResistance);
   return o;
 }
 

@@ -1,8 +1,10 @@
 // Rigid obstacles touching the ground and each other (collide/obstacle_contact.hpp):
 // the overlap geometry against finite differences (the force is minus the gradient of
 // E = k psi), a dropped ball that comes to rest, an undamped bounce that keeps its
-// energy, a sliding ball that ends rolling at 5/7 of its speed, and two balls that
-// exchange their velocities with momentum conserved to rounding.
+// energy, a sliding ball that ends rolling at 5/7 of its speed, two balls that
+// exchange their velocities with momentum conserved to rounding, and rolling resistance
+// (a rolling ball stops where the law says, its energy never rising; two spinning balls
+// keep their angular momentum).
 #include "collide/mesh_obstacle_overlap.hpp"
 #include "collide/obstacle_contact.hpp"
 #include "support/rigid_world.hpp"
@@ -260,6 +262,117 @@ TEST(ObstacleContact, BallThrownAtAStaticBoxBouncesBack) {
   std::printf("ball off a static box: %.5f m/s\n", w.body(0).pose.velocity.x());
   EXPECT_NEAR(w.body(0).pose.velocity.x(), -2.0, 2e-4);
   EXPECT_EQ(w.obstacles[1]->pose().position, Vec3::Zero());
+}
+
+// A steel ball of r = 0.1 m (32.7 kg) set down rolling without slip at v0 on a floor
+// of friction 0.5, at its static sink d = h sqrt(25 g r) (DroppedBall above), with
+// mu_r on the ball. The law's couple tau = mu_r m g r and the friction that keeps it
+// rolling decelerate the centre at a = (5/7) mu_r g ((7/5) m a = mu_r m g), so it stops
+// after v0^2 / (2 a) (0.7135 m for v0 = 1 m/s, mu_r = 0.1; 1.43 s). Steps n, printed.
+struct Roll {
+  double distance = 0, time = -1, rise = 0, energy = 0, speed = 0;
+};
+Roll rollBall(double rolling_resistance, double v0, int steps) {
+  GroundSettings floor;
+  floor.friction = 0.5;
+  const double r = 0.1, h = 1e-5, sink = h * std::sqrt(25 * 9.81 * r);
+  RigidObstacleSettings ball = dynamicSphere(r, 7800, Vec3(0, 0, r - sink), Vec3(v0, 0, 0));
+  ball.motion.initial.angularVelocity = Vec3(0, v0 / (r - sink), 0);  // v = w (r - d): no slip
+  ball.rollingResistance = rolling_resistance;
+  RigidWorld w({ball}, {floor});
+  w.h = h;
+  Roll out;
+  // The contact starts at the second step (its stiffness needs a step taken) and its
+  // energy counts from there.
+  w.step();
+  w.step();
+  double last = w.energy();
+  const double start = last;
+  for (int i = 2; i < steps; ++i) {
+    w.step();
+    const double e = w.energy();
+    out.rise = std::max(out.rise, e - last);
+    last = e;
+    if (out.time < 0 && w.body(0).pose.velocity.x() < 1e-4 * v0) out.time = w.t;
+  }
+  out.distance = w.body(0).pose.position.x();
+  out.energy = start - last;
+  out.speed = w.body(0).pose.velocity.norm() + r * w.body(0).pose.angularVelocity.norm();
+  return out;
+}
+
+TEST(ObstacleContact, RollingResistanceStopsARollingBallWhereTheLawSays) {
+  // Where it departs from v0^2 / (2 a): the lever is r - d, not r (d / r = 5e-4, the
+  // distance 5e-4 longer); the regularized stick (v_eps 1 mm/s) lets the contact creep
+  // at v_eps (5/7) mu_r / mu = 1.4e-4 m/s while it carries the friction (mu = 0.5),
+  // 2e-4 m over the 1.43 s (3e-4 of the distance); the cap slows the last 5e-5 m/s
+  // (2 h mu_r g / (0.4 r) of spin, times r) exponentially instead of linearly,
+  // 1e-9 m. Together under 1e-3 of the distance: asserted 2e-3.
+  const double mu_r = 0.1, v0 = 1.0, a = 5.0 / 7.0 * mu_r * 9.81;
+  const double predicted = v0 * v0 / (2 * a), stop = v0 / a;
+  const Roll r = rollBall(mu_r, v0, 180000);  // 1.8 s: past the stop
+  std::printf("rolling resistance %.2f: stopped after %.5f m at %.4f s (law %.5f m at %.4f s)\n", mu_r, r.distance,
+              r.time, predicted, stop);
+  EXPECT_NEAR(r.distance, predicted, 2e-3 * predicted);
+  EXPECT_NEAR(r.time, stop, 2e-3 * stop);
+  EXPECT_LT(r.speed, 1e-4 * v0);  // at rest: neither moving nor turning
+  // The energy: the couple's power is -tau |w| and friction's at most 0, but within a
+  // contact symplectic Euler keeps a modified energy, not this one: the free-rolling
+  // ball's (mu_r 0) rises by up to 1.3e-9 J in a step (measured). The resisted ball's
+  // rises no more than that (measured: never at all), and it loses its kinetic energy
+  // (7/10) m v0^2 to 1% (the sink's contact energy, 5e-3 J, is 2e-4 of it).
+  const Roll free = rollBall(0, v0, 180000);
+  const double m = 7800 * 4.0 / 3.0 * kPi * 1e-3, kinetic = 0.7 * m * v0 * v0;
+  std::printf("largest rise per step: resisted %.3e J, free %.3e J (of %.3f J kinetic); free ball at %.5f m\n",
+              r.rise, free.rise, kinetic, free.distance);
+  EXPECT_LE(r.rise, std::max(free.rise, 1e-12 * kinetic));
+  EXPECT_NEAR(r.energy, kinetic, 0.01 * kinetic);
+  EXPECT_NEAR(free.distance, v0 * 1.8, 0.01 * v0 * 1.8);  // without it, it rolls on
+}
+
+TEST(ObstacleContact, RollingResistanceBetweenObstaclesKeepsAngularMomentum) {
+  // Two dynamic balls in free space meet off-centre, both spinning: the couples on the
+  // two are equal and opposite, and the contact force acts at one point on both, so
+  // the total angular momentum about the origin (spins plus m x x v) and the momentum
+  // are kept to rounding (1e-12 of their scale) through the contact; the couple slows
+  // their relative rolling (the relative spin across the contact falls more than with
+  // mu_r = 0).
+  double relative[2];
+  for (const double mu_r : {0.0, 0.5}) {
+    RigidObstacleSettings a = dynamicSphere(0.1, 7800, Vec3(0, 0, 0), Vec3(1, 0, 0));
+    RigidObstacleSettings b = dynamicSphere(0.08, 7800, Vec3(0.3, 0.05, 0), Vec3(-0.5, 0, 0));
+    a.gravity = b.gravity = Vec3::Zero();
+    a.motion.initial.angularVelocity = Vec3(0, 0, 20);
+    b.motion.initial.angularVelocity = Vec3(3, -10, 0);
+    a.friction = 0.3;
+    a.rollingResistance = mu_r;
+    RigidWorld w({a, b}, {});
+    const auto momentum = [&](Vec3& linear) {
+      Vec3 l = Vec3::Zero();
+      linear = Vec3::Zero();
+      for (int i = 0; i < 2; ++i) {
+        const RigidBodyState& s = w.body(i);
+        l += s.spin + s.mass * s.pose.position.cross(s.pose.velocity);
+        linear += s.mass * s.pose.velocity;
+      }
+      return l;
+    };
+    Vec3 p0;
+    const Vec3 l0 = momentum(p0);
+    int touching = 0;
+    for (int i = 0; i < 30000; ++i) {
+      w.step();
+      touching += w.contact->lastContacts() > 0;
+      Vec3 p;
+      const Vec3 l = momentum(p);
+      ASSERT_NEAR((l - l0).norm(), 0.0, 1e-12 * l0.norm()) << "step " << i << ", mu_r " << mu_r;
+      ASSERT_NEAR((p - p0).norm(), 0.0, 1e-12 * p0.norm()) << "step " << i << ", mu_r " << mu_r;
+    }
+    ASSERT_GT(touching, 5);
+    relative[mu_r > 0] = (w.body(0).pose.angularVelocity - w.body(1).pose.angularVelocity).norm();
+  }
+  std::printf("relative spin after the contact: %.4f rad/s free, %.4f with mu_r 0.5\n", relative[0], relative[1]);
+  EXPECT_LT(relative[1], relative[0]);
 }
 
 }  // namespace
