@@ -30,6 +30,19 @@
 # check "more fragments than wall" fails; at 0.1 s it held (101 against 85, above). The
 # 25.5 t ball leaves the frame rolling at 4.2 m/s. Profile: fragment contact 36%, viscous
 # solve 31%, ground 15%, rendering and PNG 7%, fracture test 6%.
+# The ball's rolling resistance (2026-12-24): `rolling_resistance: 0.3` on the ball
+# (collide/obstacle_contact.hpp, docs/contact.md, not in the paper), against the 4.2 m/s
+# at which it rolled out of the picture above. The law decelerates a rolling ball at
+# (5/7) mu_r g = 2.1 m/s^2: landed by 0.5 s at about 3.3 m/s it stops by 2.0 s, 4.6 m
+# from the wall (just right of the picture, which ends near 3.7 m). 0.1 would
+# need 6 s and 13 m. Measured on this scene at 3 s (`nice -n 5 fracture --threads 1 run
+# <this scene> --no-render --profile`, load 6 to 8): 218,597 steps, 12.5 min; the ball at
+# rest from 2.0 s (its centre still to 1e-4 m from 2.1 s); 110 fragments, 20 over 1% of
+# the wall (17.0, 11.2, 11.1, 5.5%, ...), 1253 -> 2003 elements, no mass added; kinetic
+# energy of the wall 0.31% of its 7504 J peak at 3 s (1.0% at 2.6 s, 1.3% at 2.8 s);
+# bench/scene_checks.py as before: 4 of 5 (more crack surface than wall, 19.1 against
+# 17.7 m^2; fewer fragments, 110 against 119). Profile: fragment contact 42%, viscous
+# solve 25%, ground 18%, fracture test 9%.
 # Before (symplectic Euler):
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
@@ -73,6 +86,7 @@ obstacles:
     density: 390000        # 25.5 t: 50 x wall.yaml's 511 kg
     position: [0.2, -0.4, 0.75]
     velocity: [0, 6, 0]
+    rolling_resistance: 0.3   # not in the paper: stops the ball rolling (header)
 render:
   resolution: [640, 360]
   spp: 4

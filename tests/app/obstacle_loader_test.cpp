@@ -69,6 +69,7 @@ TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
     density: 1000
     position: [0, 0, 1]
     velocity: [1, 0, 0]
+    rolling_resistance: 0.3
   - type: sphere
     name: wrecker
     radius: 0.2
@@ -101,6 +102,8 @@ contact:
   EXPECT_NEAR(ball.rigid.motion.mass, 1000 * 4.0 / 3.0 * M_PI * 1e-3, 1e-12 * 4.2);
   EXPECT_EQ(ball.rigid.motion.initial.velocity, sim::Vec3(1, 0, 0));
   EXPECT_EQ(ball.rigid.restitution, 0.3);  // the default, as the plane's
+  EXPECT_EQ(ball.rigid.rollingResistance, 0.3);
+  EXPECT_EQ(box.rigid.rollingResistance, 0.0);  // the default: off
   const auto& wrecker = s.obstacles[3];
   EXPECT_EQ(wrecker.rigid.motion.type, collide::RigidMotion::Type::Pendulum);
   EXPECT_NEAR(wrecker.rigid.motion.angle, M_PI / 6, 1e-15);  // one multiplication of rounding
@@ -138,6 +141,12 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
        ":13:18: obstacles[0].restitution must be between 0 and 1 (the share of normal speed a piece keeps"},
       {"bad_rolling", "obstacles:\n  - type: plane\n    rolling_resistance: -0.1\n",
        "obstacles[0].rolling_resistance must be >= 0, got -0.1"},
+      {"bad_ball_rolling",
+       "obstacles:\n  - type: sphere\n    radius: 0.1\n    motion: dynamic\n    mass: 1\n    position: [0, 0, 1]\n"
+       "    rolling_resistance: -0.2\n",
+       ":15:25: obstacles[0].rolling_resistance must be >= 0, got -0.2"},
+      {"static_rolling", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    rolling_resistance: 0.1\n",
+       "obstacles[0].rolling_resistance applies only to an obstacle with motion: dynamic"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
       {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method restitution self stiffness"},
