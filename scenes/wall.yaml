@@ -45,6 +45,16 @@
 # the build before the contact's edge axes and path bounds, which keep the bits and cut
 # fragment contact by about 16% on one thread, docs/contact.md): fragment contact 46%,
 # viscous solve 24%, ground 14%, fracture test 6%, rendering and PNG 4%.
+# The ball's rolling resistance (2026-12-24): `rolling_resistance: 0.3` on the ball
+# (collide/obstacle_contact.hpp, docs/contact.md, not in the paper; as wall_heavy's). The
+# law decelerates a rolling ball at (5/7) mu_r g = 2.1 m/s^2. Measured on this scene at
+# 3 s (`nice -n 5 fracture --threads 1 run <this scene> --no-render --profile`, load 6 to
+# 10): 291,152 steps, 24.4 min; the ball at rest from 1.5 s, 2.37 m from where it started
+# to fall, in the picture (it was 5.56 m out and rolling at 3 s above); 119 fragments,
+# 14 over 1% of the wall (19.6, 19.3, 8.5, 7.1%, ...), 1253 -> 1955 elements, no mass
+# added; kinetic energy 0.08% of its 4401 J peak at 3 s (1.2% at 2.0 s, 0.32% at 2.4 s);
+# bench/scene_checks.py 3 of 3 for wall. Profile: fragment contact 48%, viscous solve 20%,
+# ground 19%.
 name: wall
 duration: 3.0
 frame_rate: 30
@@ -83,6 +93,7 @@ obstacles:
     density: 7800          # 511 kg
     position: [0.2, -0.4, 0.75]
     velocity: [0, 6, 0]
+    rolling_resistance: 0.3   # not in the paper: stops the ball rolling (header)
 render:
   resolution: [640, 360]
   spp: 4
