@@ -49,8 +49,8 @@
 # (collide/obstacle_contact.hpp, docs/contact.md, not in the paper; as wall_heavy's). The
 # law decelerates a rolling ball at (5/7) mu_r g = 2.1 m/s^2. Measured on this scene at
 # 3 s (`nice -n 5 fracture --threads 1 run <this scene> --no-render --profile`, load 6 to
-# 10): 291,152 steps, 24.4 min; the ball at rest from 1.5 s, 2.37 m from where it started
-# to fall, in the picture (it was 5.56 m out and rolling at 3 s above); 119 fragments,
+# 10): 291,152 steps, 24.4 min; the ball at rest from 1.5 s at y = 2.37 m (the wall's face
+# at 0.125 m), in the picture (it was at 5.56 m and rolling at 3 s above); 119 fragments,
 # 14 over 1% of the wall (19.6, 19.3, 8.5, 7.1%, ...), 1253 -> 1955 elements, no mass
 # added; kinetic energy 0.08% of its 4401 J peak at 3 s (1.2% at 2.0 s, 0.32% at 2.4 s);
 # bench/scene_checks.py 3 of 3 for wall. Profile: fragment contact 48%, viscous solve 20%,
