@@ -38,21 +38,16 @@ struct BarycentricFrame {
   }
 };
 
-// Adds area_vector(P) lambda_i(centroid(P)) to the gradient of the face's three nodes.
+// Adds area_vector(P) lambda_i(centroid(P)) to the gradient of the face's three nodes,
+// given twice the fan triangles' area vectors (twice[k], k = 1..count-2) and their sum.
 // `frame` is the source tet's, in the polygon's frame; lambda of the node opposite the
 // face is zero on the face (the face's plane does not depend on it), so it is left out
 // rather than given its rounding.
 template <class Vertices>
-void addPolygon(const Vertices& v, int count, const BarycentricFrame& frame, int face, int offset,
-                OverlapGradient& out) {
-  // Fan triangles (v0, vk, vk+1): twice their area vectors, and the centroid as the
-  // mean of their centroids weighted by their signed areas along the polygon's normal.
-  std::array<Vec3, kMaxPolygonVertices> twice;
-  Vec3 twice_area = Vec3::Zero();
-  for (int k = 1; k + 1 < count; ++k) {
-    twice[k] = (v[k] - v[0]).cross(v[k + 1] - v[0]);
-    twice_area += twice[k];
-  }
+void addFans(const Vertices& v, int count, const Vec3* twice, const Vec3& twice_area, const BarycentricFrame& frame,
+             int face, int offset, OverlapGradient& out) {
+  // The centroid as the mean of the fan triangles' centroids weighted by their signed
+  // areas along the polygon's normal.
   const double twice_norm_sq = twice_area.squaredNorm();
   if (!(twice_norm_sq > 0)) return;
   Vec3 moment = Vec3::Zero();
@@ -66,6 +61,19 @@ void addPolygon(const Vertices& v, int count, const BarycentricFrame& frame, int
   const Eigen::Vector4d lambda = frame(moment / (3 * weight));
   for (int i = 0; i < 4; ++i)
     if (i != face) out.gradient[offset + i] += (0.5 * lambda[i]) * twice_area;
+}
+
+// addFans with the fan triangles (v0, vk, vk+1) formed here.
+template <class Vertices>
+void addPolygon(const Vertices& v, int count, const BarycentricFrame& frame, int face, int offset,
+                OverlapGradient& out) {
+  std::array<Vec3, kMaxPolygonVertices> twice;
+  Vec3 twice_area = Vec3::Zero();
+  for (int k = 1; k + 1 < count; ++k) {
+    twice[k] = (v[k] - v[0]).cross(v[k + 1] - v[0]);
+    twice_area += twice[k];
+  }
+  addFans(v, count, twice.data(), twice_area, frame, face, offset, out);
 }
 
 }  // namespace
@@ -93,6 +101,52 @@ OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& 
     const IntersectionPolygon& poly = intersection.polygon[p];
     const bool on_a = poly.source == FaceSource::A;
     addPolygon(poly.vertex, poly.count, on_a ? frame_a : frame_b, poly.face, on_a ? 0 : 4, out);
+  }
+  return out;
+}
+
+OverlapVolumeGradient overlapVolumeGradient(const TetIntersection& intersection, const Tet& a, const Tet& b,
+                                            double gradientAbove) {
+  OverlapVolumeGradient out;
+  out.centroid = 0.5 * (vertexMean(a) + vertexMean(b));
+  if (intersection.relation == TetRelation::Separated || intersection.count == 0 || intersection.overflow)
+    return out;
+  // overlapMoments's sums (the cones of the fan triangles with the local origin as apex)
+  // and the fans' doubled area vectors overlapGradient needs, in one loop.
+  std::array<std::array<Vec3, kMaxPolygonVertices>, kMaxIntersectionPolygons> twice;
+  std::array<Vec3, kMaxIntersectionPolygons> twice_area;
+  double six_volume = 0.0;
+  Vec3 moment = Vec3::Zero();
+  for (int p = 0; p < intersection.count; ++p) {
+    const IntersectionPolygon& poly = intersection.polygon[p];
+    const Vec3& v0 = poly.vertex[0];
+    twice_area[p] = Vec3::Zero();
+    for (int k = 1; k + 1 < poly.count; ++k) {
+      const Vec3& v1 = poly.vertex[k];
+      const Vec3& v2 = poly.vertex[k + 1];
+      const double cone = v0.dot(v1.cross(v2));
+      six_volume += cone;
+      moment += cone * (v0 + v1 + v2);
+      twice[p][k] = (v1 - v0).cross(v2 - v0);
+      twice_area[p] += twice[p][k];
+    }
+  }
+  const double length = intersection.length_scale;
+  if (!(six_volume > 6.0 * kOverlapRelativeVolumeTolerance * length * length * length)) return out;
+  out.volume = six_volume / 6.0;
+  out.centroid = intersection.origin + moment / (4.0 * six_volume);
+  if (!(out.volume > gradientAbove)) return out;
+  Tet local_a, local_b;
+  for (int i = 0; i < 4; ++i) {
+    local_a[i] = a[i] - intersection.origin;
+    local_b[i] = b[i] - intersection.origin;
+  }
+  const BarycentricFrame frame_a(local_a), frame_b(local_b);
+  for (int p = 0; p < intersection.count; ++p) {
+    const IntersectionPolygon& poly = intersection.polygon[p];
+    const bool on_a = poly.source == FaceSource::A;
+    addFans(poly.vertex, poly.count, twice[p].data(), twice_area[p], on_a ? frame_a : frame_b, poly.face,
+            on_a ? 0 : 4, out.gradient);
   }
   return out;
 }

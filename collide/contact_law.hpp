@@ -71,6 +71,22 @@ struct OverlapGradient {
 /// derivatives.
 OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& a, const Tet& b);
 
+/// overlapMoments's volume and centroid and, when that volume exceeds `gradientAbove`,
+/// overlapGradient's dV/dx_i, from one walk over the polygons: each fan triangle's cross
+/// products are formed once (overlapMoments and overlapGradient each formed them, and
+/// each summed the volume). The same operations on the same numbers in the same order
+/// as the two calls (the build contracts no multiply-add), so the same bits. The narrow
+/// phase's potential law (tet_contact.cpp) needs no more: the area normals and surface
+/// area of TetOverlap are left zero, and no gradient is formed for a pair whose overlap
+/// stays within its allowance.
+struct OverlapVolumeGradient {
+  double volume = 0;                                   ///< as TetOverlap::volume, m^3
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< as TetOverlap::centroid, m
+  OverlapGradient gradient;                            ///< zero unless volume > gradientAbove, m^2
+};
+OverlapVolumeGradient overlapVolumeGradient(const TetIntersection& intersection, const Tet& a, const Tet& b,
+                                            double gradientAbove);
+
 /// dV/dx_i (i = 0..3) of V = |T n H|, H = {x : normal.x < offset} a fixed half-space
 /// (normal unit): the same sum over T's faces clipped to H; the cap on the plane does
 /// not move.

@@ -429,12 +429,23 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
   if (inter.relation == TetRelation::Separated) return 0;
   const Tet& a = pa.world;
   const Tet& b = pb.world;
-  const TetOverlap o = overlapMoments(inter, a, b);
-  if (!(o.volume > 0)) return 0;
-  if (!(o.volume - allowed > 0)) return o.volume;  // within its allowance
+  double volume;
+  Vec3 centroid;
   if (potential()) {
-    patch.dV = overlapGradient(inter, a, b);
+    // Volume, centroid and dV/dx from one walk over the polygons (the same bits as
+    // overlapMoments and overlapGradient); no gradient within the allowance.
+    OverlapVolumeGradient o = overlapVolumeGradient(inter, a, b, allowed);
+    volume = o.volume;
+    if (!(volume > 0)) return 0;
+    if (!(volume - allowed > 0)) return volume;  // within its allowance
+    centroid = o.centroid;
+    patch.dV = o.gradient;
   } else {
+    const TetOverlap o = overlapMoments(inter, a, b);
+    volume = o.volume;
+    if (!(volume > 0)) return 0;
+    if (!(volume - allowed > 0)) return volume;  // within its allowance
+    centroid = o.centroid;
     // The normal from the two bodies' surfaces; failing that (no surface face inside
     // the other tet, or opposite faces cancelling), from all faces.
     Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
@@ -446,16 +457,16 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
       n = separatingDirection(o, a, b);
       area = (0.5 * (o.area_normal_b - o.area_normal_a)).norm();
     }
-    if (n.squaredNorm() == 0) return o.volume;
+    if (n.squaredNorm() == 0) return volume;
     patch.normal = n;
     patch.area = area;
   }
-  patch.volume = o.volume - allowed;  // penalised overlap
+  patch.volume = volume - allowed;  // penalised overlap
   const sim::Tet& ta = ma.elements[p.a.element];
   const sim::Tet& tb = mb.elements[p.b.element];
   if (!potential() || settings_.friction > 0) {  // the weights of the centroid's point force
-    const Eigen::Vector4d wa = barycentricCoordinates(a, o.centroid);
-    const Eigen::Vector4d wb = barycentricCoordinates(b, o.centroid);
+    const Eigen::Vector4d wa = barycentricCoordinates(a, centroid);
+    const Eigen::Vector4d wb = barycentricCoordinates(b, centroid);
     for (int j = 0; j < 4; ++j) {
       patch.weight[j] = wa[j];
       patch.weight[4 + j] = wb[j];
@@ -467,7 +478,7 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
     patch.inverseMass[j] = ma.fixed[ta[j]] ? 0.0 : 1.0 / ma.mass[ta[j]];
     patch.inverseMass[4 + j] = mb.fixed[tb[j]] ? 0.0 : 1.0 / mb.mass[tb[j]];
   }
-  return o.volume;
+  return volume;
 }
 
 double TetContact::potentialEnergy(std::span<const Body> bodies) const {

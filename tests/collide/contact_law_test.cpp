@@ -186,6 +186,38 @@ TEST(ContactLaw, GradientsMatchFiniteDifferencesOnNearlyDegeneratePairs) {
   for (double w : worst) EXPECT_LT(w, kTolerance);
 }
 
+TEST(ContactLaw, OneWalkVolumeAndGradientAreTheTwoCallsBits) {
+  // overlapVolumeGradient does overlapMoments's and overlapGradient's arithmetic in one
+  // loop, the same operations in the same order (the build contracts no multiply-add), so
+  // the tolerance is zero: every bit of V, the centroid and dV/dx. Random overlapping
+  // pairs, the nearly degenerate families (shared faces, near-coplanar faces, containment,
+  // slivers) and pairs apart or barely touching (volume 0, no gradient). At or below the
+  // threshold the gradient is not formed.
+  std::vector<TetPair> pairs = testing::overlappingPairs(500, 1407);
+  const auto hard = nearlyDegeneratePairs(1408);
+  pairs.insert(pairs.end(), hard.begin(), hard.end());
+  Random r(1409);
+  for (int k = 0; k < 300; ++k)
+    pairs.push_back({testing::randomTet(r, Vec3::Zero(), 1.0), testing::randomTet(r, r.point(2.0), 1.0)});
+  int overlapping = 0;
+  for (const TetPair& p : pairs) {
+    const TetIntersection inter = intersectTets(p.a, p.b);
+    const TetOverlap moments = overlapMoments(inter, p.a, p.b);
+    const OverlapGradient gradient = overlapGradient(inter, p.a, p.b);
+    const OverlapVolumeGradient both = overlapVolumeGradient(inter, p.a, p.b, 0.0);
+    EXPECT_EQ(both.volume, moments.volume);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(both.centroid[d], moments.centroid[d]);
+    for (int i = 0; i < 8; ++i)
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(both.gradient.gradient[i][d], gradient.gradient[i][d]);
+    overlapping += moments.volume > 0;
+    const OverlapVolumeGradient within = overlapVolumeGradient(inter, p.a, p.b, moments.volume);
+    EXPECT_EQ(within.volume, moments.volume);
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(within.gradient.gradient[i].squaredNorm(), 0.0);
+  }
+  EXPECT_GE(overlapping, 1500);  // the 500 random and 1000 degenerate pairs overlap by construction
+  EXPECT_LT(overlapping, static_cast<int>(pairs.size()));  // and some of the far ones do not
+}
+
 TEST(ContactLaw, ExactlyCoplanarFacesGiveAOneSidedDerivative) {
   // b is a shrunk about a point of a's face 0, so b's face 0 lies in a's face-0 plane with
   // the same outward normal: V is not differentiable across that plane. What is asserted:
