@@ -226,6 +226,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
     }
   }
   pairs_ = std::move(pairs);
+  ++listVersion_;
   allowance_ = std::move(allowance);
   reference_ = std::move(reference);
   // Gap certificates only save work: the restored run starts without any (the same bits).

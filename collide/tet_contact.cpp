@@ -232,6 +232,7 @@ bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
   std::inplace_merge(pairs_.begin(), pairs_.begin() + kept, pairs_.end());
   pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
   stats_.candidatePairs = pairs_.size();
+  ++listVersion_;
   ++stats_.patches;
   if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
   stats_.broadSeconds += secondsSince(t0);
@@ -254,6 +255,7 @@ void TetContact::rebuildPairs(std::span<const Body> bodies) {
     ++stats_.searches;
   }
   pairsValid_ = true;
+  ++listVersion_;
   ++stats_.rebuilds;
   stats_.candidatePairs = pairs_.size();
   if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
@@ -377,6 +379,14 @@ TetContact::ElementMask TetContact::elementsOf(std::span<const Body> bodies, con
     for (const CandidatePair& p : pairs_) mark(p);
   }
   return used;
+}
+
+const TetContact::ElementMask& TetContact::listElements(std::span<const Body> bodies) {
+  if (listElementsVersion_ != listVersion_) {
+    listElements_ = elementsOf(bodies, nullptr);
+    listElementsVersion_ = listVersion_;
+  }
+  return listElements_;
 }
 
 void TetContact::prepareElements(std::span<const Body> bodies, const ElementMask& used,
@@ -531,30 +541,36 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   // The pairs a gap certificate shows apart first: what the test would find (no overlap,
-  // the allowance shrinks to 0), with only the elements' reach. Only the elements of the
-  // pairs left are prepared (about a third of them on wall.yaml); a prepared element is
-  // the same bits whichever pairs asked for it.
-  std::vector<uint8_t> skip(pairs_.size(), 0);
+  // the allowance shrinks to 0), with only the elements' reach; the others are listed per
+  // chunk, in pair order, for the test. Only the elements of the pairs left are prepared
+  // (about a third of them on wall.yaml); a prepared element is the same bits whichever
+  // pairs asked for it.
   std::vector<long long> skipped(chunks, 0);
-  if (settings_.gapCertificates) {
-    reachElements(bodies, elementsOf(bodies, nullptr));
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        const CandidatePair& p = pairs_[i];
-        if (!stillApart(certificate_[i], reach_[p.a.body][p.a.element], reach_[p.b.body][p.b.element])) continue;
-        skip[i] = 1;
-        if (allowance_[i] > 0) allowance_[i] = 0;  // min(allowance, 0); allowances are never negative
-        ++skipped[c];
+  std::vector<std::vector<std::size_t>> left(chunks);
+  if (settings_.gapCertificates) reachElements(bodies, listElements(bodies));
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
+    std::vector<std::size_t>& mine = left[c];
+    mine.reserve(end - c * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      const CandidatePair& p = pairs_[i];
+      if (!settings_.gapCertificates ||
+          !stillApart(certificate_[i], reach_[p.a.body][p.a.element], reach_[p.b.body][p.b.element])) {
+        mine.push_back(i);
+        continue;
       }
-    });
-  }
+      if (allowance_[i] > 0) allowance_[i] = 0;  // min(allowance, 0); allowances are never negative
+      ++skipped[c];
+    }
+  });
   std::vector<std::size_t> tested;
-  tested.reserve(pairs_.size());
-  for (std::size_t i = 0; i < pairs_.size(); ++i)
-    if (!skip[i]) tested.push_back(i);
-  prepareElements(bodies, elementsOf(bodies, &tested), prepared_);
-  if (!settings_.gapCertificates) reachElements(bodies, elementsOf(bodies, &tested));  // for the certificates made
+  std::size_t testedCount = 0;
+  for (const auto& mine : left) testedCount += mine.size();
+  tested.reserve(testedCount);
+  for (const auto& mine : left) tested.insert(tested.end(), mine.begin(), mine.end());
+  const ElementMask testedElements = elementsOf(bodies, &tested);
+  prepareElements(bodies, testedElements, prepared_);
+  if (!settings_.gapCertificates) reachElements(bodies, testedElements);  // for the certificates made
   const std::size_t testChunks = (tested.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(testChunks);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};

@@ -184,6 +184,8 @@ private:
   using ElementMask = std::vector<std::vector<uint8_t>>;  // [body][element] 1: wanted
   /// The elements of the pairs `which` (indices into pairs_; all pairs when null).
   ElementMask elementsOf(std::span<const sim::Body> bodies, const std::vector<std::size_t>* which) const;
+  /// elementsOf all pairs, kept while the list is unchanged (listVersion_).
+  const ElementMask& listElements(std::span<const sim::Body> bodies);
   /// Prepares the `used` elements (the others are left as they were).
   void prepareElements(std::span<const sim::Body> bodies, const ElementMask& used, PreparedElements& prepared) const;
   /// reach_ of the `used` elements (gap certificates), at the current positions.
@@ -217,6 +219,10 @@ private:
   std::vector<std::int8_t> separation_;  // [pair] the test that last found it apart (buildPatch)
   std::vector<double> allowance_;  // [pair] overlap volume V0 not penalised, m^3 (see above)
   std::vector<GapCertificate> certificate_;         // [pair] (gap_certificate.hpp)
+  // Counts the changes of pairs_ (rebuilds, patches, checkpoint loads): listElements_ is
+  // elementsOf all pairs of version listElementsVersion_.
+  std::uint64_t listVersion_ = 0, listElementsVersion_ = ~std::uint64_t(0);
+  ElementMask listElements_;
   std::vector<std::vector<ElementReach>> reach_;     // [body][element] this step
   std::vector<std::vector<sim::Tet>> nodesSeen_;     // [body][element] nodes at the last step
   NodePaths paths_;  // the nodes' paths since the list was built (gap_certificate.hpp)

@@ -16,13 +16,24 @@ using Vec3 = Eigen::Vector3d;
 // outside). corner[v][k] names the face between the edges to neighbour k and neighbour
 // k + 1 of v: 0..3 for A's faces, 4..7 for B's (4 + plane index). Walking a face: arrive
 // at v from neighbour k, leave to neighbour k + 1.
-constexpr int kMaxVertices = 48;  // a simple polyhedron with 8 faces has 12 vertices; a
-                                  // clip holds old and new ones at once, plus snapped duplicates
+//
+// A clip marks the vertices it removes dead and appends the new ones; it does not
+// renumber the rest (a compaction after every plane, dropping the dead and renumbering,
+// cost about a fifth of the clip). Nothing depends on the numbers themselves, only on the
+// order of the live vertices, which a compaction keeps: the clip visits them in index
+// order, new vertices follow the old ones, and extractFaces starts its faces in index
+// order. So the polygons are the same, vertex for vertex, as with compaction.
+constexpr int kMaxLive = 48;  // live vertices at once, old and new (a simple polyhedron
+                              // with 8 faces has 12; a clip holds old and new ones at
+                              // once, plus snapped duplicates): beyond, the clip overflows
+constexpr int kMaxVertices = 2 * kMaxLive;  // live and dead; compacted when over kMaxLive
 struct ClipPolyhedron {
   std::array<Vec3, kMaxVertices> pos;
   std::array<std::array<std::int8_t, 3>, kMaxVertices> neighbour;
   std::array<std::array<std::int8_t, 3>, kMaxVertices> corner;
-  int count = 0;
+  std::array<bool, kMaxVertices> dead;
+  int count = 0;  // slots used, live and dead
+  int live = 0;
 };
 
 int slotOf(const ClipPolyhedron& p, int v, int target) {
@@ -34,9 +45,10 @@ void initTet(ClipPolyhedron& p, const Tet& tet, bool positive) {
   // r3d's connectivity is for a positively oriented tet; swap two vertices otherwise.
   const std::array<int, 4> original = positive ? std::array<int, 4>{0, 1, 2, 3} : std::array<int, 4>{0, 2, 1, 3};
   static constexpr std::int8_t kNeighbour[4][3] = {{1, 3, 2}, {2, 3, 0}, {0, 3, 1}, {1, 2, 0}};
-  p.count = 4;
+  p.count = p.live = 4;
   for (int v = 0; v < 4; ++v) {
     p.pos[v] = tet[original[v]];
+    p.dead[v] = false;
     for (int k = 0; k < 3; ++k) {
       p.neighbour[v][k] = kNeighbour[v][k];
       // The corner spans v, neighbour k and neighbour k + 1: the face opposite the fourth
@@ -47,6 +59,25 @@ void initTet(ClipPolyhedron& p, const Tet& tet, bool positive) {
   }
 }
 
+// Drops the dead vertices and renumbers the live ones in their order (what every clip
+// did before; here only when the slots run short).
+void compact(ClipPolyhedron& p) {
+  std::array<std::int8_t, kMaxVertices> index;
+  int kept = 0;
+  for (int v = 0; v < p.count; ++v) {
+    if (p.dead[v]) continue;
+    index[v] = static_cast<std::int8_t>(kept);
+    p.pos[kept] = p.pos[v];
+    p.neighbour[kept] = p.neighbour[v];
+    p.corner[kept] = p.corner[v];
+    p.dead[kept] = false;
+    ++kept;
+  }
+  p.count = p.live = kept;
+  for (int v = 0; v < kept; ++v)
+    for (int k = 0; k < 3; ++k) p.neighbour[v][k] = index[p.neighbour[v][k]];
+}
+
 // Clip by the half-space {x : normal.x <= offset}; the cap is labelled `cap`. A vertex
 // within eps of the plane counts as inside (distance clamped to zero), so a face lying on
 // the plane stays whole and no cap of zero area is made for it. New vertices sit where an
@@ -55,34 +86,41 @@ void initTet(ClipPolyhedron& p, const Tet& tet, bool positive) {
 // [0, 1), never NaN. Returns false if nothing is left or a buffer would overflow.
 bool clipByPlane(ClipPolyhedron& p, const Vec3& normal, double offset, double eps, std::int8_t cap,
                  bool& overflow) {
+  if (p.count > kMaxLive) compact(p);  // room for kMaxLive new slots
   std::array<double, kMaxVertices> s;  // distance inside the plane, >= 0 kept
   std::array<bool, kMaxVertices> removed;
   int n_removed = 0;
   for (int v = 0; v < p.count; ++v) {
+    if (p.dead[v]) {
+      removed[v] = false;  // not visited: no live vertex links to a dead one
+      continue;
+    }
     const double d = offset - normal.dot(p.pos[v]);
     removed[v] = d < -eps;
     s[v] = removed[v] ? d : std::max(d, 0.0);
     n_removed += removed[v];
   }
   if (n_removed == 0) return true;
-  if (n_removed == p.count) {
-    p.count = 0;
+  if (n_removed == p.live) {
+    p.count = p.live = 0;
     return false;
   }
   const int old_count = p.count;
+  int made = 0;
   for (int v = 0; v < old_count; ++v) {
-    if (removed[v]) continue;
+    if (p.dead[v] || removed[v]) continue;
     for (int k = 0; k < 3; ++k) {
       const int u = p.neighbour[v][k];
       if (!removed[u]) continue;
-      if (p.count == kMaxVertices) {
+      if (p.live + made == kMaxLive) {
         overflow = true;
-        p.count = 0;
+        p.count = p.live = 0;
         return false;
       }
       const int w = p.count++;
+      ++made;
       p.pos[w] = (s[v] * p.pos[u] - s[u] * p.pos[v]) / (s[v] - s[u]);
-      removed[w] = false;
+      p.dead[w] = false;
       // Edge v-u is cut at w: w keeps the two faces of that edge and gains the cap.
       p.neighbour[w][0] = static_cast<std::int8_t>(v);
       p.corner[w][0] = p.corner[v][(k + 2) % 3];
@@ -100,29 +138,17 @@ bool clipByPlane(ClipPolyhedron& p, const Vec3& normal, double offset, double ep
       const int next = p.neighbour[cur][(slotOf(p, cur, prev) + 1) % 3];
       prev = cur;
       cur = next;
-      if (++guard > kMaxVertices) {
+      if (++guard > kMaxLive) {
         overflow = true;
-        p.count = 0;
+        p.count = p.live = 0;
         return false;
       }
     }
     p.neighbour[start][2] = static_cast<std::int8_t>(cur);
     p.neighbour[cur][1] = static_cast<std::int8_t>(start);
   }
-  // Compact: drop removed vertices and renumber.
-  std::array<std::int8_t, kMaxVertices> index;
-  int kept = 0;
-  for (int v = 0; v < p.count; ++v) {
-    if (removed[v]) continue;
-    index[v] = static_cast<std::int8_t>(kept);
-    p.pos[kept] = p.pos[v];
-    p.neighbour[kept] = p.neighbour[v];
-    p.corner[kept] = p.corner[v];
-    ++kept;
-  }
-  p.count = kept;
-  for (int v = 0; v < kept; ++v)
-    for (int k = 0; k < 3; ++k) p.neighbour[v][k] = index[p.neighbour[v][k]];
+  for (int v = 0; v < old_count; ++v) p.dead[v] = p.dead[v] || removed[v];
+  p.live += made - n_removed;
   return true;
 }
 
@@ -131,6 +157,7 @@ bool clipByPlane(ClipPolyhedron& p, const Vec3& normal, double offset, double ep
 void extractFaces(const ClipPolyhedron& p, TetIntersection& result) {
   std::array<std::array<bool, 3>, kMaxVertices> visited{};
   for (int v0 = 0; v0 < p.count; ++v0) {
+    if (p.dead[v0]) continue;
     for (int k0 = 0; k0 < 3; ++k0) {
       if (visited[v0][k0]) continue;
       if (result.count == kMaxIntersectionPolygons) {
@@ -341,11 +368,19 @@ double snapInflation(const PreparedTet& t) {
 }
 
 double snapInflation(const Tet& world) {
-  PreparedTet t = boxOnly(world);
+  // boxOnly's box and addOwnFrame's volume without the rest of a PreparedTet (this runs
+  // for every element of the list at every step: gap certificates).
+  Vec3 lo = world[0], hi = world[0];
+  for (int i = 1; i < 4; ++i) {
+    lo = lo.cwiseMin(world[i]);
+    hi = hi.cwiseMax(world[i]);
+  }
   Tet local;
   for (int i = 0; i < 4; ++i) local[i] = world[i] - world[0];
-  t.vol6 = sixSignedVolume(local);
-  return snapInflation(t);
+  const double extent = (hi - lo).maxCoeff();
+  const double flatness = std::abs(sixSignedVolume(local));
+  if (!(flatness > 0)) return std::numeric_limits<double>::infinity();
+  return 20.0 * extent * extent * extent / flatness;
 }
 
 TetIntersection intersectTets(const PreparedTet& pa, const PreparedTet& pb, EdgeAxes edges) {
