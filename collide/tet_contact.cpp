@@ -232,6 +232,7 @@ bool TetContact::patchAfterMeshChange(std::span<const Body> bodies) {
   std::inplace_merge(pairs_.begin(), pairs_.begin() + kept, pairs_.end());
   pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
   stats_.candidatePairs = pairs_.size();
+  ++listVersion_;
   ++stats_.patches;
   if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
   stats_.broadSeconds += secondsSince(t0);
@@ -254,6 +255,7 @@ void TetContact::rebuildPairs(std::span<const Body> bodies) {
     ++stats_.searches;
   }
   pairsValid_ = true;
+  ++listVersion_;
   ++stats_.rebuilds;
   stats_.candidatePairs = pairs_.size();
   if (settings_.method == TetContactSettings::Method::NodePenetration) buildNodeCandidates(bodies);
@@ -379,6 +381,14 @@ TetContact::ElementMask TetContact::elementsOf(std::span<const Body> bodies, con
   return used;
 }
 
+const TetContact::ElementMask& TetContact::listElements(std::span<const Body> bodies) {
+  if (listElementsVersion_ != listVersion_) {
+    listElements_ = elementsOf(bodies, nullptr);
+    listElementsVersion_ = listVersion_;
+  }
+  return listElements_;
+}
+
 void TetContact::prepareElements(std::span<const Body> bodies, const ElementMask& used,
                                  PreparedElements& prepared) const {
   prepared.resize(bodies.size());
@@ -429,12 +439,23 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
   if (inter.relation == TetRelation::Separated) return 0;
   const Tet& a = pa.world;
   const Tet& b = pb.world;
-  const TetOverlap o = overlapMoments(inter, a, b);
-  if (!(o.volume > 0)) return 0;
-  if (!(o.volume - allowed > 0)) return o.volume;  // within its allowance
+  double volume;
+  Vec3 centroid;
   if (potential()) {
-    patch.dV = overlapGradient(inter, a, b);
+    // Volume, centroid and dV/dx from one walk over the polygons (the same bits as
+    // overlapMoments and overlapGradient); no gradient within the allowance.
+    OverlapVolumeGradient o = overlapVolumeGradient(inter, a, b, allowed);
+    volume = o.volume;
+    if (!(volume > 0)) return 0;
+    if (!(volume - allowed > 0)) return volume;  // within its allowance
+    centroid = o.centroid;
+    patch.dV = o.gradient;
   } else {
+    const TetOverlap o = overlapMoments(inter, a, b);
+    volume = o.volume;
+    if (!(volume > 0)) return 0;
+    if (!(volume - allowed > 0)) return volume;  // within its allowance
+    centroid = o.centroid;
     // The normal from the two bodies' surfaces; failing that (no surface face inside
     // the other tet, or opposite faces cancelling), from all faces.
     Vec3 n = surfaceAreaNormal(inter, b, boundary_[p.a.body].faceMask[p.a.element],
@@ -446,16 +467,16 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
       n = separatingDirection(o, a, b);
       area = (0.5 * (o.area_normal_b - o.area_normal_a)).norm();
     }
-    if (n.squaredNorm() == 0) return o.volume;
+    if (n.squaredNorm() == 0) return volume;
     patch.normal = n;
     patch.area = area;
   }
-  patch.volume = o.volume - allowed;  // penalised overlap
+  patch.volume = volume - allowed;  // penalised overlap
   const sim::Tet& ta = ma.elements[p.a.element];
   const sim::Tet& tb = mb.elements[p.b.element];
   if (!potential() || settings_.friction > 0) {  // the weights of the centroid's point force
-    const Eigen::Vector4d wa = barycentricCoordinates(a, o.centroid);
-    const Eigen::Vector4d wb = barycentricCoordinates(b, o.centroid);
+    const Eigen::Vector4d wa = barycentricCoordinates(a, centroid);
+    const Eigen::Vector4d wb = barycentricCoordinates(b, centroid);
     for (int j = 0; j < 4; ++j) {
       patch.weight[j] = wa[j];
       patch.weight[4 + j] = wb[j];
@@ -467,7 +488,7 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
     patch.inverseMass[j] = ma.fixed[ta[j]] ? 0.0 : 1.0 / ma.mass[ta[j]];
     patch.inverseMass[4 + j] = mb.fixed[tb[j]] ? 0.0 : 1.0 / mb.mass[tb[j]];
   }
-  return o.volume;
+  return volume;
 }
 
 double TetContact::potentialEnergy(std::span<const Body> bodies) const {
@@ -520,30 +541,36 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   if (separation_.size() != pairs_.size()) separation_.assign(pairs_.size(), kSeparatedByBoxes);
   const std::size_t chunks = (pairs_.size() + kChunk - 1) / kChunk;
   // The pairs a gap certificate shows apart first: what the test would find (no overlap,
-  // the allowance shrinks to 0), with only the elements' reach. Only the elements of the
-  // pairs left are prepared (about a third of them on wall.yaml); a prepared element is
-  // the same bits whichever pairs asked for it.
-  std::vector<uint8_t> skip(pairs_.size(), 0);
+  // the allowance shrinks to 0), with only the elements' reach; the others are listed per
+  // chunk, in pair order, for the test. Only the elements of the pairs left are prepared
+  // (about a third of them on wall.yaml); a prepared element is the same bits whichever
+  // pairs asked for it.
   std::vector<long long> skipped(chunks, 0);
-  if (settings_.gapCertificates) {
-    reachElements(bodies, elementsOf(bodies, nullptr));
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        const CandidatePair& p = pairs_[i];
-        if (!stillApart(certificate_[i], reach_[p.a.body][p.a.element], reach_[p.b.body][p.b.element])) continue;
-        skip[i] = 1;
-        if (allowance_[i] > 0) allowance_[i] = 0;  // min(allowance, 0); allowances are never negative
-        ++skipped[c];
+  std::vector<std::vector<std::size_t>> left(chunks);
+  if (settings_.gapCertificates) reachElements(bodies, listElements(bodies));
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const std::size_t end = std::min(pairs_.size(), (c + 1) * kChunk);
+    std::vector<std::size_t>& mine = left[c];
+    mine.reserve(end - c * kChunk);
+    for (std::size_t i = c * kChunk; i < end; ++i) {
+      const CandidatePair& p = pairs_[i];
+      if (!settings_.gapCertificates ||
+          !stillApart(certificate_[i], reach_[p.a.body][p.a.element], reach_[p.b.body][p.b.element])) {
+        mine.push_back(i);
+        continue;
       }
-    });
-  }
+      if (allowance_[i] > 0) allowance_[i] = 0;  // min(allowance, 0); allowances are never negative
+      ++skipped[c];
+    }
+  });
   std::vector<std::size_t> tested;
-  tested.reserve(pairs_.size());
-  for (std::size_t i = 0; i < pairs_.size(); ++i)
-    if (!skip[i]) tested.push_back(i);
-  prepareElements(bodies, elementsOf(bodies, &tested), prepared_);
-  if (!settings_.gapCertificates) reachElements(bodies, elementsOf(bodies, &tested));  // for the certificates made
+  std::size_t testedCount = 0;
+  for (const auto& mine : left) testedCount += mine.size();
+  tested.reserve(testedCount);
+  for (const auto& mine : left) tested.insert(tested.end(), mine.begin(), mine.end());
+  const ElementMask testedElements = elementsOf(bodies, &tested);
+  prepareElements(bodies, testedElements, prepared_);
+  if (!settings_.gapCertificates) reachElements(bodies, testedElements);  // for the certificates made
   const std::size_t testChunks = (tested.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(testChunks);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
