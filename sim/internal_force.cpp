@@ -125,6 +125,7 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 
 void ForcesAhead::record(const TetMesh& mesh, const Materials& m, bool isViscous) {
   version = mesh.version;
+  elements = mesh.elementCount();
   viscous = isViscous;
   world = mesh.world;
   if (viscous) velocity = mesh.velocity;
@@ -148,15 +149,64 @@ bool ForcesAhead::matches(const TetMesh& mesh, const Materials& m, bool isViscou
   return true;
 }
 
+bool ForcesAhead::staleElements(const TetMesh& mesh, const Materials& m, bool isViscous, std::size_t limit,
+                                std::vector<int32_t>& out) const {
+  out.clear();
+  if (!valid || viscous != isViscous || constants.size() != kConstants * m.size()) return false;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const auto c = materialConstants(m[i]);
+    if (std::memcmp(c.data(), &constants[kConstants * i], sizeof c) != 0) return false;
+  }
+  const std::size_t ne = mesh.elementCount(), nn = mesh.nodeCount();
+  if (ne < elements || nn < world.size()) return false;
+  if (version != mesh.version) {
+    if (!mesh.changeLogCovers(version)) return false;
+    const auto& log = mesh.changeLog;
+    auto it = std::upper_bound(log.begin(), log.end(), version,
+                               [](std::uint64_t v, const std::pair<std::uint64_t, int32_t>& x) { return v < x.first; });
+    for (; it != log.end(); ++it) out.push_back(it->second);
+  }
+  for (std::size_t e = elements; e < ne; ++e) out.push_back(static_cast<int32_t>(e));  // appended (also logged)
+  for (std::size_t n = 0; n < nn; ++n) {
+    const bool moved = n >= world.size() || std::memcmp(&world[n], &mesh.world[n], sizeof(Vec3)) != 0 ||
+                       (viscous && std::memcmp(&velocity[n], &mesh.velocity[n], sizeof(Vec3)) != 0);
+    if (!moved) continue;
+    for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) out.push_back(mesh.incidence[k] / 4);
+    if (out.size() > 4 * limit + 64) return false;  // before sorting: a cap on the work
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out.size() <= limit;
+}
+
 ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, ForceScratch& s,
                                    std::vector<Vec3>& force) {
   const std::size_t ne = mesh.elementCount();
   const bool viscous = m.anyViscous();
   s.blocks.refresh(mesh);
-  const bool reuse = s.ahead.matches(mesh, m, viscous) && s.cornerForce.size() == ne * 4 && s.jacobian.size() == ne;
+  const bool aheadFits = s.cornerForce.size() == s.ahead.elements * 4 && s.jacobian.size() == s.ahead.elements;
+  const bool reuse = aheadFits && s.ahead.matches(mesh, m, viscous) && s.ahead.elements == ne;
+  // A local change since (a split): rerun only the blocks of the elements it reached,
+  // when they are at most an eighth of the mesh (beyond that the parallel full pass wins).
+  const bool refresh = !reuse && aheadFits && s.ahead.staleElements(mesh, m, viscous, ne / 8, s.stale);
   s.ahead.valid = false;  // answered once; the arrays hold this pass's output either way
   if (reuse) {
     ++s.passesReused;
+  } else if (refresh) {
+    s.cornerForce.resize(ne * 4);
+    s.jacobian.resize(ne);
+    // Runs of consecutive blocks holding a stale element; the other lanes of a block are
+    // rewritten with the bits they hold (the kernel works lane by lane).
+    const std::vector<int32_t>& stale = s.stale;
+    for (std::size_t i = 0; i < stale.size();) {
+      const std::size_t first = std::size_t(stale[i]) / kBlock;
+      std::size_t last = first;
+      while (i < stale.size() && std::size_t(stale[i]) / kBlock <= last + 1) last = std::size_t(stale[i++]) / kBlock;
+      blockedElementForces(viscous, s.blocks, first, last + 1, mesh.world.data(), mesh.velocity.data(), m,
+                           s.cornerForce.data(), s.jacobian.data());
+      s.elementsRefreshed += static_cast<long long>(std::min(ne, (last + 1) * kBlock) - first * kBlock);
+    }
+    ++s.passesRefreshed;
   } else {
     s.cornerForce.resize(ne * 4);
     s.jacobian.resize(ne);

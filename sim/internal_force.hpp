@@ -26,14 +26,29 @@ namespace fracture::sim {
 // constants. addInternalForces at that state gathers it instead of running the kernel
 // again; the bits are the same because the screen runs the kernel's own lane code
 // (block_stress.hpp laneForcePass). Whatever else writes cornerForce clears it.
+//
+// After a local change (a split, a node moved) most of that output still holds: an
+// element's kernel output depends only on its block lane (nodes, beta, volume, material)
+// and its nodes' positions and velocities, lane by lane. staleElements() lists the
+// elements for which one of those may differ: those the mesh's change log has rewritten
+// since `version` (appended ones included) and those at a node whose position or
+// (viscous) velocity is not bitwise the recorded one, or that is new. Rerunning the
+// kernel on their blocks gives every element of the mesh the bits of a full pass.
 struct ForcesAhead {
   bool valid = false;
   std::uint64_t version = 0;
+  std::size_t elements = 0;           // the mesh's element count then
   bool viscous = false;
   std::vector<Vec3> world, velocity;  // the state it was computed at (velocity: viscous only)
   std::vector<double> constants;      // per material: model, lambda, mu, phi, psi
   void record(const TetMesh& mesh, const Materials& m, bool viscous);
   bool matches(const TetMesh& mesh, const Materials& m, bool viscous) const;  // bitwise
+  // The stale elements (above), ascending, into `out`; false when they cannot be told
+  // apart (nothing recorded, other material constants or viscosity, a mesh change the
+  // log does not cover, fewer elements or nodes than recorded) or there are more than
+  // `limit`: then the whole pass runs.
+  bool staleElements(const TetMesh& mesh, const Materials& m, bool viscous, std::size_t limit,
+                     std::vector<int32_t>& out) const;
 };
 
 // Per-element results of one force pass, kept between passes so no step allocates.
@@ -43,6 +58,9 @@ struct ForceScratch {
   ElementBlocks blocks;           // the mesh regrouped for the vectorized kernel
   ForcesAhead ahead;              // whether cornerForce and jacobian are a pass done ahead
   long long passesReused = 0;     // force passes answered from `ahead` (a count for tests and profiles)
+  long long passesRefreshed = 0;  // answered from `ahead` with its stale elements rerun
+  long long elementsRefreshed = 0;  // elements of the blocks those reran
+  std::vector<int32_t> stale;     // staleElements() output, kept so no pass allocates
 };
 
 struct ForcePassSummary {

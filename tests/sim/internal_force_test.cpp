@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/internal_force.hpp"
+#include "sim/remesh.hpp"
 #include "sim/separation_tensor.hpp"
 #include "support/box_mesh.hpp"
 #include "support/elastic_energy.hpp"
@@ -211,4 +212,80 @@ TEST(InternalForce, PassEvaluatedAheadByTheScreenIsTheKernelsBitsAndOnlyAtItsSta
           mat = savedMat;
         }
       }
+}
+
+// After a split the pass done ahead is refreshed, not rerun: only the blocks of the
+// elements the split rewrote or added (and of elements at a node that moved) run the
+// kernel again. Every corner force and Jacobian must be the full pass's bits, since the
+// kernel works lane by lane and the other elements' inputs are bitwise unchanged; and
+// the rerun must be local (a split of one node of a 6x4x4 box rewrites a few dozen of
+// its 576 elements: fewer than a quarter of them, block rounding included).
+TEST(InternalForce, PassRefreshedAfterASplitIsTheFullPassBitForBit) {
+  for (int viscous = 0; viscous < 2; ++viscous)
+    for (int mixed = 0; mixed < 2; ++mixed) {
+      sim::Material mat = test::testMaterial(1e6, 0.3);
+      mat.phi = viscous ? 30 : 0;
+      mat.psi = viscous ? 50 : 0;
+      sim::Material other = mat;
+      other.lambda *= 3, other.mu *= 0.5, other.model = sim::ElasticModel::StableNeoHookean;
+      const std::vector<sim::Material> more = mixed ? std::vector<sim::Material>{other} : std::vector<sim::Material>{};
+      const sim::Materials mats(mat, more);
+      sim::TetMesh m = test::boxMesh(6, 4, 4, Vec3(0.3, 0.2, 0.2), mat);
+      if (mixed) {
+        m.materialIndex.assign(m.elementCount(), 0);
+        for (std::size_t e = 0; e < m.elementCount(); e += 3) m.materialIndex[e] = 1;
+      }
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> u(-0.002, 0.002);
+      for (auto& x : m.world) x = Vec3(1.03 * x.x(), x.y(), x.z()) + Vec3(u(rng), u(rng), u(rng));
+      for (auto& v : m.velocity) v = Vec3(u(rng), u(rng), u(rng)) * 100;
+      const std::string label = "viscous " + std::to_string(viscous) + ", mixed " + std::to_string(mixed);
+      const std::size_t before = m.elementCount();
+
+      // kRestChange: a node's rest position moved and its elements updated, no node
+      // moved or added: only the change log tells which elements differ.
+      enum Case { kSplit, kSplitAndMove, kLogCleared, kRestChange };
+      for (Case c : {kSplit, kSplitAndMove, kLogCleared, kRestChange}) {
+        sim::TetMesh mesh = m;
+        sim::ForceScratch s;
+        {
+          sim::SeparationScratch sep;
+          std::vector<Mat3> zeta;
+          std::vector<uint8_t> computed;
+          sim::screenedSeparationTensors(mesh, mats, nullptr, 1e30, sep, s, zeta, computed);
+        }
+        int32_t node = 0;  // the node nearest the middle
+        for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+          if ((mesh.material[n] - Vec3(0.15, 0.1, 0.1)).norm() < (mesh.material[node] - Vec3(0.15, 0.1, 0.1)).norm())
+            node = int32_t(n);
+        if (c == kRestChange) {
+          mesh.material[node].x() += 1e-3;
+          for (int32_t e : sim::elementsOfNode(mesh, node)) mesh.updateElement(e, mats);
+        } else {
+          const sim::NodeSplit split = sim::splitNode(mesh, mats, node, Vec3(1, 0.3, 0.1).normalized());
+          ASSERT_TRUE(split.split) << split.reason;
+          ASSERT_GT(mesh.elementCount(), before) << label;  // it appended elements and nodes
+        }
+        if (c == kSplitAndMove) mesh.world[0].y() += 1e-7;    // a corner node, far from the split
+        if (c == kLogCleared) mesh.buildIncidence();          // the log no longer reaches back
+
+        std::vector<Vec3> got(mesh.nodeCount(), Vec3::Zero()), want(mesh.nodeCount(), Vec3::Zero());
+        sim::addInternalForces(mesh, mats, s, got);
+        sim::ForceScratch full;
+        sim::addInternalForces(mesh, mats, full, want);
+        const std::string where = label + ", case " + std::to_string(c);
+        EXPECT_EQ(s.passesReused, 0) << where;
+        EXPECT_EQ(s.passesRefreshed, c == kLogCleared ? 0 : 1) << where;
+        if (c != kLogCleared) {
+          EXPECT_GT(s.elementsRefreshed, 0) << where;
+          EXPECT_LT(s.elementsRefreshed, static_cast<long long>(mesh.elementCount() / 4)) << where;
+        }
+        ASSERT_EQ(s.cornerForce.size(), full.cornerForce.size()) << where;
+        EXPECT_EQ(0, std::memcmp(s.cornerForce.data(), full.cornerForce.data(), full.cornerForce.size() * sizeof(Vec3)))
+            << where;
+        EXPECT_EQ(0, std::memcmp(s.jacobian.data(), full.jacobian.data(), full.jacobian.size() * sizeof(double)))
+            << where;
+        EXPECT_EQ(0, std::memcmp(got.data(), want.data(), want.size() * sizeof(Vec3))) << where;
+      }
+    }
 }
