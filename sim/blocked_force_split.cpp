@@ -79,7 +79,8 @@ template <int P, int Q>
 // Up to kBlock elements of one material: gather, stress, split, forces.
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void splitGroup(const TetMesh& mesh, const StressModuli& k, const int32_t* el, int real,
-                                              std::size_t first, bool byElement, Vec3* tensile, Vec3* compressive) {
+                                              std::size_t first, bool byElement, Vec3* tensile, Vec3* compressive,
+                                              CornerOuter* outer) {
   alignas(64) double g[12 * L], vol[L];
   BlockCorners p;
   for (int l = 0; l < L; ++l) {
@@ -148,15 +149,43 @@ template <bool Viscous, ElasticModel Model>
       compressive[i * 4 + c] = Vec3(cp[c][0][l], cp[c][1][l], cp[c][2][l]);
     }
   }
+  if (!outer) return;
+  // m(f+) - m(f-) per corner (eq. 32's terms), lane by lane.
+  constexpr int kRow[6] = {0, 1, 2, 0, 0, 1}, kCol[6] = {0, 1, 2, 1, 2, 2};
+  alignas(64) double op[4][6][L], tn[4][L];
+#pragma GCC unroll 4
+  for (int c = 0; c < 4; ++c)
+    for (int l = 0; l < L; ++l) {
+      const double t0 = tp[c][0][l], t1 = tp[c][1][l], t2 = tp[c][2][l];
+      const double c0 = cp[c][0][l], c1 = cp[c][1][l], c2 = cp[c][2][l];
+      const double nt = std::sqrt(t0 * t0 + t1 * t1 + t2 * t2), nc = std::sqrt(c0 * c0 + c1 * c1 + c2 * c2);
+      const double dt = nt > 0 ? nt : 1.0, dc = nc > 0 ? nc : 1.0;  // no division by 0 in a dropped lane
+      const double tv[3] = {t0, t1, t2}, cv[3] = {c0, c1, c2};
+#pragma GCC unroll 6
+      for (int e = 0; e < 6; ++e) {
+        const double a = nt > 0 ? (tv[kRow[e]] * tv[kCol[e]]) / dt : 0.0;
+        const double b = nc > 0 ? (cv[kRow[e]] * cv[kCol[e]]) / dc : 0.0;
+        op[c][e][l] = a - b;
+      }
+      tn[c][l] = nt;
+    }
+  for (int l = 0; l < real; ++l) {
+    const std::size_t i = byElement ? std::size_t(el[l]) : first + l;
+    for (int c = 0; c < 4; ++c) {
+      CornerOuter& o = outer[i * 4 + c];
+      for (int e = 0; e < 6; ++e) o.entry[e] = op[c][e][l];
+      o.tensileNorm = tn[c][l];
+    }
+  }
 }
 
 #define FRACTURE_SPLIT_RANGE(name, viscous, model)                                                                 \
   FRACTURE_WIDE_CLONES void name(const TetMesh& mesh, const Material& m, const int32_t* el, std::size_t count,      \
-                                 bool byElement, Vec3* tensile, Vec3* compressive) {                                \
+                                 bool byElement, Vec3* tensile, Vec3* compressive, CornerOuter* outer) {            \
     const StressModuli k(m);                                                                                       \
     for (std::size_t i = 0; i < count; i += L)                                                                     \
       splitGroup<viscous, model>(mesh, k, el + i, int(std::min<std::size_t>(L, count - i)), i, byElement, tensile, \
-                                 compressive);                                                                     \
+                                 compressive, outer);                                                              \
   }
 FRACTURE_SPLIT_RANGE(viscousSplit, true, ElasticModel::StVenantKirchhoff)
 FRACTURE_SPLIT_RANGE(elasticSplit, false, ElasticModel::StVenantKirchhoff)
@@ -169,13 +198,15 @@ FRACTURE_WIDE_CLONES int jacobiOne(JacobiLanes& j) { return jacobiSweeps(j); }
 }  // namespace
 
 void blockedForceSplit(const TetMesh& mesh, const Material& material, bool viscous, const int32_t* elements,
-                       std::size_t count, bool byElement, Vec3* tensile, Vec3* compressive) {
+                       std::size_t count, bool byElement, Vec3* tensile, Vec3* compressive, CornerOuter* outer) {
   if (count == 0) return;
   const bool nh = material.model == ElasticModel::StableNeoHookean;
   if (viscous)
-    (nh ? viscousNeoHookeanSplit : viscousSplit)(mesh, material, elements, count, byElement, tensile, compressive);
+    (nh ? viscousNeoHookeanSplit : viscousSplit)(mesh, material, elements, count, byElement, tensile, compressive,
+                                                 outer);
   else
-    (nh ? elasticNeoHookeanSplit : elasticSplit)(mesh, material, elements, count, byElement, tensile, compressive);
+    (nh ? elasticNeoHookeanSplit : elasticSplit)(mesh, material, elements, count, byElement, tensile, compressive,
+                                                 outer);
 }
 
 void jacobiEigen(const Mat3& a, Vec3& values, Mat3& vectors, int& sweeps) {

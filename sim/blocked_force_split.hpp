@@ -28,11 +28,22 @@ inline constexpr double kJacobiTolerance = 1e-15;
 // Sweeps at most (3x3 cyclic Jacobi converges quadratically: 4 to 6 in practice).
 inline constexpr int kJacobiMaxSweeps = 12;
 
+// A corner's share of eq. 32's sums, m(f+) - m(f-) with m(a) = a a^T / |a| (0 for a = 0),
+// as its six entries xx yy zz xy xz yz, and |f+|; by the operations of
+// separation_tensor.cpp outerDifference (|a| = sqrt((a0 a0 + a1 a1) + a2 a2), Eigen's
+// norm; a_i a_j / |a|), so the same bits.
+struct CornerOuter {
+  double entry[6];
+  double tensileNorm;  // |f+|, N
+};
+
 // For each k < count, element e = elements[k] (every one of them of this material):
 // tensile[i * 4 + c] = f+ and compressive[i * 4 + c] = f- of its corner c, N, with i = e
-// when `byElement`, else k. `viscous`: the body has viscosity (the force pass's choice).
+// when `byElement`, else k; and, when `outer` is not null, outer[i * 4 + c] from them
+// (computed in the same lanes). `viscous`: the body has viscosity (the force pass's choice).
 void blockedForceSplit(const TetMesh& mesh, const Material& material, bool viscous, const int32_t* elements,
-                       std::size_t count, bool byElement, Vec3* tensile, Vec3* compressive);
+                       std::size_t count, bool byElement, Vec3* tensile, Vec3* compressive,
+                       CornerOuter* outer = nullptr);
 
 // The symmetric eigen-decomposition the split uses, for one matrix (tests): eigenvalues
 // (unsorted) and unit eigenvectors (columns), by the same lane code.

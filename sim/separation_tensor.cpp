@@ -41,16 +41,17 @@ void splitElements(const TetMesh& mesh, const Materials& m, SeparationScratch& s
   const std::size_t ne = mesh.elementCount();
   s.tensile.resize(ne * 4);
   s.compressive.resize(ne * 4);
+  s.outer.resize(ne * 4);
   auto run = [&](const Material& mat, const int32_t* list, std::size_t count) {
     if (!parallel || count <= 256) {
-      blockedForceSplit(mesh, mat, viscous, list, count, true, s.tensile.data(), s.compressive.data());
+      blockedForceSplit(mesh, mat, viscous, list, count, true, s.tensile.data(), s.compressive.data(), s.outer.data());
       return;
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + 255) / 256), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
         const std::size_t from = chunk * 256;
         blockedForceSplit(mesh, mat, viscous, list + from, std::min<std::size_t>(256, count - from), true,
-                          s.tensile.data(), s.compressive.data());
+                          s.tensile.data(), s.compressive.data(), s.outer.data());
       }
     });
   };
@@ -67,11 +68,6 @@ void splitElements(const TetMesh& mesh, const Materials& m, SeparationScratch& s
   }
 }
 
-// m(f+) - m(f-) of corner k into s.outer[k].
-void cornerOuter(SeparationScratch& s, std::size_t k) {
-  outerDifference(s.tensile[k], s.compressive[k], s.outer[k].data());
-}
-
 // Per-node sums of the corner contributions, in incidence order.
 struct NodeSums {
   Vec3 tensile = Vec3::Zero(), compressive = Vec3::Zero();
@@ -79,7 +75,7 @@ struct NodeSums {
   void add(const SeparationScratch& s, std::size_t k) {
     tensile += s.tensile[k];
     compressive += s.compressive[k];
-    for (int i = 0; i < 6; ++i) outer[i] += s.outer[k][i];
+    for (int i = 0; i < 6; ++i) outer[i] += s.outer[k].entry[i];
   }
 };
 
@@ -141,10 +137,6 @@ void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratc
   scratch.elements.resize(ne);
   for (std::size_t e = 0; e < ne; ++e) scratch.elements[e] = static_cast<int32_t>(e);
   splitElements(mesh, m, scratch, true);
-  scratch.outer.resize(ne * 4);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne * 4, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k < r.end(); ++k) cornerOuter(scratch, k);
-  });
   // Gather in incidence order (sorted by element): the same sums for any thread count.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
@@ -234,7 +226,6 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
   }
   const std::size_t decomposed = scratch.elements.size();
   splitElements(mesh, m, scratch, true);
-  scratch.outer.resize(ne * 4);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 512), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       if (computed[n]) {
@@ -244,7 +235,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
         double tensileNorms = 0;
         Vec3 compressiveSum = Vec3::Zero();
         for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-          tensileNorms += scratch.tensile[mesh.incidence[k]].norm();
+          tensileNorms += scratch.outer[mesh.incidence[k]].tensileNorm;  // |f+|, Eigen's norm's bits
           compressiveSum += scratch.compressive[mesh.incidence[k]];
         }
         if (!(0.5 * (tensileNorms + compressiveSum.norm()) > screen(n))) computed[n] = 0;
@@ -254,10 +245,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
         continue;
       }
       NodeSums sums;
-      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
-        cornerOuter(scratch, mesh.incidence[k]);  // this corner's one node
-        sums.add(scratch, mesh.incidence[k]);
-      }
+      for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sums.add(scratch, mesh.incidence[k]);
       zeta[n] = finishSeparation(sums);
     }
   });

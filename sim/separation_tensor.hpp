@@ -14,6 +14,7 @@
 #include <array>
 #include <vector>
 
+#include "sim/blocked_force_split.hpp"
 #include "sim/element_blocks.hpp"
 #include "sim/internal_force.hpp"
 #include "sim/material.hpp"
@@ -46,11 +47,12 @@ ElementForceSplit elementForceSplit(const TetMesh& mesh, const Materials& m, std
 // What the element corners contribute to their nodes' separation tensors: f+ and f-
 // (blocked_force_split.hpp), and m(f+) - m(f-) (a corner's share of eq. 32's sums),
 // symmetric, so kept as its six entries xx yy zz xy xz yz (entry (i, j) and (j, i) are
-// the same product a_i a_j / |a|, bit for bit, so nothing is lost).
+// the same product a_i a_j / |a|, bit for bit, so nothing is lost), with |f+|; all from
+// the split's lanes.
 // Kept between steps so no step allocates.
 struct SeparationScratch {
   std::vector<Vec3> tensile, compressive;          // #E*4: f+, f- of element e's corner c at e * 4 + c
-  std::vector<std::array<double, 6>> outer;        // #E*4: m(f+) - m(f-)
+  std::vector<CornerOuter> outer;                  // #E*4: m(f+) - m(f-), |f+|
   std::vector<CornerScreen> cornerBound;           // #E*4 (screened pass)
   std::vector<int32_t> elements, byMaterial;       // the elements to split, and grouped by material
   ElementBlocks blocks;                            // for callers without a force pass's blocks

@@ -136,5 +136,46 @@ TEST(BlockedForceSplit, ForcesMatchTheIterativeSolversSplitAndDoNotDependOnTheLa
     }
 }
 
+// The corner outer products m(f+) - m(f-) and |f+| the split writes in its lanes are the
+// scalar formulas' bits (outerOverNorm, Eigen's norm: the separation tensor every pass
+// sums does not change), on a stretched, a compressed and a sheared body (the last
+// mixes both signs; under compression sigma+ = 0, so f+ = 0 and m(f+) takes its 0 branch).
+TEST(BlockedForceSplit, CornerOuterProductsAreTheScalarFormulasBits) {
+  for (double stretch : {1.02, 0.97, 1.0}) {
+    Material mat = testing::testMaterial(1e7, 0.3, 1000, 1.0, 1e-3);
+    testing::GridSpec g;
+    g.nx = 3, g.ny = 2, g.nz = 2;
+    g.jitter = 0.2;
+    TetMesh mesh = testing::buildGridMesh(g, mat);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n) {
+      const Vec3 x = mesh.material[n];
+      mesh.world[n] = stretch == 1.0 ? Vec3(x.x() + 0.03 * x.y(), x.y(), x.z()) : Vec3(stretch * x);
+      mesh.velocity[n] = 0.05 * Vec3(u(rng), u(rng), u(rng));
+    }
+    const std::size_t ne = mesh.elementCount();
+    std::vector<int32_t> all(ne);
+    for (std::size_t e = 0; e < ne; ++e) all[e] = int32_t(e);
+    std::vector<Vec3> t(ne * 4), c(ne * 4);
+    std::vector<CornerOuter> outer(ne * 4);
+    blockedForceSplit(mesh, mat, true, all.data(), ne, true, t.data(), c.data(), outer.data());
+    int zeroTensile = 0;
+    const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+    for (std::size_t k = 0; k < ne * 4; ++k) {
+      const Mat3 want = outerOverNorm(t[k]) - outerOverNorm(c[k]);
+      for (int e = 0; e < 6; ++e) {
+        const double w = want(row[e], col[e]);
+        EXPECT_EQ(0, std::memcmp(&w, &outer[k].entry[e], sizeof(double))) << "stretch " << stretch << ", corner " << k;
+      }
+      const double norm = t[k].norm();
+      EXPECT_EQ(0, std::memcmp(&norm, &outer[k].tensileNorm, sizeof(double))) << "stretch " << stretch << ", corner " << k;
+      zeroTensile += t[k].norm() == 0;
+    }
+    if (stretch < 1) EXPECT_EQ(zeroTensile, int(ne * 4)) << "compression: every f+ is 0";
+    else EXPECT_EQ(zeroTensile, 0) << "stretch " << stretch;
+  }
+}
+
 }  // namespace
 }  // namespace fracture::sim
