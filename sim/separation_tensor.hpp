@@ -70,9 +70,10 @@ void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratc
 //   b_i = (vol/4) |F|_2 (|sigma+ beta_i| + |sigma- beta_i|),
 // and two from the node's total internal force F = sum f_i, sum |f+_i| + |F|/2 and
 // 1/2 sum |f+_i| + |F|/sqrt 3 (so a compressed body in balance is cleared); each factor
-// bounded without an eigen-solve, evaluated blocked and vectorized. At the
-// nodes it keeps, a second screen with the decomposed forces, 1/2 (sum |f+| + |F-|),
-// decides whether the outer products and zeta are formed.
+// bounded without an eigen-solve, evaluated blocked and vectorized. The elements at the
+// nodes it keeps are decomposed, their corners' outer products formed in the same lanes
+// (blocked_force_split.hpp CornerOuter); a second screen with the decomposed forces,
+// 1/2 (sum |f+| + |F-|), decides at which of those nodes zeta is summed.
 // computed[n] = 1 where zeta[n] was computed (bit-identical to separationTensors());
 // elsewhere zeta[n] = 0 and its largest eigenvalue is known to be <= threshold.
 // `blocks` is the body's blocked element data (rebuilt here if stale; the force pass
