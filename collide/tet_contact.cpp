@@ -474,7 +474,10 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
   patch.volume = volume - allowed;  // penalised overlap
   const sim::Tet& ta = ma.elements[p.a.element];
   const sim::Tet& tb = mb.elements[p.b.element];
-  if (!potential() || settings_.friction > 0) {  // the weights of the centroid's point force
+  // The weights of the centroid's point force (the paper law, friction) and of the
+  // restitution damper's point (overlapForces). Until 2026-12-24 the potential law without
+  // friction skipped them, which left the damper's point at the world's origin.
+  if (!potential() || settings_.friction > 0 || restitution_.active()) {
     const Eigen::Vector4d wa = barycentricCoordinates(a, centroid);
     const Eigen::Vector4d wb = barycentricCoordinates(b, centroid);
     for (int j = 0; j < 4; ++j) {

@@ -64,7 +64,10 @@ TEST(TetContact, IsolatedCollisionConservesLinearAndAngularMomentum) {
 
 TEST(TetContact, ThrownBlocksBounceApartWithoutPassingThrough) {
   const double speed = 2.0;
-  sim::World w = twoBlocks(speed);
+  // The contact law alone (restitution 1: no pair damper), then with the default damper.
+  TetContactSettings elastic;
+  elastic.restitution = 1;
+  sim::World w = twoBlocks(speed, elastic);
   const double element = 0.1 / 3;
   double deepest = 0;
   while (w.time < 0.06) {
@@ -79,11 +82,19 @@ TEST(TetContact, ThrownBlocksBounceApartWithoutPassingThrough) {
   // normal velocity has reversed) and A stays on its side of B (no pass-through).
   EXPECT_LT(va.x() - vb.x(), -0.3) << "separation speed, m/s";
   EXPECT_LT(testing::centreOfMass(w.bodies[0]).x(), testing::centreOfMass(w.bodies[1]).x() - 0.09);
-  // Penetration: the largest overlap of the x extents. At the automatic stiffness (a
-  // strain-of-one pressure per element height) and 3 m/s against a wave speed of ~37 m/s
-  // it stays a fraction of an element; the bound asked for here is half an element.
+  // Penetration: the largest overlap of the x extents (measured 0.0141 m). At the
+  // automatic stiffness (a strain-of-one pressure per element height) and 3 m/s against
+  // a wave speed of ~37 m/s it stays a fraction of an element; the bound asked for here
+  // is half an element. (With the damper the glancing blocks leave turning, and the x
+  // extents of turned blocks overlap without any penetration: not a measure there.)
   EXPECT_LT(deepest, 0.5 * element);
   EXPECT_EQ(contactOf(w).statistics().meshChanges, 0);
+  // The default damper (restitution 0.3) slows the parting but never locks the pair:
+  // measured -0.277 m/s, centres 0.105 m apart at 0.06 s.
+  sim::World damped = twoBlocks(speed);
+  while (damped.time < 0.06) damped.step();
+  EXPECT_LT((testing::bodyVelocity(damped.bodies[0]) - testing::bodyVelocity(damped.bodies[1])).x(), 0);
+  EXPECT_LT(testing::centreOfMass(damped.bodies[0]).x(), testing::centreOfMass(damped.bodies[1]).x() - 0.09);
 }
 
 TEST(TetContact, CandidateListIsReusedAcrossSteps) {

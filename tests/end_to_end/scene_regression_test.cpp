@@ -30,7 +30,11 @@ constexpr int kFragments = 28;
 // collide/restitution.hpp): the crumbs at the clamp touch and part more slowly; the same 28
 // fragments, the last frame over the hard threshold at one crumb's edge (0.45 at one pixel,
 // 0.82% of pixels over 0.02), so the golden frame was rewritten too.
-constexpr const char* kStateHash = "724f75b77c5f3a30";
+// Re-recorded 2026-12-24 when the pair damper's point became the patches' centroid (it was
+// the world's origin under the potential law without friction, collide/tet_contact.cpp):
+// the crumbs at the clamp part differently; the same 28 fragments; the golden frame was
+// rewritten (the crumbs' edges moved past the hard threshold).
+constexpr const char* kStateHash = "ee01d966574bda42";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";
