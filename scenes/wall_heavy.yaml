@@ -43,6 +43,13 @@
 # bench/scene_checks.py as before: 4 of 5 (more crack surface than wall, 19.1 against
 # 17.7 m^2; fewer fragments, 110 against 119). Profile: fragment contact 42%, viscous
 # solve 25%, ground 18%, fracture test 9%.
+# After the fix of the damper between pieces (2026-12-24: it had acted at the world's
+# origin, README Known limits), the same command beside CI (load 3 to 4; 27.5 min, 247 s
+# of CPU): 226,747 steps; 83 fragments, 17 over 1% of the wall (21.3, 16.9, 11.8, 7.6%,
+# ...), 1253 -> 1828 elements; kinetic energy 0.24% of its 5621 J peak at 3 s, total
+# energy falling at every frame. Fewer, larger pieces: the pieces now lose more of their
+# parting speed when they hit each other (76 fragments at 0.1 s against 97). wall.yaml
+# was not run again, so the comparison with it is open.
 # Before (symplectic Euler):
 # Measured (bench/scene_benchmark.py, 2 cores at load 3 to 4, 2026-12-15): 1253 -> 2115
 # elements, 422 -> 1887 nodes, 83,340 steps; the wall shatters: 124 fragments, 19 over
