@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "collide/halfspace_overlap.hpp"
 #include "collide/overlap_volume.hpp"
@@ -76,6 +77,18 @@ void addPolygon(const Vertices& v, int count, const BarycentricFrame& frame, int
   addFans(v, count, twice.data(), twice_area, frame, face, offset, out);
 }
 
+// The two tets' barycentric frames about the intersection's origin, where its polygon
+// vertices are given (overlapGradient and overlapVolumeGradient).
+std::pair<BarycentricFrame, BarycentricFrame> localFrames(const TetIntersection& intersection, const Tet& a,
+                                                          const Tet& b) {
+  Tet local_a, local_b;
+  for (int i = 0; i < 4; ++i) {
+    local_a[i] = a[i] - intersection.origin;
+    local_b[i] = b[i] - intersection.origin;
+  }
+  return {BarycentricFrame(local_a), BarycentricFrame(local_b)};
+}
+
 }  // namespace
 
 OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& a, const Tet& b) {
@@ -91,12 +104,7 @@ OverlapGradient overlapGradient(const TetIntersection& intersection, const Tet& 
   }
   const double length = intersection.length_scale;
   if (!(six_volume > 6.0 * kOverlapRelativeVolumeTolerance * length * length * length)) return out;
-  Tet local_a, local_b;
-  for (int i = 0; i < 4; ++i) {
-    local_a[i] = a[i] - intersection.origin;
-    local_b[i] = b[i] - intersection.origin;
-  }
-  const BarycentricFrame frame_a(local_a), frame_b(local_b);
+  const auto [frame_a, frame_b] = localFrames(intersection, a, b);
   for (int p = 0; p < intersection.count; ++p) {
     const IntersectionPolygon& poly = intersection.polygon[p];
     const bool on_a = poly.source == FaceSource::A;
@@ -136,12 +144,7 @@ OverlapVolumeGradient overlapVolumeGradient(const TetIntersection& intersection,
   out.volume = six_volume / 6.0;
   out.centroid = intersection.origin + moment / (4.0 * six_volume);
   if (!(out.volume > gradientAbove)) return out;
-  Tet local_a, local_b;
-  for (int i = 0; i < 4; ++i) {
-    local_a[i] = a[i] - intersection.origin;
-    local_b[i] = b[i] - intersection.origin;
-  }
-  const BarycentricFrame frame_a(local_a), frame_b(local_b);
+  const auto [frame_a, frame_b] = localFrames(intersection, a, b);
   for (int p = 0; p < intersection.count; ++p) {
     const IntersectionPolygon& poly = intersection.polygon[p];
     const bool on_a = poly.source == FaceSource::A;
