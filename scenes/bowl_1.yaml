@@ -1,38 +1,27 @@
 # Paper Fig. 11, bowl #1 of four: identical bowls dropped from the same height onto a
 # hard floor, differing only in toughness (Table 1: 52.9, 39.6, 33.1, 13.2; this one 52.9).
-# The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m.
-# Elasticity, density, toughness and viscosity are Table 1's (phi 264, psi 397, since
-# 2026-12-18), integrated with `imex` (docs/integrators.md: the viscous stress implicit,
-# so it leaves the step bound; symplectic Euler would need a 1.27e-7 s step). Snapping is
-# the paper's (5 mm, 0.1 rad: the defaults; min_volume_fraction the default 0.1) since
-# 2026-12-18; it had been 0.25 rad and 0.25 to keep remeshing slivers down, which mass
-# scaling (docs/integrators.md) now does.
-# Since 2026-12-23 the run lasts 1.2 s at 30 frames per second, to rest, with the default
-# restitution on the floor and between pieces (collide/restitution.hpp; not in the paper).
-# Measured (2026-12-23, `fracture run <copy at 1.2 s, 30 fps> --profile`, rendered, 2
-# threads, load 2 to 4, beside another run): 128 s, 254,268 steps, no mass added; it
-# stays whole (1 fragment), bounces, tips onto its side and lies still: kinetic energy
-# 0.19% of its 5.0 J peak at 1.2 s (it rose to 2.8% at 0.5 s as the bowl tipped over);
-# total energy 5.49 -> 0.57 J, falling at every frame. The paragraph below is a 0.15 s run.
-# Measured with the paper's snapping (`nice -n 10
-# fracture run <this scene> --no-render --profile`, load 9 to 14): it stays whole,
-# 1 fragment; 31,785 steps, 57 s; smallest step 1.00 of the first
-# 4.72e-6 s; no mass added; total energy 5.49 -> 4.40 J, falling at every frame.
-# The paragraph below was measured with snap_angle 0.25 and min_volume_fraction 0.25.
-# Measured at Table 1's viscosity (2026-12-18, `nice -n 10 fracture run <this scene>
-# --no-render`, 2 cores at load 6 to 8): intact: 1 fragment; 1916 -> 1916 elements;
-# 31,785 steps; 28.9 s; automatic step 4.72e-06 s at the start, smallest 4.72e-06 s
-# (1.00 of the first; dt at frame ends), no mass added; total energy 5.49 -> 4.40 J,
-# falling at every frame. The camera was set for the springier clay at a hundredth of
-# the viscosity (pieces bounced about 0.2 m).
-# Earlier, at viscosity / 100 with symplectic Euler:
-# Measured (fracture run --no-render, 2 cores at load 4 to 7, 2026-12-15): it bounces
-# intact: 1 fragment; 1916 -> 1916 elements; 50,820 steps (step 2.95e-6 s throughout),
-# 18 s.
-# Across the four at Table 1's viscosity (imex, 2026-12-18): fragments 1, 3, 2, 25 and
-# pieces over 1% of the bowl 1, 2, 2, 14 (at viscosity / 100, bench/scene_checks.py:
-# fragments 1, 3, 4, 74, pieces 1, 2, 3, 29): the weakest breaks into many pieces, the
-# toughest into few.
+# The bowl starts just above the floor moving at 3.5 m/s, as if dropped from 0.62 m, and
+# the run lasts 1.2 s at 30 frames per second (real time), until the pieces lie still.
+#
+# Table 1's bowl row, unchanged: lambda 2.65e6, mu 3.97e6, phi 264, psi 397, rho 1013,
+# tau 52.9 (a force, as the paper's; the strength it means at this mesh_size 0.015 is
+# in docs/toughness.md). Snapping is the paper's (5 mm, 0.1 rad: the defaults).
+# Not in the paper, each measured (the runs: docs/scenes.md, "bowl_1"):
+# - the viscous stress is integrated implicitly (`method: imex`, docs/integrators.md):
+#   Table 1's phi and psi then leave the step bound, which with symplectic Euler they
+#   hold at 1.27e-7 s, 37x below this step;
+# - the floor and the pieces have the default restitution 0.3 (`restitution`,
+#   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
+#   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
+# The four bowls end in 1, 1, 2 and 21 fragments: not strictly rising as in the paper
+# (bowl #1 and #2 both stay whole here).
+# Measured (2026-12-24, `fracture --threads 1 run scenes/bowl_1.yaml --no-render` under
+# /usr/bin/time, load under 2): 254,268 steps, 68.8 s of CPU; the step 4.72e-6 s
+# throughout, no mass added. It stays whole (1 fragment, 1916 elements), bounces, tips
+# onto its side and lies still: kinetic energy 0.19% of its 5.0 J peak at 1.2 s (it rose
+# to 2.8% at 0.5 s as the bowl tipped over, 2.6% at 0.9 s as it rocked); total energy
+# 5.49 -> 0.57 J, falling at every frame.
+# Earlier runs and settings: docs/scenes.md, "bowl_1".
 name: bowl_1
 duration: 1.2
 frame_rate: 30

@@ -130,6 +130,7 @@ obstacles:
     radius: 0.05
     motion: dynamic
     density: 19300
+    rolling_resistance: 0.2 # not in the paper: stops the weight rolling off (header)
     position: [0.01, 0.02, 0.182]
     velocity: [0, 0, -8]
 render:
