@@ -154,33 +154,9 @@ OverlapVolumeGradient overlapVolumeGradient(const TetIntersection& intersection,
   return out;
 }
 
-OverlapGradient halfSpaceGradient(const Tet& tet, const Vec3& normal, double offset) {
-  OverlapGradient out;
-  Tet local;
-  std::array<double, 4> s;  // signed height above the plane; < 0 inside H
-  for (int i = 0; i < 4; ++i) {
-    local[i] = tet[i] - tet[0];
-    s[i] = normal.dot(tet[i]) - offset;
-  }
-  const bool positive = sixSignedVolume(local) >= 0;
-  const BarycentricFrame frame(local);
-  for (int f = 0; f < 4; ++f) {
-    const auto fv = outwardFace(f, positive);
-    // Sutherland-Hodgman: the part of the triangle with s <= 0 (at most a quadrilateral).
-    std::array<Vec3, 4> clipped;
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int i = fv[k], j = fv[(k + 1) % 3];
-      if (s[i] < 0) clipped[n++] = local[i];
-      if ((s[i] < 0) != (s[j] < 0)) clipped[n++] = local[i] + (s[i] / (s[i] - s[j])) * (local[j] - local[i]);
-    }
-    if (n >= 3) addPolygon(clipped, n, frame, f, 0, out);
-  }
-  return out;
-}
-
-HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double offset) {
-  HalfSpacePotential out;
+HalfSpaceContact halfSpaceContact(const Tet& tet, const Vec3& normal, double offset) {
+  HalfSpaceContact out;
+  out.overlap = halfSpaceOverlap(tet, normal, offset);
   Tet local;
   std::array<double, 4> s;  // signed height above the plane; < 0 inside H
   for (int i = 0; i < 4; ++i) {
@@ -193,6 +169,7 @@ HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double
   const BarycentricFrame frame(local);
   for (int f = 0; f < 4; ++f) {
     const auto fv = outwardFace(f, positive);
+    // Sutherland-Hodgman: the part of the triangle with s <= 0 (at most a quadrilateral).
     std::array<Vec3, 4> v;
     int n = 0;
     for (int k = 0; k < 3; ++k) {
@@ -200,6 +177,7 @@ HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double
       if (s[i] < 0) v[n++] = local[i];
       if ((s[i] < 0) != (s[j] < 0)) v[n++] = local[i] + (s[i] / (s[i] - s[j])) * (local[j] - local[i]);
     }
+    if (n >= 3) addPolygon(v, n, frame, f, 0, out.volumeGradient);
     for (int k = 1; k + 1 < n; ++k) {
       const Vec3 twice_area = (v[k] - v[0]).cross(v[k + 1] - v[0]);
       // Edge midpoints: exact for the quadratic d lambda_i over the triangle.
@@ -207,12 +185,20 @@ HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double
       Eigen::Vector4d moment = Eigen::Vector4d::Zero();
       for (const Vec3& m : mid) moment += depth(m) * frame(m);
       for (int i = 0; i < 4; ++i)  // (area / 3) x the sum, area vector = twice_area / 2
-        if (i != f) out.gradient.gradient[i] += (moment[i] / 6.0) * twice_area;
+        if (i != f) out.potential.gradient.gradient[i] += (moment[i] / 6.0) * twice_area;
     }
   }
-  const TetHalfSpaceOverlap o = halfSpaceOverlap(tet, normal, offset);
-  out.psi = o.volume > 0 ? o.volume * (offset - normal.dot(o.centroid)) : 0.0;
+  const TetHalfSpaceOverlap& o = out.overlap;
+  out.potential.psi = o.volume > 0 ? o.volume * (offset - normal.dot(o.centroid)) : 0.0;
   return out;
+}
+
+OverlapGradient halfSpaceGradient(const Tet& tet, const Vec3& normal, double offset) {
+  return halfSpaceContact(tet, normal, offset).volumeGradient;
+}
+
+HalfSpacePotential halfSpacePotential(const Tet& tet, const Vec3& normal, double offset) {
+  return halfSpaceContact(tet, normal, offset).potential;
 }
 
 namespace {

@@ -45,6 +45,7 @@
 #include <cstdint>
 
 #include "collide/friction.hpp"
+#include "collide/halfspace_overlap.hpp"
 #include "collide/tet_intersection.hpp"
 
 namespace fracture::collide {
@@ -106,6 +107,18 @@ struct HalfSpacePotential {
   OverlapGradient gradient;  ///< dpsi/dx_i, m^3
 };
 HalfSpacePotential halfSpacePotential(const Tet& tet, const Eigen::Vector3d& normal, double offset);
+
+/// All the ground contact needs of one tet (normal unit), from one clip of its faces:
+/// halfSpaceOverlap's volume, centroid and section, halfSpaceGradient's dV/dx_i and
+/// halfSpacePotential's psi and dpsi/dx_i. The two functions above are this one's parts
+/// (each face clipped once, and the overlap taken once, where they each did both): the
+/// same operations on the same numbers, so the same bits as before it.
+struct HalfSpaceContact {
+  TetHalfSpaceOverlap overlap;
+  OverlapGradient volumeGradient;  ///< dV/dx_i, m^2
+  HalfSpacePotential potential;
+};
+HalfSpaceContact halfSpaceContact(const Tet& tet, const Eigen::Vector3d& normal, double offset);
 
 struct ContactLawSettings {
   ContactLaw law = ContactLaw::Potential;

@@ -65,15 +65,18 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
                                         s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
         if (lowest >= s.offset) continue;
         const Tet x = worldCorners(m, e);
-        const TetHalfSpaceOverlap o = halfSpaceOverlap(x, s.normal, s.offset);
+        const bool potential = s.law == ContactLaw::Potential;
+        // The potential law's three terms from one clip; the paper law needs the overlap only.
+        const HalfSpaceContact terms = potential ? halfSpaceContact(x, s.normal, s.offset) : HalfSpaceContact{};
+        const TetHalfSpaceOverlap o = potential ? terms.overlap : halfSpaceOverlap(x, s.normal, s.offset);
         if (!(o.volume > 0)) continue;
         ContactPatch patch;
         patch.count = 4;
         patch.volume = o.volume;
-        if (s.law == ContactLaw::Potential) {
-          patch.dV = halfSpaceGradient(x, s.normal, s.offset);
+        if (potential) {
+          patch.dV = terms.volumeGradient;
           patch.hydrostatic = true;
-          patch.pressure = halfSpacePotential(x, s.normal, s.offset);
+          patch.pressure = terms.potential;
         }
         patch.normal = s.normal;
         patch.area = o.cross_section;
