@@ -21,9 +21,9 @@
 # 32.1%), 1916 -> 2028 elements; the halves bounce and lie still: kinetic energy under
 # 1% of its 5.0 J peak from 0.97 s, 0.004% at 1.2 s; total energy 5.49 -> 0.53 J,
 # falling at every frame. The larger half lies mouth down, the smaller on its side at
-# the picture's right edge (the README sheet). Profile (the 2026-12-23 rendered run,
-# before the fix of the damper between pieces, same steps and split): viscous solve
-# 77%, fracture test 12%, ground 4%, fragment contact 1%, rendering and PNG 2%.
+# the picture's right edge (the README sheet). Profile (shares of the stage seconds):
+# viscous solve 60%, fracture test (the force kernel inside it) 23%, ground 9%,
+# fragment contact 3%, forces 3%.
 # Earlier runs and settings: docs/scenes.md, "bowl_3".
 name: bowl_3
 duration: 1.2
