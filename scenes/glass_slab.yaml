@@ -26,9 +26,9 @@
 #   landed beside a support and rolled out of the picture at 0.44 m/s (0.13 would stop
 #   it, 0.2 within 7 cm). With the fix it rises only 0.16 m and lands under the hole,
 #   and still needs the key: a copy without it (2026-12-24, the command below,
-#   `--no-render`) lands on the floor at 0.8 s and still rolls at 0.06 to 0.09 m/s
-#   under the pieces at 1.17 s, pushing them (kinetic energy 1.55% of the peak at 1.0 s,
-#   0.45% at 1.17 s; 143 fragments, 10 over 1%);
+#   `--no-render`) lands on the floor at 0.8 s and still rolls at 0.07 m/s under the
+#   pieces at 1.2 s, pushing them (kinetic energy 1.55% of the peak at 1.0 s, 0.65% at
+#   1.2 s; 143 fragments, 10 over 1%);
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
