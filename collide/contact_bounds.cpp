@@ -32,7 +32,16 @@ double maxSectionPerNodeVolume(const sim::TetMesh& m) {
   return best;
 }
 
-double maxSectionPerNodeMass(const sim::TetMesh& m) {
+namespace {
+// The largest entry of a per-node bound (0 for none).
+double largest(const std::vector<double>& perNode) {
+  return perNode.empty() ? 0.0 : *std::max_element(perNode.begin(), perNode.end());
+}
+}  // namespace
+
+double maxSectionPerNodeMass(const sim::TetMesh& m) { return largest(sectionPerNodeMass(m)); }
+
+std::vector<double> sectionPerNodeMass(const sim::TetMesh& m) {
   // Every remesh asks for this again (each contact force, for its stiffness and its
   // damping bound), so it runs in parallel: element sections first, then each node's
   // sum in incidence order, which is element order, the order of the sequential sum.
@@ -60,10 +69,8 @@ double maxSectionPerNodeMass(const sim::TetMesh& m) {
     for (std::size_t e = 0; e < ne; ++e)
       for (int32_t n : m.elements[e]) section[n] += area[e];
   }
-  double best = 0;
-  for (std::size_t n = 0; n < nn; ++n)
-    if (!m.fixed[n] && m.mass[n] > 0) best = std::max(best, section[n] / m.mass[n]);
-  return best;
+  for (std::size_t n = 0; n < nn; ++n) section[n] = !m.fixed[n] && m.mass[n] > 0 ? section[n] / m.mass[n] : 0.0;
+  return section;
 }
 
 double meanMinimumAltitude(const sim::TetMesh& m) {
@@ -102,7 +109,9 @@ double automaticPotentialStiffness(const sim::Body& body) {
   return a > 0 ? automaticStiffness(body) / a : 0.0;
 }
 
-double potentialSectionPerNodeMass(const sim::TetMesh& m) {
+double potentialSectionPerNodeMass(const sim::TetMesh& m) { return largest(potentialRowPerNodeMass(m)); }
+
+std::vector<double> potentialRowPerNodeMass(const sim::TetMesh& m) {
   const std::size_t ne = m.elementCount(), nn = m.nodeCount();
   std::vector<double> product(ne);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -114,10 +123,8 @@ double potentialSectionPerNodeMass(const sim::TetMesh& m) {
   std::vector<double> row(nn, 0.0);
   for (std::size_t e = 0; e < ne; ++e)
     for (int32_t n : m.elements[e]) row[n] += product[e];
-  double best = 0;
-  for (std::size_t n = 0; n < nn; ++n)
-    if (!m.fixed[n] && m.mass[n] > 0) best = std::max(best, row[n] / m.mass[n]);
-  return best;
+  for (std::size_t n = 0; n < nn; ++n) row[n] = !m.fixed[n] && m.mass[n] > 0 ? row[n] / m.mass[n] : 0.0;
+  return row;
 }
 
 double maxElementSurface(const sim::TetMesh& m) {

@@ -21,6 +21,9 @@ double maxSectionPerNodeVolume(const sim::TetMesh& mesh);
 /// its ratios), and far below it for a sliver: its big faces share nodes with fat
 /// elements whose mass the node carries.
 double maxSectionPerNodeMass(const sim::TetMesh& mesh);
+/// S_i at every node (0 at fixed and massless nodes): the row bound node by node, which
+/// the automatic step adds to the elements' bound at each node (sim/world.hpp).
+std::vector<double> sectionPerNodeMass(const sim::TetMesh& mesh);
 
 /// Mean over the elements of the smallest vertex-to-face altitude, material frame, m.
 double meanMinimumAltitude(const sim::TetMesh& mesh);
@@ -50,6 +53,8 @@ double automaticPotentialStiffness(const sim::Body& body);
 /// V d2V is smaller by about the penetration over the element size; the callers allow
 /// kPotentialHessianMargin for it.
 double potentialSectionPerNodeMass(const sim::TetMesh& mesh);
+/// The same row bound at every node (0 at fixed and massless nodes), m^4/kg.
+std::vector<double> potentialRowPerNodeMass(const sim::TetMesh& mesh);
 inline constexpr double kPotentialHessianMargin = 1.25;
 
 /// Largest element surface area (sum of its four faces), material frame, m^2.

@@ -129,15 +129,14 @@ void GroundContact::addForceDifferential(std::span<const Body> bodies, double, c
   }
 }
 
-double GroundContact::omegaSqBound(const Body& body) const {
-  // Potential law: the hydrostatic force's derivative is the pressure gradient k over
-  // the section (the paper's term, below) plus the change of the submerged faces' area
-  // times k d, smaller by the depth over the element size: the margin for it.
-  if (settings_.law == ContactLaw::Potential)
-    return kPotentialHessianMargin * stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
+void GroundContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {
   // Per element, the penalty adds stiffness at most k A_section w w^T: see
-  // maxSectionPerNodeMass.
-  return stiffnessFor(body) * maxSectionPerNodeMass(body.mesh);
+  // maxSectionPerNodeMass. Potential law: the hydrostatic force's derivative is that
+  // pressure gradient k over the section plus the change of the submerged faces' area
+  // times k d, smaller by the depth over the element size: the margin for it.
+  const double k = (settings_.law == ContactLaw::Potential ? kPotentialHessianMargin : 1.0) * stiffnessFor(body);
+  const std::vector<double> section = sectionPerNodeMass(body.mesh);
+  for (std::size_t n = 0; n < section.size(); ++n) nodeOmegaSq[n] += k * section[n];
 }
 
 double GroundContact::dampingRateBound(const Body& body) const {

@@ -56,7 +56,7 @@ public:
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
                             const sim::NodeForces& dv, sim::NodeForces& df) override;
-  double omegaSqBound(const sim::Body& body) const override;
+  void addNodeOmegaSq(const sim::Body& body, std::vector<double>& nodeOmegaSq) const override;
   double dampingRateBound(const sim::Body& body) const override;
   // Potential law: k psi per element (exact). Paper law, approximate: k V^2 / (2 A) per
   // element (exact for a flat face pressed in).

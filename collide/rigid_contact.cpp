@@ -264,29 +264,41 @@ double rigidShare(const RigidObstacleSettings& s, double perArea) {
   return perArea * 0.5 * s.shape.surfaceArea() / s.motion.mass;
 }
 
-// The largest surface area per mass of a boundary node, m^2/kg: a sphere or mesh contact
-// presses each node on its own over its area A_i (nodePressure).
-double maxNodeAreaPerMass(const sim::TetMesh& mesh) {
+// The surface area per mass of each boundary node, m^2/kg (0 at the others): a sphere or
+// mesh contact presses each node on its own over its area A_i (nodePressure).
+std::vector<double> nodeAreaPerMass(const sim::TetMesh& mesh) {
   const MeshBoundary bd = meshBoundary(mesh);
-  double best = 0;
+  std::vector<double> perNode(mesh.nodeCount(), 0.0);
   for (std::size_t i = 0; i < bd.nodes.size(); ++i)
-    if (mesh.mass[bd.nodes[i]] > 0) best = std::max(best, bd.nodeArea[i] / mesh.mass[bd.nodes[i]]);
-  return best;
+    if (mesh.mass[bd.nodes[i]] > 0) perNode[bd.nodes[i]] = bd.nodeArea[i] / mesh.mass[bd.nodes[i]];
+  return perNode;
+}
+
+double maxNodeAreaPerMass(const sim::TetMesh& mesh) {
+  const std::vector<double> perNode = nodeAreaPerMass(mesh);
+  return perNode.empty() ? 0.0 : *std::max_element(perNode.begin(), perNode.end());
 }
 }  // namespace
 
-double RigidContact::omegaSqBound(const Body& body) const {
+void RigidContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {
   const double k = stiffnessFor(body);
+  // The obstacle's own row (its rigid motion on the springs), added at every node as the
+  // bound has always added it. Potential law: sum over the elements of
+  // k |dV/dx_box| sum_j |dV/dx_j| / M, with the patches at most half the box's surface
+  // and sum_j below an element's surface.
+  double own, scale;
+  std::vector<double> row;
   if (potential()) {
-    // The obstacle's row: sum over the elements of k |dV/dx_box| sum_j |dV/dx_j| / M,
-    // with the patches at most half the box's surface and sum_j below an element's surface.
-    const double own = kPotentialHessianMargin * rigidShare(settings_, k * maxElementSurface(body.mesh));
-    return own + kPotentialHessianMargin * k * potentialSectionPerNodeMass(body.mesh);
+    own = kPotentialHessianMargin * rigidShare(settings_, k * maxElementSurface(body.mesh));
+    scale = kPotentialHessianMargin * k;
+    row = potentialRowPerNodeMass(body.mesh);
+  } else {
+    own = rigidShare(settings_, k);
+    scale = k;
+    // Sphere and mesh: a node alone on a spring k A_i.
+    row = settings_.shape.type == RigidShape::Type::Box ? sectionPerNodeMass(body.mesh) : nodeAreaPerMass(body.mesh);
   }
-  const double own = rigidShare(settings_, k);
-  if (settings_.shape.type == RigidShape::Type::Box)
-    return own + k * maxSectionPerNodeMass(body.mesh);
-  return own + k * maxNodeAreaPerMass(body.mesh);  // sphere and mesh: a node alone on a spring k A_i
+  for (std::size_t n = 0; n < row.size(); ++n) nodeOmegaSq[n] += own + scale * row[n];
 }
 
 double RigidContact::dampingRateBound(const Body& body) const {

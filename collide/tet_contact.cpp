@@ -652,11 +652,12 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   stats_.narrowSeconds += secondsSince(t0);
 }
 
-double TetContact::omegaSqBound(const Body& body) const {
-  if (potential()) return kPotentialHessianMargin * stiffnessOf(body) * potentialSectionPerNodeMass(body.mesh);
-  // Twice the ground's: the other side's nodes move too (Gershgorin row sums, see
-  // maxSectionPerNodeMass), with the pair's k no larger than this body's.
-  return 2 * stiffnessOf(body) * maxSectionPerNodeMass(body.mesh);
+void TetContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {
+  // Paper law: twice the ground's, since the other side's nodes move too (Gershgorin row
+  // sums, see maxSectionPerNodeMass), with the pair's k no larger than this body's.
+  const double k = (potential() ? kPotentialHessianMargin : 2.0) * stiffnessOf(body);
+  const std::vector<double> row = potential() ? potentialRowPerNodeMass(body.mesh) : sectionPerNodeMass(body.mesh);
+  for (std::size_t n = 0; n < row.size(); ++n) nodeOmegaSq[n] += k * row[n];
 }
 
 double TetContact::dampingRateBound(const Body& body) const {

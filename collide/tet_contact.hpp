@@ -132,11 +132,11 @@ public:
       : settings_(settings), restitution_(settings.restitution) {}
   std::string_view name() const override { return "tet_contact"; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
-  /// Potential law: 1.25 k S', S' = potentialSectionPerNodeMass, and no damping term
-  /// (the law caps its damping). Paper law and node penetration: 2 k S and 2 z S with
-  /// S = maxSectionPerNodeMass (contact_bounds.hpp): twice the ground's, since both
-  /// sides move.
-  double omegaSqBound(const sim::Body& body) const override;
+  /// At each node: potential law 1.25 k S'_i, S'_i = potentialRowPerNodeMass, and no
+  /// damping term (the law caps its damping). Paper law and node penetration: 2 k S_i
+  /// with S_i = sectionPerNodeMass (contact_bounds.hpp), twice the ground's, since both
+  /// sides move, and the damping rate 2 z max S_i.
+  void addNodeOmegaSq(const sim::Body& body, std::vector<double>& nodeOmegaSq) const override;
   double dampingRateBound(const sim::Body& body) const override;
   /// The contact law's energy (k V^2 / 2, or the paper law's k V^2 / (2 A)) summed over
   /// the candidate pairs at the current positions, as the world's elastic energy is

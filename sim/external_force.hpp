@@ -23,9 +23,12 @@ public:
   // Adds (df/dx) dx + (df/dv) dv, for the Taylor scheme's jerk. Default: none.
   virtual void addForceDifferential(std::span<const Body> bodies, double time, const NodeForces& dx,
                                     const NodeForces& dv, NodeForces& df) {}
-  // Upper bounds, for the automatic step, on the w^2 (1/s^2) this force can add to any
-  // mode of `body` and on the damping rate c/m (1/s) it can add at any node.
-  virtual double omegaSqBound(const Body& body) const { return 0; }
+  // Upper bounds, for the automatic step. addNodeOmegaSq adds to nodeOmegaSq[n], at each
+  // node n of `body`, a bound on the sum of row n of |M^-1 dF/dx| for this force's F
+  // (1/s^2; Gershgorin's row sum, any value at fixed nodes): World::stableStepBound adds
+  // the rows of all forces to the elements' bound node by node. dampingRateBound bounds
+  // the damping rate c/m (1/s) it can add at any node.
+  virtual void addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {}
   virtual double dampingRateBound(const Body& body) const { return 0; }
   // Energy stored in this force (a penalty potential), J; 0 if not tracked.
   virtual double potentialEnergy(std::span<const Body> bodies) const { return 0; }

@@ -45,13 +45,39 @@ void World::initialize() {
   monitor.arm(*this);
 }
 
-std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b) const {
+std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b, std::size_t* binding) const {
   const Body& body = bodies[b];
+  const TetMesh& m = body.mesh;
   std::vector<StepBoundTerm> terms;
-  if (body.mesh.elementCount() == 0) return terms;
-  terms.push_back({"elements", *std::max_element(body.mesh.omegaSqBound.begin(), body.mesh.omegaSqBound.end()), 0.0});
-  for (const auto& ext : externalForces)
-    terms.push_back({ext->name(), ext->omegaSqBound(body), ext->dampingRateBound(body)});
+  if (m.elementCount() == 0) return terms;
+  // Each term's rows at every node: the elements' E_n, then each force's C_n (world.hpp).
+  std::vector<std::vector<double>> rows(1 + externalForces.size());
+  rows[0].assign(m.nodeCount(), 0.0);
+  for (std::size_t e = 0; e < m.elementCount(); ++e)
+    for (int32_t n : m.elements[e]) rows[0][n] = std::max(rows[0][n], m.omegaSqBound[e]);
+  terms.push_back({"elements", 0.0, 0.0, 0.0});
+  for (std::size_t f = 0; f < externalForces.size(); ++f) {
+    rows[1 + f].assign(m.nodeCount(), 0.0);
+    externalForces[f]->addNodeOmegaSq(body, rows[1 + f]);
+    terms.push_back({externalForces[f]->name(), 0.0, 0.0, externalForces[f]->dampingRateBound(body)});
+  }
+  // The free nodes bind (a body held at every node: all of them, so that its bound stays
+  // its elements').
+  bool anyFree = false;
+  for (std::size_t n = 0; n < m.nodeCount() && !anyFree; ++n) anyFree = !m.fixed[n] && m.mass[n] > 0;
+  double best = -1;
+  std::size_t node = 0;
+  for (std::size_t n = 0; n < m.nodeCount(); ++n) {
+    if (anyFree && !(!m.fixed[n] && m.mass[n] > 0)) continue;
+    double sum = 0;
+    for (std::size_t t = 0; t < rows.size(); ++t) {
+      sum += rows[t][n];
+      terms[t].largest = std::max(terms[t].largest, rows[t][n]);
+    }
+    if (sum > best) best = sum, node = n;
+  }
+  for (std::size_t t = 0; t < rows.size(); ++t) terms[t].omegaSq = rows[t][node];
+  if (binding) *binding = node;
   return terms;
 }
 
@@ -61,9 +87,10 @@ StepBound World::stableStepBound() const {
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     if (body.mesh.elementCount() == 0) continue;
-    double omegaSq = 0;  // lambda_max(K + Kc) <= lambda_max(K) + lambda_max(Kc)
+    double omegaSq = 0;  // the node-by-node sum at the binding node (world.hpp)
     double dampingRate = 0;
-    for (const StepBoundTerm& t : stepBoundTerms(b)) {
+    std::size_t node = 0;
+    for (const StepBoundTerm& t : stepBoundTerms(b, &node)) {
       omegaSq += t.omegaSq;
       dampingRate += t.dampingRate;
     }
@@ -75,7 +102,7 @@ StepBound World::stableStepBound() const {
     if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);
     const double omega = std::sqrt(omegaSq);
     const double h = systemStableStep(integrator, omega, dampingTime);
-    if (h < best.step) best = StepBound{h, omega, dampingTime, b};
+    if (h < best.step) best = StepBound{h, omega, dampingTime, b, node};
   }
   return best;
 }

@@ -27,18 +27,33 @@ struct Energies {
   double total() const { return kinetic + elastic + gravity + contact; }
 };
 
+// The automatic step's bound on a body's highest frequency, node by node:
+//   omega_max^2 <= max over the free nodes n of (E_n + sum over the forces f of C_n^f),
+// E_n the largest element bound (TetMesh::omegaSqBound, Irons) among the elements around
+// n and C_n^f force f's Gershgorin row bound at n (ExternalForce::addNodeOmegaSq). Why:
+// split each node's mass m_n into (1 - b_n) m_n for its elements and b_n m_n for the
+// forces, b_n = C_n / (E_n + C_n). For positive semi-definite K and K_c,
+// lambda_max(K + K_c, M1 + M2) <= max(lambda_max(K, M1), lambda_max(K_c, M2)). An element
+// whose corners keep at least (1 - b_n) of their mass, n its corner of largest b_n, has
+// lambda_max <= omega_e^2 / (1 - b_n) <= E_n (E_n + C_n) / E_n; the forces' rows over the
+// masses b_n m_n sum to C_n / b_n = E_n + C_n. Never above the sum of the terms' largest
+// values (the bound before 2026-12-24), equal to it when the stiffest element and the
+// largest contact rows meet at one node (docs/method.md section 3).
 struct StepBound {
   double step = 0;        // largest stable step before the safety factor, s (0: none)
   double omegaMax = 0;    // 1/s
   double dampingTime = 0; // s
-  std::size_t body = 0;   // body holding the stiffest element
+  std::size_t body = 0;   // body that binds the step
+  std::size_t node = 0;   // its node that binds it
 };
 
 // One term of a body's step bound: the elements' or one external force's share of
-// omega_max^2 (Gershgorin: the bound is their sum) and of the explicit damping rate.
+// omega_max^2 at the node that binds the body's bound, its largest over the body's free
+// nodes, and its explicit damping rate (a bound over all nodes; the rates are summed).
 struct StepBoundTerm {
   std::string_view name;   // "elements" or the external force's name (valid while the world lives)
-  double omegaSq = 0;      // 1/s^2
+  double omegaSq = 0;      // at the binding node, 1/s^2
+  double largest = 0;      // over the free nodes, 1/s^2
   double dampingRate = 0;  // 1/s
 };
 
@@ -77,9 +92,10 @@ public:
   void advanceTo(double t);
   double timeStep() const { return dt_; }
   StepBound stableStepBound() const;
-  // What a body's bound is made of, in the order stableStepBound adds it: the elements
-  // first, then each external force (`fracture check` prints it: what sets the step).
-  std::vector<StepBoundTerm> stepBoundTerms(std::size_t body) const;
+  // What a body's bound is made of: the elements first, then each external force
+  // (`fracture check` prints it: what sets the step); `node`, if given, gets the node
+  // that binds it.
+  std::vector<StepBoundTerm> stepBoundTerms(std::size_t body, std::size_t* node = nullptr) const;
   // The automatic step: safety factor times the stable bound (0 if none exists).
   double automaticStep() const;
   Energies energies() const;

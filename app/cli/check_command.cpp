@@ -52,16 +52,27 @@ std::string toughnessText(const sim::Material& m) {
 // the damping (the material's viscosity explicit or implicit, the contacts' dampers).
 void printStepBoundTerms(std::ostream& out, const sim::World& world, std::size_t b) {
   if (b >= world.bodies.size()) return;
-  const std::vector<sim::StepBoundTerm> terms = world.stepBoundTerms(b);
-  double total = 0, rate = 0;
+  std::size_t node = 0;
+  const std::vector<sim::StepBoundTerm> terms = world.stepBoundTerms(b, &node);
+  double total = 0, rate = 0, largest = 0;
   for (const auto& t : terms) {
     total += t.omegaSq;
     rate += t.dampingRate;
+    largest += t.largest;
   }
   if (!(total > 0)) return;
-  out << "    what sets it (body " << world.bodies[b].name << ", omega^2 in 1/s^2, Gershgorin: the sum):";
+  out << "    what sets it (body " << world.bodies[b].name << ", omega^2 in 1/s^2, the terms' sum at node " << node
+      << ", which binds it):";
   for (const auto& t : terms)
     if (t.omegaSq > 0) out << " " << t.name << " " << t.omegaSq << " (" << std::lround(100 * t.omegaSq / total) << "%)";
+  // Beside it, each term's largest anywhere: their sum was the bound before 2026-12-24.
+  out << "; the terms' largest at any node:";
+  for (const auto& t : terms)
+    if (t.largest > 0) out << " " << t.name << " " << t.largest;
+  std::ostringstream share;
+  share.precision(3);
+  share << total / largest;
+  out << " (sum " << largest << ", " << share.str() << " of it)";
   const sim::Material& m = world.bodies[b].material;
   out << "; damping: viscosity ";
   if (!(m.dampingTime() > 0))

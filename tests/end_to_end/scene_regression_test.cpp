@@ -34,7 +34,11 @@ constexpr int kFragments = 28;
 // the world's origin under the potential law without friction, collide/tet_contact.cpp):
 // the crumbs at the clamp part differently; the same 28 fragments; the golden frame was
 // rewritten (the crumbs' edges moved past the hard threshold).
-constexpr const char* kStateHash = "ee01d966574bda42";
+// Re-recorded 2026-12-24 for the automatic step's node-by-node bound (sim/world.hpp): the
+// elements' and the contacts' rows summed at each node, not their largest values, so a
+// longer step; the same 28 fragments, the crumbs at the clamp elsewhere (the golden frame
+// was rewritten: the slab torn off as before, looked at).
+constexpr const char* kStateHash = "78d1d12e9394b9a1";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";

@@ -333,14 +333,17 @@ struct FixedBoundForce : sim::ExternalForce {
   double omegaSq = 0, rate = 0;
   std::string_view name() const override { return "fixed"; }
   void addForces(std::span<const sim::Body>, double, sim::NodeForces&) override {}
-  double omegaSqBound(const sim::Body&) const override { return omegaSq; }
+  void addNodeOmegaSq(const sim::Body&, std::vector<double>& rows) const override {
+    for (double& r : rows) r += omegaSq;
+  }
   double dampingRateBound(const sim::Body&) const override { return rate; }
 };
 
 TEST(Imex, StepBoundTermsAreWhatTheBoundAdds) {
   // `fracture check` prints stepBoundTerms as what sets the step; the bound must be
   // made of exactly those terms: omega_max^2 their sum (to rounding), the elements'
-  // term the stiffest element's bound, and a contact damper's rate in the damping time.
+  // term the stiffest element's bound (the same contact rows at every node: the
+  // stiffest element's corner binds), and a contact damper's rate in the damping time.
   const sim::Material m = clay();
   sim::World w = worldWith(deformedBlock(m), m, sim::Integrator::Imex);
   auto contact = std::make_unique<FixedBoundForce>();
@@ -352,7 +355,10 @@ TEST(Imex, StepBoundTermsAreWhatTheBoundAdds) {
   const auto terms = w.stepBoundTerms(0);
   ASSERT_EQ(terms.size(), 2u);
   EXPECT_EQ(terms[0].name, "elements");
-  EXPECT_EQ(terms[0].omegaSq, elements);
+  // To the rounding of the sum at each node (an ulp of 4 E), by which a corner of an
+  // element nearly as stiff may bind instead.
+  EXPECT_NEAR(terms[0].omegaSq, elements, 1e-15 * 4 * elements);
+  EXPECT_EQ(terms[0].largest, elements);
   EXPECT_EQ(terms[1].name, "fixed");
   EXPECT_EQ(terms[1].omegaSq, c.omegaSq);
   EXPECT_EQ(terms[1].dampingRate, c.rate);
