@@ -19,9 +19,10 @@ only and for simulation plus rendering, beside the paper's Table 1 figures (minu
 simulated second on a 195 MHz R10000, graphics and I/O included) for the example the
 scene stands for, if any.
 
---scaling runs one scene at three mesh sizes (every mesh_size in the file multiplied
-by each factor), simulation only, and fits minutes per simulated second = a N^p over
-the element count N at the start, printing p.
+--scaling runs one scene at several mesh sizes (every mesh_size in the file multiplied
+by each factor; three by default), simulation only, and fits CPU minutes per simulated
+second = a N^p over the element count N at the start, printing p (CPU time, since the
+wall time of a run on a shared machine grows with the others' load).
 
 Python 3 standard library only.
 """
@@ -32,6 +33,7 @@ import json
 import math
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -136,8 +138,13 @@ def run_scene(fracture, scene, out, render, frames, threads):
     if frames is not None:
         cmd += ["--frames", str(frames)]
     start = time.monotonic()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run(cmd, capture_output=True, text=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     wall = time.monotonic() - start
+    # CPU seconds of the run (user + system): on a loaded machine the wall time is that
+    # times the share of the cores it got, the CPU time is not.
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     log = os.path.join(out, "run.jsonl")
     if not os.path.exists(log):
         sys.exit("scene_benchmark: %s wrote no run.jsonl (exit %d): %s" % (" ".join(cmd), proc.returncode,
@@ -153,6 +160,7 @@ def run_scene(fracture, scene, out, render, frames, threads):
     last = rows[-1]
     return {
         "wall": wall,
+        "cpu": cpu,
         "exit": proc.returncode,
         "stopped": stop["stopped"] if stop else None,
         "elements_start": elements_start,
@@ -283,8 +291,8 @@ def scaling(args, fracture):
     print("Scaling of %s (simulation only). Machine: %s, %s CPUs; load average before: %s%s\n" %
           (scene_name(scene), model, cpus, load_average(),
            "; --frames %d" % args.frames if args.frames is not None else ""))
-    print("| mesh_size factor | elements | steps | simulated s | wall s | min/sim-s | element-steps/s |")
-    print("|---|---|---|---|---|---|---|")
+    print("| mesh_size factor | elements | steps | simulated s | wall s | CPU s | CPU min/sim-s | element-steps per CPU s |")
+    print("|---|---|---|---|---|---|---|---|")
     points = []
     with tempfile.TemporaryDirectory(prefix="scene_scaling_") as tmp:
         for factor in args.factors:
@@ -296,18 +304,19 @@ def scaling(args, fracture):
                 r = run_scene(fracture, dst, os.path.join(tmp, "f%g" % factor), False, args.frames, args.threads)
             finally:
                 os.remove(dst)
-            per = r["wall"] / 60.0 / r["time"]
+            # Fitted on CPU time, which the machine's other load does not stretch.
+            per = r["cpu"] / 60.0 / r["time"]
             points.append((r["elements_start"], per))
-            print("| %g | %d | %d | %s | %s | %s | %s |" % (factor, r["elements_start"], r["steps"], fmt(r["time"]),
-                                                          fmt(r["wall"]), fmt(per),
-                                                          fmt(r["element_steps"] / r["wall"])))
+            print("| %g | %d | %d | %s | %s | %s | %s | %s |" % (factor, r["elements_start"], r["steps"], fmt(r["time"]),
+                                                               fmt(r["wall"]), fmt(r["cpu"]), fmt(per),
+                                                               fmt(r["element_steps"] / r["cpu"])))
     xs = [math.log(n) for n, _ in points]
     ys = [math.log(t) for _, t in points]
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
     sxx = sum((x - mx) ** 2 for x in xs)
     p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else float("nan")
     if sxx > 0:
-        print("\nFitted: minutes per simulated second ~ N^%.2f over N = %s elements "
+        print("\nFitted: CPU minutes per simulated second ~ N^%.2f over N = %s elements "
               "(explicit FEM expects about N^(4/3): N elements, and a step ~ h ~ N^(-1/3))."
               % (p, ", ".join(str(n) for n, _ in points)))
     else:

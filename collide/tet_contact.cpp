@@ -477,13 +477,16 @@ double TetContact::buildPatch(std::span<const Body> bodies, const PreparedElemen
   // The weights of the centroid's point force (the paper law, friction) and of the
   // restitution damper's point (overlapForces). Until 2026-12-24 the potential law without
   // friction skipped them, which left the damper's point at the world's origin.
-  if (!potential() || settings_.friction > 0 || restitution_.active()) {
+  // The damper alone needs only the first side's (its point on a); friction and the
+  // paper law need both.
+  const bool both = !potential() || settings_.friction > 0;
+  if (both || restitution_.active()) {
     const Eigen::Vector4d wa = barycentricCoordinates(a, centroid);
+    for (int j = 0; j < 4; ++j) patch.weight[j] = wa[j];
+  }
+  if (both) {
     const Eigen::Vector4d wb = barycentricCoordinates(b, centroid);
-    for (int j = 0; j < 4; ++j) {
-      patch.weight[j] = wa[j];
-      patch.weight[4 + j] = wb[j];
-    }
+    for (int j = 0; j < 4; ++j) patch.weight[4 + j] = wb[j];
   }
   for (int j = 0; j < 4; ++j) {
     patch.velocity[j] = ma.velocity[ta[j]];
