@@ -15,13 +15,14 @@
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
 # The four bowls end in 1, 1, 2 and 21 fragments: not strictly rising as in the paper
 # (bowl #1 and #2 both stay whole here).
-# Measured (2026-12-24, `fracture --threads 1 run scenes/bowl_4.yaml --no-render` under
-# /usr/bin/time, load under 2): 561,700 steps, 253.2 s of CPU; the step falls to 0.45 of
-# its first 4.72e-6 s after remeshing (a contact term sets it), no mass added. It
-# shatters: 21 fragments, 15 over 1% of the bowl (15.3, 14.8, 10.6, 8.6, 8.1%, ...),
-# 1916 -> 2470 elements; the pieces scatter and lie still: kinetic energy under 1% of its
-# 5.0 J peak from 0.57 s, 0.16% at 1.2 s; total energy 5.49 -> 0.14 J, falling at every
-# frame.
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/bowl_4.yaml --profile --checkpoint-every 6`, rendered, beside one to three
+# other processes, load 2 to 4): 536,540 steps (561,700 under the bound before), 262 s of
+# CPU; the step falls to 0.47 of its first 4.74e-6 s after remeshing, no mass added. It
+# shatters: 21 fragments, 13 over 1% of the bowl (16.6, 14.8, 10.8, 10.6, 8.3%, ...),
+# 1916 -> 2523 elements; the pieces scatter and lie still: kinetic energy under 1% of its
+# 5.0 J peak from 0.53 s, 0.085% at 1.2 s; total energy 5.49 -> 0.14 J, falling at every
+# frame. Profile: viscous solve 48%, fracture test 19%, ground 15%, fragment contact 11%.
 # Earlier runs and settings: docs/scenes.md, "bowl_4".
 name: bowl_4
 duration: 1.2

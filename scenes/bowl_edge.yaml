@@ -21,17 +21,18 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md; the
 #   default, auto, chooses it too).
-# Measured (2026-12-24, `nice -n 5 fracture --threads 1 run scenes/bowl_edge.yaml
-# --profile`, rendered, beside three to six other runs, load 4 to 7: 15.0 min of wall
-# time, 343 s of CPU): 1,045,172 steps, step 1.49e-6 s at the start and never below
-# 1.43e-6 s (0.96; the Fig. 13 row's wave speed, 323 m/s against the bowls' 102, makes
-# it 3.2x smaller than theirs), no mass added; 6 fragments, 4 over 1% of the bowl (55.9,
-# 30.1, 7.5, 6.5%), 1916 -> 2292 elements; kinetic energy under 1% of its 8.0 J peak
-# from 0.3 s and 0.0002% at 1.5 s (every piece still); total energy 8.91 -> 0.34 J,
-# falling at every frame. Frames (the README sheet): by 33 ms the struck rim has broken
-# off in plates and a crack has run across the wall; two large halves and two plates
-# scatter and lie still from about 0.6 s. Profile: viscous solve 47%, fracture test 24%, ground 20%,
-# forces 4%, rendering 2%.
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/bowl_edge.yaml --profile --checkpoint-every 6`, rendered, beside one to three
+# other processes, load 2 to 4: 7.6 min of wall time, 412 s of CPU): 999,135 steps
+# (1,045,172 under the bound before), step 1.50e-6 s throughout (the Fig. 13 row's wave
+# speed, 323 m/s against the bowls' 102, makes it 3.2x smaller than theirs), no mass
+# added; 8 fragments, 4 over 1% of the bowl (55.8, 29.6, 7.4, 6.5%), 1916 -> 2281
+# elements; kinetic energy under 1% of its 8.0 J peak from 0.3 s and under 0.0001% at
+# 1.5 s (every piece still); total energy 8.91 -> 0.79 J, falling at every frame. Frames
+# (the README sheet): the struck side breaks off in plates and a chip; the rest of the
+# bowl stands on its rim, mouth sideways, with the plates in front of it, still from about
+# 0.6 s. Profile: viscous solve 38%, fragment contact 27% (two of the pieces rest against
+# each other; 1% in the run before), fracture test 19%, ground 10%, forces 3%, rendering 2%.
 # Earlier runs and settings: docs/scenes.md, "bowl_edge".
 name: bowl_edge
 duration: 1.5

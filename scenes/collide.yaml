@@ -24,23 +24,20 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's phi and psi hold the step at 1.27e-7 s.
-# Measured (2026-12-24, `nice -n 5 fracture --threads 1 run COPY --profile`, rendered,
-# COPY this scene at 2.5 s with the earlier camera, beside three to six other runs, load
-# 4 to 7: 483 s of CPU for the 2.5 s; its frames to 2.0 s are this scene's: frame 36's
-# state hash equals that of a 1.2 s run, c3428c3f5c917e15; the frames drawn again with
-# `fracture render DIR --camera 0.6,-1.7,0.75,0.6,0.1,0.05,40`, this camera): at 2.0 s
-# 445,516 steps, step 4.72e-6 s at the start and 4.49e-6 s at the smallest (0.95), no
-# mass added; 3832 -> 4039 elements, 5 fragments, 4 over 1% of the two bowls (30.7, 25.0,
-# 25.0, 19.3%): each bowl ends in two halves; kinetic energy under 1% of its 11.5 J peak
-# from 1.6 s, 0.36% at 2.0 s (3.9% at 1.2 s, while the grey half still rolled on its
-# rim; 0.025% at 2.5 s); total energy 13.18 -> 0.83 J, falling at every frame. Frames
-# (the README sheet; fragments from the PLY frames): the grey bowl breaks in two in the
-# collision (by 67 ms) and its larger half rolls 1.2 m on its rim and falls over by
-# 1.6 s; the orange bowl lands whole and splits in two at 0.9 s as it rocks on the floor
-# (before 2026-12-24 both split in the first 0.15 s); its halves rest against each
-# other and still rock a little at 2.0 s (their centres at 0.18 and 0.26 m/s, PLY
-# frames 59 and 60); nothing sinks into the floor or another piece. Profile (the 2.5 s run): viscous solve 42%, fragment contact 23%, fracture
-# test 17%, ground 10%, rendering 3%.
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/collide.yaml --profile --checkpoint-every 6`, rendered, beside one to three
+# other processes, load 2 to 4: 6.3 min of wall time, 320 s of CPU): 422,035 steps
+# (445,516 under the bound before), step 4.74e-6 s throughout, no mass added; 3832 ->
+# 4039 elements, 5 fragments, 4 over 1% of the two bowls (30.7, 25.0, 25.0, 19.3%, as in
+# the run before): each bowl ends in two halves; kinetic energy under 1% of its 11.5 J
+# peak from 1.6 s, 0.37% at 2.0 s; total energy 13.18 -> 0.83 J, falling at every frame.
+# Frames (the README sheet; fragments from the PLY frames): the grey bowl breaks in two in
+# the collision (by 67 ms) and its larger half rolls 1.2 m on its rim and falls over by
+# 1.6 s; the orange bowl lands whole and splits in two at 0.9 s as it rocks on the floor;
+# its halves rest against each other and still rock a little at 2.0 s (their centres at
+# 0.18 and 0.26 m/s, PLY frames 59 and 60); nothing sinks into the floor or another
+# piece. Profile: viscous solve 44%, fragment contact 21%, fracture test 19%, ground 9%,
+# rendering 3%.
 # Earlier runs and settings: docs/scenes.md, "collide".
 name: collide
 duration: 2.0

@@ -24,32 +24,34 @@
 # - `rolling_resistance: 0.2` on the weight (collide/obstacle_contact.hpp): before the
 #   fix of the damper between pieces (2026-12-23) the weight was thrown back up 0.58 m,
 #   landed beside a support and rolled out of the picture at 0.44 m/s (0.13 would stop
-#   it, 0.2 within 7 cm). With the fix it rises only 0.16 m and lands under the hole,
-#   and still needs the key: a copy without it (2026-12-24, the command below,
+#   it, 0.2 within 7 cm). With the fix it rose only 0.16 m and landed under the hole
+#   (in the latest run below, 0.33 m, and it rolls out between the supports and stops
+#   at 1.0 s), and still needs the key: a copy without it (2026-12-24, the command below,
 #   `--no-render`) lands on the floor at 0.8 s and still rolls at 0.07 m/s under the
 #   pieces at 1.2 s, pushing them (kinetic energy 1.55% of the peak at 1.0 s, 0.65% at
 #   1.2 s; 143 fragments, 10 over 1%);
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
-# Measured (2026-12-24, `nice -n 5 fracture --threads 1 run COPY --profile
-# --checkpoint-every 3`, rendered, COPY this file's keys and values, beside three to six
-# other runs, load 2 to 7: 48.9 min of wall time, 2015 s of CPU): 634,175 steps, first
-# step 5.12e-6 s, smallest 1.89e-6 s (0.37 of the first), 8.7 g of mass added (0.07% of
-# the slab's, mass scaling's); the slab breaks through within the first frame: 1620 ->
-# 5081 elements and 135 fragments by 33 ms, 138 fragments and 5123 elements from 67 ms
-# on, 10 over 1% of the slab (40.2, 17.4, 12.7, 7.4, 4.2%, ...); the weight rests on the
-# floor under the hole from 0.6 s; kinetic energy under 1% of its 12.0 J peak from
-# 0.77 s, 0.006% at 1.2 s; total energy 355.4 -> 13.8 J, falling at every frame.
-# bench/scene_checks.py: 4 of 4 (ran to its end, energy never rises, at rest, and the 22
-# fragments within 0.1 m of the impact average 11.8 cm^3 against 38.8 cm^3 for the 117
-# farther out). Frames (the README sheet): the slab bends, breaks through under the
-# weight into crushed bits and plates that tip into the hole, the weight rests among them
-# on the floor, and chips lie still around the supports; the lowest surface vertex is
-# 0.5 mm under the floor (the penalty's sink). Profile (shares of the wall time): viscous
-# solve 41%, fragment contact 28% (narrow phase 25%), ground 10%, the supports 8%,
-# fracture test 8%. The same scene with the snapping scaled to the mesh (8 mm, 0.3 rad,
-# min_volume_fraction 0.3, as until 2026-12-24) ran 560,843 steps in 624 s of CPU and
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/glass_slab.yaml --profile --checkpoint-every 6`, rendered, beside one to
+# three other processes, load 2 to 4: 39.4 min of wall time, 1765 s of CPU): 590,317
+# steps (634,175 under the bound before), first step 5.34e-6 s, smallest 2.03e-6 s (0.38
+# of the first), 6.9 g of mass added (0.06% of the slab's, mass scaling's); the slab
+# breaks through within the first frame: 1620 -> 5001 elements and 95 fragments by 33 ms,
+# 101 fragments and 5119 elements from 0.5 s on, 12 over 1% of the slab (25.9, 13.8,
+# 13.6, 11.4, 9.7%, ...); the weight rebounds to 0.33 m (its centre), falls back through
+# the hole to the floor by 0.5 s, rolls out between the supports and stops at 1.0 s, 0.29
+# m from under the impact; kinetic energy under 1% of its 10.8 J peak from 0.7 s, 0.002%
+# at 1.2 s; total energy 355.4 -> 11.8 J, falling at every frame. bench/scene_checks.py: 4
+# of 4 (ran to its end, energy never rises, at rest, and the 30 fragments within 0.1 m of
+# the impact average 17.4 cm^3 against 58.6 cm^3 for the 73 farther out). Frames (the
+# README sheet): the slab bends and breaks through under the weight; plates tip steeply
+# into the hole, a large one slides off to the side, crushed bits and chips lie still
+# around the supports. Profile (shares of the wall time): viscous solve 35%, fragment
+# contact 29% (narrow phase 27%), ground 11%, the supports 12%, fracture test 8%. The same
+# scene with the snapping scaled to the mesh (8 mm, 0.3 rad, min_volume_fraction 0.3, as
+# until 2026-12-24; run under the bound before) ran 560,843 steps in 624 s of CPU and
 # ended in 69 fragments, 11 over 1%, with 1.2% of the peak kinetic energy left (a crumb
 # bouncing 4 m out), so not at rest.
 # Earlier runs and settings: docs/scenes.md, "glass_slab".

@@ -22,24 +22,26 @@
 #   pieces hopping 1.6 m high;
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6030 holds the step at 3.5e-6 s, against 1.8e-5 s.
-# Measured (2026-12-24, `nice -n 5 fracture --threads 1 run scenes/wall.yaml --profile`,
-# rendered, beside three to six other runs, load 4 to 7: 24.8 min of wall time, 500 s of
-# CPU): 357,945 steps, step 1.80e-5 s at the start and 8.35e-6 s at the smallest (0.46),
-# no mass added; 101 fragments, 20 over 1% of the wall (14.2, 13.8, 7.5, 5.6, 5.4%, ...),
-# 1253 -> 1891 elements, 422 -> 1618 nodes (the paper's wall ended at 6892 / 8275: this
-# scene's wider snapping grows the mesh less); the ball is at rest among the debris
-# from about 1.2 s, its centre at y = 1.09 m (the wall's face at 0.125 m); kinetic
-# energy under 1% of its 3408 J peak from 2.0 s, 0.10% at 3 s; total energy 21,100 ->
-# 3,746 J, falling at every frame. Frames (the
-# README sheet): the wall bursts out around the ball by 0.4 s, its ends stay standing on
-# the fixed base, and the debris lies still from about 2 s; nothing sinks into the floor
-# or passes through another piece. Profile (shares of the wall time): fragment contact
-# 53% (narrow phase 51%), viscous solve 17%, ground 14%, fracture test 7%, rendering 4%.
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/wall.yaml --profile --checkpoint-every 6`, rendered, beside one to three other
+# processes, load 2 to 4: 14.6 min of wall time, 478 s of CPU): 292,007 steps (357,945
+# under the bound before; 96,947 against 118,485 in the first second), step 1.87e-5 s at
+# the start and 1.03e-5 s at the smallest (0.55), no mass added; 131 fragments, 24 over 1%
+# of the wall (12.6, 9.2, 6.7, 6.5, 5.2%, ...), 1253 -> 2015 elements, 422 -> 1880 nodes
+# (the paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh less);
+# the ball stops among the debris at about 1.1 s, its centre at y = 1.27 m (the wall's face
+# at 0.125 m); kinetic energy under 1% of its 3608 J peak from 2.4 s, 0.051% at 3 s; total
+# energy 21,100 -> 3,214 J, falling at every frame. Frames (the README sheet): the wall
+# bursts out around the ball by 0.4 s; its fixed base stands, its right end falls over
+# whole and slides out to the right; the debris lies still from about 2.4 s; nothing sinks
+# into the floor or passes through another piece. Profile (shares of the wall time):
+# fragment contact 56% (narrow phase 54%), viscous solve 16%, ground 12%, fracture test 6%,
+# rendering 4%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
-# wall_heavy ends in fewer fragments (83 against 101) and less crack surface (15.5
-# against 17.2 m^2), so the checks "wall_heavy breaks more" fail; the paper's heavy
-# ball shatters its wall more. The cause is not isolated (wall #2's row has three times
-# wall #1's psi, 18090 against 6030).
+# wall_heavy ends in fewer fragments (96 against 131; 83 against 101 under the bound
+# before) and less crack surface (17.5 against 20.5 m^2), so the checks "wall_heavy
+# breaks more" fail; the paper's heavy ball shatters its wall more. The cause is not
+# isolated (wall #2's row has three times wall #1's psi, 18090 against 6030).
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0

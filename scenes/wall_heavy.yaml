@@ -16,17 +16,18 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 18090 holds the step at 4.2e-6 s, against 2.77e-5 s.
-# Measured (2026-12-24, `nice -n 10 fracture --threads 1 run scenes/wall_heavy.yaml
-# --no-render --profile` beside a CI run, load 3 to 4: 27.5 min of wall time, 247 s of
-# CPU): 226,747 steps, step 2.77e-5 s at the start and 1.32e-5 s at the smallest (0.48),
-# no mass added; 83 fragments, 17 over 1% of the wall (21.3, 16.9, 11.8, 7.6, 4.0%, ...),
-# 1253 -> 1828 elements, 422 -> 1462 nodes (the paper's wall #1 ended at 6892 / 8275);
-# the ball stops at 2.0 s, 4.6 m out, just right of the picture; kinetic energy under 1%
-# of its 5621 J peak from 2.5 s, 0.24% at 3 s; total energy falling at every frame.
-# Frames (the README sheet): the wall breaks out around the ball by 0.4 s, slabs topple
-# and chips scatter; the debris lies still from about 1.7 s. Profile (shares of the wall
-# time, the machine loaded): fragment contact 47% (narrow phase 44%), viscous solve 24%,
-# ground 15%, fracture test 8%.
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/wall_heavy.yaml --profile --checkpoint-every 6`, rendered, beside one to
+# three other processes, load 2 to 4: 5.2 min of wall time, 263 s of CPU): 187,883 steps
+# (226,747 under the bound before), step 2.87e-5 s at the start and 1.60e-5 s at the
+# smallest (0.56), no mass added; 96 fragments, 21 over 1% of the wall (21.3, 20.4, 6.1,
+# 4.9, 2.8%, ...), 1253 -> 1914 elements, 422 -> 1620 nodes (the paper's wall #1 ended at
+# 6892 / 8275); the ball stops at 2.0 s, 4.6 m out, just right of the picture; kinetic
+# energy under 1% of its 5689 J peak from 1.9 s, 0.11% at 3 s; total energy falling at
+# every frame. Frames (the README sheet): the wall breaks out around the ball by 0.4 s
+# and down to its fixed base, slabs topple and chips scatter along the ball's path; the
+# debris lies still from about 2 s. Profile (shares of the wall time): fragment contact
+# 49% (narrow phase 47%), viscous solve 19%, ground 12%, rendering 9%, fracture test 6%.
 # Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy
