@@ -13,14 +13,17 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 2 and 21 fragments: not strictly rising as in the paper
-# (bowl #1 and #2 both stay whole here).
-# Measured (2026-12-24, `fracture --threads 1 run scenes/bowl_1.yaml --no-render` under
-# /usr/bin/time, load under 2): 254,268 steps, 68.8 s of CPU; the step 4.72e-6 s
-# throughout, no mass added. It stays whole (1 fragment, 1916 elements), bounces, tips
-# onto its side and lies still: kinetic energy 0.19% of its 5.0 J peak at 1.2 s (it rose
-# to 2.8% at 0.5 s as the bowl tipped over, 2.6% at 0.9 s as it rocked); total energy
-# 5.49 -> 0.57 J, falling at every frame.
+# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
+# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
+# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
+# run scenes/bowl_1.yaml --profile --checkpoint-every 6`, rendered, beside one to three
+# other processes, load 2 to 4): 252,936 steps (254,268 under the bound before), 77.4 s of
+# CPU; the step 4.74e-6 s throughout (4.72e-6 before), no mass added. It stays whole (1
+# fragment, 1916 elements; largest v+/tau 0.51), bounces, tips onto its side and lies
+# still: kinetic energy under 1% of its 5.0 J peak from 1.07 s, 0.19% at 1.2 s (it rose to
+# 2.8% at 0.5 s as the bowl tipped over, 2.6% at 0.9 s as it rocked); total energy 5.49 ->
+# 0.57 J, falling at every frame.
 # Earlier runs and settings: docs/scenes.md, "bowl_1".
 name: bowl_1
 duration: 1.2

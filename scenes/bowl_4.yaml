@@ -13,8 +13,9 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 2 and 21 fragments: not strictly rising as in the paper
-# (bowl #1 and #2 both stay whole here).
+# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
+# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
 # Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
 # run scenes/bowl_4.yaml --profile --checkpoint-every 6`, rendered, beside one to three
 # other processes, load 2 to 4): 536,540 steps (561,700 under the bound before), 262 s of
