@@ -32,14 +32,10 @@ double maxSectionPerNodeVolume(const sim::TetMesh& m) {
   return best;
 }
 
-namespace {
-// The largest entry of a per-node bound (0 for none).
-double largest(const std::vector<double>& perNode) {
-  return perNode.empty() ? 0.0 : *std::max_element(perNode.begin(), perNode.end());
+double maxSectionPerNodeMass(const sim::TetMesh& m) {
+  const std::vector<double> s = sectionPerNodeMass(m);
+  return s.empty() ? 0.0 : *std::max_element(s.begin(), s.end());
 }
-}  // namespace
-
-double maxSectionPerNodeMass(const sim::TetMesh& m) { return largest(sectionPerNodeMass(m)); }
 
 std::vector<double> sectionPerNodeMass(const sim::TetMesh& m) {
   // Every remesh asks for this again (each contact force, for its stiffness and its
@@ -108,8 +104,6 @@ double automaticPotentialStiffness(const sim::Body& body) {
   const double a = meanFaceArea(body.mesh);
   return a > 0 ? automaticStiffness(body) / a : 0.0;
 }
-
-double potentialSectionPerNodeMass(const sim::TetMesh& m) { return largest(potentialRowPerNodeMass(m)); }
 
 std::vector<double> potentialRowPerNodeMass(const sim::TetMesh& m) {
   const std::size_t ne = m.elementCount(), nn = m.nodeCount();

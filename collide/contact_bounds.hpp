@@ -12,18 +12,18 @@ namespace fracture::collide {
 /// planar section of a tetrahedron (the largest is below the largest face times 1.5).
 double maxSectionPerNodeVolume(const sim::TetMesh& mesh);
 
-/// The bound the automatic step uses, m^2/kg: the largest over the free nodes i of
+/// At every free node i, m^2/kg (0 at fixed and massless nodes):
 ///   S_i = sum over the elements e around i of (1.5 x e's largest face area) / m_i,
 /// m_i the lumped mass. A penalty k V (or damper z A v) in element e adds k A_e w w^T to
-/// the stiffness (w the barycentric weights, in [0, 1], summing to one), so a row of
+/// the stiffness (w the barycentric weights, in [0, 1], summing to one), so row i of
 /// M^-1 K_contact sums to at most k S_i (Gershgorin; twice that when the other side
-/// moves too). Never above the per-element maxSectionPerNodeVolume / rho (a mediant of
-/// its ratios), and far below it for a sliver: its big faces share nodes with fat
+/// moves too): the row the automatic step adds to the elements' bound at node i
+/// (sim/world.hpp). Never above the per-element maxSectionPerNodeVolume / rho (a mediant
+/// of its ratios), and far below it for a sliver: its big faces share nodes with fat
 /// elements whose mass the node carries.
-double maxSectionPerNodeMass(const sim::TetMesh& mesh);
-/// S_i at every node (0 at fixed and massless nodes): the row bound node by node, which
-/// the automatic step adds to the elements' bound at each node (sim/world.hpp).
 std::vector<double> sectionPerNodeMass(const sim::TetMesh& mesh);
+/// The largest S_i (the dampers' rate bound uses it).
+double maxSectionPerNodeMass(const sim::TetMesh& mesh);
 
 /// Mean over the elements of the smallest vertex-to-face altitude, material frame, m.
 double meanMinimumAltitude(const sim::TetMesh& mesh);
@@ -43,7 +43,8 @@ double meanFaceArea(const sim::TetMesh& mesh);
 /// so the bodies' typical penetration, about the paper law's.
 double automaticPotentialStiffness(const sim::Body& body);
 
-/// The potential law's Hessian bound, m^4/kg: the largest over the free nodes i of
+/// The potential law's Hessian row bound at every free node i, m^4/kg (0 at fixed and
+/// massless nodes):
 ///   sum over the elements e around i of F_e S_e / m_i,
 /// F_e the largest face area and S_e the surface area of e. The Hessian of k V^2 / 2 is
 /// k (dV dV^T + V d2V). Row i of M^-1 k dV dV^T sums to k |dV/dx_i| sum_j |dV/dx_j| / m_i
@@ -52,8 +53,6 @@ double automaticPotentialStiffness(const sim::Body& body);
 /// and sum_j |dV/dx_j| <= the surface of the intersection <= S_e (a convex subset of e).
 /// V d2V is smaller by about the penetration over the element size; the callers allow
 /// kPotentialHessianMargin for it.
-double potentialSectionPerNodeMass(const sim::TetMesh& mesh);
-/// The same row bound at every node (0 at fixed and massless nodes), m^4/kg.
 std::vector<double> potentialRowPerNodeMass(const sim::TetMesh& mesh);
 inline constexpr double kPotentialHessianMargin = 1.25;
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "sim/fixed_region.hpp"
@@ -355,9 +356,9 @@ TEST(Imex, StepBoundTermsAreWhatTheBoundAdds) {
   const auto terms = w.stepBoundTerms(0);
   ASSERT_EQ(terms.size(), 2u);
   EXPECT_EQ(terms[0].name, "elements");
-  // To the rounding of the sum at each node (an ulp of 4 E), by which a corner of an
-  // element nearly as stiff may bind instead.
-  EXPECT_NEAR(terms[0].omegaSq, elements, 1e-15 * 4 * elements);
+  // To the rounding of the sum at each node (an ulp of 4 E on either side), by which a
+  // corner of an element nearly as stiff may bind instead.
+  EXPECT_NEAR(terms[0].omegaSq, elements, 2 * std::numeric_limits<double>::epsilon() * 4 * elements);
   EXPECT_EQ(terms[0].largest, elements);
   EXPECT_EQ(terms[1].name, "fixed");
   EXPECT_EQ(terms[1].omegaSq, c.omegaSq);
