@@ -1,5 +1,7 @@
 // Internal-force pass (elastic + viscous + per-node gather) in element-steps per
-// second on a ~20k-element mesh, at 1 and 2 threads.
+// second on a ~20k-element mesh (the targets' size) and a ~160k-element one, at 1 and 2
+// threads: the larger mesh shows what the second thread gains once each pass's fixed
+// costs (waking the worker, the serial det F scan) are small beside its work.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -18,8 +20,9 @@ static void BM_InternalForces(benchmark::State& state) {
   sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
   mat.phi = 1;
   mat.psi = 1;
-  // 15 x 15 x 15 cubes x 6 = 20,250 elements.
-  sim::TetMesh mesh = test::boxMesh(15, 15, 15, sim::Vec3(0.3, 0.3, 0.3), mat);
+  // n x n x n cubes x 6: 20,250 elements at n = 15, 162,000 at n = 30.
+  const int n = static_cast<int>(state.range(1));
+  sim::TetMesh mesh = test::boxMesh(n, n, n, sim::Vec3(0.3, 0.3, 0.3), mat);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1e-4, 1e-4);
   for (auto& x : mesh.world) x += sim::Vec3(u(rng), u(rng), u(rng));
@@ -39,8 +42,18 @@ static void BM_InternalForces(benchmark::State& state) {
   state.counters["threads"] = double(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
 }
 // Blocked (the real pass) and the scalar per-element reference, side by side.
-BENCHMARK(BM_InternalForces<false>)->Name("InternalForces/blocked")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_InternalForces<true>)->Name("InternalForces/reference")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InternalForces<false>)
+    ->Name("InternalForces/blocked")
+    ->ArgsProduct({{1, 2}, {15, 30}})
+    ->ArgNames({"threads", "cubes"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InternalForces<true>)
+    ->Name("InternalForces/reference")
+    ->ArgsProduct({{1, 2}, {15}})
+    ->ArgNames({"threads", "cubes"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // One step's force pass followed by the fracture check (screen, decomposition where the
 // screen cannot clear a node, separation tensors, failure test), as World::stepBy runs

@@ -394,9 +394,10 @@ def relative_difference(a, b):
 
 
 def convergence(args):
-    """Runs the scene at mesh sizes h, h / 1.4, h / 2 with the mesh-objective strength and
-    with the paper's tau, and checks that pieces over 1% of the volume and crack area
-    differ by less than 25% between the two finest with the strength."""
+    """Runs the scene at mesh sizes h, h / 1.4, h / 2 (or the --factors given) with the
+    mesh-objective strength and with the paper's tau, and checks that pieces over 1% of
+    the volume and crack area differ by less than 25% between the two finest with the
+    strength."""
     fracture = args.fracture or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                              "build", "app", "fracture")
     scene = args.convergence
@@ -405,9 +406,19 @@ def convergence(args):
     name = os.path.splitext(os.path.basename(scene))[0]
     base = os.path.join(args.out, "convergence", name)
     kinds = toughness_kinds(fracture, scene, args.energy)
+    if args.kinds:
+        wanted = args.kinds.split(",")
+        unknown = [k for k in wanted if k not in [kind for kind, _, _ in kinds]]
+        if unknown:
+            raise SystemExit("scene_checks: --kinds: unknown %s (strength, tau, energy with --energy)" %
+                             ", ".join(unknown))
+        kinds = [k for k in kinds if k[0] in wanted]
+    factors = sorted(set(args.factors or CONVERGENCE_FACTORS), reverse=True)
+    if len(factors) < 2 or not all(0 < f for f in factors):
+        raise SystemExit("scene_checks: --factors needs at least two positive mesh_size factors")
     rows = {}
     for kind, line, label in kinds:
-        for factor in CONVERGENCE_FACTORS:
+        for factor in factors:
             folder = os.path.join(base, "%s_%.3g" % (kind, factor))
             if not args.reuse or not os.path.exists(os.path.join(folder, "run.jsonl")):
                 # The copy sits beside the original so relative paths in it still resolve.
@@ -415,7 +426,8 @@ def convergence(args):
                                     (name, kind, factor))
                 with open(copy, "w") as f:
                     f.write(scene_variant(text, factor, line))
-                cmd = [fracture, "run", copy, "-o", folder, "-q", "--no-render"]
+                cmd = [fracture] + (["--threads", str(args.threads)] if args.threads else []) + [
+                    "run", copy, "-o", folder, "-q", "--no-render"]
                 if args.frames is not None:
                     cmd += ["--frames", str(args.frames)]
                 print("running: %s" % " ".join(cmd), flush=True)
@@ -428,7 +440,7 @@ def convergence(args):
           "crack area (m^2, both faces) |")
     print("|---|---|---|---|---|---|---|")
     for kind, _line, label in kinds:
-        for factor in CONVERGENCE_FACTORS:
+        for factor in factors:
             r = rows[(kind, factor)]
             if r is None:
                 print("| %s | %.3g | no run | | | | |" % (label, factor))
@@ -438,7 +450,7 @@ def convergence(args):
                 " stopped: %s" % str(r["stopped"])[:80] if r["stopped"] else ""))
     ok = True
     for kind, _line, label in kinds:
-        a, b = rows[(kind, CONVERGENCE_FACTORS[1])], rows[(kind, CONVERGENCE_FACTORS[2])]
+        a, b = rows[(kind, factors[-2])], rows[(kind, factors[-1])]
         if a is None or b is None:
             print("FAIL  %s: %s: a run is missing" % (name, label))
             ok = False
@@ -448,8 +460,9 @@ def convergence(args):
         checked = kind == "strength"  # the paper's tau (and the energy) shown beside it, not held to it
         if checked:
             ok = ok and good
-        print("%s  %s: %s: h/1.4 vs h/2: pieces over 1%% %d vs %d (%.0f%%), crack area %.4g vs %.4g m^2 (%.0f%%)" % (
-            ("PASS" if good else "FAIL") if checked else "INFO", name, label, a["pieces"], b["pieces"], 100 * dp,
+        print("%s  %s: %s: h/%.3g vs h/%.3g: pieces over 1%% %d vs %d (%.0f%%), crack area %.4g vs %.4g m^2 (%.0f%%)" % (
+            ("PASS" if good else "FAIL") if checked else "INFO", name, label, 1 / factors[-2], 1 / factors[-1],
+            a["pieces"], b["pieces"], 100 * dp,
             a["crack"], b["crack"], 100 * dc))
     return 0 if ok else 1
 
@@ -463,6 +476,12 @@ def main():
                     help="mesh convergence: run SCENE at mesh sizes h, h/1.4, h/2 with the strength its "
                     "toughness means and with the toughness itself, into OUT/convergence/<name>/")
     ap.add_argument("--frames", type=int, help="--convergence: run only this many frames")
+    ap.add_argument("--factors", type=float, nargs="+", metavar="F",
+                    help="--convergence: mesh_size factors to run (default 1 0.714 0.5); the check compares "
+                    "the two smallest")
+    ap.add_argument("--kinds", help="--convergence: comma-separated toughness kinds to run (strength, tau, "
+                    "energy; default all)")
+    ap.add_argument("--threads", type=int, help="--convergence: fracture --threads for each run")
     ap.add_argument("--fracture", help="--convergence: the fracture binary (default build/app/fracture)")
     ap.add_argument("--reuse", action="store_true", help="--convergence: keep runs already in the folder")
     ap.add_argument("--energy", action="store_true",
