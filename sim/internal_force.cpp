@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "sim/block_stress.hpp"
 #include "sim/blocked_force_kernel.hpp"
@@ -99,14 +100,43 @@ double elementEnergy(const Mat3& F, double volume, const Material& m) {
 
 namespace {
 ForcePassSummary summarize(const std::vector<double>& jacobian, std::size_t ne) {
-  // A reduction in element order: deterministic, and cheap next to the pass itself.
-  ForcePassSummary sum;
-  for (std::size_t e = 0; e < ne; ++e)
-    if (!(jacobian[e] >= sum.minJacobian)) {  // also catches NaN
-      sum.minJacobian = jacobian[e];
-      sum.minJacobianElement = e;
+  // The first smallest det F, and the first non-finite one, per chunk of elements in
+  // parallel; the chunks are then met in order, so the answer is the serial scan's on
+  // any number of threads. A NaN never takes part in a comparison (`j < min` is false
+  // for it), so a non-finite element cannot hide the ones after it, or they it.
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (ne + kChunk - 1) / kChunk;
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  struct Part {
+    double min = 1;
+    std::size_t minElement = 0, nonFinite = kNone;
+  };
+  std::vector<Part> part(chunks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c) {
+      Part p;
+      for (std::size_t e = c * kChunk, end = std::min(ne, e + kChunk); e < end; ++e) {
+        const double j = jacobian[e];
+        if (!std::isfinite(j)) {
+          if (p.nonFinite == kNone) p.nonFinite = e;
+        } else if (j < p.min) {
+          p.min = j, p.minElement = e;
+        }
+      }
+      part[c] = p;
     }
-  if (!std::isfinite(sum.minJacobian)) sum.finite = false;
+  });
+  ForcePassSummary sum;
+  std::size_t nonFinite = kNone;
+  for (const Part& p : part) {
+    if (p.min < sum.minJacobian) sum.minJacobian = p.min, sum.minJacobianElement = p.minElement;
+    if (nonFinite == kNone) nonFinite = p.nonFinite;
+  }
+  if (nonFinite != kNone) {  // reported as the smallest: the monitor stops on it first
+    sum.finite = false;
+    sum.minJacobian = jacobian[nonFinite];
+    sum.minJacobianElement = nonFinite;
+  }
   return sum;
 }
 

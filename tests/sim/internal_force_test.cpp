@@ -1,7 +1,10 @@
 // Elastic and viscous forces (docs/method.md sec. 2): gradient of the energy, rigid-motion
 // invariance, zero net force and moment.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
@@ -117,6 +120,49 @@ TEST(InternalForce, BlockedKernelMatchesReference) {
     EXPECT_LT(worst, 1e-12 * scale) << "viscous " << viscous;
     EXPECT_NEAR(pa.minJacobian, pb.minJacobian, 1e-14);
     EXPECT_EQ(pa.minJacobianElement, pb.minJacobianElement);
+  }
+}
+
+// The pass's summary: the smallest det F and its first element, and whether every det F
+// is finite. A non-finite position in the middle of the mesh must be reported however
+// many finite elements follow it (a scan that compares against a NaN minimum restarts
+// after it and loses it), and the minimum is the first smallest on 1 and 2 threads.
+TEST(InternalForce, SummaryFindsTheSmallestJacobianAndAnyNonFiniteOne) {
+  const sim::Material mat = test::testMaterial(1e6, 0.3);
+  sim::TetMesh m = test::boxMesh(12, 12, 12, Vec3(0.3, 0.3, 0.3), mat);  // 10,368 elements
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
+  // Move one element's corner toward its opposite face, a third of the way into the
+  // mesh: the smallest det F is among the elements around that node.
+  const std::size_t squashed = m.elementCount() / 3;
+  const sim::Tet& t = m.elements[squashed];
+  const Vec3 face = (m.world[t[1]] + m.world[t[2]] + m.world[t[3]]) / 3;
+  m.world[t[0]] = face + 0.2 * (m.world[t[0]] - face);
+  std::vector<double> det(m.elementCount());
+  for (std::size_t e = 0; e < m.elementCount(); ++e) det[e] = sim::deformationGradient(m, e).determinant();
+  const std::size_t smallest = std::min_element(det.begin(), det.end()) - det.begin();
+  ASSERT_GT(smallest, 0u);  // a scan that keeps its start would pass by accident
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    sim::ForceScratch s;
+    std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
+    const sim::ForcePassSummary pass = sim::addInternalForces(m, mat, s, f);
+    EXPECT_TRUE(pass.finite) << threads;
+    EXPECT_EQ(pass.minJacobianElement, smallest) << threads;
+    // The kernel's det F is the cofactor expansion of the same F: a few ulps apart.
+    EXPECT_NEAR(pass.minJacobian, det[smallest], 1e-14) << threads;
+  }
+  // A NaN at a node of an element near the start: thousands of finite ones follow.
+  sim::TetMesh bad = m;
+  bad.world[bad.elements[10][0]] = Vec3(std::nan(""), 0, 0);
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    sim::ForceScratch s;
+    std::vector<Vec3> f(bad.nodeCount(), Vec3::Zero());
+    const sim::ForcePassSummary pass = sim::addInternalForces(bad, mat, s, f);
+    EXPECT_FALSE(pass.finite) << threads;
+    EXPECT_LE(pass.minJacobianElement, 10u) << threads;  // the first non-finite element
   }
 }
 
