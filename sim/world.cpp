@@ -145,19 +145,13 @@ void World::refreshStep() {
 }
 
 bool World::applyMassScaling(AddedMassVelocity velocity) {
-  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
   omegaSqCap_.resize(bodies.size(), -1.0);
   bool scaled = false;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     Body& body = bodies[b];
     TetMesh& mesh = body.mesh;
     if (mesh.elementCount() == 0) continue;
-    if (omegaSqCap_[b] < 0) {
-      // An element's own step: its mode with the body's viscous damping (none for imex,
-      // whose viscous stress is implicit), contact left out.
-      const double dampingTime = integrator == Integrator::Imex ? 0.0 : body.materials().maxDampingTime();
-      omegaSqCap_[b] = omegaSqForStep(integrator, dampingTime, safety, massTarget_);
-    }
+    if (omegaSqCap_[b] < 0) omegaSqCap_[b] = elementOmegaSqCap(b, massTarget_);
     const double cap = omegaSqCap_[b];
     if (!(cap > 0) || !(*std::max_element(mesh.omegaSqBound.begin(), mesh.omegaSqBound.end()) > cap)) continue;
     const double added = mesh.addedMass(body.materials());
@@ -173,6 +167,12 @@ bool World::applyMassScaling(AddedMassVelocity velocity) {
     }
   }
   return scaled;
+}
+
+double World::elementOmegaSqCap(std::size_t body, double step) const {
+  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
+  const double dampingTime = integrator == Integrator::Imex ? 0.0 : bodies[body].materials().maxDampingTime();
+  return omegaSqForStep(integrator, dampingTime, safety, step);
 }
 
 double World::addedMass() const {

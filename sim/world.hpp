@@ -109,6 +109,11 @@ public:
   long long viscousIterations = 0;
   // Mass scaling's target step, s (0 before the first automatic step, or when off).
   double massScalingTarget() const { return massTarget_; }
+  // The largest w^2 an element of `body` may have for its own step to be at least `step`:
+  // its mode with the body's viscous damping (none under imex, whose viscosity is
+  // implicit), contact left out. Mass scaling scales elements down to it
+  // (sim/mass_scaling.hpp); `fracture check` uses it to say what longer steps would cost.
+  double elementOmegaSqCap(std::size_t body, double step) const;
   // Mass added by scaling, kg, over all bodies, and as a fraction of their own mass.
   double addedMass() const;
   double addedMassFraction() const;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "app/scene/scene.hpp"
 #include "app/run/world_builder.hpp"
 #include "sim/fracture_threshold.hpp"
+#include "sim/mass_scaling.hpp"
 #include "sim/time_step.hpp"
 
 namespace fracture::app {
@@ -83,6 +85,45 @@ void printStepBoundTerms(std::ostream& out, const sim::World& world, std::size_t
   if (rate > 0) out << ", contact dampers " << rate << " 1/s";
   out << "\n";
 }
+
+// The mesh's own stiffest elements against its typical one, and what a longer step would
+// cost in added mass: each body's elements capped, on a copy, by the law mass scaling
+// applies (World::elementOmegaSqCap, sim::scaleMasses) for 2 and 4 times today's step.
+// A gmsh mesh's few flat elements often hold the first step far below the rest's
+// (docs/integrators.md, "Mass scaling"); target_fraction above 1 gives them mass at the
+// start. The contact terms are not scaled, so they may hold the step lower.
+void printStiffestElements(std::ostream& out, const sim::World& world) {
+  const double dt = world.timeStep();
+  if (!(dt > 0)) return;
+  for (std::size_t b = 0; b < world.bodies.size(); ++b) {
+    const sim::Body& body = world.bodies[b];
+    std::vector<double> bound = body.mesh.omegaSqBound;
+    if (bound.empty()) continue;
+    std::nth_element(bound.begin(), bound.begin() + bound.size() / 2, bound.end());
+    const double median = bound[bound.size() / 2];
+    const double largest = *std::max_element(bound.begin(), bound.end());
+    if (!(median > 0)) continue;
+    std::ostringstream s;
+    s.precision(3);
+    s << "    stiffest elements of body " << body.name << ": the largest bound is " << largest / median
+      << "x the median element's;";
+    const char* sep = " for";
+    for (const double factor : {2.0, 4.0}) {
+      sim::TetMesh copy = body.mesh;
+      const double before = copy.addedMass(body.materials());
+      const sim::MassScalingResult r =
+          sim::scaleMasses(copy, body.materials(), world.elementOmegaSqCap(b, factor * dt),
+                           std::numeric_limits<double>::infinity(), sim::AddedMassVelocity::Initial);
+      const double own = copy.totalMass() - before - r.addedMass;
+      s << sep << " " << factor << "x this step they need " << 100 * r.addedMass / own << "% of its mass ("
+        << r.elementsScaled << (r.elementsScaled == 1 ? " element)" : " elements)");
+      sep = ", for";
+    }
+    s << ": integrator.mass_scaling.target_fraction adds it at the start (the contact terms are not scaled and "
+         "may hold the step lower; docs/integrators.md, \"Mass scaling\")\n";
+    out << s.str();
+  }
+}
 }  // namespace
 
 int checkCommand(const std::string& path, std::ostream& out) {
@@ -128,6 +169,7 @@ int checkCommand(const std::string& path, std::ostream& out) {
         << " of each body's mass added; added now " << world.addedMass() << " kg\n";
   else
     out << "  mass scaling: off" << (scene.timeStep > 0 ? " (the step is set by hand)" : "") << "\n";
+  printStiffestElements(out, world);
   out << "  about " << std::llround(scene.duration / dt) << " steps\n";
   for (const auto& ext : world.externalForces) out << "  external force: " << ext->name() << "\n";
   return 0;
