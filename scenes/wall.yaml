@@ -40,8 +40,17 @@
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
 # wall_heavy ends in fewer fragments (96 against 131; 83 against 101 under the bound
 # before) and less crack surface (17.5 against 20.5 m^2), so the checks "wall_heavy
-# breaks more" fail; the paper's heavy ball shatters its wall more. The cause is not
-# isolated (wall #2's row has three times wall #1's psi, 18090 against 6030).
+# breaks more" fail; the paper's heavy ball shatters its wall more. The cause is Table
+# 1's two rows, not the ball (2026-12-24, copies run to 3 s, `nice -n 5 fracture
+# --threads 1 run COPY --no-render`, load 3 to 4): with the step 2% shorter and longer
+# (integrator.safety 0.88, 0.92) this scene gives 106 and 105 fragments, 18.1 and 17.4
+# m^2 of crack, wall_heavy 92 and 91, 16.9 and 17.9 m^2; the light ball on wall #2's row
+# gives 82 fragments and 15.6 m^2, the heavy ball on wall #1's row 115 and 20.2 m^2. On
+# the same row the heavier ball breaks as much or more (row #2: 91 to 96 fragments
+# against 82, 16.9 to 17.9 m^2 against 15.6; row #1: 115 and 20.2 m^2, inside the light
+# ball's 105 to 131 and 17.4 to 20.5); under the same ball wall #2's row (lambda 0,
+# phi 0, psi 18090: three times wall #1's) breaks less. (At safety 0.92 a piece was
+# still moving at 3 s, 7.2% of the peak kinetic energy.)
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0
