@@ -135,34 +135,37 @@ TEST(InternalForce, SummaryFindsTheSmallestJacobianAndAnyNonFiniteOne) {
   for (auto& x : m.world) x += Vec3(u(rng), u(rng), u(rng));
   // Move one element's corner toward its opposite face, a third of the way into the
   // mesh: the smallest det F is among the elements around that node.
-  const std::size_t squashed = m.elementCount() / 3;
-  const sim::Tet& t = m.elements[squashed];
+  const sim::Tet& t = m.elements[m.elementCount() / 3];
   const Vec3 face = (m.world[t[1]] + m.world[t[2]] + m.world[t[3]]) / 3;
   m.world[t[0]] = face + 0.2 * (m.world[t[0]] - face);
-  std::vector<double> det(m.elementCount());
-  for (std::size_t e = 0; e < m.elementCount(); ++e) det[e] = sim::deformationGradient(m, e).determinant();
-  const std::size_t smallest = std::min_element(det.begin(), det.end()) - det.begin();
-  ASSERT_GT(smallest, 0u);  // a scan that keeps its start would pass by accident
-  for (int threads : {1, 2}) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    sim::ForceScratch s;
-    std::vector<Vec3> f(m.nodeCount(), Vec3::Zero());
-    const sim::ForcePassSummary pass = sim::addInternalForces(m, mat, s, f);
-    EXPECT_TRUE(pass.finite) << threads;
-    EXPECT_EQ(pass.minJacobianElement, smallest) << threads;
-    // The kernel's det F is the cofactor expansion of the same F: a few ulps apart.
-    EXPECT_NEAR(pass.minJacobian, det[smallest], 1e-14) << threads;
-  }
   // A NaN at a node of an element near the start: thousands of finite ones follow.
   sim::TetMesh bad = m;
   bad.world[bad.elements[10][0]] = Vec3(std::nan(""), 0, 0);
-  for (int threads : {1, 2}) {
+  const auto determinants = [](const sim::TetMesh& mesh) {
+    std::vector<double> det(mesh.elementCount());
+    for (std::size_t e = 0; e < mesh.elementCount(); ++e) det[e] = sim::deformationGradient(mesh, e).determinant();
+    return det;
+  };
+  const auto pass = [&](const sim::TetMesh& mesh, int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     sim::ForceScratch s;
-    std::vector<Vec3> f(bad.nodeCount(), Vec3::Zero());
-    const sim::ForcePassSummary pass = sim::addInternalForces(bad, mat, s, f);
-    EXPECT_FALSE(pass.finite) << threads;
-    EXPECT_LE(pass.minJacobianElement, 10u) << threads;  // the first non-finite element
+    std::vector<Vec3> f(mesh.nodeCount(), Vec3::Zero());
+    return sim::addInternalForces(mesh, mat, s, f);
+  };
+  const std::vector<double> det = determinants(m), badDet = determinants(bad);
+  const std::size_t smallest = std::min_element(det.begin(), det.end()) - det.begin();
+  const std::size_t firstNaN =
+      std::find_if(badDet.begin(), badDet.end(), [](double d) { return !std::isfinite(d); }) - badDet.begin();
+  ASSERT_GT(smallest, 0u);  // a scan that keeps its start would pass by accident
+  ASSERT_LE(firstNaN, 10u);
+  for (int threads : {1, 2}) {
+    const sim::ForcePassSummary good = pass(m, threads), broken = pass(bad, threads);
+    EXPECT_TRUE(good.finite) << threads;
+    EXPECT_EQ(good.minJacobianElement, smallest) << threads;
+    // The kernel's det F is the cofactor expansion of the same F: a few ulps apart.
+    EXPECT_NEAR(good.minJacobian, det[smallest], 1e-14) << threads;
+    EXPECT_FALSE(broken.finite) << threads;
+    EXPECT_EQ(broken.minJacobianElement, firstNaN) << threads;
   }
 }
 
