@@ -1,7 +1,8 @@
 // Internal-force pass (elastic + viscous + per-node gather) in element-steps per
 // second on a ~20k-element mesh (the targets' size) and a ~160k-element one, at 1 and 2
 // threads: the larger mesh shows what the second thread gains once each pass's fixed
-// costs (waking the worker, the serial det F scan) are small beside its work.
+// costs (starting and joining its parallel regions, its serial parts) are small beside
+// its work.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
