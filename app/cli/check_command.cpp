@@ -107,14 +107,13 @@ void printStiffestElements(std::ostream& out, const sim::World& world) {
     s.precision(3);
     s << "    stiffest elements of body " << body.name << ": the largest bound is " << largest / median
       << "x the median element's;";
+    const double own = body.mesh.totalMass() - body.mesh.addedMass(body.materials());  // without scaling's
     const char* sep = " for";
     for (const double factor : {2.0, 4.0}) {
       sim::TetMesh copy = body.mesh;
-      const double before = copy.addedMass(body.materials());
       const sim::MassScalingResult r =
           sim::scaleMasses(copy, body.materials(), world.elementOmegaSqCap(b, factor * dt),
                            std::numeric_limits<double>::infinity(), sim::AddedMassVelocity::Initial);
-      const double own = copy.totalMass() - before - r.addedMass;
       s << sep << " " << factor << "x this step they need " << 100 * r.addedMass / own << "% of its mass ("
         << r.elementsScaled << (r.elementsScaled == 1 ? " element)" : " elements)");
       sep = ", for";

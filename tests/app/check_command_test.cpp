@@ -48,8 +48,10 @@ TEST(CheckCommand, MassForALongerStepIsWhatMassScalingAdds) {
   const double share = number(plain.output, R"(for 4x this step they need ([0-9.e+-]+)% of its mass)") / 100;
   const double own = number(plain.output, R"(mass ([0-9.e+-]+) kg)");
   const double added = number(scaled.output, R"(added now ([0-9.e+-]+) kg)");
-  EXPECT_GT(ratio, 4);   // the flat elements: 4x the step scales some of them
-  EXPECT_GT(share, 0);
+  // gmsh's flat elements stand far above the median (200x on this mesh); 4 leaves room
+  // for a mesher that makes them less flat, and still says they are the outliers.
+  EXPECT_GT(ratio, 4);
+  EXPECT_GT(share, 0);  // the step is the stiffest element's, so 4x it must scale that one
   // Printed to 3 significant digits (the share) and 6 (the masses): 0.5% apart at most.
   EXPECT_NEAR(added / own, share, 5e-3 * share) << plain.output << scaled.output;
   fs::remove_all(d);

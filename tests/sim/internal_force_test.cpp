@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -162,8 +163,10 @@ TEST(InternalForce, SummaryFindsTheSmallestJacobianAndAnyNonFiniteOne) {
     const sim::ForcePassSummary good = pass(m, threads), broken = pass(bad, threads);
     EXPECT_TRUE(good.finite) << threads;
     EXPECT_EQ(good.minJacobianElement, smallest) << threads;
-    // The kernel's det F is the cofactor expansion of the same F: a few ulps apart.
-    EXPECT_NEAR(good.minJacobian, det[smallest], 1e-14) << threads;
+    // The kernel's det F is the cofactor expansion of the same F (entries of order 1,
+    // summed in another order): its 9 products and their sums round to at most about
+    // 16 eps of |F|^3 apart (they agree to the bit on this mesh).
+    EXPECT_NEAR(good.minJacobian, det[smallest], 16 * std::numeric_limits<double>::epsilon()) << threads;
     EXPECT_FALSE(broken.finite) << threads;
     EXPECT_EQ(broken.minJacobianElement, firstNaN) << threads;
   }
