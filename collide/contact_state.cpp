@@ -101,6 +101,13 @@ void RigidContact::saveState(StateWriter& out, std::span<const Body> bodies) con
   out.value(energy_);
   out.value(lastStep_);
   out.value(distance_ ? distance_->reach() : -1.0);
+  // The node offsets: what the last pass saw of each body's boundary, and the offsets
+  // (a resumed run's next pass must see a remesh made before the checkpoint as entering).
+  out.value<std::uint64_t>(knownBoundary_.size());
+  for (std::size_t b = 0; b < knownBoundary_.size(); ++b) {
+    out.array(knownBoundary_[b]);
+    out.array(offset_[b]);
+  }
 }
 
 void RigidContact::loadState(StateReader& in, std::span<const Body> bodies) {
@@ -126,6 +133,17 @@ void RigidContact::loadState(StateReader& in, std::span<const Body> bodies) {
     const TriangleSurfaceShape& s = *settings_.shape.surface;
     distance_ = std::make_unique<TriangleMeshDistance>(s.vertices, s.triangles, reach);
   }
+  const auto known = in.value<std::uint64_t>();
+  in.expect(known <= bodies.size(), "obstacle '" + settings_.name + "' saw more bodies than the scene has");
+  knownBoundary_.assign(known, {});
+  offset_.assign(known, {});
+  for (std::size_t b = 0; b < known; ++b) {
+    in.array(knownBoundary_[b]);
+    in.array(offset_[b]);
+    in.expect(knownBoundary_[b].size() == offset_[b].size() && offset_[b].size() <= bodies[b].mesh.nodeCount(),
+              "obstacle '" + settings_.name + "': node offsets do not match body '" + bodies[b].name + "'");
+  }
+  entering_.clear();
   boundary_.clear();  // recomputed from the restored meshes at the next addForces
   elementCount_.clear();
   nodeCount_.clear();

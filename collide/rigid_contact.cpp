@@ -47,6 +47,31 @@ void RigidContact::refreshBoundaries(std::span<const Body> bodies) {
     elementCount_[b] = bodies[b].mesh.elementCount();
     nodeCount_[b] = bodies[b].mesh.nodeCount();
   }
+  if (settings_.shape.type == RigidShape::Type::Box) return;  // no node test: no offsets
+  knownBoundary_.resize(bodies.size());
+  entering_.resize(bodies.size());
+  offset_.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const MeshBoundary& bd = boundary_[b];
+    std::vector<uint8_t>& known = knownBoundary_[b];
+    const bool first = known.empty();  // the first sight of the body: nothing enters
+    entering_[b].assign(bd.nodes.size(), 0);
+    for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
+      const auto node = static_cast<std::size_t>(bd.nodes[i]);
+      entering_[b][i] = !first && (node >= known.size() || !known[node]);
+    }
+    known.assign(bodies[b].mesh.nodeCount(), 0);
+    for (const int32_t node : bd.nodes) known[node] = 1;
+    offset_[b].resize(bodies[b].mesh.nodeCount(), 0.0);
+  }
+}
+
+double RigidContact::enteringOffset(const Body& body, std::size_t b, std::size_t i, double depth) const {
+  const MeshBoundary& bd = boundary_[b];
+  const Vec3& x = body.mesh.world[bd.nodes[i]];
+  for (std::size_t j = 0; j < bd.nodes.size(); ++j)
+    if (!entering_[b][j] && body.mesh.world[bd.nodes[j]] == x) return offset_[b][bd.nodes[j]];
+  return depth;
 }
 
 void RigidContact::react(const Vec3& f, const Vec3& point) {
@@ -179,8 +204,12 @@ void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, c
                                sim::NodeForces& force) {
   const sim::TetMesh& m = body.mesh;
   const int32_t node = boundary_[b].nodes[i];
+  double& s = offset_[b][node];
+  if (entering_[b][i]) s = enteringOffset(body, b, i, depth);
+  s = std::min(s, depth);
   const double area = std::max(0.0, -n.dot(areaNormal_[b][i]));
-  if (!(area > 0)) return;
+  if (!(area > 0) || !(depth > s)) return;
+  depth -= s;
   const ContactLawSettings law{settings_.law, stiffnessFor(body), settings_.damping * impedance(body),
                                {settings_.friction, settings_.frictionVelocity}};
   const ContactResponse r = nodePressure(law, depth, area, n, m.velocity[node] - pose_.velocityAt(m.world[node]),
@@ -201,11 +230,14 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
     for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
       const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
       const double distanceSq = offset.squaredNorm();
-      if (distanceSq >= radius * radius) continue;
+      if (distanceSq >= radius * radius || !(distanceSq > 0)) {  // outside, or at the centre: no direction
+        nodeOutside(b, i);
+        continue;
+      }
       const double distance = std::sqrt(distanceSq);
-      if (!(distance > 0)) continue;  // at the centre: no direction
       nodeContact(bodies[b], b, i, offset / distance, radius - distance, force);
     }
+    std::fill(entering_[b].begin(), entering_[b].end(), uint8_t{0});
     if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }
@@ -225,11 +257,15 @@ void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& f
     if (restitution_.active()) restitution_.begin(bodies[b]);
     for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
       const Vec3 offset = m.world[bd.nodes[i]] - pose_.position;
-      if (offset.squaredNorm() > outer * outer) continue;
       TriangleMeshDistance::Hit hit;
-      if (!distance_->nearest(r.transpose() * offset, hit) || !(hit.signedDistance < 0)) continue;
+      if (offset.squaredNorm() > outer * outer || !distance_->nearest(r.transpose() * offset, hit) ||
+          !(hit.signedDistance < 0)) {
+        nodeOutside(b, i);
+        continue;
+      }
       nodeContact(bodies[b], b, i, r * hit.normal, -hit.signedDistance, force);
     }
+    std::fill(entering_[b].begin(), entering_[b].end(), uint8_t{0});
     if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }

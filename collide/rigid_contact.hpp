@@ -22,6 +22,16 @@
 //    for nodes at most one element height deep (deeper ones are not pushed: the
 //    automatic stiffness keeps penetration far below that). Like the sphere it can miss
 //    mesh features smaller than the elements.
+// A node that reaches the sphere or the mesh through a change of the mesh rather than by
+// moving (a crack's remesh made it, or opened it to the surface) starts with its depth
+// as an offset that only shrinks: it is pushed by k (d - s) A_i, s = min(s, d) each pass,
+// and s is 0 again once it leaves. Why: the node test lets the obstacle sink between
+// nodes (up to the sagitta L^2 / (8 r) of an edge under a sphere), so a node a remesh
+// makes there starts deep, and without the offset 1/2 k d^2 A_i appeared in one step
+// (measured on wall.yaml: 31,315 J from 104 J; docs/contact.md). A copy of a node (a
+// split's n-, a pinch's copy: the same position, bit for bit) takes that node's offset
+// instead, so a split under the obstacle keeps its pressure. Explicit codes treat
+// initial penetrations so.
 // Both add the damper -z A v_n (z = damping x the body's impedance rho c, as for the
 // ground: the obstacle is rigid) and penalty Coulomb friction (friction.hpp), with v the
 // velocity of the body point relative to the obstacle's surface point.
@@ -110,9 +120,18 @@ private:
   void boxContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void sphereContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void meshContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
-  // Pressure k d - z v_n over a node's area along n, plus friction; shared by the node tests.
+  // Pressure k (d - s) - z v_n over a node's area along n, plus friction, s the node's
+  // offset (updated here); shared by the node tests.
   void nodeContact(const sim::Body& body, std::size_t b, std::size_t i, const Vec3& n, double depth,
                    sim::NodeForces& force);
+  // A node test's pass over body b has found boundary node i outside the obstacle.
+  void nodeOutside(std::size_t b, std::size_t i) {
+    double& s = offset_[b][boundary_[b].nodes[i]];
+    if (s != 0) s = 0;
+  }
+  // The offset an entering boundary node i at `depth` starts with: that of a node at the
+  // same position that is not entering, else its depth.
+  double enteringOffset(const sim::Body& body, std::size_t b, std::size_t i, double depth) const;
   // Adds f on the body (at `point`, already distributed by the caller) to the reaction.
   void react(const Vec3& f, const Vec3& point);
   // The restitution damper's node forces on body b from the patches gathered since
@@ -125,6 +144,11 @@ private:
   double time_ = 0;
   std::vector<MeshBoundary> boundary_;
   std::vector<std::size_t> elementCount_, nodeCount_;
+  // The node offsets (see the top): [body][node] on the boundary at the last refresh (empty
+  // before the first), [body][boundary index] not on it then (cleared by the next node
+  // pass), [body][node] the depth s not pressed, m.
+  std::vector<std::vector<uint8_t>> knownBoundary_, entering_;
+  std::vector<std::vector<double>> offset_;
   mutable std::vector<std::pair<const sim::Body*, double>> stiffness_;
   Vec3 force_ = Vec3::Zero(), torque_ = Vec3::Zero();
   double power_ = 0;     // sum f_on_bodies . v_obstacle(point) at the last addForces, W

@@ -11,8 +11,11 @@
 #include <cstdio>
 #include <cstring>
 
+#include "collide/boundary.hpp"
 #include "collide/contact_scenes.hpp"
 #include "sim/fixed_region.hpp"
+#include "sim/remesh.hpp"
+#include "sim/state_archive.hpp"
 
 namespace fracture::collide {
 namespace {
@@ -169,6 +172,7 @@ TEST(RigidContact, KinematicPendulumFollowsItsPathExactly) {
     EXPECT_NEAR((scriptedPose(s.motion, s.gravity, t).position - s.motion.pivot).norm(), 1.0, 1e-12);
 }
 
+
 }  // namespace
 }  // namespace fracture::collide
 
@@ -234,6 +238,7 @@ TEST(RigidContact, StaticMeshPressForceIsPressureTimesArea) {
     EXPECT_NEAR(std::hypot(total.x(), total.y()), 0.0, 1e-9 * expected) << n;
   }
 }
+
 
 }  // namespace
 }  // namespace fracture::collide
@@ -402,6 +407,142 @@ TEST(RigidContact, RestitutionGivesTheSameBitsForOneAndTwoThreads) {
   EXPECT_EQ(0, std::memcmp(one.mesh.velocity.data(), two.mesh.velocity.data(), one.mesh.nodeCount() * sizeof(Vec3)));
   EXPECT_EQ(one.pose.position, two.pose.position);
   EXPECT_EQ(one.pose.velocity, two.pose.velocity);
+}
+
+// The node offsets (rigid_contact.hpp): a 4 x 4 x 1 slab of 0.25 m elements, the
+// wall's size, under a sphere of the wall's ball's radius sunk between its nodes.
+struct SlabUnderSphere {
+  static constexpr double h = 0.25, k = 1e8;
+  sim::Material material = test::testMaterial();
+  std::vector<sim::Body> bodies;
+  SlabUnderSphere() { bodies.push_back(blockBody("slab", 4, 4, 1, Vec3(4 * h, 4 * h, h), material, Vec3::Zero())); }
+  sim::TetMesh& mesh() { return bodies[0].mesh; }
+  // The top-face node at the slab's centre.
+  int32_t centreNode() {
+    for (std::size_t n = 0; n < mesh().nodeCount(); ++n)
+      if ((mesh().world[n] - Vec3(2 * h, 2 * h, h)).norm() < 1e-12) return static_cast<int32_t>(n);
+    return -1;
+  }
+  RigidObstacleSettings sphere(double radius, const Vec3& centre, double downSpeed = 0) const {
+    RigidObstacleSettings s = sphereSettings(radius, downSpeed > 0 ? RigidMotion::Type::Linear : RigidMotion::Type::Static);
+    s.motion.initial.position = centre;
+    s.motion.initial.velocity = Vec3(0, 0, -downSpeed);
+    s.stiffness = k;
+    s.damping = 0;      // the pressure alone: energy and force are k d^2 A / 2 and k d A
+    s.restitution = 1;  // no restitution damper
+    return s;
+  }
+  // sum 1/2 k d^2 A_i over the boundary nodes inside the sphere: the plain node test's
+  // energy (no offsets), from the boundary's area normals computed here.
+  double plainEnergy(double radius, const Vec3& centre) {
+    const MeshBoundary bd = meshBoundary(mesh());
+    std::vector<Vec3> normal;
+    nodeAreaNormals(mesh(), bd, normal);
+    double e = 0;
+    for (std::size_t i = 0; i < bd.nodes.size(); ++i) {
+      const Vec3 offset = mesh().world[bd.nodes[i]] - centre;
+      const double d = radius - offset.norm();
+      if (d > 0) e += 0.5 * k * d * d * std::max(0.0, -offset.normalized().dot(normal[i]));
+    }
+    return e;
+  }
+  double pass(RigidContact& c, double time, sim::NodeForces* out = nullptr) {
+    sim::NodeForces f(1, std::vector<Vec3>(mesh().nodeCount(), Vec3::Zero()));
+    c.addForces(bodies, time, f);
+    if (out) *out = f;
+    return c.potentialEnergy(bodies);
+  }
+};
+
+TEST(RigidContact, ANodeARemeshMakesInsideTheSphereAddsNoEnergy) {
+  // The centre node split along a plane (normal (1, 0.5, 0)) that bisects top-face
+  // edges: the sphere is put so that one such edge node is `depth` inside it, where it
+  // has sunk between the edge's ends (they are 0.125 m to the side, outside it). Without the
+  // offsets that node's 1/2 k d^2 A appears in one pass; with them it enters at rest and
+  // is pushed by what the sphere moves on.
+  SlabUnderSphere slab;
+  const double r = 0.25, depth = 0.01, eps = 1e-3, speed = 1.0;
+  const int32_t node = slab.centreNode();
+  ASSERT_GE(node, 0);
+  sim::TetMesh before = slab.mesh();
+  const sim::NodeSplit split = sim::splitNode(slab.mesh(), slab.material, node, Vec3(1, 0.5, 0).normalized());
+  ASSERT_TRUE(split.split) << split.reason;
+  Vec3 made = Vec3::Constant(NAN);
+  for (const int32_t n : split.newNodes) {
+    const Vec3& x = slab.mesh().world[n];
+    bool coincident = false;
+    for (const Vec3& y : before.world) coincident = coincident || x == y;
+    if (!coincident && std::abs(x.z() - SlabUnderSphere::h) < 1e-12) made = x;
+  }
+  ASSERT_TRUE(made.allFinite()) << "the split made no new node on the top face";
+  const Vec3 centre = made + Vec3(0, 0, r - depth);
+  std::swap(before, slab.mesh());  // the slab before the split
+  ASSERT_EQ(slab.plainEnergy(r, centre), 0.0) << "an old node touches the sphere";
+
+  RigidContact ball(slab.sphere(r, centre, speed));
+  EXPECT_EQ(slab.pass(ball, 0), 0.0);
+  sim::StateWriter checkpoint;  // taken between the pass and the remesh
+  ball.saveState(checkpoint, slab.bodies);
+  std::swap(before, slab.mesh());  // the remesh
+  const double plain = slab.plainEnergy(r, centre);
+  // The flaw the offsets mend: the plain node test would gain this in one pass
+  // (1/2 k depth^2 A, A about a third of the faces around the node, ~0.03 m^2: ~150 J).
+  ASSERT_GT(plain, 10.0);
+  sim::NodeForces f;
+  EXPECT_EQ(slab.pass(ball, 0, &f), 0.0);
+  for (const Vec3& x : f[0]) EXPECT_EQ(x, Vec3::Zero());
+  // Resumed from the checkpoint, the pass after the remesh sees the same entering nodes.
+  RigidContact resumed(slab.sphere(r, centre, speed));
+  sim::StateReader in(checkpoint.bytes(), "checkpoint");
+  resumed.loadState(in, slab.bodies);
+  EXPECT_EQ(slab.pass(resumed, 0), 0.0);
+  // The sphere moves eps further in: the node is pushed by k eps A (it lies straight
+  // under the centre, so its depth grows by eps exactly); the other nodes the split made
+  // inside add their own (d - s)^2 A / 2 terms, (d - s) at most eps.
+  const double t = eps / speed;
+  const double pushed = slab.pass(ball, t, &f);
+  const MeshBoundary bd = meshBoundary(slab.mesh());
+  std::vector<Vec3> normal;
+  nodeAreaNormals(slab.mesh(), bd, normal);
+  // The edge node and its surface twin (the n- side's copy, also new) at `made`.
+  double area = 0, madeForce = 0;
+  for (std::size_t i = 0; i < bd.nodes.size(); ++i)
+    if (slab.mesh().world[bd.nodes[i]] == made) {
+      area += std::max(0.0, normal[i].dot(Vec3::UnitZ()));
+      madeForce += f[0][bd.nodes[i]].z();
+    }
+  ASSERT_GT(area, 0);
+  // 1e-9: the depth difference (r - |x - c|) - s loses about eps(r) / eps = 2.8e-11 relative.
+  EXPECT_NEAR(-madeForce, SlabUnderSphere::k * eps * area, 1e-9 * SlabUnderSphere::k * eps * area);
+  EXPECT_GE(pushed, 0.5 * SlabUnderSphere::k * eps * eps * area * (1 - 1e-9));
+  EXPECT_LT(pushed, plain * 1e-2);  // (eps / depth)^2 = 1e-2 of the plain test's jump
+  // Once the nodes leave the sphere their offsets are gone: back at the split's pose the
+  // plain test's energy, to rounding.
+  EXPECT_EQ(slab.pass(ball, -0.2 / speed), 0.0);
+  EXPECT_NEAR(slab.pass(ball, 0), plain, 1e-12 * plain);
+}
+
+TEST(RigidContact, ASplitUnderTheSphereKeepsItsPressure) {
+  // A small sphere pressing only the slab's centre node, which splits along x = 2h (no
+  // edge crosses that plane: the split only divides the node's faces between n+ and
+  // n-). n- is a copy at n+'s position and takes n+'s offset (none), so the pair keeps
+  // the node's pressure: energy as before to rounding (A+ + A- = A: the crack faces are
+  // edge-on to the sphere). An offset of its full depth on n- would halve it.
+  SlabUnderSphere slab;
+  const double r = 0.05, depth = 0.01;
+  const int32_t node = slab.centreNode();
+  ASSERT_GE(node, 0);
+  const Vec3 centre = slab.mesh().world[node] + Vec3(0, 0, r - depth);
+  RigidContact ball(slab.sphere(r, centre));
+  const double before = slab.pass(ball, 0);
+  ASSERT_GT(before, 0);
+  EXPECT_NEAR(before, slab.plainEnergy(r, centre), 1e-12 * before);
+  const sim::NodeSplit split = sim::splitNode(slab.mesh(), slab.material, node, Vec3::UnitX());
+  ASSERT_TRUE(split.split) << split.reason;
+  ASSERT_EQ(split.bisections, 0);
+  ASSERT_EQ(slab.mesh().world[split.nodeMinus], slab.mesh().world[node]);
+  const double after = slab.pass(ball, 0);
+  EXPECT_NEAR(after, before, 1e-12 * before);
 }
 
 }  // namespace
