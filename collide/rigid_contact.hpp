@@ -31,7 +31,11 @@
 // (measured on wall.yaml: 31,315 J from 104 J; docs/contact.md). A copy of a node (a
 // split's n-, a pinch's copy: the same position, bit for bit) takes that node's offset
 // instead, so a split under the obstacle keeps its pressure. Explicit codes treat
-// initial penetrations so.
+// initial penetrations so; fragment contact's allowance V0 (tet_contact.hpp) is the same
+// idea for overlap volumes. Not covered: a node that sank deep past faces edge-on to the
+// obstacle (A_i near 0) and whose face then turns towards it gains 1/2 k d^2 dA_i with no
+// force doing that work (the node law is not the gradient of its energy; docs/contact.md
+// "Node contacts").
 // Both add the damper -z A v_n (z = damping x the body's impedance rho c, as for the
 // ground: the obstacle is rigid) and penalty Coulomb friction (friction.hpp), with v the
 // velocity of the body point relative to the obstacle's surface point.
