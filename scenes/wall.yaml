@@ -22,35 +22,27 @@
 #   pieces hopping 1.6 m high;
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6030 holds the step at 3.5e-6 s, against 1.8e-5 s.
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/wall.yaml --profile --checkpoint-every 6`, rendered, beside one to three other
-# processes, load 2 to 4: 14.6 min of wall time, 478 s of CPU): 292,007 steps (357,945
-# under the bound before; 96,947 against 118,485 in the first second), step 1.87e-5 s at
-# the start and 1.03e-5 s at the smallest (0.55), no mass added; 131 fragments, 24 over 1%
-# of the wall (12.6, 9.2, 6.7, 6.5, 5.2%, ...), 1253 -> 2015 elements, 422 -> 1880 nodes
-# (the paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh less);
-# the ball stops among the debris at about 1.1 s, its centre at y = 1.27 m (the wall's face
-# at 0.125 m); kinetic energy under 1% of its 3608 J peak from 2.4 s, 0.051% at 3 s; total
-# energy 21,100 -> 3,214 J, falling at every frame. Frames (the README sheet): the wall
-# bursts out around the ball by 0.4 s; its fixed base stands, its right end falls over
-# whole and slides out to the right; the debris lies still from about 2.4 s; nothing sinks
-# into the floor or passes through another piece. Profile (shares of the wall time):
-# fragment contact 56% (narrow phase 54%), viscous solve 16%, ground 12%, fracture test 6%,
-# rendering 4%.
+# Measured (2026-12-24, after the remesh offsets of the ball's contact (collide/
+# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/wall.yaml --profile
+# --checkpoint-every 6`, rendered, beside wall_heavy's run, load 2: 5.6 min of wall time,
+# the profile's total 337 s): 276,440 steps, step 1.87e-5 s at the start and 1.08e-5 s at
+# the smallest (0.58), no mass added; 99 fragments, 18 over 1% of the wall (21.7, 18.2,
+# 8.2, 6.0, 4.6%, ...), 1253 -> 1863 elements, 422 -> 1600 nodes (the paper's wall ended
+# at 6892 / 8275: this scene's wider snapping grows the mesh less); the ball stops among
+# the debris at about 1.1 s, its centre at y = 1.30 m (the wall's face at 0.125 m);
+# kinetic energy under 1% of its 3337 J peak from 2.4 s, 0.41% at 3 s (a few pieces
+# still slide at up to 0.5 m/s); total energy 21,100 -> 3,189 J, falling at every frame.
+# Frames (the README sheet): the wall bursts out around the ball by 0.4 s; its left part
+# stands on the fixed base, then topples whole; the right part shatters and its pieces
+# spread out along the floor; nothing sinks into the floor. Profile (shares of the wall
+# time): fragment contact 40% (narrow phase 37%), viscous solve 24%, ground 14%, fracture
+# test 8%, rendering 8%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
-# wall_heavy ends in fewer fragments (96 against 131; 83 against 101 under the bound
-# before) and less crack surface (17.5 against 20.5 m^2), so the checks "wall_heavy
-# breaks more" fail; the paper's heavy ball shatters its wall more. The cause is Table
-# 1's two rows, not the ball (2026-12-24, copies run to 3 s, `nice -n 5 fracture
-# --threads 1 run COPY --no-render`, load 3 to 4): with the step 2% shorter and longer
-# (integrator.safety 0.88, 0.92) this scene gives 106 and 105 fragments, 18.1 and 17.4
-# m^2 of crack, wall_heavy 92 and 91, 16.9 and 17.9 m^2; the light ball on wall #2's row
-# gives 82 fragments and 15.6 m^2, the heavy ball on wall #1's row 115 and 20.2 m^2. On
-# the same row the heavier ball breaks as much or more (row #2: 91 to 96 fragments
-# against 82, 16.9 to 17.9 m^2 against 15.6; row #1: 115 and 20.2 m^2, inside the light
-# ball's 105 to 131 and 17.4 to 20.5); under the same ball wall #2's row (lambda 0,
-# phi 0, psi 18090: three times wall #1's) breaks less. (At safety 0.92 a piece was
-# still moving at 3 s, 7.2% of the peak kinetic energy.)
+# wall_heavy now ends in more fragments (106 against 99; the check passes) and about as
+# much crack surface (17.1 against 17.5 m^2; that check fails by 3%). Before the offsets
+# (runs with the step 2% apart, docs/scenes.md "wall") this scene gave 105 to 131
+# fragments and 17.4 to 20.5 m^2, wall_heavy 91 to 96 and 16.9 to 17.9 m^2: the two
+# scenes' outcomes differ by less than one scene's spread over a 2% change of its step.
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0

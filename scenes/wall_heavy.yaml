@@ -16,18 +16,18 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 18090 holds the step at 4.2e-6 s, against 2.77e-5 s.
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/wall_heavy.yaml --profile --checkpoint-every 6`, rendered, beside one to
-# three other processes, load 2 to 4: 5.2 min of wall time, 263 s of CPU): 187,883 steps
-# (226,747 under the bound before), step 2.87e-5 s at the start and 1.60e-5 s at the
-# smallest (0.56), no mass added; 96 fragments, 21 over 1% of the wall (21.3, 20.4, 6.1,
-# 4.9, 2.8%, ...), 1253 -> 1914 elements, 422 -> 1620 nodes (the paper's wall #1 ended at
-# 6892 / 8275); the ball stops at 2.0 s, 4.6 m out, just right of the picture; kinetic
-# energy under 1% of its 5689 J peak from 1.9 s, 0.11% at 3 s; total energy falling at
-# every frame. Frames (the README sheet): the wall breaks out around the ball by 0.4 s
-# and down to its fixed base, slabs topple and chips scatter along the ball's path; the
-# debris lies still from about 2 s. Profile (shares of the wall time): fragment contact
-# 49% (narrow phase 47%), viscous solve 19%, ground 12%, rendering 9%, fracture test 6%.
+# Measured (2026-12-24, after the remesh offsets of the ball's contact (collide/
+# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/wall_heavy.yaml --profile
+# --checkpoint-every 6`, rendered, beside wall.yaml's run, load 2: 4.8 min of wall time,
+# the profile's total 285 s): 224,052 steps, step 2.87e-5 s at the start and 1.34e-5 s at
+# the smallest (0.47), no mass added; 106 fragments, 21 over 1% of the wall (20.9, 10.6,
+# 10.5, 8.5, 4.4%, ...), 1253 -> 1871 elements, 422 -> 1626 nodes (the paper's wall #1
+# ended at 6892 / 8275); the ball stops at about 2.0 s, 4.6 m out, right of the picture;
+# kinetic energy under 1% of its 5515 J peak from 2.5 s, 0.25% at 3 s (a few pieces still
+# slide); total energy falling at every frame. Frames (the README sheet): the wall breaks
+# out around the ball by 0.4 s and down to its fixed base, slabs topple and chips scatter
+# along the ball's path. Profile (shares of the wall time): fragment contact 36% (narrow
+# phase 33%), viscous solve 27%, ground 13%, rendering 10%, fracture test 8%.
 # Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy
