@@ -301,6 +301,17 @@ def check_rising_pieces(names, share=0.01):
     return check
 
 
+def report_mesh_growth(paper_start, paper_end):
+    """The mesh's nodes / elements at the first and last frame beside the paper's (issue 16:
+    shown, not a pass or fail: the scene's snapping differs from the paper's)."""
+    def check(runs, name):
+        first, last = runs[name].frames[0], runs[name].last
+        return None, "nodes / elements %d / %d -> %d / %d (%.1fx the elements); the paper's %d / %d -> %d / %d (%.1fx)" % (
+            first["nodes"], first["elements"], last["nodes"], last["elements"], last["elements"] / first["elements"],
+            paper_start[0], paper_start[1], paper_end[0], paper_end[1], paper_end[1] / paper_start[1])
+    return check
+
+
 BOWLS = ["bowl_1", "bowl_2", "bowl_3", "bowl_4"]  # toughness 52.9, 39.6, 33.1, 13.2
 
 # Checks per scene, run when that scene's run folder exists. Every scene gets
@@ -311,7 +322,8 @@ CHECKS = {
         ("fragments near the impact smaller than far ones",
          check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1)),
     ],
-    "wall": [],
+    # The paper (sec. 6, Fig. 9a): its wall mesh grew from 338 nodes / 1109 elements to 6892 / 8275.
+    "wall": [("mesh growth beside the paper's", report_mesh_growth((338, 1109), (6892, 8275)))],
     "wall_heavy": [
         ("wall_heavy ends in more fragments than wall", check_more_fragments("wall_heavy", "wall")),
         ("wall_heavy ends with more crack surface than wall", check_more_crack_area("wall_heavy", "wall")),
@@ -515,6 +527,9 @@ def main():
                 ok, detail = check(runs, n)
             except Exception as e:  # a malformed file is a failure, not a crash
                 ok, detail = False, "%s: %s" % (type(e).__name__, e)
+            if ok is None:  # a report, not a check
+                print("INFO  %s: %s: %s" % (n, title, detail))
+                continue
             checked += 1
             failures += not ok
             print("%s  %s: %s: %s" % ("PASS" if ok else "FAIL", n, title, detail))
