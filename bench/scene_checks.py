@@ -322,7 +322,7 @@ CHECKS = {
         ("fragments near the impact smaller than far ones",
          check_small_near_impact(impact_xy=(0.01, 0.02), near_radius=0.1)),
     ],
-    # The paper (sec. 6, Fig. 9a): its wall mesh grew from 338 nodes / 1109 elements to 6892 / 8275.
+    # The paper (sec. 5, Fig. 9a): its wall mesh grew from 338 nodes / 1109 elements to 6892 / 8275.
     "wall": [("mesh growth beside the paper's", report_mesh_growth((338, 1109), (6892, 8275)))],
     "wall_heavy": [
         ("wall_heavy ends in more fragments than wall", check_more_fragments("wall_heavy", "wall")),
