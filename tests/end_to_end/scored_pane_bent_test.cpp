@@ -54,12 +54,13 @@ TEST(ScoredPaneBent, BreaksAlongItsBentScore) {
   std::printf("splits away from the ball by 3 ms: %d in the band, %d outside (the farthest %.4f m from the score); the "
               "band holds %zu of %zu nodes\n",
               in, out, farthest, bandNodes, nodes);
-  // Measured: 148 in the band and 8 outside, the band holding 35 of the 802 nodes (4.4%),
-  // so a crack placed without regard to the score would put about 95% of its splits
-  // outside. Asserted with room for changes in contact and fracture that move a few
-  // splits: at least 100 in the band, at most a tenth of those outside, and those beside
-  // it, within one element (mesh_size 0.015) of the band's edge (measured: 0.0169 m from
-  // the polyline, 0.008 past the edge at width / 2 = 0.009). Unscored, the same pane and
+  // Measured (2026-12-24, after the ball's remesh offsets, collide/rigid_contact.hpp):
+  // 137 in the band and 8 outside (148 and 8 before them), the band holding 35 of the
+  // 802 nodes (4.4%), so a crack placed without regard to the score would put about 95%
+  // of its splits outside. Asserted with room for changes in contact and fracture that
+  // move a few splits: at least 100 in the band, at most a tenth of those outside, and
+  // those beside it, within one element (mesh_size 0.015) of the band's edge (measured:
+  // 0.0230 m from the polyline, 0.014 past the edge at width / 2 = 0.009; 0.0169 before). Unscored, the same pane and
   // ball split nowhere away from the ball but at x = -0.002 by 2.5 ms
   // (scored_pane_test.cpp), far from this score (x >= 0.04).
   EXPECT_GE(in, 100);
