@@ -33,27 +33,26 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/glass_slab.yaml --profile --checkpoint-every 6`, rendered, beside one to
-# three other processes, load 2 to 4: 39.4 min of wall time, 1765 s of CPU): 590,317
-# steps (634,175 under the bound before), first step 5.34e-6 s, smallest 2.03e-6 s (0.38
-# of the first), 6.9 g of mass added (0.06% of the slab's, mass scaling's); the slab
-# breaks through within the first frame: 1620 -> 5001 elements and 95 fragments by 33 ms,
-# 101 fragments and 5119 elements from 0.5 s on, 12 over 1% of the slab (25.9, 13.8,
-# 13.6, 11.4, 9.7%, ...); the weight rebounds to 0.33 m (its centre), falls back through
-# the hole to the floor by 0.5 s, rolls out between the supports and stops at 1.0 s, 0.29
-# m from under the impact; kinetic energy under 1% of its 10.8 J peak from 0.7 s, 0.002%
-# at 1.2 s; total energy 355.4 -> 11.8 J, falling at every frame. bench/scene_checks.py: 4
-# of 4 (ran to its end, energy never rises, at rest, and the 30 fragments within 0.1 m of
-# the impact average 17.4 cm^3 against 58.6 cm^3 for the 73 farther out). Frames (the
-# README sheet): the slab bends and breaks through under the weight; plates tip steeply
-# into the hole, a large one slides off to the side, crushed bits and chips lie still
-# around the supports. Profile (shares of the wall time): viscous solve 35%, fragment
-# contact 29% (narrow phase 27%), ground 11%, the supports 12%, fracture test 8%. The same
-# scene with the snapping scaled to the mesh (8 mm, 0.3 rad, min_volume_fraction 0.3, as
-# until 2026-12-24; run under the bound before) ran 560,843 steps in 624 s of CPU and
-# ended in 69 fragments, 11 over 1%, with 1.2% of the peak kinetic energy left (a crumb
-# bouncing 4 m out), so not at rest.
+# Measured (2026-12-24, after the remesh offsets of the weight's contact (collide/
+# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/glass_slab.yaml --profile
+# --checkpoint-every 6`, rendered, beside a CI run and two other runs, load 2 to 3: 55.7
+# min of wall time, the profile's total 3341 s): 598,750 steps (590,317 before the
+# offsets), first step 5.34e-6 s, smallest 2.00e-6 s (0.37 of the first), 7.7 g of mass
+# added (0.06% of the slab's, mass scaling's); the slab breaks through within the first
+# frame: 1620 -> 5606 elements, 574 -> 3715 nodes; 121 fragments from 0.1 s, 130 from
+# 0.5 s on, 12 over 1% of the slab (15.6, 14.1, 13.7, 12.3, 9.4%, ...); the weight
+# rebounds to 0.30 m (its centre), falls back through the hole and rests on the floor
+# between the supports from 0.7 s, 6 cm from under the impact; kinetic energy under 1%
+# of its 13.4 J peak from 1.1 s (pieces settling until then), 0.02% at 1.2 s; total
+# energy 355.4 -> 8.8 J, falling at every frame. bench/scene_checks.py: 4 of 4 (ran to
+# its end, energy never rises, at rest, and the 23 fragments within 0.1 m of the impact
+# average 9.6 cm^3 against 42.4 cm^3 for the 108 farther out). Frames (the README sheet):
+# the slab bends and breaks through under the weight; its plates fall between and over
+# the supports and lie flat or lean on them, crushed bits and chips around the weight;
+# the lowest surface vertex is 0.6 mm under the floor and the deepest 2.7 mm inside a
+# support at the last frame (the penalties' sink). Profile (shares of the wall time):
+# viscous solve 36%, fragment contact 33% (narrow phase 29%), ground 9%, the supports 7%,
+# fracture test 9%, the weight 2%.
 # Earlier runs and settings: docs/scenes.md, "glass_slab".
 name: glass_slab
 duration: 1.2
