@@ -39,10 +39,19 @@
 # test 8%, rendering 8%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
 # wall_heavy now ends in more fragments (106 against 99; the check passes) and about as
-# much crack surface (17.1 against 17.5 m^2; that check fails by 3%). Before the offsets
-# (runs with the step 2% apart, docs/scenes.md "wall") this scene gave 105 to 131
-# fragments and 17.4 to 20.5 m^2, wall_heavy 91 to 96 and 16.9 to 17.9 m^2: the two
-# scenes' outcomes differ by less than one scene's spread over a 2% change of its step.
+# much crack surface (17.1 against 17.5 m^2; that check fails by 3%). Copies with the
+# step 2% shorter and longer (`integrator.safety` 0.88, 0.92; `nice -n 5 fracture
+# --threads 1 run COPY --no-render`, same build, load 2 to 3): this scene 106 and 106
+# fragments, 18.1 and 19.4 m^2; wall_heavy 92 and 135, 18.4 and 20.8 m^2. Over the three
+# steps wall gives 99 to 106 fragments (mean 104) and 17.5 to 19.4 m^2 (18.3), wall_heavy
+# 92 to 135 (111) and 17.1 to 20.8 m^2 (18.8): the heavier ball breaks a little more on
+# average, by less than its own spread over a 2% change of the step. Five of the six
+# pass the energy check (energy falling at every frame) and all are at rest (0.03% to
+# 0.79% of the peak kinetic energy at 3 s). The 0.92 copy of this scene, which before the
+# offsets rose 748 J between two frames (4.0% of the scale) and flung a chip 30 m out, now
+# passes; the 0.88 copy still rises 1,850 J between the frames at 0.367 and 0.4 s (9.8%),
+# as before: that rise has the other cause, a deep node turning to face the ball,
+# measured and left (README Known limits).
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0
