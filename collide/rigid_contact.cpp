@@ -205,7 +205,7 @@ void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, c
   const sim::TetMesh& m = body.mesh;
   const int32_t node = boundary_[b].nodes[i];
   double& s = offset_[b][node];
-  if (entering_[b][i]) s = enteringOffset(body, b, i, depth);
+  if (!entering_[b].empty() && entering_[b][i]) s = enteringOffset(body, b, i, depth);
   s = std::min(s, depth);
   const double area = std::max(0.0, -n.dot(areaNormal_[b][i]));
   if (!(area > 0) || !(depth > s)) return;
@@ -237,7 +237,7 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
       const double distance = std::sqrt(distanceSq);
       nodeContact(bodies[b], b, i, offset / distance, radius - distance, force);
     }
-    std::fill(entering_[b].begin(), entering_[b].end(), uint8_t{0});
+    entering_[b].clear();  // consumed: later passes on this mesh see no entering node
     if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }
@@ -265,7 +265,7 @@ void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& f
       }
       nodeContact(bodies[b], b, i, r * hit.normal, -hit.signedDistance, force);
     }
-    std::fill(entering_[b].begin(), entering_[b].end(), uint8_t{0});
+    entering_[b].clear();  // consumed: later passes on this mesh see no entering node
     if (restitution_.active()) applyRestitution(bodies[b], b, force);
   }
 }

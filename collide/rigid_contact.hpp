@@ -149,8 +149,8 @@ private:
   std::vector<MeshBoundary> boundary_;
   std::vector<std::size_t> elementCount_, nodeCount_;
   // The node offsets (see the top): [body][node] on the boundary at the last refresh (empty
-  // before the first), [body][boundary index] not on it then (cleared by the next node
-  // pass), [body][node] the depth s not pressed, m.
+  // before the first), [body][boundary index] not on it then (emptied by the next node
+  // pass: empty means none), [body][node] the depth s not pressed, m.
   std::vector<std::vector<uint8_t>> knownBoundary_, entering_;
   std::vector<std::vector<double>> offset_;
   mutable std::vector<std::pair<const sim::Body*, double>> stiffness_;

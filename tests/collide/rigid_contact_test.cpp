@@ -172,7 +172,6 @@ TEST(RigidContact, KinematicPendulumFollowsItsPathExactly) {
     EXPECT_NEAR((scriptedPose(s.motion, s.gravity, t).position - s.motion.pivot).norm(), 1.0, 1e-12);
 }
 
-
 }  // namespace
 }  // namespace fracture::collide
 
@@ -238,7 +237,6 @@ TEST(RigidContact, StaticMeshPressForceIsPressureTimesArea) {
     EXPECT_NEAR(std::hypot(total.x(), total.y()), 0.0, 1e-9 * expected) << n;
   }
 }
-
 
 }  // namespace
 }  // namespace fracture::collide
@@ -512,9 +510,11 @@ TEST(RigidContact, ANodeARemeshMakesInsideTheSphereAddsNoEnergy) {
       madeForce += f[0][bd.nodes[i]].z();
     }
   ASSERT_GT(area, 0);
-  // 1e-9: the depth difference (r - |x - c|) - s loses about eps(r) / eps = 2.8e-11 relative.
-  EXPECT_NEAR(-madeForce, SlabUnderSphere::k * eps * area, 1e-9 * SlabUnderSphere::k * eps * area);
-  EXPECT_GE(pushed, 0.5 * SlabUnderSphere::k * eps * eps * area * (1 - 1e-9));
+  // 1e-12: d - s = eps is the difference of two depths r - |x - c| of about 1 cm, each
+  // rounded to the ulp of |x - c| (0.24 m: 2.8e-17 m), so a few of those over eps = 1e-3 m,
+  // about 1e-13 relative (measured: 8.9e-16).
+  EXPECT_NEAR(-madeForce, SlabUnderSphere::k * eps * area, 1e-12 * SlabUnderSphere::k * eps * area);
+  EXPECT_GE(pushed, 0.5 * SlabUnderSphere::k * eps * eps * area * (1 - 1e-12));
   EXPECT_LT(pushed, plain * 1e-2);  // (eps / depth)^2 = 1e-2 of the plain test's jump
   // Once the nodes leave the sphere their offsets are gone: back at the split's pose the
   // plain test's energy, to rounding.
