@@ -7,6 +7,7 @@
 #include "collide/contact_law.hpp"
 #include "collide/kuhn_tets.hpp"
 #include "collide/overlap_volume.hpp"
+#include "collide/sphere_tets.hpp"
 
 namespace fracture::collide {
 
@@ -22,9 +23,13 @@ RigidContact::RigidContact(RigidObstacleSettings settings)
   }
 }
 
-bool RigidContact::potential() const {
-  return settings_.law == ContactLaw::Potential && settings_.shape.type == RigidShape::Type::Box;
+bool RigidContact::overlapVolume() const {
+  return settings_.shape.type == RigidShape::Type::Box ||
+         (settings_.shape.type == RigidShape::Type::Sphere &&
+          settings_.sphereMethod == RigidObstacleSettings::SphereMethod::OverlapVolume);
 }
+
+bool RigidContact::potential() const { return settings_.law == ContactLaw::Potential && overlapVolume(); }
 
 double RigidContact::stiffnessFor(const Body& body) const {
   if (settings_.stiffness > 0) return settings_.stiffness;
@@ -47,7 +52,7 @@ void RigidContact::refreshBoundaries(std::span<const Body> bodies) {
     elementCount_[b] = bodies[b].mesh.elementCount();
     nodeCount_[b] = bodies[b].mesh.nodeCount();
   }
-  if (settings_.shape.type == RigidShape::Type::Box) return;  // no node test: no offsets
+  if (overlapVolume()) return;  // no node test: no offsets
   knownBoundary_.resize(bodies.size());
   entering_.resize(bodies.size());
   offset_.resize(bodies.size());
@@ -106,27 +111,51 @@ void RigidContact::addForces(std::span<const Body> bodies, double time, sim::Nod
   torque_.setZero();
   power_ = 0;
   energy_ = 0;
-  if (settings_.shape.type != RigidShape::Type::Box) {
+  if (!overlapVolume()) {
     areaNormal_.resize(bodies.size());
     for (std::size_t b = 0; b < bodies.size(); ++b) nodeAreaNormals(bodies[b].mesh, boundary_[b], areaNormal_[b]);
   }
-  if (settings_.shape.type == RigidShape::Type::Box)
-    boxContacts(bodies, force);
+  if (overlapVolume())
+    volumeContacts(bodies, force);
   else if (settings_.shape.type == RigidShape::Type::Sphere)
     sphereContacts(bodies, force);
   else
     meshContacts(bodies, force);
 }
 
-void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& force) {
+void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces& force) {
   const RigidShape& shape = settings_.shape;
+  const bool sphere = shape.type == RigidShape::Type::Sphere;
   const Mat3 r = pose_.orientation.toRotationMatrix();
-  const Vec3 reach = shape.worldHalfExtents(pose_.orientation);
+  const Vec3 reach = sphere ? Vec3::Constant(shape.radius * sphereTets().scale) : shape.worldHalfExtents(pose_.orientation);
   const Vec3 lo = pose_.position - reach, hi = pose_.position + reach;
-  const KuhnTets& kuhn = kuhnTets();
-  std::array<Tet, 6> boxTets;
-  for (int t = 0; t < 6; ++t)
-    for (int i = 0; i < 4; ++i) boxTets[t][i] = pose_.position + r * kuhn.corners[t][i].cwiseProduct(shape.halfExtents);
+  // The obstacle's tets (world), each with the mask of its faces on the obstacle's surface.
+  std::vector<Tet>& obstacleTets = obstacleTets_;
+  std::vector<unsigned>& surfaceMask = obstacleMasks_;
+  obstacleTets.clear();
+  surfaceMask.clear();
+  const SphereTets* ball = sphere ? &sphereTets() : nullptr;
+  const double outerRadius = sphere ? shape.radius * ball->scale : 0.0;
+  // The sphere's 320 are placed when an element first comes near it (most passes of a
+  // ball in flight have none).
+  const auto placeSphere = [&] {
+    if (!sphere || !obstacleTets.empty()) return;
+    for (const auto& corners : ball->corners) {
+      Tet t;
+      for (int i = 0; i < 4; ++i) t[i] = pose_.position + r * (shape.radius * corners[i]);
+      obstacleTets.push_back(t);
+      surfaceMask.push_back(1u);  // face 0, opposite the centre
+    }
+  };
+  if (!sphere) {
+    const KuhnTets& kuhn = kuhnTets();
+    for (int t = 0; t < 6; ++t) {
+      Tet box;
+      for (int i = 0; i < 4; ++i) box[i] = pose_.position + r * kuhn.corners[t][i].cwiseProduct(shape.halfExtents);
+      obstacleTets.push_back(box);
+      surfaceMask.push_back(kuhn.surfaceMask[t]);
+    }
+  }
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const sim::TetMesh& m = bodies[b].mesh;
@@ -145,20 +174,43 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
       ContactPatch patch;
       patch.count = 4;
       Vec3 moment = Vec3::Zero(), normal = Vec3::Zero();
-      for (int j = 0; j < 6; ++j) {
-        const TetIntersection inter = intersectTets(x, boxTets[j]);
+      // The sphere: only the tets whose cone (sphere_tets.hpp) meets the cone from the
+      // centre around the element's bounding ball (centre m, radius rho), none when that
+      // ball is beyond the polytope's vertices. Both conservative: a pair left out has no
+      // overlap. rho is inflated by far more than rounding.
+      Vec3 u = Vec3::Zero();
+      double cosAlpha = -1, sinAlpha = 0;
+      if (sphere) {
+        const Vec3 mid = 0.5 * (elo + ehi);
+        const double rho = 0.5 * (ehi - elo).norm() * (1 + 1e-9);
+        const Vec3 towards = mid - pose_.position;
+        const double dist = towards.norm();
+        if (dist - rho >= outerRadius) continue;
+        if (dist > rho) {
+          u = r.transpose() * (towards / dist);  // in the ball's frame, where its cones are
+          sinAlpha = rho / dist;
+          cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
+        }
+        placeSphere();
+      }
+      for (std::size_t j = 0; j < obstacleTets.size(); ++j) {
+        // cos(alpha + beta) <= u . axis: the two cones meet (alpha + beta < pi here).
+        if (sphere && cosAlpha > -1 &&
+            u.dot(ball->axis[j]) < cosAlpha * ball->cosHalfAngle[j] - sinAlpha * ball->sinHalfAngle[j])
+          continue;
+        const TetIntersection inter = intersectTets(x, obstacleTets[j]);
         if (inter.relation == TetRelation::Separated) continue;
-        const TetOverlap o = overlapMoments(inter, x, boxTets[j]);
+        const TetOverlap o = overlapMoments(inter, x, obstacleTets[j]);
         if (!(o.volume > 0)) continue;
         patch.volume += o.volume;
         moment += o.volume * o.centroid;
         if (potential()) {
           // V is the sum over the six pieces; only the element's nodes move with the
           // body (the box's side is its rigid motion, subtracted from the velocities).
-          const OverlapGradient g = overlapGradient(inter, x, boxTets[j]);
+          const OverlapGradient g = overlapGradient(inter, x, obstacleTets[j]);
           for (int i = 0; i < 4; ++i) patch.dV.gradient[i] += g.gradient[i];
         } else {
-          normal += surfaceAreaNormal(inter, boxTets[j], boundary_[b].faceMask[e], kuhn.surfaceMask[j]);
+          normal += surfaceAreaNormal(inter, obstacleTets[j], boundary_[b].faceMask[e], surfaceMask[j]);
         }
       }
       if (!(patch.volume > 0)) continue;
@@ -167,6 +219,9 @@ void RigidContact::boxContacts(std::span<const Body> bodies, sim::NodeForces& fo
         patch.area = normal.norm();
         if (patch.area > 0) {
           patch.normal = normal / patch.area;
+        } else if (sphere) {  // deep inside: out along the radius (at the centre: up)
+          const Vec3 out = c - pose_.position;
+          patch.normal = out.norm() > 0 ? Vec3(out.normalized()) : Vec3::UnitZ();
         } else {  // deep inside: out through the nearest face of the box
           const Vec3 local = r.transpose() * (c - pose_.position);
           int axis = 0;
@@ -332,7 +387,7 @@ void RigidContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOme
     own = rigidShare(settings_, k);
     scale = k;
     // Sphere and mesh: a node alone on a spring k A_i.
-    row = settings_.shape.type == RigidShape::Type::Box ? sectionPerNodeMass(body.mesh) : nodeAreaPerMass(body.mesh);
+    row = overlapVolume() ? sectionPerNodeMass(body.mesh) : nodeAreaPerMass(body.mesh);
   }
   for (std::size_t n = 0; n < row.size(); ++n) nodeOmegaSq[n] += own + scale * row[n];
 }
@@ -343,8 +398,7 @@ double RigidContact::dampingRateBound(const Body& body) const {
   // The potential law caps the damping with the body's node masses, not the obstacle's:
   // only the obstacle's share stays.
   if (settings_.law == ContactLaw::Potential) return own;
-  if (settings_.shape.type == RigidShape::Type::Box)
-    return own + z * maxSectionPerNodeMass(body.mesh);
+  if (overlapVolume()) return own + z * maxSectionPerNodeMass(body.mesh);
   return own + z * maxNodeAreaPerMass(body.mesh);
 }
 

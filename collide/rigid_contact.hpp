@@ -17,6 +17,11 @@
 //    as the volume penalty (k V = k A d on a flat patch), so it does not depend on the
 //    tessellation, and it sees the exact round surface (a tet-sphere overlap volume has no
 //    closed form). It misses a sphere smaller than the elements (state that in a scene).
+//    With `sphereMethod` OverlapVolume the sphere is instead the box's kind of obstacle:
+//    a polytope of 320 tets (sphere_tets.hpp) of the sphere's volume, each element's
+//    exact overlap with it under the contact law, so nothing passes between nodes and
+//    the force is the gradient of k V^2 / 2 (no offsets needed: a remesh splits an
+//    element's overlap among its pieces, and the sum of their V^2 is at most the old V^2).
 //  - Triangle mesh (a closed surface; static or scripted): the same node test against the
 //    nearest triangle (triangle_mesh_distance.hpp), depth along that triangle's normal,
 //    for nodes at most one element height deep (deeper ones are not pushed: the
@@ -55,6 +60,7 @@
 #include "collide/contact_law.hpp"
 #include "collide/restitution.hpp"
 #include "collide/rigid_motion.hpp"
+#include "collide/tet_geometry.hpp"
 #include "collide/triangle_mesh_distance.hpp"
 #include "sim/external_force.hpp"
 
@@ -65,7 +71,13 @@ struct RigidObstacleSettings {
   RigidShape shape;
   RigidMotion motion;
   Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s^2: for a dynamic body and the pendulum's rate
-  ContactLaw law = ContactLaw::Potential;  ///< for the box; sphere and mesh: nodePressure
+  ContactLaw law = ContactLaw::Potential;  ///< for overlap volumes (box; sphere by volume)
+  /// Sphere only: Nodes (the default) pushes each boundary node inside it by k d A_i;
+  /// OverlapVolume intersects each element with the sphere as 320 tets (sphere_tets.hpp)
+  /// under `law`, as the box: exact for that polytope, it sees the sphere between nodes
+  /// and past faces edge-on to it, and under the potential law its force is its energy's
+  /// gradient (docs/contact.md, "Sphere by overlap volume").
+  enum class SphereMethod { Nodes, OverlapVolume } sphereMethod = SphereMethod::Nodes;
   double stiffness = 0;              ///< N/m^3 (N/m^5 for a box under the potential law); 0: automatic
   double damping = 0.5;              ///< fraction of the body's impedance rho c
   double friction = 0;               ///< Coulomb coefficient (0: off)
@@ -119,9 +131,13 @@ public:
 
 private:
   double stiffnessFor(const sim::Body& body) const;
-  bool potential() const;  ///< a box under the potential law
+  bool potential() const;  ///< overlap volumes under the potential law
+  /// A box, or a sphere with method OverlapVolume: contact by overlap volume.
+  bool overlapVolume() const;
   void refreshBoundaries(std::span<const sim::Body> bodies);
-  void boxContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
+  // Overlap volumes of the boundary elements with the obstacle cut into tets (the box's six
+  // Kuhn tets, the sphere's 320), under settings_.law.
+  void volumeContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void sphereContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   void meshContacts(std::span<const sim::Body> bodies, sim::NodeForces& force);
   // Pressure k (d - s) - z v_n over a node's area along n, plus friction, s the node's
@@ -161,6 +177,8 @@ private:
   double lastStep_ = 0;  // s
   std::unique_ptr<TriangleMeshDistance> distance_;  // Mesh: built at the first addForces
   std::vector<std::vector<Vec3>> areaNormal_;       // [body][boundary node], nodeAreaNormals
+  std::vector<Tet> obstacleTets_;                   // scratch of volumeContacts: the obstacle as tets (world)
+  std::vector<unsigned> obstacleMasks_;             //   and their faces on its surface
   Restitution restitution_;                         // per-pass scratch and fragment labels (no state)
   std::vector<RestitutionLoad> restitutionLoads_;   // scratch
 };

@@ -121,6 +121,13 @@ ObstacleSpec readRigid(MapReader& r, const std::string& type, const Vec3& gravit
     o.type = ObstacleSpec::Type::Sphere;
     s.shape.type = RigidShape::Type::Sphere;
     s.shape.radius = r.positive("radius");
+    // collide/rigid_contact.hpp: nodes (the default) or the overlap volume of a polytope.
+    const std::string method = r.string("method", "nodes");
+    if (method == "overlap_volume")
+      s.sphereMethod = collide::RigidObstacleSettings::SphereMethod::OverlapVolume;
+    else if (method != "nodes")
+      r.fail("method", "must be nodes (each surface node pushed out) or overlap_volume (the elements' overlap "
+                       "with the sphere as 320 tets), got '" + method + "'");
   } else {
     o.type = ObstacleSpec::Type::Mesh;
     s.shape.type = RigidShape::Type::Mesh;

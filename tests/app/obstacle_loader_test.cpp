@@ -70,6 +70,7 @@ TEST(ObstacleLoader, ReadsEveryObstacleKindAndTheContactSection) {
     position: [0, 0, 1]
     velocity: [1, 0, 0]
     rolling_resistance: 0.3
+    method: overlap_volume
   - type: sphere
     name: wrecker
     radius: 0.2
@@ -105,6 +106,8 @@ contact:
   EXPECT_EQ(ball.rigid.rollingResistance, 0.3);
   EXPECT_EQ(box.rigid.rollingResistance, 0.0);  // the default: off
   const auto& wrecker = s.obstacles[3];
+  EXPECT_EQ(ball.rigid.sphereMethod, collide::RigidObstacleSettings::SphereMethod::OverlapVolume);
+  EXPECT_EQ(wrecker.rigid.sphereMethod, collide::RigidObstacleSettings::SphereMethod::Nodes);  // the default
   EXPECT_EQ(wrecker.rigid.motion.type, collide::RigidMotion::Type::Pendulum);
   EXPECT_NEAR(wrecker.rigid.motion.angle, M_PI / 6, 1e-15);  // one multiplication of rounding
   EXPECT_EQ(wrecker.rigid.gravity, s.gravity);
@@ -147,6 +150,10 @@ TEST(ObstacleLoader, ErrorsNameThePlaceTheKeyAndWhatWasFound) {
        ":15:25: obstacles[0].rolling_resistance must be >= 0, got -0.2"},
       {"static_rolling", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    rolling_resistance: 0.1\n",
        "obstacles[0].rolling_resistance applies only to an obstacle with motion: dynamic"},
+      {"bad_sphere_method", "obstacles:\n  - type: sphere\n    radius: 0.1\n    position: [0, 0, 1]\n    method: exact\n",
+       ":13:13: obstacles[0].method must be nodes (each surface node pushed out) or overlap_volume"},
+      {"box_method", "obstacles:\n  - type: box\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    method: nodes\n",
+       ":13:5: unknown key obstacles[0].method"},
       {"bad_self", "contact:\n  self: sometimes\n", ":10:9: contact.self must be auto (bodies that can break), always or never, got 'sometimes'"},
       {"bad_law", "contact:\n  law: hertz\n", ":10:8: contact.law must be potential (energy k V^2 / 2) or paper (force k V), got 'hertz'"},
       {"contact_unknown", "contact:\n  stifness: 3\n", ":10:3: unknown key contact.stifness; expected one of: damping friction law margin method restitution self stiffness"},

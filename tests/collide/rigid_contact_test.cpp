@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
 
 #include "collide/boundary.hpp"
+#include "collide/overlap_volume.hpp"
+#include "collide/sphere_tets.hpp"
 #include "collide/contact_scenes.hpp"
 #include "sim/fixed_region.hpp"
 #include "sim/remesh.hpp"
@@ -543,6 +546,165 @@ TEST(RigidContact, ASplitUnderTheSphereKeepsItsPressure) {
   ASSERT_EQ(slab.mesh().world[split.nodeMinus], slab.mesh().world[node]);
   const double after = slab.pass(ball, 0);
   EXPECT_NEAR(after, before, 1e-12 * before);
+}
+
+
+// The sphere by overlap volume (rigid_contact.hpp, SphereMethod::OverlapVolume).
+RigidObstacleSettings byVolume(RigidObstacleSettings s) {
+  s.sphereMethod = RigidObstacleSettings::SphereMethod::OverlapVolume;
+  return s;
+}
+
+// A spherical cap's volume, depth d of a ball of radius r.
+double capVolume(double r, double d) { return std::numbers::pi * d * d * (3 * r - d) / 3; }
+
+// Each element's overlap with the sphere's polytope (sphere_tets.hpp) at `centre`, m^3.
+std::vector<double> polytopeOverlaps(const sim::TetMesh& mesh, const Vec3& centre, double r) {
+  std::vector<double> v(mesh.elementCount(), 0.0);
+  for (std::size_t el = 0; el < mesh.elementCount(); ++el) {
+    Tet x;
+    for (int i = 0; i < 4; ++i) x[i] = mesh.world[mesh.elements[el][i]];
+    for (const auto& c : sphereTets().corners) {
+      Tet t;
+      for (int i = 0; i < 4; ++i) t[i] = centre + r * c[i];
+      v[el] += overlapVolume(x, t).volume;
+    }
+  }
+  return v;
+}
+double polytopeOverlap(const sim::TetMesh& mesh, const Vec3& centre, double r) {
+  double sum = 0;
+  for (double v : polytopeOverlaps(mesh, centre, r)) sum += v;
+  return sum;
+}
+
+TEST(RigidContact, ASphereByVolumeIsFeltBetweenNodes) {
+  // The walls' ball 2 cm into the middle of a 0.25 m cell of the slab's top: no node is
+  // inside it (the nearest are 0.177 m to the side, where the ball's surface is 3.2 cm
+  // above the top), so the node test pushes nothing, and the overlap volume does.
+  SlabUnderSphere slab;
+  const double r = 0.25, depth = 0.02;
+  const auto at = [&](double dz) { return Vec3(1.5 * slab.h, 1.5 * slab.h, slab.h + r - depth + dz); };
+  RigidContact nodes(slab.sphere(r, at(0)));
+  sim::NodeForces f;
+  EXPECT_EQ(slab.pass(nodes, 0, &f), 0.0);
+  for (const Vec3& x : f[0]) EXPECT_EQ(x, Vec3::Zero());
+  const double k = 1e14;  // N/m^5
+  auto volumeAt = [&](double dz, Vec3* total = nullptr) {
+    RigidObstacleSettings s = byVolume(slab.sphere(r, at(dz)));
+    s.stiffness = k;
+    RigidContact ball(s);
+    const double e = slab.pass(ball, 0, &f);
+    if (total) {
+      *total = Vec3::Zero();
+      for (const Vec3& x : f[0]) *total += x;
+      // The reaction on the ball is the negation (rounding of the sums).
+      EXPECT_LT((ball.reactionForce() + *total).norm(), 1e-12 * total->norm());
+    }
+    return e;
+  };
+  Vec3 total;
+  const double e = volumeAt(0, &total);
+  // The elements' overlaps with the polytope placed as the contact places it: their sum
+  // lies between the caps of the spheres the polytope lies between (0.9936 r and
+  // 1.0115 r about the same centre: sphere_tets_test.cpp), and the energy is
+  // sum k V_e^2 / 2 (rounding, 1e-12).
+  double sumV = 0, sumSq = 0;
+  for (double v : polytopeOverlaps(slab.mesh(), at(0), r)) sumV += v, sumSq += v * v;
+  EXPECT_GT(sumV, capVolume(0.9936 * r, depth - 0.0064 * r));
+  EXPECT_LT(sumV, capVolume(1.0115 * r, depth + 0.0115 * r));
+  EXPECT_NEAR(e, 0.5 * k * sumSq, 1e-12 * e);
+  // The force pushes the slab down, away from the ball, and it is the energy's gradient:
+  // moving the ball up by dz is moving the slab down by dz, so F_z = dE/dz_ball (central
+  // differences, 1 um; their error, dz^2 E'''/6, is far below 1e-6 of F).
+  EXPECT_LT(total.z(), 0);
+  EXPECT_LT(std::hypot(total.x(), total.y()), -1e-3 * total.z());
+  const double dz = 1e-6;
+  const double dEdz = (volumeAt(dz) - volumeAt(-dz)) / (2 * dz);
+  EXPECT_NEAR(total.z(), dEdz, -1e-6 * total.z());
+}
+
+
+// A ball thrown at a free block's vertical edge, nothing damped (no gravity, psi 0, no
+// contact damper, friction or restitution damper): the energy of block and ball at the
+// end against the start, and its largest excursion, for both sphere methods.
+struct EdgeHit {
+  double endChange = 0, largest = 0, ballSpeed = 0;
+  long long touching = 0;
+};
+EdgeHit edgeHit(RigidObstacleSettings::SphereMethod method, double step) {
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  w.bodies.push_back(blockBody("block", 2, 2, 2, Vec3(0.1, 0.1, 0.1), mat, Vec3::Zero()));
+  RigidObstacleSettings s = sphereSettings(0.04, RigidMotion::Type::Dynamic);
+  s.sphereMethod = method;
+  s.motion.initial.position = Vec3(-0.041, 0.0, 0.05);  // at the edge x = y = 0
+  s.motion.initial.velocity = Vec3(3, 0, 0);
+  s.motion.mass = 2.0;
+  s.damping = 0;
+  s.restitution = 1;
+  s.gravity = Vec3::Zero();
+  w.externalForces.push_back(std::make_unique<RigidContact>(s));
+  w.requestedStep = step;
+  // The monitor's energy scale leaves out a dynamic obstacle's kinetic energy, so with no
+  // gravity and the block at rest it is 1e-30 J and any rise trips it: this test
+  // measures the energy itself.
+  w.monitor.runawayFactor = 1e40;
+  w.initialize();
+  const auto& ball = static_cast<const RigidContact&>(*w.externalForces[0]);
+  const double e0 = w.energies().total();
+  EdgeHit out;
+  while (w.time < 0.06) {
+    w.step();
+    out.touching += ball.reactionForce().norm() > 0;
+    out.largest = std::max(out.largest, std::abs(w.energies().total() - e0) / e0);
+  }
+  out.endChange = (w.energies().total() - e0) / e0;
+  out.ballSpeed = ball.state().pose.velocity.norm();
+  return out;
+}
+
+TEST(RigidContact, ASphereByVolumeHittingAnEdgeKeepsItsEnergy) {
+  // Under the potential law the force is the energy's gradient, so symplectic Euler keeps
+  // the energy to O(h): at the end it is back to 7.3e-7 of the start at h = 2e-5 s and
+  // 1.9e-7 at 5e-6 s, the excursion during the contact 2.0e-4 and 5.1e-5 (measured).
+  // Bounds: 1e-5 at the end (14 times the measured), and first order (a quarter, 0.3
+  // allowed). The node test on the same hit (sphereMethod Nodes) ends 5.47% down at all
+  // three of 2e-5, 1e-5 and 5e-6 s: its force is not a gradient, and that loss does not
+  // shrink with the step.
+  const EdgeHit coarse = edgeHit(RigidObstacleSettings::SphereMethod::OverlapVolume, 2e-5);
+  const EdgeHit fine = edgeHit(RigidObstacleSettings::SphereMethod::OverlapVolume, 5e-6);
+  ASSERT_GT(coarse.touching, 1000);  // 1,360 steps in contact
+  EXPECT_GT(coarse.ballSpeed, 1.0);  // it bounced off and flies on (2.09 m/s)
+  EXPECT_LT(std::abs(coarse.endChange), 1e-5);
+  EXPECT_LT(std::abs(fine.endChange), 1e-5);
+  EXPECT_LT(fine.largest, 0.3 * coarse.largest);
+}
+
+
+TEST(RigidContact, ASplitUnderASphereByVolumeAddsNoEnergy) {
+  // The split of ANodeARemeshMakesInsideTheSphereAddsNoEnergy (its new top-face node 1 cm
+  // inside the walls' ball), with the ball 3 cm into the slab over that node, so the
+  // bisected elements overlap it: a split partitions each element, so the overlap's sum
+  // stays (1e-12: rounding), and the energy sum k V_e^2 / 2 can only fall (the square of
+  // a sum is at least the sum of the squares).
+  SlabUnderSphere slab;
+  const double r = 0.25, depth = 0.03;
+  const int32_t node = slab.centreNode();
+  ASSERT_GE(node, 0);
+  const Vec3 centre = slab.mesh().world[node] + Vec3(0.0625, 0.03125, r - depth);
+  RigidObstacleSettings s = byVolume(slab.sphere(r, centre));
+  s.stiffness = 1e14;
+  RigidContact ball(s);
+  const double energyBefore = slab.pass(ball, 0), volumeBefore = polytopeOverlap(slab.mesh(), centre, r);
+  ASSERT_GT(energyBefore, 0);
+  const sim::NodeSplit split = sim::splitNode(slab.mesh(), slab.material, node, Vec3(1, 0.5, 0).normalized());
+  ASSERT_TRUE(split.split) << split.reason;
+  ASSERT_GT(split.bisections, 0);
+  const double energyAfter = slab.pass(ball, 0), volumeAfter = polytopeOverlap(slab.mesh(), centre, r);
+  EXPECT_NEAR(volumeAfter, volumeBefore, 1e-12 * volumeBefore);
+  EXPECT_LE(energyAfter, energyBefore * (1 + 1e-12));
 }
 
 }  // namespace
