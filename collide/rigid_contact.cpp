@@ -171,6 +171,14 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
       }
       if ((ehi.array() < lo.array()).any() || (elo.array() > hi.array()).any()) continue;
       const Tet x = worldCorners(m, e);
+      if (sphere) {
+        // A face plane with the polytope wholly beyond it (its vertices' sphere) separates.
+        const TetPlanes planes = tetPlanes(x);
+        bool apart = false;
+        for (int f = 0; f < 4 && !apart; ++f)
+          apart = planes.normal[f].squaredNorm() > 0 && planes.signedDistance(f, pose_.position) >= outerRadius;
+        if (apart) continue;
+      }
       ContactPatch patch;
       patch.count = 4;
       Vec3 moment = Vec3::Zero(), normal = Vec3::Zero();

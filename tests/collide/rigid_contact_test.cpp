@@ -707,5 +707,29 @@ TEST(RigidContact, ASplitUnderASphereByVolumeAddsNoEnergy) {
   EXPECT_LE(energyAfter, energyBefore * (1 + 1e-12));
 }
 
+
+TEST(RigidContact, ASphereByVolumeUnderThePaperLawPushesWithKV) {
+  // The paper's law, f = k V along the area normal of the overlap's faces on the two
+  // surfaces (contact.law: paper): the same 2 cm press, each element pushed by k V_e
+  // along a unit normal, so the sum is at most k sum V_e (rounding), and nearly all of it
+  // along -z: the cap's rim tilts by up to asin(0.1 / 0.25) = 24 degrees, but the rim's
+  // elements hold little of V (a mean cosine over 0.95 asked).
+  SlabUnderSphere slab;
+  const double r = 0.25, depth = 0.02, k = 1e8;
+  const Vec3 centre(1.5 * slab.h, 1.5 * slab.h, slab.h + r - depth);
+  RigidObstacleSettings s = byVolume(slab.sphere(r, centre));
+  s.law = ContactLaw::Paper;
+  RigidContact ball(s);
+  sim::NodeForces f;
+  slab.pass(ball, 0, &f);
+  double expected = 0;
+  for (double v : polytopeOverlaps(slab.mesh(), centre, r)) expected += k * v;
+  Vec3 total = Vec3::Zero();
+  for (const Vec3& x : f[0]) total += x;
+  ASSERT_GT(expected, 0);
+  EXPECT_LT(total.norm(), expected * (1 + 1e-12));  // a sum of k V_e along unit normals
+  EXPECT_GT(-total.z(), 0.95 * expected);            // normals within 18 degrees of -z
+}
+
 }  // namespace
 }  // namespace fracture::collide
