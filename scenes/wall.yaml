@@ -87,6 +87,7 @@ obstacles:
   - type: sphere
     name: ball
     radius: 0.25
+    method: overlap_volume    # the elements' overlap with the ball, as the paper's tets (header)
     motion: dynamic
     density: 7800          # 511 kg
     position: [0.2, -0.4, 0.75]

@@ -64,6 +64,7 @@ obstacles:
   - type: sphere
     name: ball
     radius: 0.25
+    method: overlap_volume    # the elements' overlap with the ball, as the paper's tets (header)
     motion: dynamic
     density: 390000        # 25.5 t: 50 x wall.yaml's 511 kg
     position: [0.2, -0.4, 0.75]
