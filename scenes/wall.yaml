@@ -22,36 +22,27 @@
 #   pieces hopping 1.6 m high;
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6030 holds the step at 3.5e-6 s, against 1.8e-5 s.
-# Measured (2026-12-24, after the remesh offsets of the ball's contact (collide/
-# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/wall.yaml --profile
-# --checkpoint-every 6`, rendered, beside wall_heavy's run, load 2: 5.6 min of wall time,
-# the profile's total 337 s): 276,440 steps, step 1.87e-5 s at the start and 1.08e-5 s at
-# the smallest (0.58), no mass added; 99 fragments, 18 over 1% of the wall (21.7, 18.2,
-# 8.2, 6.0, 4.6%, ...), 1253 -> 1863 elements, 422 -> 1600 nodes (the paper's wall ended
-# at 6892 / 8275: this scene's wider snapping grows the mesh less); the ball stops among
-# the debris at about 1.1 s, its centre at y = 1.30 m (the wall's face at 0.125 m);
-# kinetic energy under 1% of its 3337 J peak from 2.4 s, 0.41% at 3 s (a few pieces
-# still slide at up to 0.5 m/s); total energy 21,100 -> 3,189 J, falling at every frame.
-# Frames (the README sheet): the wall bursts out around the ball by 0.4 s; its left part
-# stands on the fixed base, then topples whole; the right part shatters and its pieces
-# spread out along the floor; nothing sinks into the floor. Profile (shares of the wall
-# time): fragment contact 40% (narrow phase 37%), viscous solve 24%, ground 14%, fracture
-# test 8%, rendering 8%.
+# The ball meets the wall by overlap volume (`method: overlap_volume`, docs/contact.md
+# "Sphere by overlap volume"), as the paper's meshes meet each other, since
+# 2026-12-24; before, by the node test, whose force is not its energy's gradient: a
+# copy with a 2% shorter step rose 1,850 J (9.8% of the energy scale) between two
+# frames, which by overlap volume falls at every frame (README Known limits).
+# Measured (2026-12-24, ball by overlap volume, `nice -n 5 fracture --threads 1 run
+# scenes/wall.yaml --profile --checkpoint-every 6`, rendered, beside wall_heavy's run,
+# load 2: 9.8 min of wall time, the profile's total 589 s): 307,812 steps, step 1.56e-5 s
+# at the start and 9.74e-6 s at the smallest (0.63), no mass added; 105 fragments, 28 over
+# 1% of the wall (11.1, 8.2, 5.6, 5.4, 4.9%, ...), 1253 -> 1976 elements, 422 -> 1746 nodes
+# (the paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh
+# less), 18.9 m^2 of crack surface; the ball stops against the fixed base at about 2.1 s,
+# its centre at y = 0.56 m (the wall's face at 0.125 m); kinetic energy under 1% of its
+# 3768 J peak from 2.5 s, 0.34% at 3 s; total energy 21,100 -> 2,866 J, falling at every
+# frame. Frames (the README sheet): the wall bursts around the ball by 0.4 s and comes
+# down in slabs and chips on both sides of it; pieces lie on the floor (the last PLY's
+# lowest vertex 2.5 mm under it, 13 over 1 mm; none inside the ball). Profile (shares of the profile's total): fragment contact 49% (narrow phase 46%),
+# viscous solve 16%, ground 12%, the ball 8%, fracture test 6%, rendering 4%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
-# wall_heavy now ends in more fragments (106 against 99; the check passes) and about as
-# much crack surface (17.1 against 17.5 m^2; that check fails by 3%). Copies with the
-# step 2% shorter and longer (`integrator.safety` 0.88, 0.92; `nice -n 5 fracture
-# --threads 1 run COPY --no-render`, same build, load 2 to 3): this scene 106 and 106
-# fragments, 18.1 and 19.4 m^2; wall_heavy 92 and 135, 18.4 and 20.8 m^2. Over the three
-# steps wall gives 99 to 106 fragments (mean 104) and 17.5 to 19.4 m^2 (18.3), wall_heavy
-# 92 to 135 (111) and 17.1 to 20.8 m^2 (18.8): the heavier ball breaks a little more on
-# average, by less than its own spread over a 2% change of the step. Five of the six
-# pass the energy check (energy falling at every frame) and all are at rest (0.03% to
-# 0.79% of the peak kinetic energy at 3 s). The 0.92 copy of this scene, which before the
-# offsets rose 748 J between two frames (4.0% of the scale) and flung a chip 30 m out, now
-# passes; the 0.88 copy still rises 1,850 J between the frames at 0.367 and 0.4 s (9.8%),
-# as before: that rise has the other cause, a deep node turning to face the ball,
-# measured and left (README Known limits).
+# wall_heavy ends in more fragments (107 against 105; the check passes) and a little less
+# crack surface (18.6 against 18.9 m^2; that check fails by 1.6%). The step variants (safety 0.88 and 0.92) under this law: being run.
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0

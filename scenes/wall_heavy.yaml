@@ -16,18 +16,22 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 18090 holds the step at 4.2e-6 s, against 2.77e-5 s.
-# Measured (2026-12-24, after the remesh offsets of the ball's contact (collide/
-# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/wall_heavy.yaml --profile
-# --checkpoint-every 6`, rendered, beside wall.yaml's run, load 2: 4.8 min of wall time,
-# the profile's total 285 s): 224,052 steps, step 2.87e-5 s at the start and 1.34e-5 s at
-# the smallest (0.47), no mass added; 106 fragments, 21 over 1% of the wall (20.9, 10.6,
-# 10.5, 8.5, 4.4%, ...), 1253 -> 1871 elements, 422 -> 1626 nodes (the paper's wall #1
-# ended at 6892 / 8275); the ball stops at about 2.0 s, 4.6 m out, right of the picture;
-# kinetic energy under 1% of its 5515 J peak from 2.5 s, 0.25% at 3 s (a few pieces still
-# slide); total energy falling at every frame. Frames (the README sheet): the wall breaks
+# The ball meets the wall by overlap volume (`method: overlap_volume`), as in wall.yaml
+# (its header), since 2026-12-24.
+# Measured (2026-12-24, ball by overlap volume, `nice -n 5 fracture --threads 1 run
+# scenes/wall_heavy.yaml --profile --checkpoint-every 6`, rendered, beside wall.yaml's
+# run, load 2: 9.7 min of wall time, the profile's total 581 s): 289,127 steps, step
+# 2.39e-5 s at the start and 1.03e-5 s at the smallest (0.43), 5e-5 kg of mass added
+# (4e-8 of the bodies'); 107 fragments, 17 over 1% of the wall (12.4, 9.8, 8.6, 8.3,
+# 7.7%, ...), 1253 -> 1950 elements, 422 -> 1711 nodes (the paper's wall #1 ended at
+# 6892 / 8275), 18.6 m^2 of crack surface; the ball stops at about 1.9 s, 4.7 m out,
+# right of the picture; kinetic energy under 1% of its 6773 J peak from 2.3 s, 0.16% at
+# 3 s; total energy falling at every frame. Frames (the README sheet): the wall breaks
 # out around the ball by 0.4 s and down to its fixed base, slabs topple and chips scatter
-# along the ball's path. Profile (shares of the wall time): fragment contact 36% (narrow
-# phase 33%), viscous solve 27%, ground 13%, rendering 10%, fracture test 8%.
+# along the ball's path; the last PLY's lowest vertex is 6.9 mm under the floor (19 over
+# 1 mm). Profile (shares of the profile's total): fragment contact 54%
+# (narrow phase 50%), viscous solve 17%, ground 12%, fracture test 6%, rendering 5%, the
+# ball 2.5%.
 # Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy
