@@ -10,9 +10,11 @@
 #include <random>
 #include <string>
 
+#include "sim/fixed_region.hpp"
 #include "sim/internal_force.hpp"
 #include "sim/remesh.hpp"
 #include "sim/separation_tensor.hpp"
+#include "sim/world.hpp"
 #include "support/box_mesh.hpp"
 #include "support/elastic_energy.hpp"
 
@@ -340,4 +342,78 @@ TEST(InternalForce, PassRefreshedAfterASplitIsTheFullPassBitForBit) {
         EXPECT_EQ(0, std::memcmp(got.data(), want.data(), want.size() * sizeof(Vec3))) << where;
       }
     }
+}
+
+namespace {
+
+// A cantilever strip of the bowls' clay (Table 1: lambda 2.65e6, mu 3.97e6, rho 1013;
+// undamped), thickness t = 0.015 m (the bowls' wall), length 10 t, width 2 t, clamped at
+// x = 0 and set moving in its first bending mode: the time to its first return through
+// the rest position is half the period of that mode. `layers` elements through t.
+double cantileverHalfPeriod(int layers) {
+  const double t = 0.015, length = 10 * t, width = 2 * t;
+  sim::Material mat;
+  mat.lambda = 2.65e6;
+  mat.mu = 3.97e6;
+  mat.density = 1013;
+  sim::World w;
+  w.gravity = Vec3::Zero();
+  sim::Body b;
+  b.name = "strip";
+  b.material = mat;
+  b.mesh = test::boxMesh(10 * layers, 2 * layers, layers, Vec3(length, width, t), mat);
+  sim::FixedRegion clamp;
+  clamp.kind = sim::FixedRegion::Kind::BelowPlane;
+  clamp.planeNormal = Vec3::UnitX();
+  clamp.planeOffset = 1e-9;
+  sim::fixNodes(b.mesh, clamp);
+  // The clamped-free beam's first mode, beta L = 1.8751 (Euler-Bernoulli).
+  const double bl = 1.8751040687, sigma = (std::cosh(bl) + std::cos(bl)) / (std::sinh(bl) + std::sin(bl));
+  const auto shape = [&](double x) {
+    const double s = bl * x / length;
+    return std::cosh(s) - std::cos(s) - sigma * (std::sinh(s) - std::sin(s));
+  };
+  int32_t tip = 0;
+  for (std::size_t n = 0; n < b.mesh.nodeCount(); ++n) {
+    if (!b.mesh.fixed[n]) b.mesh.velocity[n] = Vec3(0, 0, 0.01 * shape(b.mesh.material[n].x()) / 2);
+    if (b.mesh.material[n].x() > b.mesh.material[tip].x() - 1e-12 && std::abs(b.mesh.material[n].z() - t / 2) <
+        std::abs(b.mesh.material[tip].z() - t / 2) + 1e-12)
+      tip = static_cast<int32_t>(n);
+  }
+  w.bodies.push_back(std::move(b));
+  w.initialize();
+  const auto lift = [&] { return w.bodies[0].mesh.world[tip].z() - w.bodies[0].mesh.material[tip].z(); };
+  double before = 0, timeBefore = 0;
+  bool up = false;
+  while (w.time < 1.0) {
+    timeBefore = w.time;
+    before = lift();
+    w.step();
+    const double now = lift();
+    up = up || now > 0;
+    if (up && before > 0 && now <= 0) return timeBefore + (w.time - timeBefore) * before / (before - now);
+  }
+  return NAN;
+}
+
+}  // namespace
+
+TEST(InternalForce, ACantileverStripsBendingConvergesWithTheLayersThroughItsThickness) {
+  // Linear tets lock in bending: with few elements through a thickness a strip is far too
+  // stiff. Against Euler-Bernoulli's first frequency (the strip's own, 10 t long, has
+  // shear and a wide section's few % beside it), measured: 2.02x with one layer (the
+  // bowls at mesh_size 0.015, whose wall is 0.015 thick: docs/toughness.md), 1.354x with
+  // two, 1.174x with three, 1.102x with four; the excess falls 3.5x from two to four
+  // layers, near second order. Bounds: over 1.8x at one layer, at least 2^1.5 from two
+  // to four, under 1.15 at four.
+  const double t = 0.015, length = 10 * t;
+  const double youngs = 3.97e6 * (3 * 2.65e6 + 2 * 3.97e6) / (2.65e6 + 3.97e6);
+  const double omega = 1.8751040687 * 1.8751040687 / (length * length) * std::sqrt(youngs * t * t / (12 * 1013));
+  const double beam = M_PI / omega;  // half period, s
+  double ratio[5];
+  for (int layers : {1, 2, 4}) ratio[layers] = beam / cantileverHalfPeriod(layers);
+  EXPECT_GT(ratio[1], 1.8);
+  EXPECT_GT((ratio[2] - 1) / (ratio[4] - 1), std::pow(2.0, 1.5));
+  EXPECT_LT(ratio[4], 1.15);
+  EXPECT_GT(ratio[4], 1.0);
 }
