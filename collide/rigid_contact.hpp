@@ -101,6 +101,7 @@ public:
   /// From the last addForces: sum k V^2 / (2 A) (box), sum k d^2 A / 2 (sphere), J.
   double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }
   double rigidEnergy() const override;
+  double rigidKineticEnergy() const override { return dynamic() ? body_.energy(Vec3::Zero()) : 0.0; }
   double injectedWork() const override { return injected_; }
   void advance(std::span<const sim::Body> bodies, double time, double h) override;
   // Checkpoints (collide/contact_state.cpp): pose, rigid-body state, reaction, injected

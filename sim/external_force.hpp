@@ -36,6 +36,9 @@ public:
   // stability monitor sees energy exchanged with them), and the work it has done on
   // the world from outside (a scripted path injects energy), J.
   virtual double rigidEnergy() const { return 0; }
+  // The kinetic part of rigidEnergy(), J: a thrown projectile's energy, which the
+  // monitor's energy scale must count (sim/stability_monitor.hpp).
+  virtual double rigidKineticEnergy() const { return 0; }
   virtual double injectedWork() const { return 0; }
   // Called once per step after the deformable bodies are integrated: advance any
   // state of its own (a rigid projectile, a scripted path) by h, consistently with the

@@ -85,7 +85,10 @@ void StabilityMonitor::arm(const World& w) {
     }
   }
   const double extent = mass > 0 ? (hi - lo).norm() : 0.0;
-  energyScale_ = std::max({e.kinetic + e.elastic, mass * w.gravity.norm() * extent, 1e-30});
+  // A projectile thrown at bodies at rest carries the run's energy: it counts.
+  double projectiles = 0;
+  for (const auto& f : w.externalForces) projectiles += f->rigidKineticEnergy();
+  energyScale_ = std::max({e.kinetic + e.elastic + projectiles, mass * w.gravity.norm() * extent, 1e-30});
 }
 
 void StabilityMonitor::check(const World& w) const {

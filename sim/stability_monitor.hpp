@@ -38,8 +38,9 @@ void requireRepresentableGeometry(const World& world);  // every body
 class StabilityMonitor {
 public:
   // Total energy may exceed its initial value by this many energy scales before the
-  // run is called runaway. The energy scale is the initial kinetic + elastic energy,
-  // or the work gravity does over the bodies' extent, whichever is larger: an
+  // run is called runaway. The energy scale is the initial kinetic + elastic energy
+  // (the kinetic energy of dynamic obstacles included), or the work gravity does over
+  // the bodies' extent, whichever is larger: an
   // instability grows geometrically, so it crosses any such bound within a few steps,
   // while honest runs (drift well under 1%) stay far below it.
   double runawayFactor = 1.0;

@@ -647,11 +647,10 @@ EdgeHit edgeHit(RigidObstacleSettings::SphereMethod method, double step) {
   s.gravity = Vec3::Zero();
   w.externalForces.push_back(std::make_unique<RigidContact>(s));
   w.requestedStep = step;
-  // The monitor's energy scale leaves out a dynamic obstacle's kinetic energy, so with no
-  // gravity and the block at rest it is 1e-30 J and any rise trips it: this test
-  // measures the energy itself.
-  w.monitor.runawayFactor = 1e40;
   w.initialize();
+  // The monitor's energy scale is the ball's 9 J (no gravity, the block at rest): before
+  // it counted dynamic obstacles it was 1e-30 J, and a rise of 9 mJ stopped the run.
+  EXPECT_NEAR(w.monitor.energyScale(), 0.5 * 2.0 * 9.0, 1e-12);
   const auto& ball = static_cast<const RigidContact&>(*w.externalForces[0]);
   const double e0 = w.energies().total();
   EdgeHit out;
