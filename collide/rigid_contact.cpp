@@ -213,8 +213,8 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
         patch.volume += o.volume;
         moment += o.volume * o.centroid;
         if (potential()) {
-          // V is the sum over the six pieces; only the element's nodes move with the
-          // body (the box's side is its rigid motion, subtracted from the velocities).
+          // V is the sum over the obstacle's tets; only the element's nodes move with the
+          // body (the obstacle's side is its rigid motion, subtracted from the velocities).
           const OverlapGradient g = overlapGradient(inter, x, obstacleTets[j]);
           for (int i = 0; i < 4; ++i) patch.dV.gradient[i] += g.gradient[i];
         } else {
