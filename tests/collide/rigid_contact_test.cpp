@@ -681,7 +681,6 @@ TEST(RigidContact, ASphereByVolumeHittingAnEdgeKeepsItsEnergy) {
   EXPECT_LT(fine.largest, 0.3 * coarse.largest);
 }
 
-
 TEST(RigidContact, ASplitUnderASphereByVolumeAddsNoEnergy) {
   // The split of ANodeARemeshMakesInsideTheSphereAddsNoEnergy (its new top-face node 1 cm
   // inside the walls' ball), with the ball 3 cm into the slab over that node, so the
