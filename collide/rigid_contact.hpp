@@ -21,7 +21,10 @@
 //    a polytope of 320 tets (sphere_tets.hpp) of the sphere's volume, each element's
 //    exact overlap with it under the contact law, so nothing passes between nodes and
 //    the force is the gradient of k V^2 / 2 (no offsets needed: a remesh splits an
-//    element's overlap among its pieces, and the sum of their V^2 is at most the old V^2).
+//    element's overlap among its pieces, and the sum of their V^2 is at most the old V^2;
+//    only an element a crack opens to the surface while it already overlaps the sphere,
+//    which needs the sphere past the first layer of elements, would bring its energy at
+//    once: not measured).
 //  - Triangle mesh (a closed surface; static or scripted): the same node test against the
 //    nearest triangle (triangle_mesh_distance.hpp), depth along that triangle's normal,
 //    for nodes at most one element height deep (deeper ones are not pushed: the
