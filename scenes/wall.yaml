@@ -38,11 +38,23 @@
 # 3768 J peak from 2.5 s, 0.34% at 3 s; total energy 21,100 -> 2,866 J, falling at every
 # frame. Frames (the README sheet): the wall bursts around the ball by 0.4 s and comes
 # down in slabs and chips on both sides of it; pieces lie on the floor (the last PLY's
-# lowest vertex 2.5 mm under it, 13 over 1 mm; none inside the ball). Profile (shares of the profile's total): fragment contact 49% (narrow phase 46%),
-# viscous solve 16%, ground 12%, the ball 8%, fracture test 6%, rendering 4%.
+# lowest vertex 2.5 mm under it, 13 over 1 mm; none inside the ball). Profile (shares
+# of the profile's total): fragment contact 49% (narrow phase 46%), viscous solve 16%,
+# ground 12%, the ball 8%, fracture test 6%, rendering 4%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
 # wall_heavy ends in more fragments (107 against 105; the check passes) and a little less
-# crack surface (18.6 against 18.9 m^2; that check fails by 1.6%). The step variants (safety 0.88 and 0.92) under this law: being run.
+# crack surface (18.6 against 18.9 m^2; that check fails by 1.6%). Copies
+# with the step 2% shorter and longer (`integrator.safety` 0.88, 0.92; `nice -n 5 fracture
+# --threads 1 run COPY --no-render`, the same law (this scene's 0.88 copy on the build
+# before the face-plane cull, docs/contact.md), beside CI and each other, load 3 to 6):
+# this scene 103 and 112 fragments, 18.9 and 19.9 m^2; wall_heavy 114 and 123, 18.7
+# and 18.5 m^2. Over the three steps wall gives 103 to 112 fragments (mean 107) and 18.9
+# to 19.9 m^2 (19.2), wall_heavy 107 to 123 (115) and 18.5 to 18.7 m^2 (18.6): the heavier
+# ball breaks the wall into more pieces at every step, with a little less crack surface.
+# All six fall in energy at every frame (the 0.88 copy of this scene rose 1,850 J between
+# two frames under the node test); five are at rest at 3 s (0.16% to 0.91% of the peak
+# kinetic energy), wall_heavy's 0.88 copy is not (1.53%: a 13 kg chip flung 19 m out
+# still rolls at 3.3 m/s).
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0
