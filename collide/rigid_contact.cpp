@@ -171,14 +171,6 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
       }
       if ((ehi.array() < lo.array()).any() || (elo.array() > hi.array()).any()) continue;
       const Tet x = worldCorners(m, e);
-      if (sphere) {
-        // A face plane with the polytope wholly beyond it (its vertices' sphere) separates.
-        const TetPlanes planes = tetPlanes(x);
-        bool apart = false;
-        for (int f = 0; f < 4 && !apart; ++f)
-          apart = planes.normal[f].squaredNorm() > 0 && planes.signedDistance(f, pose_.position) >= outerRadius;
-        if (apart) continue;
-      }
       ContactPatch patch;
       patch.count = 4;
       Vec3 moment = Vec3::Zero(), normal = Vec3::Zero();
@@ -194,6 +186,13 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
         const Vec3 towards = mid - pose_.position;
         const double dist = towards.norm();
         if (dist - rho >= outerRadius) continue;
+        // A face plane with the polytope wholly beyond it (its vertices' sphere) separates
+        // (after the bounding ball: this one costs the four planes).
+        const TetPlanes planes = tetPlanes(x);
+        bool apart = false;
+        for (int f = 0; f < 4 && !apart; ++f)
+          apart = planes.normal[f].squaredNorm() > 0 && planes.signedDistance(f, pose_.position) >= outerRadius;
+        if (apart) continue;
         if (dist > rho) {
           u = r.transpose() * (towards / dist);  // in the ball's frame, where its cones are
           sinAlpha = rho / dist;
