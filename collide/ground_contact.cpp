@@ -139,6 +139,22 @@ void GroundContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOm
   for (std::size_t n = 0; n < section.size(); ++n) nodeOmegaSq[n] += k * section[n];
 }
 
+bool GroundContact::markNodesInReach(std::span<const Body> bodies, std::size_t b, double reach,
+                                     std::vector<std::uint8_t>& mark) const {
+  // The elements whose lowest corner is below the plane or within reach of it (the
+  // elements addForces clips, and those about to be).
+  const sim::TetMesh& m = bodies[b].mesh;
+  const GroundSettings& s = settings_;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const sim::Tet& t = m.elements[e];
+    const double lowest = std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]),
+                                    s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
+    if (lowest < s.offset + reach)
+      for (int32_t n : t) mark[n] = 1;
+  }
+  return true;
+}
+
 double GroundContact::dampingRateBound(const Body& body) const {
   if (settings_.law == ContactLaw::Potential) return 0;  // capped per element: contact_law.hpp
   // c / m <= damping rho c S (maxSectionPerNodeMass)

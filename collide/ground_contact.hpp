@@ -57,6 +57,8 @@ public:
   void addForceDifferential(std::span<const sim::Body> bodies, double time, const sim::NodeForces& dx,
                             const sim::NodeForces& dv, sim::NodeForces& df) override;
   void addNodeOmegaSq(const sim::Body& body, std::vector<double>& nodeOmegaSq) const override;
+  bool markNodesInReach(std::span<const sim::Body> bodies, std::size_t b, double reach,
+                        std::vector<std::uint8_t>& mark) const override;
   double dampingRateBound(const sim::Body& body) const override;
   // Potential law: k psi per element (exact). Paper law, approximate: k V^2 / (2 A) per
   // element (exact for a flat face pressed in).

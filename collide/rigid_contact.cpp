@@ -399,6 +399,32 @@ void RigidContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOme
   for (std::size_t n = 0; n < row.size(); ++n) nodeOmegaSq[n] += own + scale * row[n];
 }
 
+bool RigidContact::markNodesInReach(std::span<const Body> bodies, std::size_t b, double reach,
+                                    std::vector<std::uint8_t>& mark) const {
+  // The elements whose box comes within reach of the obstacle where it is now: of its
+  // world box (a box), of its bounding sphere (a sphere, its polytope of equal volume
+  // reaching 1.0115 r, and a mesh).
+  const sim::TetMesh& m = bodies[b].mesh;
+  const RigidShape& shape = settings_.shape;
+  const Vec3 c = pose_.position;
+  const bool box = shape.type == RigidShape::Type::Box;
+  const Vec3 half = box ? Vec3(shape.worldHalfExtents(pose_.orientation).array() + reach) : Vec3::Zero();
+  const double r = (shape.type == RigidShape::Type::Sphere ? 1.02 : 1.0) * shape.radius + reach;
+  for (std::size_t e = 0; e < m.elementCount(); ++e) {
+    const sim::Tet& t = m.elements[e];
+    Vec3 lo = m.world[t[0]], hi = lo;
+    for (int j = 1; j < 4; ++j) {
+      lo = lo.cwiseMin(m.world[t[j]]);
+      hi = hi.cwiseMax(m.world[t[j]]);
+    }
+    const bool near = box ? ((lo - c).array() <= half.array()).all() && ((c - hi).array() <= half.array()).all()
+                          : (c.cwiseMax(lo).cwiseMin(hi) - c).squaredNorm() <= r * r;
+    if (near)
+      for (int32_t n : t) mark[n] = 1;
+  }
+  return true;
+}
+
 double RigidContact::dampingRateBound(const Body& body) const {
   const double z = settings_.damping * impedance(body);
   const double own = rigidShare(settings_, z);

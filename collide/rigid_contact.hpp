@@ -100,6 +100,8 @@ public:
   std::string_view name() const override { return settings_.name; }
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   void addNodeOmegaSq(const sim::Body& body, std::vector<double>& nodeOmegaSq) const override;
+  bool markNodesInReach(std::span<const sim::Body> bodies, std::size_t b, double reach,
+                        std::vector<std::uint8_t>& mark) const override;
   double dampingRateBound(const sim::Body& body) const override;
   /// From the last addForces: sum k V^2 / (2 A) (box), sum k d^2 A / 2 (sphere), J.
   double potentialEnergy(std::span<const sim::Body> bodies) const override { return energy_; }

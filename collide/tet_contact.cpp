@@ -663,6 +663,31 @@ void TetContact::addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmega
   for (std::size_t n = 0; n < row.size(); ++n) nodeOmegaSq[n] += k * row[n];
 }
 
+bool TetContact::markNodesInReach(std::span<const Body> bodies, std::size_t b, double,
+                                  std::vector<std::uint8_t>& mark) const {
+  // The nodes of the elements in a candidate pair: every pair that can overlap while no
+  // node has moved farther than the margin from where the list was found (addForces
+  // finds a new list then, and before it this cannot tell). The margin is its reach.
+  if (!pairsValid_ || b >= elementsSeen_.size() || elementsSeen_.size() != bodies.size() ||
+      reference_.size() != bodies.size() || bodies[b].mesh.elements != elementsSeen_[b] ||
+      bodies[b].mesh.nodeCount() != reference_[b].size())
+    return false;
+  for (std::size_t o = 0; o < bodies.size(); ++o)
+    if (bodies[o].mesh.nodeCount() != reference_[o].size()) return false;
+  if (movedBeyondMargin(bodies)) return false;
+  if (reachNodesVersion_ != listVersion_ || reachNodes_.size() != bodies.size()) {
+    reachNodes_.assign(bodies.size(), {});
+    for (std::size_t o = 0; o < bodies.size(); ++o) reachNodes_[o].assign(bodies[o].mesh.nodeCount(), 0);
+    for (const CandidatePair& p : pairs_) {
+      for (int32_t n : bodies[p.a.body].mesh.elements[p.a.element]) reachNodes_[p.a.body][n] = 1;
+      for (int32_t n : bodies[p.b.body].mesh.elements[p.b.element]) reachNodes_[p.b.body][n] = 1;
+    }
+    reachNodesVersion_ = listVersion_;
+  }
+  mark = reachNodes_[b];
+  return true;
+}
+
 double TetContact::dampingRateBound(const Body& body) const {
   if (potential()) return 0;  // the law caps the damping per pair: contact_law.hpp
   // The pair's Z = Za Zb / (Za + Zb) is below this body's rho c.

@@ -137,6 +137,8 @@ public:
   /// with S_i = sectionPerNodeMass (contact_bounds.hpp), twice the ground's, since both
   /// sides move, and the damping rate 2 z max S_i.
   void addNodeOmegaSq(const sim::Body& body, std::vector<double>& nodeOmegaSq) const override;
+  bool markNodesInReach(std::span<const sim::Body> bodies, std::size_t b, double reach,
+                        std::vector<std::uint8_t>& mark) const override;
   double dampingRateBound(const sim::Body& body) const override;
   /// The contact law's energy (k V^2 / 2, or the paper law's k V^2 / (2 A)) summed over
   /// the candidate pairs at the current positions, as the world's elastic energy is
@@ -223,6 +225,10 @@ private:
   // elementsOf all pairs of version listElementsVersion_.
   std::uint64_t listVersion_ = 0, listElementsVersion_ = ~std::uint64_t(0);
   ElementMask listElements_;
+  // markNodesInReach's nodes per body for list version reachNodesVersion_ (it asks at
+  // every step; the list changes far less often).
+  mutable std::vector<std::vector<std::uint8_t>> reachNodes_;
+  mutable std::uint64_t reachNodesVersion_ = ~std::uint64_t(0);
   std::vector<std::vector<ElementReach>> reach_;     // [body][element] this step
   std::vector<std::vector<sim::Tet>> nodesSeen_;     // [body][element] nodes at the last step
   NodePaths paths_;  // the nodes' paths since the list was built (gap_certificate.hpp)

@@ -1,6 +1,7 @@
 #pragma once
 // The interface through which sim asks for forces it does not compute itself
 // (contact with obstacles and between bodies: collide/ implements it, app wires it).
+#include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,15 @@ public:
   // the rows of all forces to the elements' bound node by node. dampingRateBound bounds
   // the damping rate c/m (1/s) it can add at any node.
   virtual void addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {}
+  // For the in-reach step bound (World::ContactBound::InReach): sets mark[n] = 1 at every
+  // node n of bodies[b] this force can act on at the current positions, and at those
+  // within about `reach` (m) of that; its addNodeOmegaSq row then counts only there.
+  // `mark` comes sized to the body's nodes, all 0. Returns false when it cannot tell (a
+  // list it keeps is out of date): its row then counts at every node. Default: false.
+  virtual bool markNodesInReach(std::span<const Body> bodies, std::size_t b, double reach,
+                                std::vector<std::uint8_t>& mark) const {
+    return false;
+  }
   virtual double dampingRateBound(const Body& body) const { return 0; }
   // Energy stored in this force (a penalty potential), J; 0 if not tracked.
   virtual double potentialEnergy(std::span<const Body> bodies) const { return 0; }

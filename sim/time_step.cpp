@@ -98,6 +98,12 @@ double oscillatorStableStep(Integrator integrator, double omega, double zeta, do
   return lo;
 }
 
+double symplecticStableStep(double omegaMax, double dampingTime) {
+  if (omegaMax <= 0) return std::numeric_limits<double>::infinity();
+  const double zeta = omegaMax * dampingTime / 2;
+  return 2 / (omegaMax * (zeta + std::sqrt(1 + zeta * zeta)));
+}
+
 namespace {
 double searchSystemStableStep(Integrator integrator, double omegaMax, double dampingTime);
 }  // namespace

@@ -42,7 +42,25 @@ double oscillatorStableStep(Integrator integrator, double omega, double zeta, do
 // dampingTime is the explicitly integrated damping only (the viscous stress is implicit).
 double systemStableStep(Integrator integrator, double omegaMax, double dampingTime);
 
+// The same for symplectic Euler and imex in closed form: their step on a mode w with
+// damping ratio zeta has trace 2 - a^2 - 2 zeta a and determinant 1 - 2 zeta a (a = w h),
+// stable (Jury) while a^2 + 4 zeta a <= 4, i.e. h <= 2 / (w (zeta + sqrt(1 + zeta^2)));
+// with zeta = w dampingTime / 2 that falls as w grows, so omegaMax binds. What the search
+// finds to its tolerance (tests/sim/time_step_test.cpp), in a few operations instead of
+// about a millisecond: the in-reach bound (ContactBound::InReach) asks at every step.
+// The search stays the Everywhere bound's (its last bits are in every recorded run).
+double symplecticStableStep(double omegaMax, double dampingTime);
+
 // The default safety factor applied to systemStableStep.
 inline constexpr double kDefaultSafetyFactor = 0.9;
+
+// Where the contact forces' rows (ExternalForce::addNodeOmegaSq) count in the automatic
+// step's bound (World::stableStepBound, node by node). Everywhere: at every node, whether
+// it touches anything or not (a wall far from the ball pays for the ball's stiffness).
+// InReach: only at the nodes each force can act on at the current positions or near them
+// (ExternalForce::markNodesInReach), the step found again after every step. Mass scaling
+// decides on the Everywhere bound under both, so the two add the same mass
+// (docs/integrators.md, "Contact rows in reach").
+enum class ContactBound { Everywhere, InReach };
 
 }  // namespace fracture::sim

@@ -45,22 +45,37 @@ void World::initialize() {
   monitor.arm(*this);
 }
 
-std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b, std::size_t* binding) const {
-  const Body& body = bodies[b];
-  const TetMesh& m = body.mesh;
-  std::vector<StepBoundTerm> terms;
-  if (m.elementCount() == 0) return terms;
-  // Each term's rows at every node: the elements' E_n, then each force's C_n (world.hpp).
-  std::vector<std::vector<double>> rows(1 + externalForces.size());
+World::BoundRows World::boundRows(std::size_t b) const {
+  const TetMesh& m = bodies[b].mesh;
+  BoundRows rows(1 + externalForces.size());
   rows[0].assign(m.nodeCount(), 0.0);
   for (std::size_t e = 0; e < m.elementCount(); ++e)
     for (int32_t n : m.elements[e]) rows[0][n] = std::max(rows[0][n], m.omegaSqBound[e]);
-  terms.push_back({"elements", 0.0, 0.0, 0.0});
   for (std::size_t f = 0; f < externalForces.size(); ++f) {
     rows[1 + f].assign(m.nodeCount(), 0.0);
-    externalForces[f]->addNodeOmegaSq(body, rows[1 + f]);
-    terms.push_back({externalForces[f]->name(), 0.0, 0.0, externalForces[f]->dampingRateBound(body)});
+    externalForces[f]->addNodeOmegaSq(bodies[b], rows[1 + f]);
   }
+  return rows;
+}
+
+std::vector<StepBoundTerm> World::termsAt(std::size_t b, const BoundRows& rows,
+                                          const std::vector<std::vector<std::uint8_t>>* inReach,
+                                          std::size_t* binding) const {
+  const Body& body = bodies[b];
+  const TetMesh& m = body.mesh;
+  std::vector<StepBoundTerm> terms;
+  terms.push_back({"elements", 0.0, 0.0, 0.0});
+  // A force whose rows count nowhere adds no damping either.
+  std::vector<const std::vector<std::uint8_t>*> mask(rows.size(), nullptr);
+  for (std::size_t f = 0; f < externalForces.size(); ++f) {
+    double rate = externalForces[f]->dampingRateBound(body);
+    if (inReach && !(*inReach)[f].empty()) {
+      mask[1 + f] = &(*inReach)[f];
+      if (std::find(mask[1 + f]->begin(), mask[1 + f]->end(), std::uint8_t(1)) == mask[1 + f]->end()) rate = 0;
+    }
+    terms.push_back({externalForces[f]->name(), 0.0, 0.0, rate});
+  }
+  const auto counts = [&](std::size_t t, std::size_t n) { return !mask[t] || (*mask[t])[n]; };
   // The free nodes bind (a body held at every node: all of them, so that its bound stays
   // its elements').
   bool anyFree = false;
@@ -71,38 +86,88 @@ std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b, std::size_t* bin
     if (anyFree && !(!m.fixed[n] && m.mass[n] > 0)) continue;
     double sum = 0;
     for (std::size_t t = 0; t < rows.size(); ++t) {
+      if (!counts(t, n)) continue;
       sum += rows[t][n];
       terms[t].largest = std::max(terms[t].largest, rows[t][n]);
     }
     if (sum > best) best = sum, node = n;
   }
-  for (std::size_t t = 0; t < rows.size(); ++t) terms[t].omegaSq = rows[t][node];
+  for (std::size_t t = 0; t < rows.size(); ++t) terms[t].omegaSq = counts(t, node) ? rows[t][node] : 0.0;
   if (binding) *binding = node;
   return terms;
+}
+
+std::vector<StepBoundTerm> World::stepBoundTerms(std::size_t b, std::size_t* binding) const {
+  if (bodies[b].mesh.elementCount() == 0) return {};
+  return termsAt(b, boundRows(b), nullptr, binding);
+}
+
+StepBound World::boundOf(std::size_t b, const std::vector<StepBoundTerm>& terms, std::size_t node,
+                         bool closedForm) const {
+  double omegaSq = 0;  // the node-by-node sum at the binding node (world.hpp)
+  double dampingRate = 0;
+  for (const StepBoundTerm& t : terms) {
+    omegaSq += t.omegaSq;
+    dampingRate += t.dampingRate;
+  }
+  // The imex step takes the viscous stress implicitly: only the explicit (contact)
+  // damping enters its bound.
+  double dampingTime = integrator == Integrator::Imex ? 0.0 : bodies[b].materials().maxDampingTime();
+  // A damper of rate g = c/m on a mode of frequency w has damping ratio g / (2 w),
+  // the same as stiffness-proportional damping with time g / w^2 at that mode.
+  if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);
+  const double omega = std::sqrt(omegaSq);
+  const bool symplectic = integrator == Integrator::Imex || integrator == Integrator::SymplecticEuler;
+  const double h = closedForm && symplectic ? symplecticStableStep(omega, dampingTime)
+                                            : systemStableStep(integrator, omega, dampingTime);
+  return StepBound{h, omega, dampingTime, b, node};
 }
 
 StepBound World::stableStepBound() const {
   StepBound best;
   best.step = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const Body& body = bodies[b];
-    if (body.mesh.elementCount() == 0) continue;
-    double omegaSq = 0;  // the node-by-node sum at the binding node (world.hpp)
-    double dampingRate = 0;
+    if (bodies[b].mesh.elementCount() == 0) continue;
     std::size_t node = 0;
-    for (const StepBoundTerm& t : stepBoundTerms(b, &node)) {
-      omegaSq += t.omegaSq;
-      dampingRate += t.dampingRate;
+    const std::vector<StepBoundTerm> terms = stepBoundTerms(b, &node);
+    const StepBound h = boundOf(b, terms, node);
+    if (h.step < best.step) best = h;
+  }
+  return best;
+}
+
+StepBound World::inReachStepBound(bool* told) {
+  if (inReachRows_.size() != bodies.size()) {
+    inReachRows_.assign(bodies.size(), {});
+    inReachDistance_.assign(bodies.size(), 0.0);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const TetMesh& m = bodies[b].mesh;
+      if (m.elementCount() == 0) continue;
+      inReachRows_[b] = boundRows(b);
+      double h = 0;
+      for (std::size_t e = 0; e < m.elementCount(); ++e) {
+        const Tet& t = m.elements[e];
+        h += minimumAltitude({m.material[t[0]], m.material[t[1]], m.material[t[2]], m.material[t[3]]});
+      }
+      inReachDistance_[b] = 0.25 * h / static_cast<double>(m.elementCount());
     }
-    // The imex step takes the viscous stress implicitly: only the explicit (contact)
-    // damping enters its bound.
-    double dampingTime = integrator == Integrator::Imex ? 0.0 : body.materials().maxDampingTime();
-    // A damper of rate g = c/m on a mode of frequency w has damping ratio g / (2 w),
-    // the same as stiffness-proportional damping with time g / w^2 at that mode.
-    if (omegaSq > 0) dampingTime = std::max(dampingTime, dampingRate / omegaSq);
-    const double omega = std::sqrt(omegaSq);
-    const double h = systemStableStep(integrator, omega, dampingTime);
-    if (h < best.step) best = StepBound{h, omega, dampingTime, b, node};
+  }
+  StepBound best;
+  best.step = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<std::uint8_t>> inReach(externalForces.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].mesh.elementCount() == 0) continue;
+    for (std::size_t f = 0; f < externalForces.size(); ++f) {
+      inReach[f].assign(bodies[b].mesh.nodeCount(), 0);
+      if (!externalForces[f]->markNodesInReach(bodies, b, inReachDistance_[b], inReach[f])) {
+        inReach[f].clear();
+        if (told) *told = false;
+      }
+    }
+    std::size_t node = 0;
+    const std::vector<StepBoundTerm> terms = termsAt(b, inReachRows_[b], &inReach, &node);
+    const StepBound h = boundOf(b, terms, node, true);
+    if (h.step < best.step) best = h;
   }
   return best;
 }
@@ -142,6 +207,30 @@ void World::refreshStep() {
     throw Error(ErrorKind::Unstable, s.str());
   }
   dt_ = safety * bound.step;  // = automaticStep()
+  inReachRows_.clear();  // the masses or the mesh changed
+  if (contactBound == ContactBound::InReach) {
+    // A force that cannot tell counts everywhere here: after a remesh, fragment contact's
+    // list is out of date, and a crack's new faces touch where they opened. Closed form
+    // (symplecticStableStep), as after every step; mass scaling above decided on the
+    // search's bound.
+    const double local = safety * inReachStepBound().step;
+    if (local > 0 && std::isfinite(local)) dt_ = local;
+  }
+}
+
+void World::followInReachStep() {
+  // A step when a force cannot tell its reach (fragment contact's list is found again at
+  // the next step once a node has moved past its margin) keeps the last step: counting
+  // that force everywhere for that one step made the step flicker at every such search,
+  // and symplectic Euler, whose energy is kept only at a fixed step, took energy from the
+  // flicker (two blocks on the ground, undamped: 0.163 J to 0.54 J in 4.7 s, until the
+  // monitor stopped it; tests/collide/contact_law_energy_test.cpp). A contact the new
+  // list finds may need a shorter step than that one kept (docs/integrators.md,
+  // "Contact rows in reach").
+  const double safety = safetyFactor > 0 ? safetyFactor : kDefaultSafetyFactor;
+  bool told = true;
+  const double local = safety * inReachStepBound(&told).step;
+  if (told && local > 0 && std::isfinite(local)) dt_ = local;
 }
 
 bool World::applyMassScaling(AddedMassVelocity velocity) {
@@ -295,6 +384,10 @@ void World::stepBy(double h) {
     resizeLike(bodies, force_);
     refreshStep();
     checkBudget();
+  } else if (contactBound == ContactBound::InReach && !(requestedStep > 0)) {
+    // The forces' reach at the new positions (the next step's forces are found there).
+    ScopedStage t(times, "step_bound");
+    followInReachStep();
   }
 }
 

@@ -2,6 +2,7 @@
 // The simulated world: bodies, gravity, external forces and post-step stages, and the
 // explicit step of docs/method.md section 3.
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@
 #include "sim/stability_monitor.hpp"
 #include "sim/stage_times.hpp"
 #include "sim/state_archive.hpp"
+#include "sim/time_step.hpp"
 
 namespace fracture::sim {
 
@@ -65,6 +67,7 @@ public:
   Vec3 gravity = Vec3(0, 0, -9.81);  // m/s^2
   Integrator integrator = Integrator::SymplecticEuler;
   double safetyFactor = 0;  // 0: kDefaultSafetyFactor
+  ContactBound contactBound = ContactBound::Everywhere;  // sim/time_step.hpp
   double requestedStep = 0; // s; 0: automatic
   // Selective mass scaling of elements whose own step falls below the target after a
   // remesh (sim/mass_scaling.hpp). Applies to the automatic step only.
@@ -96,6 +99,10 @@ public:
   // (`fracture check` prints it: what sets the step); `node`, if given, gets the node
   // that binds it.
   std::vector<StepBoundTerm> stepBoundTerms(std::size_t body, std::size_t* node = nullptr) const;
+  // The bound with each force's rows only at its nodes in reach (ContactBound::InReach;
+  // a force that cannot tell counts everywhere): never shorter than stableStepBound().
+  // `told`, if given, is set false when a force could not tell its nodes in reach.
+  StepBound inReachStepBound(bool* told = nullptr);
   // The automatic step: safety factor times the stable bound (0 if none exists).
   double automaticStep() const;
   Energies energies() const;
@@ -133,10 +140,29 @@ private:
   void computeForces(NodeForces& force);
   void integrateImex(double h);
   void refreshStep();
+  // One body's bound rows: [0] the elements' E_n, [1 + f] external force f's C_n.
+  using BoundRows = std::vector<std::vector<double>>;
+  BoundRows boundRows(std::size_t body) const;
+  // The terms at the node where they sum highest; a force f counts only where
+  // (*inReach)[f][n] is set, unless (*inReach)[f] is empty (inReach null: everywhere).
+  std::vector<StepBoundTerm> termsAt(std::size_t body, const BoundRows& rows,
+                                     const std::vector<std::vector<std::uint8_t>>* inReach,
+                                     std::size_t* binding) const;
+  // closedForm: symplecticStableStep for symplectic Euler and imex (the in-reach bound).
+  // ContactBound::InReach after every step: the step from inReachStepBound, unless a
+  // force cannot tell its reach.
+  void followInReachStep();
+  StepBound boundOf(std::size_t body, const std::vector<StepBoundTerm>& terms, std::size_t node,
+                    bool closedForm = false) const;
   bool applyMassScaling(AddedMassVelocity velocity);
   void checkBudget() const;
 
   double dt_ = 0;
+  // The InReach bound's rows per body and its reach (a quarter of the mean smallest
+  // element altitude, m), kept until the next refreshStep or loadState (the rows follow
+  // the material positions and masses, which change only there).
+  std::vector<BoundRows> inReachRows_;
+  std::vector<double> inReachDistance_;
   double massTarget_ = 0;
   std::vector<double> omegaSqCap_;  // per body, the cap for massTarget_ (-1: not yet found)
   NodeForces force_, jerkForce_, accel_;

@@ -212,6 +212,7 @@ void World::loadState(StateReader& in) {
   in.value(time);
   in.value(steps);
   in.value(dt_);
+  inReachRows_.clear();  // the in-reach bound's rows follow the restored meshes
   monitor.loadState(in);
   in.expect(in.value<std::uint64_t>() == bodies.size(), "it holds a different number of bodies than the scene");
   for (Body& b : bodies) {

@@ -160,6 +160,11 @@ int checkCommand(const std::string& path, std::ostream& out) {
         << c->explicitBound << " s with symplectic_euler, " << c->imexBound / c->explicitBound << "x; imex when over "
         << sim::kImexStepGain << "x\n";
   printStepBoundTerms(out, world, bound.body);
+  if (world.contactBound == sim::ContactBound::InReach && !(scene.timeStep > 0))
+    out << "    contact rows in reach (integrator.contact_bound: in_reach): the step above counts each contact "
+           "force only at the nodes it can reach now, "
+        << dt / world.automaticStep() << "x the step with them everywhere, and is found again after every step "
+           "(docs/integrators.md, \"Contact rows in reach\")\n";
   if (scene.timeStep > 0 && dt > bound.step)
     out << "  warning: the requested step exceeds the stable bound; the run will likely stop as unstable\n";
   if (world.massScalingTarget() > 0)

@@ -123,6 +123,7 @@ BuiltWorld buildWorld(const Scene& scene, const BuildOptions& options) {
   if (scene.integrator) world.integrator = *scene.integrator;
   world.requestedStep = scene.timeStep;
   world.safetyFactor = scene.safety;
+  world.contactBound = scene.contactBound;
   world.massScaling = scene.massScaling;
   world.maxElements = scene.maxElements;
   world.maxNodes = scene.maxNodes;

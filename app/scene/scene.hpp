@@ -18,6 +18,7 @@
 #include "sim/fixed_region.hpp"
 #include "sim/integrator.hpp"
 #include "sim/mass_scaling.hpp"
+#include "sim/time_step.hpp"
 #include "sim/material.hpp"
 
 namespace fracture::app {
@@ -91,6 +92,8 @@ struct Scene {
   std::optional<sim::Integrator> integrator;
   double timeStep = 0;     // s; 0 = automatic
   double safety = 0;       // 0 = default safety factor
+  // integrator.contact_bound: where contact enters the automatic step (sim/world.hpp)
+  sim::ContactBound contactBound = sim::ContactBound::Everywhere;
   sim::MassScalingSettings massScaling;  // integrator.mass_scaling
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;

@@ -323,5 +323,20 @@ TEST(MassScalingScene, BadValuesNameTheKeyAndExitTwo) {
   }
 }
 
+TEST(ContactBoundScene, InReachIsReadAndReportedAndABadValueNamesTheKey) {
+  // The key's two values, read and reported by `fracture check`, and a bad one (exit 2,
+  // the key and what was expected named).
+  auto r = check("integrator: {contact_bound: in_reach}");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("contact rows in reach (integrator.contact_bound: in_reach)"), std::string::npos) << r.output;
+  r = check("integrator: {contact_bound: everywhere}");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("contact rows in reach"), std::string::npos) << r.output;
+  r = check("integrator: {contact_bound: nearby}");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("integrator.contact_bound must be everywhere or in_reach, got 'nearby'"), std::string::npos)
+      << r.output;
+}
+
 }  // namespace
 }  // namespace mass_scaling_keys

@@ -5,6 +5,7 @@
 // oscillate; the issue bounds it at 0.5% of the start.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "collide/contact_scenes.hpp"
@@ -27,7 +28,7 @@ sim::Material elastic() {
 
 // Ground and body-body contact under `law` without damping (frictionless by default),
 // then the world initialised: the runs below must conserve energy.
-void addUndampedContact(sim::World& w, ContactLaw law) {
+void addUndampedContact(sim::World& w, ContactLaw law, sim::ContactBound bound) {
   GroundSettings g;
   g.law = law;
   g.damping = 0;
@@ -38,20 +39,21 @@ void addUndampedContact(sim::World& w, ContactLaw law) {
   c.damping = 0;
   c.restitution = 1;
   w.externalForces.push_back(std::make_unique<TetContact>(c));
+  w.contactBound = bound;
   w.initialize();
 }
 
 // Block B (2x2x2 cubes, 5 cm) resting on the ground, block A dropped onto it from 2 cm
 // above, a little off centre and turning: both bounce on each other and B on the ground
 // for the whole run.
-sim::World stackedBlocks(ContactLaw law) {
+sim::World stackedBlocks(ContactLaw law, sim::ContactBound bound = sim::ContactBound::Everywhere) {
   sim::World w;
   w.gravity = Vec3(0, 0, -9.81);
   const Vec3 size(0.05, 0.05, 0.05);
   w.bodies.push_back(blockBody("b", 2, 2, 2, size, elastic(), Vec3(0, 0, 1e-4)));
   w.bodies.push_back(blockBody("a", 2, 2, 2, size, elastic(), Vec3(0.01, 0.005, 0.07), Vec3(0, 0, -0.5),
                                Eigen::AngleAxisd(0.2, Vec3(1, 1, 0).normalized()).toRotationMatrix()));
-  addUndampedContact(w, law);
+  addUndampedContact(w, law, bound);
   return w;
 }
 
@@ -59,7 +61,7 @@ sim::World stackedBlocks(ContactLaw law) {
 // nodes not shared), the upper pressed onto the lower at 0.5 m/s, on the ground: the
 // pieces are fragments of one body, so this is self contact (Self::Breakable), the path
 // a fractured body takes.
-sim::World cutBlock(ContactLaw law) {
+sim::World cutBlock(ContactLaw law, sim::ContactBound bound = sim::ContactBound::Everywhere) {
   sim::Material mat = elastic();
   mat.toughness = 1e9;  // breakable (fragment contact on) but no fracture stage runs
   sim::Body body;
@@ -82,7 +84,7 @@ sim::World cutBlock(ContactLaw law) {
   sim::World w;
   w.gravity = Vec3(0, 0, -9.81);
   w.bodies.push_back(std::move(body));
-  addUndampedContact(w, law);
+  addUndampedContact(w, law, bound);
   return w;
 }
 
@@ -101,6 +103,7 @@ struct Drift {
   double instantPeak = 0;  // max |E(t_n) - E0| / E0, at one instant
   double drift = 0;        // max |mean of E over a window of kWindow steps - E0| / E0
   long long touching = 0;  // steps with body-body contact
+  double longest = 0;      // the longest step taken, s
 };
 // About 0.08 s, a few impacts: symplectic Euler's energy error at an impact is an
 // oscillation of order h omega times the contact energy, which returns once the bodies
@@ -116,6 +119,7 @@ Drift run(sim::World& w) {
     const sim::Energies before = w.energies();  // potential energies at x_n
     std::vector<std::vector<Vec3>> halfBefore;  // v_{n-1/2}
     for (const auto& b : w.bodies) halfBefore.push_back(b.mesh.velocity);
+    d.longest = std::max(d.longest, w.timeStep());
     w.step();
     double kinetic = 0;
     for (std::size_t b = 0; b < w.bodies.size(); ++b)
@@ -164,6 +168,40 @@ TEST(ContactEnergy, CutBlockPressedTogetherKeepsItsEnergy) {
   EXPECT_LT(d.instantPeak, 0.005);
   EXPECT_LT(d.drift, 0.005);
   EXPECT_LT(d.peak, 0.04);
+}
+
+// The same runs with the contact rows of the step's bound only at the nodes in reach
+// (sim::ContactBound::InReach), beside the Everywhere runs above: longer steps (while the
+// upper block or slab is in the air, and once they lie apart on the ground, where the
+// fragment-contact rows no longer count), no runaway, and an energy error that grows as
+// the square of the step, as symplectic Euler's does (its shadow energy is within
+// O((h omega)^2) of the true one). Measured: steps 1.72x as long, window-mean drift
+// 1.6e-3 against 5.9e-4 (2.7x; 1.72^2 = 2.94) and 1.05e-2 against 3.7e-3 (2.8x); the
+// one-instant peak 6.6e-4 against 2.0e-4 (3.3x) and 1.16e-2 against 2.5e-3 (4.7x, noisier:
+// one instant rather than a mean). Allowed: the drift to 1.3 x (step ratio)^2 of the
+// Everywhere run's, the peak at one instant to 2 x that.
+void expectInReachEnergy(const char* what, sim::World everywhere, sim::World inReach, long long minTouching) {
+  const Drift e = run(everywhere);
+  const Drift d = run(inReach);
+  report(what, inReach, d);
+  const double ratio = d.longest / everywhere.timeStep();
+  std::printf("  longest step %.4g s, %.3fx the Everywhere run's; drift %.2fx its, peak at one instant %.2fx; "
+              "%.3g s simulated against %.3g s\n",
+              d.longest, ratio, d.drift / e.drift, d.instantPeak / e.instantPeak, inReach.time, everywhere.time);
+  EXPECT_GT(d.touching, minTouching);
+  EXPECT_GT(ratio, 1.5);  // 1.716: the elements' and the ground's rows alone
+  EXPECT_LT(d.drift, 1.3 * ratio * ratio * e.drift);
+  EXPECT_LT(d.instantPeak, 2 * ratio * ratio * e.instantPeak);
+}
+
+TEST(ContactEnergy, BouncingBlocksKeepTheirEnergyUnderTheInReachStep) {
+  expectInReachEnergy("bouncing blocks, potential law, in-reach step", stackedBlocks(ContactLaw::Potential),
+                      stackedBlocks(ContactLaw::Potential, sim::ContactBound::InReach), 500);
+}
+
+TEST(ContactEnergy, CutBlockPressedTogetherKeepsItsEnergyUnderTheInReachStep) {
+  expectInReachEnergy("cut block, potential law, in-reach step", cutBlock(ContactLaw::Potential),
+                      cutBlock(ContactLaw::Potential, sim::ContactBound::InReach), 1000);
 }
 
 // The paper law on the same runs, for the record (docs/contact.md): a measurement, run

@@ -729,5 +729,46 @@ TEST(RigidContact, ASphereByVolumeUnderThePaperLawPushesWithKV) {
   EXPECT_GT(-total.z(), 0.95 * expected);            // normals within 18 degrees of -z
 }
 
+TEST(RigidContact, EveryNodeItPushesIsInReach) {
+  // A ball (by node test and by overlap volume) sunk 5 cm into a block's top, and a
+  // box pressed into its side: each obstacle marks in reach (markNodesInReach) every node
+  // it pushes, and leaves the block's far side unmarked (the in-reach step bound counts
+  // its rows only at the marks).
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  for (const auto method : {RigidObstacleSettings::SphereMethod::Nodes, RigidObstacleSettings::SphereMethod::OverlapVolume}) {
+    std::vector<sim::Body> bodies;
+    bodies.push_back(blockBody("block", 4, 4, 4, Vec3(0.4, 0.4, 0.4), mat, Vec3::Zero()));
+    RigidObstacleSettings ball = sphereSettings(0.15, RigidMotion::Type::Static);
+    ball.sphereMethod = method;
+    ball.motion.initial.position = Vec3(0.2, 0.2, 0.5);
+    RigidObstacleSettings box;
+    box.name = "box";
+    box.shape.type = RigidShape::Type::Box;
+    box.shape.halfExtents = Vec3(0.05, 0.1, 0.1);
+    box.motion.type = RigidMotion::Type::Static;
+    box.motion.initial.position = Vec3(-0.04, 0.2, 0.2);
+    for (const RigidObstacleSettings& s : {ball, box}) {
+      RigidContact contact(s);
+      sim::NodeForces f(1, std::vector<Vec3>(bodies[0].mesh.nodeCount(), Vec3::Zero()));
+      contact.addForces(bodies, 0.0, f);
+      std::vector<std::uint8_t> mark(bodies[0].mesh.nodeCount(), 0);
+      ASSERT_TRUE(contact.markNodesInReach(bodies, 0, 1e-3, mark));
+      int pushed = 0, marked = 0, far = 0;
+      for (std::size_t n = 0; n < mark.size(); ++n) {
+        marked += mark[n];
+        if (f[0][n].squaredNorm() > 0) {
+          ++pushed;
+          EXPECT_TRUE(mark[n]) << s.name << ": node " << n << " pushed, not in reach";
+        }
+        const Vec3& x = bodies[0].mesh.world[n];
+        if (mark[n] && x.z() < 0.1 && x.x() > 0.3) ++far;  // the corner away from both
+      }
+      EXPECT_GE(pushed, 5) << s.name;  // the node test: the five top nodes within 0.15 m
+      EXPECT_EQ(far, 0) << s.name;
+      EXPECT_LT(marked, int(mark.size()) / 2) << s.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fracture::collide

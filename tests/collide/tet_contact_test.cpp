@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -95,6 +96,73 @@ TEST(TetContact, ThrownBlocksBounceApartWithoutPassingThrough) {
   while (damped.time < 0.06) damped.step();
   EXPECT_LT((testing::bodyVelocity(damped.bodies[0]) - testing::bodyVelocity(damped.bodies[1])).x(), 0);
   EXPECT_LT(testing::centreOfMass(damped.bodies[0]).x(), testing::centreOfMass(damped.bodies[1]).x() - 0.09);
+}
+
+// Every node a force pushes at the current positions is one it marks in reach
+// (ExternalForce::markNodesInReach), whenever it can tell: the in-reach step bound counts
+// its rows there. `forces` are each asked for their forces alone.
+void expectForcedNodesInReach(sim::World& w, std::size_t force, long long& told, long long& forced) {
+  sim::ExternalForce& f = *w.externalForces[force];
+  for (std::size_t b = 0; b < w.bodies.size(); ++b) {
+    std::vector<std::uint8_t> mark(w.bodies[b].mesh.nodeCount(), 0);
+    if (!f.markNodesInReach(w.bodies, b, 1e-3, mark)) continue;
+    ++told;
+    sim::NodeForces alone(w.bodies.size());
+    for (std::size_t o = 0; o < w.bodies.size(); ++o) alone[o].assign(w.bodies[o].mesh.nodeCount(), Vec3::Zero());
+    f.addForces(w.bodies, w.time, alone);
+    for (std::size_t n = 0; n < mark.size(); ++n)
+      if (alone[b][n].squaredNorm() > 0) {
+        ++forced;
+        EXPECT_TRUE(mark[n]) << f.name() << ": body " << b << " node " << n << " pushed, not in reach, t " << w.time;
+      }
+  }
+}
+
+TEST(TetContact, EveryNodeItPushesIsInReach) {
+  // The thrown blocks' collision (both bodies; the list found again as they move) and a
+  // block dropped on the ground: after every step, the nodes pushed are marked. Without
+  // the restitution dampers, whose loads act on a whole fragment's rigid motion (no
+  // stiffness: they are not in the bound's rows).
+  TetContactSettings elastic;
+  elastic.restitution = 1;
+  sim::World w = twoBlocks(2.0, elastic);
+  long long told = 0, forced = 0;
+  while (w.time < 0.03) {
+    w.step();
+    expectForcedNodesInReach(w, 0, told, forced);
+  }
+  EXPECT_GT(forced, 1000);  // nodes pushed over the steps of contact
+  EXPECT_GT(told, 0.8 * 2 * w.steps);  // it can tell at most steps (the rest: a list to find again)
+  // And it is local: before they meet (5 mm apart, within the list's margin), only
+  // block A's elements facing B are in reach, none on its far side (x < 0.03 m; its
+  // elements are 0.033 m).
+  sim::World apart = twoBlocks(2.0, elastic);
+  apart.step();
+  std::vector<std::uint8_t> mark(apart.bodies[0].mesh.nodeCount(), 0);
+  ASSERT_TRUE(apart.externalForces[0]->markNodesInReach(apart.bodies, 0, 1e-3, mark));
+  int near = 0, far = 0;
+  for (std::size_t n = 0; n < mark.size(); ++n)
+    if (mark[n]) (apart.bodies[0].mesh.world[n].x() < 0.03 ? far : near)++;
+  EXPECT_GT(near, 0);
+  EXPECT_EQ(far, 0);
+
+  sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  sim::World g;
+  g.bodies.push_back(blockBody("dropped", 2, 2, 2, Vec3(0.05, 0.05, 0.05), mat, Vec3(0, 0, 0.002), Vec3(0.2, 0, -0.5),
+                               Eigen::AngleAxisd(0.3, Vec3(1, 1, 0).normalized()).toRotationMatrix()));
+  GroundSettings ground;
+  ground.restitution = 1;
+  g.externalForces.push_back(std::make_unique<GroundContact>(ground));
+  g.initialize();
+  long long gTold = 0, gForced = 0;
+  while (g.time < 0.03) {
+    g.step();
+    expectForcedNodesInReach(g, 0, gTold, gForced);
+  }
+  EXPECT_EQ(gTold, g.steps);  // the ground always can
+  EXPECT_GT(gForced, 100);
+  std::printf("fragment contact: told %lld of %lld, %lld pushed nodes; ground: %lld pushed nodes\n", told,
+              2 * w.steps, forced, gForced);
 }
 
 TEST(TetContact, CandidateListIsReusedAcrossSteps) {

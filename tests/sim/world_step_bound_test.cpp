@@ -22,7 +22,14 @@ namespace {
 // Gershgorin rows k_n / m_n, added only where the springs are.
 struct NodeSprings : sim::ExternalForce {
   std::vector<double> k;  // per node, N/m
+  // The nodes in reach (markNodesInReach); empty: it cannot tell.
+  std::vector<std::uint8_t> reach;
   std::string_view name() const override { return "springs"; }
+  bool markNodesInReach(std::span<const sim::Body>, std::size_t, double, std::vector<std::uint8_t>& mark) const override {
+    if (reach.empty()) return false;
+    mark = reach;
+    return true;
+  }
   void addForces(std::span<const sim::Body>, double, sim::NodeForces&) override {}
   void addNodeOmegaSq(const sim::Body& body, std::vector<double>& rows) const override {
     for (std::size_t n = 0; n < k.size(); ++n) rows[n] += k[n] / body.mesh.mass[n];
@@ -152,4 +159,41 @@ TEST(StepBound, FixedNodesDoNotBind) {
   const sim::StepBound b = s.world.stableStepBound();
   EXPECT_NE(b.node, s.farNode);
   EXPECT_NEAR(b.omegaMax * b.omegaMax, s.stiffestElement, 1e-12 * s.stiffestElement);
+}
+
+TEST(StepBound, InReachCountsAForceOnlyAtItsNodesInReach) {
+  // Springs as stiff (per mass) as twice the stiffest element on every node, in reach at
+  // the far node alone: the in-reach bound is the elements' E plus the springs there
+  // only, max(E, E_far + 2 E), and it still bounds the system with the springs there
+  // alone; nowhere in reach, it is the elements' alone; a force that cannot tell counts
+  // everywhere (3 E, the Everywhere bound). The step follows it after every step.
+  SpringWorld s = springWorld();
+  const sim::TetMesh& mesh = s.world.bodies[0].mesh;
+  const double E = s.stiffestElement;
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n) s.springs->k[n] = 2 * E * mesh.mass[n];
+  s.world.contactBound = sim::ContactBound::InReach;
+  s.world.initialize();
+  EXPECT_NEAR(s.world.inReachStepBound().omegaMax * s.world.inReachStepBound().omegaMax, 3 * E, 1e-12 * E);
+  EXPECT_NEAR(s.world.stableStepBound().omegaMax * s.world.stableStepBound().omegaMax, 3 * E, 1e-12 * E);
+
+  s.springs->reach.assign(mesh.nodeCount(), 0);
+  s.springs->reach[s.farNode] = 1;
+  double farElements = 0;
+  for (std::size_t e = 0; e < mesh.elementCount(); ++e)
+    for (int32_t n : mesh.elements[e])
+      if (std::size_t(n) == s.farNode) farElements = std::max(farElements, mesh.omegaSqBound[e]);
+  const sim::StepBound local = s.world.inReachStepBound();
+  EXPECT_NEAR(local.omegaMax * local.omegaMax, std::max(E, farElements + 2 * E), 1e-12 * E);
+  NodeSprings only;  // the same springs at the far node alone: what the bound must cover
+  only.k.assign(mesh.nodeCount(), 0.0);
+  only.k[s.farNode] = s.springs->k[s.farNode];
+  EXPECT_LE(largestEigenvalue(s.world, only), local.omegaMax * local.omegaMax * (1 + 1e-6));
+
+  std::fill(s.springs->reach.begin(), s.springs->reach.end(), std::uint8_t(0));
+  const sim::StepBound alone = s.world.inReachStepBound();
+  EXPECT_NEAR(alone.omegaMax * alone.omegaMax, E, 1e-12 * E);
+  // Symplectic Euler's 2 / omega, after one step (the world refreshes it there).
+  s.world.step();
+  EXPECT_NEAR(s.world.timeStep(), sim::kDefaultSafetyFactor * 2 / std::sqrt(E), 1e-12 * s.world.timeStep());
+  EXPECT_GT(s.world.timeStep(), 1.7 * s.world.automaticStep());  // sqrt(3), less the safety's rounding
 }
