@@ -28,7 +28,7 @@ constexpr Row kRows[] = {
     {"fracture", "fracture"},
     {"fracture/test", "fracture test"},
     {"fracture/remesh", "remeshing"},
-    {"step_bound", "step bound after remesh"},
+    {"step_bound", "step bound (remeshes, in-reach steps)"},
     {"surface", "surface extraction"},
     {"ply", "PLY writing"},
     {"render", "rendering"},
