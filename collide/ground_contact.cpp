@@ -15,14 +15,19 @@ using sim::Vec3;
 
 namespace {
 
+// The element's corner farthest into the ground, as its height along the normal.
+double lowestCorner(const sim::TetMesh& m, const sim::Tet& t, const GroundSettings& s) {
+  return std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]), s.normal.dot(m.world[t[2]]),
+                   s.normal.dot(m.world[t[3]])});
+}
+
 // Calls fn(e, x, overlap) for every element of the body with volume below the plane.
 template <class Fn>
 void forEachPenetrating(const Body& body, const GroundSettings& s, Fn fn) {
   const sim::TetMesh& m = body.mesh;
   for (std::size_t e = 0; e < m.elementCount(); ++e) {
     const sim::Tet& t = m.elements[e];
-    const double lowest = std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]),
-                                    s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
+    const double lowest = lowestCorner(m, t, s);
     if (lowest >= s.offset) continue;
     const Tet x = worldCorners(m, e);
     const TetHalfSpaceOverlap o = halfSpaceOverlap(x, s.normal, s.offset);
@@ -61,8 +66,7 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
       const std::size_t end = std::min(m.elementCount(), (c + 1) * kChunk);
       for (std::size_t e = c * kChunk; e < end; ++e) {
         const sim::Tet& t = m.elements[e];
-        const double lowest = std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]),
-                                        s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
+        const double lowest = lowestCorner(m, t, s);
         if (lowest >= s.offset) continue;
         const Tet x = worldCorners(m, e);
         const bool potential = s.law == ContactLaw::Potential;
@@ -147,8 +151,7 @@ bool GroundContact::markNodesInReach(std::span<const Body> bodies, std::size_t b
   const GroundSettings& s = settings_;
   for (std::size_t e = 0; e < m.elementCount(); ++e) {
     const sim::Tet& t = m.elements[e];
-    const double lowest = std::min({s.normal.dot(m.world[t[0]]), s.normal.dot(m.world[t[1]]),
-                                    s.normal.dot(m.world[t[2]]), s.normal.dot(m.world[t[3]])});
+    const double lowest = lowestCorner(m, t, s);
     if (lowest < s.offset + reach)
       for (int32_t n : t) mark[n] = 1;
   }
