@@ -30,7 +30,7 @@ public:
   // the rows of all forces to the elements' bound node by node. dampingRateBound bounds
   // the damping rate c/m (1/s) it can add at any node.
   virtual void addNodeOmegaSq(const Body& body, std::vector<double>& nodeOmegaSq) const {}
-  // For the in-reach step bound (World::ContactBound::InReach): sets mark[n] = 1 at every
+  // For the in-reach step bound (sim::ContactBound::InReach): sets mark[n] = 1 at every
   // node n of bodies[b] this force can act on at the current positions, and at those
   // within about `reach` (m) of that; its addNodeOmegaSq row then counts only there.
   // `mark` comes sized to the body's nodes, all 0. Returns false when it cannot tell (a

@@ -2,7 +2,6 @@
 // The simulated world: bodies, gravity, external forces and post-step stages, and the
 // explicit step of docs/method.md section 3.
 #include <atomic>
-#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -100,7 +99,8 @@ public:
   // that binds it.
   std::vector<StepBoundTerm> stepBoundTerms(std::size_t body, std::size_t* node = nullptr) const;
   // The bound with each force's rows only at its nodes in reach (ContactBound::InReach;
-  // a force that cannot tell counts everywhere): never shorter than stableStepBound().
+  // a force that cannot tell counts everywhere): never shorter than stableStepBound(),
+  // but for the 1e-11 between symplecticStableStep and the search.
   // `told`, if given, is set false when a force could not tell its nodes in reach.
   StepBound inReachStepBound(bool* told = nullptr);
   // The automatic step: safety factor times the stable bound (0 if none exists).
