@@ -69,14 +69,8 @@ std::vector<double> sectionPerNodeMass(const sim::TetMesh& m) {
   return section;
 }
 
-double meanMinimumAltitude(const sim::TetMesh& m) {
-  double h = 0;
-  for (std::size_t e = 0; e < m.elementCount(); ++e) h += sim::minimumAltitude(materialCorners(m, e));
-  return h / static_cast<double>(std::max<std::size_t>(1, m.elementCount()));
-}
-
 double automaticStiffness(const sim::Body& body) {
-  const double h = meanMinimumAltitude(body.mesh);
+  const double h = sim::meanMinimumAltitude(body.mesh);
   return h > 0 ? body.materials().maxPWaveModulus() / h : 0.0;  // the stiffest material
 }
 

@@ -25,9 +25,6 @@ std::vector<double> sectionPerNodeMass(const sim::TetMesh& mesh);
 /// The largest S_i (the dampers' rate bound uses it).
 double maxSectionPerNodeMass(const sim::TetMesh& mesh);
 
-/// Mean over the elements of the smallest vertex-to-face altitude, material frame, m.
-double meanMinimumAltitude(const sim::TetMesh& mesh);
-
 /// The automatic penalty stiffness of a body, N/m^3: (lambda + 2 mu) / h with h its mean
 /// smallest element altitude, so a penetration of one element height costs a
 /// strain-of-one pressure.

@@ -307,7 +307,7 @@ void RigidContact::sphereContacts(std::span<const Body> bodies, sim::NodeForces&
 void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& force) {
   if (!distance_) {
     double reach = 0;
-    for (const Body& body : bodies) reach = std::max(reach, meanMinimumAltitude(body.mesh));
+    for (const Body& body : bodies) reach = std::max(reach, sim::meanMinimumAltitude(body.mesh));
     const TriangleSurfaceShape& s = *settings_.shape.surface;
     distance_ = std::make_unique<TriangleMeshDistance>(s.vertices, s.triangles, reach);
   }

@@ -91,7 +91,7 @@ void TetContact::refreshBoundaries(std::span<const Body> bodies) {
     } else {
       double h = std::numeric_limits<double>::infinity();
       for (const Body& body : bodies)
-        if (body.mesh.elementCount() > 0) h = std::min(h, meanMinimumAltitude(body.mesh));
+        if (body.mesh.elementCount() > 0) h = std::min(h, sim::meanMinimumAltitude(body.mesh));
       margin_ = std::isfinite(h) ? 0.2 * h : 0.0;
     }
   }

@@ -40,6 +40,12 @@ double minimumAltitude(const std::array<Vec3, 4>& m) {
   return best;
 }
 
+double meanMinimumAltitude(const TetMesh& m) {
+  double h = 0;
+  for (const Tet& t : m.elements) h += minimumAltitude({m.material[t[0]], m.material[t[1]], m.material[t[2]], m.material[t[3]]});
+  return h / static_cast<double>(std::max<std::size_t>(1, m.elementCount()));
+}
+
 int32_t TetMesh::addNode(const Vec3& materialPosition) {
   // A copy first: the argument may be an element of `material` (the collide tests cut a
   // mesh with addNode(m.material[n])), which the first push_back can reallocate; reading it again

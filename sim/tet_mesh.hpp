@@ -118,5 +118,9 @@ double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 ShapeGradients shapeGradients(const std::array<Vec3, 4>& m);
 // Smallest distance from a vertex to the plane of its opposite face, m.
 double minimumAltitude(const std::array<Vec3, 4>& m);
+// Mean over the mesh's elements of minimumAltitude, material frame, m (0 without elements):
+// the length the contact margins, the automatic penalty stiffness and the in-reach step's
+// distance are measured in.
+double meanMinimumAltitude(const TetMesh& mesh);
 
 }  // namespace fracture::sim

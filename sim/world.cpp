@@ -144,12 +144,7 @@ StepBound World::inReachStepBound(bool* told) {
       const TetMesh& m = bodies[b].mesh;
       if (m.elementCount() == 0) continue;
       inReachRows_[b] = boundRows(b);
-      double h = 0;
-      for (std::size_t e = 0; e < m.elementCount(); ++e) {
-        const Tet& t = m.elements[e];
-        h += minimumAltitude({m.material[t[0]], m.material[t[1]], m.material[t[2]], m.material[t[3]]});
-      }
-      inReachDistance_[b] = 0.25 * h / static_cast<double>(m.elementCount());
+      inReachDistance_[b] = 0.25 * meanMinimumAltitude(m);
     }
   }
   StepBound best;
@@ -164,6 +159,7 @@ StepBound World::inReachStepBound(bool* told) {
         if (told) *told = false;
       }
     }
+    if (told && !*told) return best;  // the caller keeps its step: no bound to find
     std::size_t node = 0;
     const std::vector<StepBoundTerm> terms = termsAt(b, inReachRows_[b], &inReach, &node);
     const StepBound h = boundOf(b, terms, node, true);

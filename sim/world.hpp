@@ -100,8 +100,9 @@ public:
   std::vector<StepBoundTerm> stepBoundTerms(std::size_t body, std::size_t* node = nullptr) const;
   // The bound with each force's rows only at its nodes in reach (ContactBound::InReach;
   // a force that cannot tell counts everywhere): never shorter than stableStepBound(),
-  // but for the 1e-11 between symplecticStableStep and the search.
-  // `told`, if given, is set false when a force could not tell its nodes in reach.
+  // but for the 1e-12 between symplecticStableStep and the search.
+  // `told`, if given, is set false when a force could not tell its nodes in reach, and
+  // the search stops there (what it returns then is not a bound).
   StepBound inReachStepBound(bool* told = nullptr);
   // The automatic step: safety factor times the stable bound (0 if none exists).
   double automaticStep() const;

@@ -132,7 +132,7 @@ TEST(TetContact, EveryNodeItPushesIsInReach) {
     expectForcedNodesInReach(w, 0, told, forced);
   }
   EXPECT_GT(forced, 1000);  // nodes pushed over the steps of contact
-  EXPECT_GT(told, 0.8 * 2 * w.steps);  // it can tell at most steps (the rest: a list to find again)
+  EXPECT_GT(told, 0.8 * 2 * w.steps);  // it can tell at most steps (416 of 444; the rest: a list to find again)
   // And it is local: before they meet (5 mm apart, within the list's margin), only
   // block A's elements facing B are in reach, none on its far side (x < 0.03 m; its
   // elements are 0.033 m).

@@ -23,13 +23,13 @@ TEST(TimeStep, SymplecticClosedFormIsTheSystemSearchsStep) {
   // symplecticStableStep against the search over every mode, for symplectic Euler and
   // imex, undamped to overdamped (w dampingTime / 2 from 0 to 5). The search stops at
   // 1e-14 relative and counts |eigenvalue| <= 1 + 1e-13 as stable, which moves its
-  // answer by about 1e-13 relative: 1e-11 allowed.
+  // answer by up to about 1e-13 relative (measured at most 4.3e-14 here): 1e-12 allowed.
   for (const sim::Integrator integrator : {sim::Integrator::SymplecticEuler, sim::Integrator::Imex})
     for (const double w : {1e2, 3.7e4, 1e8})
       for (const double zeta : {0.0, 1e-3, 0.1, 0.7, 5.0}) {
         const double dampingTime = 2 * zeta / w;
         const double search = sim::systemStableStep(integrator, w, dampingTime);
-        EXPECT_NEAR(sim::symplecticStableStep(w, dampingTime), search, 1e-11 * search)
+        EXPECT_NEAR(sim::symplecticStableStep(w, dampingTime), search, 1e-12 * search)
             << "w " << w << ", zeta " << zeta;
       }
 }

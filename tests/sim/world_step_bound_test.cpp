@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -195,5 +196,6 @@ TEST(StepBound, InReachCountsAForceOnlyAtItsNodesInReach) {
   // Symplectic Euler's 2 / omega, after one step (the world refreshes it there).
   s.world.step();
   EXPECT_NEAR(s.world.timeStep(), sim::kDefaultSafetyFactor * 2 / std::sqrt(E), 1e-12 * s.world.timeStep());
-  EXPECT_GT(s.world.timeStep(), 1.7 * s.world.automaticStep());  // sqrt(3), less the safety's rounding
+  // Against the Everywhere step (3 E): sqrt(3) longer, to the search's 1e-13.
+  EXPECT_NEAR(s.world.timeStep() / s.world.automaticStep(), std::sqrt(3.0), 1e-12);
 }
