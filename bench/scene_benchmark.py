@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
 """Scene benchmark: runs scenes through `fracture run` and prints Markdown tables.
 
-    bench/scene_benchmark.py [SCENE.yaml ...] [--fracture BIN] [--frames N] [--threads N] [--keep DIR]
+    bench/scene_benchmark.py [SCENE.yaml ...] [--fracture BIN] [--frames N] [--threads N] [--jobs N] [--keep DIR]
     bench/scene_benchmark.py --scaling SCENE.yaml [--factors 1.4 1 0.7] [--frames N]
 
 Default scenes: every scenes/*.yaml. Each scene runs twice, with --no-render (simulation
 only) and with rendering, into a scratch folder; the numbers come from each run's
 run.jsonl (elements, steps, simulated time) and the wall clock of the process (meshing
 and setup included, as in the paper's figures, which include graphics and file I/O).
+
+--jobs N runs N scenes at once (each scene's two runs one after the other); with
+--threads 1 and N no more than the cores, each run has a core to itself, so its wall
+time is its CPU time and the whole takes about 1/N as long. Each run's CPU time is its
+own process's (os.wait4), not the sum over the runs alive at once. A line on stderr
+says when each run ends.
 
 Then a profile table: each scene's share of wall time in forces, the imex viscous solve,
 the fracture test, remeshing, fragment contact (broad and narrow phase), ground and
@@ -28,12 +34,12 @@ Python 3 standard library only.
 """
 
 import argparse
+import concurrent.futures
 import glob
 import json
 import math
 import os
 import re
-import resource
 import subprocess
 import sys
 import tempfile
@@ -138,17 +144,23 @@ def run_scene(fracture, scene, out, render, frames, threads):
     if frames is not None:
         cmd += ["--frames", str(frames)]
     start = time.monotonic()
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    # Output to files, not pipes: a pipe nobody reads while the run waits would fill.
+    with tempfile.TemporaryFile() as err:
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)
+        # This child's own CPU seconds (user + system), whatever else runs beside it: on a
+        # loaded machine the wall time is that times the share of the cores it got.
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        stderr = err.read().decode(errors="replace")
     wall = time.monotonic() - start
-    # CPU seconds of the run (user + system): on a loaded machine the wall time is that
-    # times the share of the cores it got, the CPU time is not.
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    cpu = usage.ru_utime + usage.ru_stime
+    print("scene_benchmark: %s (%s) ended, exit %d, %.0f s wall, %.0f s CPU" % (
+        scene_name(scene), "render" if render else "sim", proc.returncode, wall, cpu), file=sys.stderr, flush=True)
     log = os.path.join(out, "run.jsonl")
     if not os.path.exists(log):
         sys.exit("scene_benchmark: %s wrote no run.jsonl (exit %d): %s" % (" ".join(cmd), proc.returncode,
-                                                                          proc.stderr.strip()))
+                                                                          stderr.strip()))
     header, rows, stop = read_log(log)
     if not rows:
         sys.exit("scene_benchmark: %s logged no frame" % scene)
@@ -194,7 +206,8 @@ def benchmark(args, fracture):
     notes = []
     profiles = []  # (scene, the run whose stages the profile table shows)
     with tempfile.TemporaryDirectory(prefix="scene_benchmark_") as tmp:
-        for scene in scenes:
+
+        def both_runs(scene):
             name = scene_name(scene)
             sim = run_scene(fracture, scene, os.path.join(tmp, name + "_sim"), False, args.frames, args.threads)
             rendered = os.path.join(args.keep, name) if args.keep else os.path.join(tmp, name + "_render")
@@ -203,6 +216,12 @@ def benchmark(args, fracture):
                 # The contact sheet the README shows, from the frames just rendered.
                 subprocess.run([fracture, "contact-sheet", rendered, "-n", "8", "--columns", "4", "--downscale", "3",
                                 ], capture_output=True)
+            return sim, full
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            results = list(pool.map(both_runs, scenes))  # in the scenes' order
+        for scene, (sim, full) in zip(scenes, results):
+            name = scene_name(scene)
             per = lambda r: r["wall"] / 60.0 / r["time"] if r and r["time"] > 0 else None
             example = analogue(name)
             paper = "%d / %d / %d" % TABLE1[example] if example else "-"
@@ -230,7 +249,8 @@ PROFILE_COLUMNS = [
     ("forces", ["forces"]),
     ("viscous solve (imex)", ["viscous_solve"]),
     ("fracture test", ["fracture/test"]),
-    ("remeshing", ["fracture/remesh", "step_bound"]),
+    ("remeshing", ["fracture/remesh"]),
+    ("step bound", ["step_bound"]),  # after a remesh, and after every step in reach
     ("fragment contact", ["contact:tet_contact"]),
     ("  broad phase", ["contact:tet_contact/broad"]),
     ("  narrow phase", ["contact:tet_contact/narrow"]),
@@ -259,7 +279,7 @@ def print_profile(profiles):
     if not profiles:
         return
     print("Profile (share of each run's wall time, from run.jsonl's stage_seconds; "
-          "remeshing includes the step bound after a remesh):\n")
+          "the step bound is found after a remesh and, under contact_bound: in_reach, after every step):\n")
     print("| scene | " + " | ".join(h.strip() if not h.startswith("  ") else "(" + h.strip() + ")"
                                    for h, _ in PROFILE_COLUMNS) + " | rest |")
     print("|---|" + "---|" * (len(PROFILE_COLUMNS) + 1))
@@ -330,6 +350,7 @@ def main():
     ap.add_argument("--fracture", help="path of the fracture binary (default: build/app/fracture)")
     ap.add_argument("--frames", type=int, help="run only this many frames of each scene")
     ap.add_argument("--threads", type=int, help="pass --threads N to fracture")
+    ap.add_argument("--jobs", type=int, default=1, help="scenes run at once (default 1)")
     ap.add_argument("--no-render", action="store_true", help="skip the runs with rendering")
     ap.add_argument("--keep", metavar="DIR", help="write the rendered runs to DIR/<scene> (not a scratch folder) "
                     "and make each one's contact sheet there (contact_sheet.png)")
@@ -337,6 +358,8 @@ def main():
     ap.add_argument("--factors", type=float, nargs="+", default=[1.4, 1.0, 0.7],
                     help="mesh_size multipliers for --scaling (default 1.4 1 0.7)")
     args = ap.parse_args()
+    if args.jobs < 1:
+        ap.error("--jobs must be at least 1, got %d" % args.jobs)
     fracture = find_fracture(args.fracture)
     if args.scaling:
         scaling(args, fracture)

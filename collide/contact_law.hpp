@@ -155,7 +155,7 @@ struct ContactResponse {
   ContactResponse() { force.fill(Eigen::Vector3d::Zero()); }
 };
 
-/// The law on one overlap. `step`: the largest step taken so far (0 before the first:
+/// The law on one overlap. `step`: the step being taken (0 before the first:
 /// the potential law's damping is then off, its cap needs the step), s.
 ContactResponse contactResponse(const ContactLawSettings& settings, const ContactPatch& patch, double step);
 
@@ -190,7 +190,7 @@ struct RigidLawSettings {
 /// k V n at the centre of buoyancy is the resultant of the pressure k d on the overlap's
 /// boundary, the gradient of E = k psi: elastic contact is conservative. The damping is
 /// capped like the bodies' (one step removes at most half of v_n, never reverses it) and
-/// never pulls. Energy k psi, J. `step`: the largest step so far (0: no damping).
+/// never pulls. Energy k psi, J. `step`: the step being taken (0: no damping).
 ContactResponse rigidResponse(const RigidLawSettings& settings, const RigidOverlap& overlap,
                               const Eigen::Vector3d& relative_velocity, double normal_inverse_mass,
                               double tangent_inverse_mass, double step);
@@ -242,7 +242,7 @@ struct RigidWrench {
 /// at 0.5 / (h trace(W D)) (W the pair's inverse mass for a wrench about c_0: one step
 /// removes at most half of any motion), and scaled down where it would pull along the
 /// normal n = -section / a; its power -z u^T D u is never positive. Friction at the
-/// centroid, bounded by mu times the normal force. `step`: the largest so far.
+/// centroid, bounded by mu times the normal force. `step`: the step being taken.
 RigidWrench rigidFieldResponse(const RigidLawSettings& settings, const RigidFieldOverlap& overlap,
                                const std::array<RigidSide, 2>& sides, double step);
 

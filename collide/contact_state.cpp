@@ -2,12 +2,12 @@
 // each keeps is what carries over between steps and changes later bits:
 //  - the automatic stiffness per body, fixed from the mesh first seen (a fractured mesh
 //    would give another value), stored by body index;
-//  - the largest step so far (friction's stick cap);
+//  - the step last begun (the caps'; beginStep sets it again before the next step);
 //  - RigidContact: the pose and rigid-body state, the reaction of the last addForces
 //    (a dynamic obstacle integrates it in advance), the injected work, and the reach of
 //    the mesh-distance structure, which was fixed from the meshes at the first step;
-//  - ObstacleContact: the largest step (its stiffness follows from it), the injected
-//    work and the energy and power of the last addForces;
+//  - ObstacleContact: the largest step (its stiffness follows from it) and the last
+//    begun, the injected work and the energy and power of the last addForces;
 //  - TetContact: the margin, the candidate pairs and the node positions they were found
 //    at (rebuilding them at resume would move the next rebuild to another step), the
 //    element and node counts the boundary was built for.
@@ -73,13 +73,13 @@ void GroundContact::saveState(StateWriter& out, std::span<const Body> bodies) co
     const auto it = stiffness_.find(b);
     return it == stiffness_.end() ? nullptr : &it->second;
   });
-  out.value(lastStep_);
+  out.value(step_);
 }
 
 void GroundContact::loadState(StateReader& in, std::span<const Body> bodies) {
   stiffness_.clear();
   loadStiffness(in, bodies.size(), [&](std::size_t b, double k) { stiffness_[&bodies[b]] = k; });
-  in.value(lastStep_);
+  in.value(step_);
 }
 
 void RigidContact::saveState(StateWriter& out, std::span<const Body> bodies) const {
@@ -99,7 +99,7 @@ void RigidContact::saveState(StateWriter& out, std::span<const Body> bodies) con
   out.value(power_);
   out.value(injected_);
   out.value(energy_);
-  out.value(lastStep_);
+  out.value(step_);
   out.value(distance_ ? distance_->reach() : -1.0);
   // The node offsets: what the last pass saw of each body's boundary, and the offsets
   // (a resumed run's next pass must see a remesh made before the checkpoint as entering).
@@ -124,7 +124,7 @@ void RigidContact::loadState(StateReader& in, std::span<const Body> bodies) {
   in.value(power_);
   in.value(injected_);
   in.value(energy_);
-  in.value(lastStep_);
+  in.value(step_);
   const double reach = in.value<double>();
   distance_.reset();
   if (reach >= 0) {
@@ -156,7 +156,7 @@ void TetContact::saveState(StateWriter& out, std::span<const Body> bodies) const
     return it == stiffness_.end() ? nullptr : &it->second;
   });
   out.value(margin_);
-  out.value(lastStep_);
+  out.value(step_);
   out.value(energy_);
   out.array(bodyForce_);
   out.array(elementCount_);
@@ -179,7 +179,7 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
   stiffness_.clear();
   loadStiffness(in, bodies.size(), [&](std::size_t b, double k) { stiffness_[&bodies[b]] = k; });
   in.value(margin_);
-  in.value(lastStep_);
+  in.value(step_);
   in.value(energy_);
   in.array(bodyForce_);
   std::vector<std::size_t> elements, nodes;
@@ -268,14 +268,16 @@ void TetContact::loadState(StateReader& in, std::span<const Body> bodies) {
 }
 
 void ObstacleContact::saveState(StateWriter& out, std::span<const Body>) const {
-  out.value(lastStep_);
+  out.value(largestStep_);
+  out.value(step_);
   out.value(injected_);
   out.value(energy_);
   out.value(power_);
 }
 
 void ObstacleContact::loadState(StateReader& in, std::span<const Body>) {
-  in.value(lastStep_);
+  in.value(largestStep_);
+  in.value(step_);
   in.value(injected_);
   in.value(energy_);
   in.value(power_);

@@ -22,8 +22,8 @@ struct FrictionSettings {
 /// effective mass for relative motion (sum_i w_i^2 / m_i over both sides' nodes, 1/kg),
 /// gamma is further capped at 0.5 / (h inverse_mass): one explicit step then removes at
 /// most half the slip velocity and never reverses it, so sticking is stable at any
-/// f_n. Callers pass the largest step taken so far (a step shortened to land on a frame
-/// time must not loosen the cap for the next full one). `v_t`: relative tangential velocity of A against B at the point, m/s (normal part
+/// f_n. Callers pass the step being taken (sim::ExternalForce::beginStep): the cap holds
+/// for the step it acts over, a short one included. `v_t`: relative tangential velocity of A against B at the point, m/s (normal part
 /// already removed); `normal_force`: f_n >= 0, N.
 Eigen::Vector3d frictionForce(const FrictionSettings& settings, double normal_force,
                               const Eigen::Vector3d& tangential_velocity, double inverse_mass,

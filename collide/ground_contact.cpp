@@ -92,7 +92,7 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
           patch.velocity[i] = m.velocity[t[i]];
           patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
         }
-        const ContactResponse r = contactResponse(law, patch, lastStep_);
+        const ContactResponse r = contactResponse(law, patch, step_);
         found[c].push_back({e, r.force, r.normalForce, o.centroid, o.cross_section});
       }
     });
@@ -107,10 +107,10 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
         for (int i = 0; i < 4; ++i) force[b][t[i]] += p.f[i];
         if (gather) contacts_.add(t[0], p.normalForce * s.normal, p.point, p.section);
       }
-    if (!gather || !(lastStep_ > 0)) continue;
+    if (!gather || !(step_ > 0)) continue;
     const std::vector<FragmentMotion> motion = contacts_.motions(m);
-    restitution_.apply(body, contacts_, motion, law.stiffness, lastStep_, force[b]);
-    rolling_.apply(body, contacts_, motion, lastStep_, force[b]);
+    restitution_.apply(body, contacts_, motion, law.stiffness, step_, force[b]);
+    rolling_.apply(body, contacts_, motion, step_, force[b]);
   }
 }
 

@@ -63,10 +63,10 @@ public:
   // Potential law: k psi per element (exact). Paper law, approximate: k V^2 / (2 A) per
   // element (exact for a flat face pressed in).
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
-  // Remembers the step for the friction's stick limit.
-  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
+  // The step the dampers' and the friction's caps take (sim/external_force.hpp).
+  void beginStep(double h) override { step_ = h; }
   // Checkpoints (collide/contact_state.cpp): the automatic stiffness per body and the
-  // largest step.
+  // step last begun.
   void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
   void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
@@ -78,7 +78,7 @@ private:
   // Automatic stiffness per body, fixed from the mesh it first sees so that contact
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
-  double lastStep_ = 0;  // s, 0 before the first step
+  double step_ = 0;  // s, the step being taken (beginStep); 0 before the first
   Restitution restitution_;    // the damper's law (its own gather, for rigid_contact, unused here)
   RollingResistance rolling_;  // the rolling resistance's law
   FragmentContacts contacts_;  // per-pass scratch and the fragments' labels (no state), for both

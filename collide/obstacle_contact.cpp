@@ -200,7 +200,7 @@ void ObstacleContact::roll(RigidContact& a, RigidContact* b, const RigidOverlap&
   const double lever = a.dynamic() ? std::max(0.0, (a.pose().position - overlap.point).dot(n))
                                    : std::max(0.0, (overlap.point - b->pose().position).dot(n));
   const double tau =
-      rollingTorque(coefficient, push, lever, spin, inverseInertiaAbout(&a, u) + inverseInertiaAbout(b, u), lastStep_);
+      rollingTorque(coefficient, push, lever, spin, inverseInertiaAbout(&a, u) + inverseInertiaAbout(b, u), step_);
   if (!(tau > 0)) return;
   const Vec3 couple = -tau * u;  // on a; -couple on b: the pair's angular momentum balances
   if (a.dynamic()) a.addWrench(Vec3::Zero(), couple);
@@ -212,7 +212,7 @@ void ObstacleContact::roll(RigidContact& a, RigidContact* b, const RigidOverlap&
 
 void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_friction, double largest_section,
                               const RigidOverlap& overlap, bool rolls) {
-  if (!(overlap.volume > 0) || !(lastStep_ > 0)) return;
+  if (!(overlap.volume > 0) || !(largestStep_ > 0)) return;
   const Vec3& p = overlap.point;
   const Vec3 v = velocityAt(&a, p) - velocityAt(b, p);
   const Vec3 slip = v - v.dot(overlap.normal) * overlap.normal;
@@ -222,13 +222,13 @@ void ObstacleContact::respond(RigidContact& a, RigidContact* b, double plane_fri
   const double translation = (a.dynamic() ? 1.0 / a.state().mass : 0.0) +
                              (b != nullptr && b->dynamic() ? 1.0 / b->state().mass : 0.0);
   if (!(translation > 0) || !(largest_section > 0)) return;
-  const double omega = kFrequencyPerStep / lastStep_;
+  const double omega = kFrequencyPerStep / largestStep_;
   const RigidObstacleSettings& sa = a.settings();
   RigidLawSettings law;
   law.stiffness = omega * omega / (translation * largest_section);
   law.dampingRatio = b != nullptr && b->dynamic() && !a.dynamic() ? b->settings().damping : sa.damping;
   law.friction = {std::max(sa.friction, b != nullptr ? b->settings().friction : plane_friction), sa.frictionVelocity};
-  const ContactResponse r = rigidResponse(law, overlap, v, wn, wt, lastStep_);
+  const ContactResponse r = rigidResponse(law, overlap, v, wn, wt, step_);
   const Vec3& f = r.force[0];  // on a
   if (a.dynamic()) a.addLoad(f, p);
   if (b != nullptr && b->dynamic()) b->addLoad(-f, p);
@@ -298,7 +298,7 @@ void ObstacleContact::touch(std::size_t i, std::size_t j) {
 
 void ObstacleContact::respondField(RigidContact& a, RigidContact& b, double largest_section,
                                     const RigidFieldOverlap& overlap) {
-  if (!(overlap.volume > 0) || !(lastStep_ > 0)) return;
+  if (!(overlap.volume > 0) || !(largestStep_ > 0)) return;
   const double translation = (a.dynamic() ? 1.0 / a.state().mass : 0.0) + (b.dynamic() ? 1.0 / b.state().mass : 0.0);
   if (!(translation > 0) || !(largest_section > 0)) return;
   std::array<RigidContact*, 2> side{&a, &b};
@@ -312,12 +312,12 @@ void ObstacleContact::respondField(RigidContact& a, RigidContact& b, double larg
     sides[s].inverseMass = 1.0 / st.mass;
     sides[s].inverseInertia = r * st.inertiaBody.inverse() * r.transpose();
   }
-  const double omega = kFrequencyPerStep / lastStep_;
+  const double omega = kFrequencyPerStep / largestStep_;
   RigidLawSettings law;
   law.stiffness = omega * omega / (translation * largest_section);
   law.dampingRatio = b.dynamic() && !a.dynamic() ? b.settings().damping : a.settings().damping;
   law.friction = {std::max(a.settings().friction, b.settings().friction), a.settings().frictionVelocity};
-  const RigidWrench r = rigidFieldResponse(law, overlap, sides, lastStep_);
+  const RigidWrench r = rigidFieldResponse(law, overlap, sides, step_);
   for (int s = 0; s < 2; ++s) {
     if (side[s]->dynamic()) side[s]->addWrench(r.force[s], r.torque[s]);
     if (scripted(side[s])) power_ -= r.force[s].dot(sides[s].velocity) + r.torque[s].dot(sides[s].angularVelocity);
@@ -328,7 +328,11 @@ void ObstacleContact::respondField(RigidContact& a, RigidContact& b, double larg
 
 void ObstacleContact::advance(std::span<const sim::Body>, double, double h) {
   injected_ += h * power_;
-  lastStep_ = std::max(lastStep_, h);
+}
+
+void ObstacleContact::beginStep(double h) {
+  step_ = h;
+  largestStep_ = std::max(largestStep_, h);
 }
 
 }  // namespace fracture::collide

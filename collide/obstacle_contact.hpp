@@ -16,7 +16,7 @@
 //    over the exact overlap (box_box_overlap.hpp), its gradient as force and moment
 //    (rigidFieldResponse): k V against a face, as box-plane.
 //  - Stiffness: rigid means stiff as the step allows: k = (0.2 / h)^2 / (w A_max), h the
-//    largest step so far, w = 1/m_a + 1/m_b, A_max the largest section the overlap can
+//    largest step so far (this one included), w = 1/m_a + 1/m_b, A_max the largest section the overlap can
 //    have (pi r^2 for a sphere, half the surface for a box, 8 corners for box-mesh), so
 //    the contact's frequency stays below 0.2 / h, ten times inside the explicit limit
 //    2 / h: a dynamic ball sinks a fraction of a millimetre into the floor, not centimetres.
@@ -53,8 +53,11 @@ public:
   void addForces(std::span<const sim::Body> bodies, double time, sim::NodeForces& force) override;
   double potentialEnergy(std::span<const sim::Body>) const override { return energy_; }
   double injectedWork() const override { return injected_; }
+  // The stiffness takes the largest step so far, this one included; the dampers', the
+  // friction's and the rolling's caps take this step (sim/external_force.hpp).
+  void beginStep(double h) override;
   void advance(std::span<const sim::Body> bodies, double time, double h) override;
-  // Checkpoints (collide/contact_state.cpp): the largest step, injected work, energy.
+  // Checkpoints (collide/contact_state.cpp): the steps, injected work, energy.
   void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
   void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
@@ -76,7 +79,8 @@ private:
   std::vector<RigidContact*> obstacles_;
   std::vector<GroundSettings> planes_;
   std::vector<std::unique_ptr<TriangleMeshDistance>> meshDistance_;  // per obstacle; mesh ones only
-  double lastStep_ = 0;  // s
+  double largestStep_ = 0;  // s, so far, this one included (the stiffness's)
+  double step_ = 0;         // s, the step being taken (the caps')
   double injected_ = 0;  // J
   double energy_ = 0;    // J
   double power_ = 0;     // W, a scripted side's at the last addForces

@@ -182,7 +182,7 @@ public:
     contacts_.add(node, normal_force, point, section, surface_velocity);
   }
   /// Adds the damper's node forces for every fragment gathered since begin(). `stiffness`
-  /// k (N/m^3, or N/m^5 with sections squared), `step` the largest step so far (0: off),
+  /// k (N/m^3, or N/m^5 with sections squared), `step` the step being taken (0: off),
   /// `other` the dynamic obstacle pressed on (null: a surface of fixed path). Each load J
   /// given is appended to `reactions` if not null. Returns the number of fragments that
   /// got a force (for tests).

@@ -93,7 +93,7 @@ void RigidContact::applyRestitution(const Body& body, std::size_t b, sim::NodeFo
     other.inverseMass = 1 / body_.mass;
     other.inverseInertia = r * body_.inertiaBody.inverse() * r.transpose();
   }
-  restitution_.apply(body, stiffnessFor(body), lastStep_, force[b], dynamic() ? &other : nullptr, &restitutionLoads_);
+  restitution_.apply(body, stiffnessFor(body), step_, force[b], dynamic() ? &other : nullptr, &restitutionLoads_);
   // J on the body at p: its reaction on the obstacle (a dynamic one moves with it), and
   // a scripted one's work J.u on the body (react).
   for (const RestitutionLoad& l : restitutionLoads_) react(l.force, l.point);
@@ -247,7 +247,7 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
         patch.velocity[i] = m.velocity[t[i]] - pose_.velocityAt(x[i]);
         patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
       }
-      const ContactResponse response = contactResponse(law, patch, lastStep_);
+      const ContactResponse response = contactResponse(law, patch, step_);
       for (int i = 0; i < 4; ++i) {
         force[b][t[i]] += response.force[i];
         react(response.force[i], x[i]);  // sum_i w_i x_i = c: the same net moment as at c
@@ -275,7 +275,7 @@ void RigidContact::nodeContact(const Body& body, std::size_t b, std::size_t i, c
   const ContactLawSettings law{settings_.law, stiffnessFor(body), settings_.damping * impedance(body),
                                {settings_.friction, settings_.frictionVelocity}};
   const ContactResponse r = nodePressure(law, depth, area, n, m.velocity[node] - pose_.velocityAt(m.world[node]),
-                                         m.fixed[node] ? 0.0 : 1.0 / m.mass[node], lastStep_);
+                                         m.fixed[node] ? 0.0 : 1.0 / m.mass[node], step_);
   force[b][node] += r.force[0];
   react(r.force[0], m.world[node]);
   energy_ += r.energy;
@@ -333,7 +333,6 @@ void RigidContact::meshContacts(std::span<const Body> bodies, sim::NodeForces& f
 }
 
 void RigidContact::advance(std::span<const Body>, double, double h) {
-  lastStep_ = std::max(lastStep_, h);
   switch (settings_.motion.type) {
     case RigidMotion::Type::Dynamic:
       body_.advance(force_, torque_, settings_.gravity, h);

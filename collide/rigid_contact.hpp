@@ -108,9 +108,11 @@ public:
   double rigidEnergy() const override;
   double rigidKineticEnergy() const override { return dynamic() ? body_.energy(Vec3::Zero()) : 0.0; }
   double injectedWork() const override { return injected_; }
+  // The step the dampers' and the friction's caps take (sim/external_force.hpp).
+  void beginStep(double h) override { step_ = h; }
   void advance(std::span<const sim::Body> bodies, double time, double h) override;
   // Checkpoints (collide/contact_state.cpp): pose, rigid-body state, reaction, injected
-  // work, stiffness per body, the mesh distance's reach, largest step.
+  // work, stiffness per body, the mesh distance's reach, the step last begun.
   void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
   void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
@@ -180,7 +182,7 @@ private:
   double power_ = 0;     // sum f_on_bodies . v_obstacle(point) at the last addForces, W
   double injected_ = 0;  // J
   double energy_ = 0;    // J
-  double lastStep_ = 0;  // s
+  double step_ = 0;  // s, the step being taken (beginStep); 0 before the first
   std::unique_ptr<TriangleMeshDistance> distance_;  // Mesh: built at the first addForces
   std::vector<std::vector<Vec3>> areaNormal_;       // [body][boundary node], nodeAreaNormals
   std::vector<Tet> obstacleTets_;                   // scratch of volumeContacts: the obstacle as tets (world)

@@ -22,7 +22,7 @@
 //  - a couple T = -tau w_t / |w_t| with tau = min(mu_r |F| R_eff, 0.5 |w_t| / (h s)),
 //    s = u.I^-1 u (u = w_t / |w_t|): by itself one step takes at most half of w_t off, so it
 //    never reverses the rolling (the restitution damper's 0.5 / (h w_n) cap); h is the
-//    largest step so far;
+//    step being taken;
 //  - a couple acts on the rigid motion alone: node i gets m_i alpha x (x_i - c),
 //    alpha = I^-1 T. These sum to zero force and to the moment I alpha = T about c (I from
 //    the same lumped masses), give every node a rigid acceleration (no strain), and their
@@ -52,7 +52,7 @@ public:
   bool active() const { return coefficient_ > 0; }
 
   /// Adds the couples' node forces for every fragment `contacts` gathered for `body`;
-  /// `motion` = contacts.motions(body.mesh), `step` the largest step so far (0: off).
+  /// `motion` = contacts.motions(body.mesh), `step` the step being taken (0: off).
   /// Returns the number of fragments that got a couple.
   int apply(const sim::Body& body, const FragmentContacts& contacts, const std::vector<FragmentMotion>& motion,
             double step, std::vector<sim::Vec3>& force) const;

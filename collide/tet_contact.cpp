@@ -609,7 +609,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const double za = impedance(ba), zb = impedance(bb);
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
       const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
-      const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, lastStep_);
+      const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, step_);
       Contact contact{i, r.force, r.energy, Vec3::Zero(), Vec3::Zero(), 0.0};
       if (restitution_.active()) {  // what the pair damper needs (restitution.hpp)
         const PatchSpring spring = patchSpring(patch, settings_.law);
@@ -626,7 +626,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   bodyForce_.assign(bodies.size(), Vec3::Zero());
   energy_ = 0;
   std::size_t contacts = 0;
-  const bool restitution = restitution_.active() && lastStep_ > 0;
+  const bool restitution = restitution_.active() && step_ > 0;
   if (restitution) restitution_.begin(bodies);
   for (const auto& chunk : found)
     for (const Contact& ct : chunk) {
@@ -647,7 +647,7 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
     }
   // The damper's loads are rigid (no net force or moment over a pair): bodyForce_ is kept
   // for the law's own forces.
-  if (restitution) restitution_.apply(bodies, lastStep_, force);
+  if (restitution) restitution_.apply(bodies, step_, force);
   stats_.pairTests += static_cast<long long>(pairs_.size());
   stats_.contacts += static_cast<long long>(contacts);
   for (long long k : skipped) stats_.certifiedApart += k;

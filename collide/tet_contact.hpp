@@ -146,9 +146,10 @@ public:
   /// total oscillate by the step's share of the contact's energy change). Node
   /// penetration: the last addForces's.
   double potentialEnergy(std::span<const sim::Body> bodies) const override;
-  void advance(std::span<const sim::Body> bodies, double time, double h) override { lastStep_ = std::max(lastStep_, h); }
+  // The step the dampers' and the friction's caps take (sim/external_force.hpp).
+  void beginStep(double h) override { step_ = h; }
   // Checkpoints (collide/contact_state.cpp): stiffness per body, margin, the candidate
-  // pairs with the positions they were found at, largest step (not the statistics).
+  // pairs with the positions they were found at, the step last begun (not the statistics).
   void saveState(sim::StateWriter& out, std::span<const sim::Body> bodies) const override;
   void loadState(sim::StateReader& in, std::span<const sim::Body> bodies) override;
 
@@ -248,7 +249,7 @@ private:
   bool treesDeferred_ = false;
   double margin_ = 0;
   double energy_ = 0;
-  double lastStep_ = 0;
+  double step_ = 0;  // s, the step being taken (beginStep); 0 before the first
   PairRestitution restitution_;  // per-pass scratch and fragment labels (no state)
   std::vector<sim::Vec3> bodyForce_;
 };

@@ -72,7 +72,7 @@ void TetContact::nodePenetrationForces(std::span<const Body> bodies, sim::NodeFo
       }
       const ContactLawSettings law{settings_.law, k, z, friction};
       const ContactResponse r =
-          nodePressure(law, pen.depth, area, pen.normal, mn.velocity[q.node] - vt, inverseMass, lastStep_);
+          nodePressure(law, pen.depth, area, pen.normal, mn.velocity[q.node] - vt, inverseMass, step_);
       found[c].push_back({i, r.force[0], w, r.energy});
     }
   });

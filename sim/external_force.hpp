@@ -50,6 +50,11 @@ public:
   // monitor's energy scale must count (sim/stability_monitor.hpp).
   virtual double rigidKineticEnergy() const { return 0; }
   virtual double injectedWork() const { return 0; }
+  // Called before each step's addForces with the step h (s) those forces will act over:
+  // a damper or friction capped so that one step removes at most half a velocity takes
+  // the cap from this h (a step shortened to land on a frame time has its own, looser
+  // cap, over its shorter time). Default: nothing.
+  virtual void beginStep(double h) {}
   // Called once per step after the deformable bodies are integrated: advance any
   // state of its own (a rigid projectile, a scripted path) by h, consistently with the
   // forces it applied in this step's addForces.

@@ -307,6 +307,7 @@ void World::advanceTo(double t) {
 
 void World::stepBy(double h) {
   FRACTURE_DCHECK(h > 0 && std::isfinite(h), "step " + std::to_string(h) + " s");
+  for (auto& ext : externalForces) ext->beginStep(h);
   computeForces(force_);
   if (integrator == Integrator::Taylor2) {
     // Jerk j = M^-1 (df/dx . v + df/dv . a) (docs/method.md sec. 3).

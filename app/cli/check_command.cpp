@@ -91,9 +91,12 @@ void printStepBoundTerms(std::ostream& out, const sim::World& world, std::size_t
 // applies (World::elementOmegaSqCap, sim::scaleMasses) for 2 and 4 times today's step.
 // A gmsh mesh's few flat elements often hold the first step far below the rest's
 // (docs/integrators.md, "Mass scaling"); target_fraction above 1 gives them mass at the
-// start. The contact terms are not scaled, so they may hold the step lower.
+// start. The contact terms are not scaled, so they may hold the step lower. Today's
+// step is the one mass scaling measures from: under the automatic step, the bound with
+// contact rows everywhere (World::massScalingTarget), not the in-reach step.
 void printStiffestElements(std::ostream& out, const sim::World& world) {
-  const double dt = world.timeStep();
+  const bool automatic = !(world.requestedStep > 0);
+  const double dt = automatic ? world.automaticStep() : world.timeStep();
   if (!(dt > 0)) return;
   for (std::size_t b = 0; b < world.bodies.size(); ++b) {
     const sim::Body& body = world.bodies[b];
@@ -107,6 +110,8 @@ void printStiffestElements(std::ostream& out, const sim::World& world) {
     s.precision(3);
     s << "    stiffest elements of body " << body.name << ": the largest bound is " << largest / median
       << "x the median element's;";
+    if (automatic && world.contactBound == sim::ContactBound::InReach)
+      s << " from the step with contact rows everywhere, " << dt << " s (what mass scaling measures from),";
     const double own = body.mesh.totalMass() - body.mesh.addedMass(body.materials());  // without scaling's
     const char* sep = " for";
     for (const double factor : {2.0, 4.0}) {

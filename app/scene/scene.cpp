@@ -293,10 +293,10 @@ void readIntegrator(MapReader& r, Scene& s) {
                              " s, got " + ir.node()["time_step"].Scalar());
   s.safety = ir.positive("safety", 0.0);
   if (s.safety > 1) ir.fail("safety", "must be in (0, 1], got " + shortNumber(s.safety));
-  const std::string bound = ir.string("contact_bound", "everywhere");
-  if (bound == "in_reach")
-    s.contactBound = sim::ContactBound::InReach;
-  else if (bound != "everywhere")
+  const std::string bound = ir.string("contact_bound", "in_reach");
+  if (bound == "everywhere")
+    s.contactBound = sim::ContactBound::Everywhere;
+  else if (bound != "in_reach")
     ir.fail("contact_bound", "must be everywhere or in_reach, got '" + bound + "'");
   s.massScaling = readMassScaling(ir);
   ir.finish();

@@ -92,8 +92,9 @@ struct Scene {
   std::optional<sim::Integrator> integrator;
   double timeStep = 0;     // s; 0 = automatic
   double safety = 0;       // 0 = default safety factor
-  // integrator.contact_bound: where contact enters the automatic step (sim/world.hpp)
-  sim::ContactBound contactBound = sim::ContactBound::Everywhere;
+  // integrator.contact_bound: where contact enters the automatic step (sim/world.hpp);
+  // in_reach by default since 2026-12-25 (docs/integrators.md, "Contact rows in reach")
+  sim::ContactBound contactBound = sim::ContactBound::InReach;
   sim::MassScalingSettings massScaling;  // integrator.mass_scaling
   std::map<std::string, sim::Material> materials;
   std::vector<BodySpec> bodies;

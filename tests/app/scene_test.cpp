@@ -324,9 +324,12 @@ TEST(MassScalingScene, BadValuesNameTheKeyAndExitTwo) {
 }
 
 TEST(ContactBoundScene, InReachIsReadAndReportedAndABadValueNamesTheKey) {
-  // The key's two values, read and reported by `fracture check`, and a bad one (exit 2,
-  // the key and what was expected named).
-  auto r = check("integrator: {contact_bound: in_reach}");
+  // The key's two values, read and reported by `fracture check`, the default (in_reach),
+  // and a bad one (exit 2, the key and what was expected named).
+  auto r = check("");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("contact rows in reach (integrator.contact_bound: in_reach)"), std::string::npos) << r.output;
+  r = check("integrator: {contact_bound: in_reach}");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("contact rows in reach (integrator.contact_bound: in_reach)"), std::string::npos) << r.output;
   r = check("integrator: {contact_bound: everywhere}");

@@ -76,9 +76,14 @@ TEST(BrickWall, DISABLED_MeasureTheWholeScene) {
 // PulledBar), slowly enough that the wall is stretched nearly statically. The clamped
 // end columns are brick (end pads): with mortar joints at the clamps, the clamps'
 // stress concentration broke the wall there. 1,056 elements; about 0.4 s for both runs.
+// The step counts fragment contact everywhere (contact_bound: everywhere), as when the
+// shares below were measured: in reach (the default since 2026-12-25) nothing touches
+// and the step is 2.7x as long (140 steps against 380), and the wall with bricks as weak
+// as the mortar then put 26.5% of its crack on mortar elements against 17.8% (the wall
+// with strong bricks 44.2% against 44.6%, 89.4% within half an element of the joints).
 const char* kSmallWall = R"(name: small_wall
 duration: 0.01
-integrator: {method: imex, time_step: auto}
+integrator: {method: imex, time_step: auto, contact_bound: everywhere}
 gravity: [0, 0, 0]
 materials:
   brick: {youngs_modulus: 6.0e8, poisson_ratio: 0.2, phi: 8300, psi: 12500, density: 1900, strength: 1.0e6}

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Recorded from this build's own run (Release, x86-64-v3, -ffp-contract=off).
-constexpr int kFragments = 28;
+constexpr int kFragments = 29;
 // Re-recorded 2026-12-23 when the fracture test's stress split moved from Eigen's closed-form
 // eigen-solver to the blocked Jacobi one (sim/blocked_force_split.hpp): other rounding in f+,
 // the same 28 fragments, and the last frame still within the golden's tolerance (kept).
@@ -38,7 +38,12 @@ constexpr int kFragments = 28;
 // elements' and the contacts' rows summed at each node, not their largest values, so a
 // longer step; the same 28 fragments, the crumbs at the clamp elsewhere (the golden frame
 // was rewritten: the slab torn off as before, looked at).
-constexpr const char* kStateHash = "78d1d12e9394b9a1";
+// Re-recorded 2026-12-25 for the in-reach step as the default (integrator.contact_bound)
+// and the dampers' caps at the step being taken (sim::ExternalForce::beginStep): 1,148
+// steps to the last frame against 1,299, 29 fragments (28 with the caps alone, contact
+// rows everywhere); the golden frame was rewritten (the slab torn off as before, a crumb
+// more at the clamp).
+constexpr const char* kStateHash = "c1aa22f6df8fcf83";
 
 std::string field(const std::string& line, const std::string& key) {
   const std::string tag = "\"" + key + "\":";

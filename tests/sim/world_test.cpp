@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
+#include <string_view>
+#include <vector>
 
 #include "sim/fixed_region.hpp"
 #include "sim/world.hpp"
@@ -112,4 +115,45 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   const auto a = run(1), b = run(2);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)));
+}
+
+namespace {
+// Records what World tells an external force: the step begun before each addForces, and
+// the step each advance reports (the one the integrator took).
+struct StepSpy : sim::ExternalForce {
+  std::string_view name() const override { return "spy"; }
+  void beginStep(double h) override {
+    begun.push_back(h);
+    forcesSinceBegin = 0;
+  }
+  void addForces(std::span<const sim::Body>, double, sim::NodeForces&) override { ++forcesSinceBegin; }
+  void advance(std::span<const sim::Body>, double, double h) override {
+    taken.push_back(h);
+    forcesPerStep.push_back(forcesSinceBegin);
+  }
+  std::vector<double> begun, taken;
+  std::vector<int> forcesPerStep;
+  int forcesSinceBegin = 0;
+};
+}  // namespace
+
+TEST(StepWiring, EachForceIsToldTheStepItsForcesActOverAShortLastStepIncluded) {
+  // The contact dampers cap their force by the step (sim/external_force.hpp, beginStep):
+  // the step begun must be the one then taken, also the short one that lands on a frame
+  // time, and the forces of that step must come after it (one addForces per step).
+  const sim::Material mat = test::testMaterial(1e6, 0.3, 1000);
+  sim::World w = test::oneBodyWorld(test::boxMesh(2, 2, 2, Vec3(0.1, 0.1, 0.1), mat), mat);
+  auto spy = std::make_unique<StepSpy>();
+  StepSpy* s = spy.get();
+  w.externalForces.push_back(std::move(spy));
+  w.initialize();
+  const double dt = w.timeStep();
+  w.advanceTo(10.5 * dt);  // ten full steps and a half one
+  ASSERT_EQ(s->taken.size(), 11u);
+  ASSERT_EQ(s->begun.size(), 11u);
+  for (std::size_t i = 0; i < s->taken.size(); ++i) {
+    EXPECT_EQ(s->begun[i], s->taken[i]) << "step " << i;  // the same double, not a neighbour
+    EXPECT_EQ(s->forcesPerStep[i], 1) << "step " << i;
+  }
+  EXPECT_NEAR(s->taken.back(), 0.5 * dt, 1e-9 * dt);  // the short step was told as short
 }

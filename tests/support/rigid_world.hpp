@@ -93,6 +93,8 @@ struct RigidWorld {
   void step() {
     sim::NodeForces none;
     const std::span<const sim::Body> bodies;
+    for (auto& o : obstacles) o->beginStep(h);  // as sim::World::stepBy
+    contact->beginStep(h);
     for (auto& o : obstacles) o->addForces(bodies, t, none);
     contact->addForces(bodies, t, none);
     for (auto& o : obstacles) o->advance(bodies, t, h);
