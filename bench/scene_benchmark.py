@@ -107,6 +107,8 @@ def load_average():
 
 def find_fracture(given):
     if given:
+        if not os.access(given, os.X_OK):
+            sys.exit("scene_benchmark: --fracture %s: no executable file there" % given)
         return given
     for candidate in ("build/app/fracture", "build-perf/app/fracture"):
         path = os.path.join(ROOT, candidate)

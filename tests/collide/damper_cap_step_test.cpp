@@ -76,6 +76,14 @@ TEST(DamperCap, TheContactLawsDamperIsCappedOverTheStepBeingTaken) {
   std::printf("law's damper at its cap: one step takes %.4f of the block's speed\n", taken);
   EXPECT_GT(taken, 0.5);
   EXPECT_LT(taken, 1);
+  // At the default damping (0.5 of the impedance) the cap is far from binding: the
+  // force is the impedance's, the same over either step.
+  const DamperForce usual = damperForce(-0.5, 1e-5, 1, 0.5);
+  const DamperForce usualTenth = damperForce(-0.5, 1e-6, 1, 0.5);
+  const double usualTaken = 1e-5 * usual.force / usual.mass / 0.5;
+  std::printf("law's damper at the default damping: one step of 1e-5 s takes %.3g of the block's speed\n", usualTaken);
+  EXPECT_LT(usualTaken, 0.01);
+  EXPECT_NEAR(usualTenth.force / usual.force, 1, 1e-9);
 }
 
 }  // namespace
