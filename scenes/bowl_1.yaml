@@ -13,17 +13,19 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
 # (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/bowl_1.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4): 252,936 steps (254,268 under the bound before), 77.4 s of
-# CPU; the step 4.74e-6 s throughout (4.72e-6 before), no mass added. It stays whole (1
-# fragment, 1916 elements; largest v+/tau 0.51), bounces, tips onto its side and lies
-# still: kinetic energy under 1% of its 5.0 J peak from 1.07 s, 0.19% at 1.2 s (it rose to
-# 2.8% at 0.5 s as the bowl tipped over, 2.6% at 0.9 s as it rocked); total energy 5.49 ->
-# 0.57 J, falling at every frame.
+# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 245,128 steps (252,936 before), 96 s for the run alone
+# and 98 s rendered; the step 4.79e-6 s at the start (the floor's rows out of reach in the
+# air) and 4.91e-6 s at the end, no mass added. It stays whole (1 fragment, 1916
+# elements), bounces, tips onto its side and lies still: kinetic energy under 1% of its
+# 5.0 J peak from 1.07 s, 0.19% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every
+# frame. Profile (shares of the simulation's stage time): viscous solve 57%, fracture
+# test 20%, ground 6%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "bowl_1".
 name: bowl_1
 duration: 1.2

@@ -13,19 +13,20 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
 # (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/bowl_2.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4): 257,217 steps (271,087 under the bound before), 83.7 s of
-# CPU; smallest step 0.98 of the first 4.74e-6 s, no mass added. A crack runs into the
-# wall at the first impact but the bowl holds together (1 fragment, 1916 -> 2027
-# elements), then rocks and lies still: kinetic energy under 1% of its 5.0 J peak from
-# 1.1 s, 0.10% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every frame. Unlike the
-# paper's bowl #2 it does not come apart (0.15 s runs with wider snapping broke it in two:
-# docs/scenes.md). Profile (shares of the wall time): viscous solve 59%, fracture test
-# 21%, rendering 8%, ground 7%.
+# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 245,270 steps (257,217 before), 99 s for the run alone and
+# 102 s rendered; the step 4.79e-6 s at the start and 4.91e-6 s at the end, no mass
+# added. A crack runs into the wall at the first impact but the bowl holds together (1
+# fragment, 1916 -> 2027 elements), then rocks and lies still: kinetic energy under 1% of
+# its 5.0 J peak from 1.1 s, 0.10% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every
+# frame. Unlike the paper's bowl #2 it does not come apart (0.15 s runs with wider
+# snapping broke it in two: docs/scenes.md). Profile (shares of the simulation's stage
+# time): viscous solve 57%, fracture test 20%, ground 7%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "bowl_2".
 name: bowl_2
 duration: 1.2

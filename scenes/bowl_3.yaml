@@ -13,26 +13,22 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
 # (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/bowl_3.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4): 254,938 steps (262,919 under the bound before), 77.4 s
-# of CPU; the step 4.74e-6 s (4.72e-6 before), its smallest 0.99 of it, no mass added.
-# A crack runs through most of the wall at the first impact and opens as the bowl
-# bounces, but a strip holds the two sides together: 1 fragment (1916 -> 2046
-# elements; the run before broke it in two, 67.9 and 32.1%); it rocks and lies still:
-# kinetic energy under 1% of its 5.0 J peak from 1.1 s, 0.23% at 1.2 s; total energy
-# 5.49 -> 0.51 J, falling at every frame. Profile (shares of the wall time): viscous
-# solve 55%, fracture test 23%, rendering 9%, ground 8%.
-# This toughness sits at the bowl's threshold (largest v+/tau 1.36): the same scene with
-# `integrator.safety` 0.88, 0.89, 0.895, 0.9 (the default), 0.905, 0.91 and 0.92 (steps
-# 4.64e-6 to 4.85e-6 s) ends in 2, 1, 2, 1, 1, 1 and 1 fragments (2026-12-24, each a
-# one-thread `--no-render` run to 1.2 s beside a CI run, load 4 to 5; the two that break
-# do so at the first impact, by 33 ms, into 68.5 / 31.5% and 67.9 / 32.1%). A step 0.5%
-# longer or shorter decides whether the last strip breaks: at this toughness the
-# fragment count of this scene is not a converged result of the method.
+# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 245,164 steps (254,938 before), 137 s for the run alone
+# (beside the glass's render, load 3) and 169 s rendered; the step 4.79e-6 s at the
+# start and 4.91e-6 s at the end, no mass added. A crack runs through most of the wall at
+# the first impact, but a strip holds the two sides together: 1 fragment (1916 -> 2046
+# elements); it rocks and lies still: kinetic energy under 1% of its 5.0 J peak from 1.1
+# s, 0.23% at 1.2 s; total energy 5.49 -> 0.51 J, falling at every frame. Profile (shares
+# of the simulation's stage time): viscous solve 53%, fracture test 21%, ground 8%, the
+# step bound 5%. This toughness sits at the bowl's threshold: on 2026-12-24 steps 0.5%
+# apart broke it in two or left it whole (docs/scenes.md, "bowl_3"), so its count is not
+# a converged result of the method.
 # Earlier runs and settings: docs/scenes.md, "bowl_3".
 name: bowl_3
 duration: 1.2

@@ -13,17 +13,21 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 21 fragments: not strictly rising as in the paper
+# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
 # (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and does under some steps 0.5% apart: bowl_3.yaml's header).
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/bowl_4.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4): 536,540 steps (561,700 under the bound before), 262 s of
-# CPU; the step falls to 0.47 of its first 4.74e-6 s after remeshing, no mass added. It
-# shatters: 21 fragments, 13 over 1% of the bowl (16.6, 14.8, 10.8, 10.6, 8.3%, ...),
-# 1916 -> 2523 elements; the pieces scatter and lie still: kinetic energy under 1% of its
-# 5.0 J peak from 0.53 s, 0.085% at 1.2 s; total energy 5.49 -> 0.14 J, falling at every
-# frame. Profile: viscous solve 48%, fracture test 19%, ground 15%, fragment contact 11%.
+# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 494,898 steps (536,540 before), 8.2 min for the run alone
+# and 9.6 min rendered; the step falls to 0.50 of its first 4.79e-6 s after remeshing, no
+# mass added. It shatters: 22 fragments, 14 over 1% of the bowl (15.6, 14.8, 10.8, 10.6,
+# 8.6%, ...), 1916 -> 2518 elements; the pieces scatter and settle: kinetic energy under
+# 1% of its 5.0 J peak from 0.57 s, 0.20% at 1.2 s (two 87 cm^3 pieces still rock, their
+# centres at 0.13 m/s between the last two frames); total energy 5.49 -> 0.18 J, falling
+# at every frame. Profile (shares of the simulation's stage time): fragment contact 36%
+# (narrow phase 35%; 11% in the run before: pieces that lean on one another are tested
+# every step), viscous solve 34%, fracture test 13%, ground 9%.
 # Earlier runs and settings: docs/scenes.md, "bowl_4".
 name: bowl_4
 duration: 1.2

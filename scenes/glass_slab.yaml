@@ -25,34 +25,33 @@
 #   fix of the damper between pieces (2026-12-23) the weight was thrown back up 0.58 m,
 #   landed beside a support and rolled out of the picture at 0.44 m/s (0.13 would stop
 #   it, 0.2 within 7 cm). With the fix it rose only 0.16 m and landed under the hole
-#   (in the latest run below, 0.33 m, and it rolls out between the supports and stops
-#   at 1.0 s), and still needs the key: a copy without it (2026-12-24, the command below,
+#   (0.33 m in the run of 2026-12-24, and it rolled out between the supports and
+#   stopped at 1.0 s; in the latest run below 0.30 m, and it lands beyond the slab's far
+#   edge and rolls 0.95 m out, still from 1.1 s), and still needs the key: a copy without it (2026-12-24, the command below,
 #   `--no-render`) lands on the floor at 0.8 s and still rolls at 0.07 m/s under the
 #   pieces at 1.2 s, pushing them (kinetic energy 1.55% of the peak at 1.0 s, 0.65% at
 #   1.2 s; 143 fragments, 10 over 1%);
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
-# Measured (2026-12-24, after the remesh offsets of the weight's contact (collide/
-# rigid_contact.hpp), `nice -n 5 fracture --threads 1 run scenes/glass_slab.yaml --profile
-# --checkpoint-every 6`, rendered, beside a CI run and two other runs, load 2 to 3: 55.7
-# min of wall time, the profile's total 3341 s): 598,750 steps (590,317 before the
-# offsets), first step 5.34e-6 s, smallest 2.00e-6 s (0.37 of the first), 7.7 g of mass
-# added (0.06% of the slab's, mass scaling's); the slab breaks through within the first
-# frame: 1620 -> 5606 elements, 574 -> 3715 nodes; 121 fragments from 0.1 s, 130 from
-# 0.5 s on, 12 over 1% of the slab (15.6, 14.1, 13.7, 12.3, 9.4%, ...); the weight
-# rebounds to 0.30 m (its centre), falls back through the hole and rests on the floor
-# between the supports from 0.7 s, 6 cm from under the impact; kinetic energy under 1%
-# of its 13.4 J peak from 1.1 s (pieces settling until then), 0.02% at 1.2 s; total
-# energy 355.4 -> 8.8 J, falling at every frame. bench/scene_checks.py: 4 of 4 (ran to
-# its end, energy never rises, at rest, and the 23 fragments within 0.1 m of the impact
-# average 9.6 cm^3 against 42.4 cm^3 for the 108 farther out). Frames (the README sheet):
-# the slab bends and breaks through under the weight; its plates fall between and over
-# the supports and lie flat or lean on them, crushed bits and chips around the weight;
-# the lowest surface vertex is 0.6 mm under the floor and the deepest 2.7 mm inside a
-# support at the last frame (the penalties' sink). Profile (shares of the wall time):
-# viscous solve 36%, fragment contact 33% (narrow phase 29%), ground 9%, the supports 7%,
-# fracture test 9%, the weight 2%.
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1`, `--no-render`, beside one other run, load 2: 88 min of wall time, 5232 s of
+# CPU; its frames then drawn from the run's PLYs by `fracture render`, since the
+# benchmark's rendered run would have taken as long again): 510,866 steps (598,750 with
+# every contact row counted everywhere), first step 6.51e-6 s, smallest 2.35e-6 s (0.36
+# of the first), 0.15% of the slab's mass added (mass scaling's); the slab breaks through
+# within the first frame: 1620 -> 6307 elements, 574 -> 4013 nodes; 130 fragments at
+# 33 ms, 132 from 67 ms on, 11 over 1% of the slab (17.5, 16.7, 15.6, 13.0, 8.6%, ...);
+# the weight rebounds to 0.30 m (its centre), lands beyond the slab's far edge and rolls to rest
+# 0.95 m out from 1.1 s; kinetic energy under 1% of its 15.0 J peak from 0.6 s, 0.077% at
+# 1.2 s; total energy 355.4 -> 13.1 J, falling at every frame. Frames (the README sheet):
+# the slab breaks through under the weight; its plates fall between the supports and
+# stand wedged there or lean on them, crushed bits and chips around; the lowest surface
+# vertex is 0.9 mm under the floor at the last frame. Profile (shares of the stage time):
+# viscous solve 64% (about 35 conjugate-gradient iterations a step in the second half,
+# against 6 to 8 in the run before: README Known limits), fragment contact 16% (narrow
+# phase 14%), fracture test 5%, ground 5%, the supports 3%.
 # Earlier runs and settings: docs/scenes.md, "glass_slab".
 name: glass_slab
 duration: 1.2

@@ -27,34 +27,28 @@
 # 2026-12-24; before, by the node test, whose force is not its energy's gradient: a
 # copy with a 2% shorter step rose 1,850 J (9.8% of the energy scale) between two
 # frames, which by overlap volume falls at every frame (README Known limits).
-# Measured (2026-12-24, ball by overlap volume, `nice -n 5 fracture --threads 1 run
-# scenes/wall.yaml --profile --checkpoint-every 6`, rendered, beside wall_heavy's run,
-# load 2: 9.8 min of wall time, the profile's total 589 s): 307,812 steps, step 1.56e-5 s
-# at the start and 9.74e-6 s at the smallest (0.63), no mass added; 105 fragments, 28 over
-# 1% of the wall (11.1, 8.2, 5.6, 5.4, 4.9%, ...), 1253 -> 1976 elements, 422 -> 1746 nodes
-# (the paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh
-# less), 18.9 m^2 of crack surface; the ball stops against the fixed base at about 2.1 s,
-# its centre at y = 0.56 m (the wall's face at 0.125 m); kinetic energy under 1% of its
-# 3768 J peak from 2.5 s, 0.34% at 3 s; total energy 21,100 -> 2,866 J, falling at every
-# frame. Frames (the README sheet): the wall bursts around the ball by 0.4 s and comes
-# down in slabs and chips on both sides of it; pieces lie on the floor (the last PLY's
-# lowest vertex 2.5 mm under it, 13 over 1 mm; none inside the ball). Profile (shares
-# of the profile's total): fragment contact 49% (narrow phase 46%), viscous solve 16%,
-# ground 12%, the ball 8%, fracture test 6%, rendering 4%.
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, which runs each scene with `--no-render` and then rendered, two
+# scenes at a time on the 2 cores, load 2): 243,403 steps, 9.0 min for the run alone and
+# 9.6 min rendered; step 2.0e-5 s at the start (the ball's and the floor's rows not yet in
+# reach) and 1.04e-5 s at the smallest, no mass added; 89 fragments, 16 over 1% of the
+# wall (28.3, 14.0, 8.0, 7.5, 4.6%, ...), 1253 -> 1974 elements, 422 -> 1661 nodes (the
+# paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh less),
+# 17.5 m^2 of crack surface; the ball stops among the debris at 0.8 s, its centre at
+# y = 0.86 m (the wall's face at 0.125 m); kinetic energy under 1% of its 3957 J peak only
+# at 3 s (0.93%: pieces still settle at the right end until then); total energy 21,100 ->
+# 5,508 J, falling at every frame. Frames (the README sheet): the wall bursts around the
+# ball by 0.4 s; a slab at its right end stands until 1.7 s and falls by 2.1 s; a stub
+# stands at its left end on the fixed base; pieces lie on the floor (the last PLY's lowest
+# vertex 2.3 mm under it, 7 over 1 mm) and against the ball (the deepest 6.8 mm inside its
+# sphere: the penalty's sink under the debris it rests against). Profile (shares of the
+# simulation's stage time): fragment contact 60% (narrow phase 56%), viscous solve 16%,
+# ground 9%, fracture test 6%, the ball 4%.
 # Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
-# wall_heavy ends in more fragments (107 against 105; the check passes) and a little less
-# crack surface (18.6 against 18.9 m^2; that check fails by 1.6%). Copies
-# with the step 2% shorter and longer (`integrator.safety` 0.88, 0.92; `nice -n 5 fracture
-# --threads 1 run COPY --no-render`, the same law (this scene's 0.88 copy on the build
-# before the face-plane cull, docs/contact.md), beside CI and each other, load 3 to 6):
-# this scene 103 and 112 fragments, 18.9 and 19.9 m^2; wall_heavy 114 and 123, 18.7
-# and 18.5 m^2. Over the three steps wall gives 103 to 112 fragments (mean 107) and 18.9
-# to 19.9 m^2 (19.2), wall_heavy 107 to 123 (115) and 18.5 to 18.7 m^2 (18.6): the heavier
-# ball breaks the wall into more pieces at every step, with a little less crack surface.
-# All six fall in energy at every frame (the 0.88 copy of this scene rose 1,850 J between
-# two frames under the node test); five are at rest at 3 s (0.16% to 0.91% of the peak
-# kinetic energy), wall_heavy's 0.88 copy is not (1.53%: a 13 kg chip flung 19 m out
-# still rolls at 3.3 m/s).
+# wall_heavy ends in more fragments (145 against 89) and more crack surface (20.6 against
+# 17.5 m^2); both checks pass. Under the largest-step cap the count moved by a fifth with
+# the cap alone (docs/integrators.md, "Contact rows in reach").
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 3.0

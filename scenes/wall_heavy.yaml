@@ -18,20 +18,21 @@
 #   symplectic Euler Table 1's psi 18090 holds the step at 4.2e-6 s, against 2.77e-5 s.
 # The ball meets the wall by overlap volume (`method: overlap_volume`), as in wall.yaml
 # (its header), since 2026-12-24.
-# Measured (2026-12-24, ball by overlap volume, `nice -n 5 fracture --threads 1 run
-# scenes/wall_heavy.yaml --profile --checkpoint-every 6`, rendered, beside wall.yaml's
-# run, load 2: 9.7 min of wall time, the profile's total 581 s): 289,127 steps, step
-# 2.39e-5 s at the start and 1.03e-5 s at the smallest (0.43), 5e-5 kg of mass added
-# (4e-8 of the bodies'); 107 fragments, 17 over 1% of the wall (12.4, 9.8, 8.6, 8.3,
-# 7.7%, ...), 1253 -> 1950 elements, 422 -> 1711 nodes (the paper's wall #1 ended at
-# 6892 / 8275), 18.6 m^2 of crack surface; the ball stops at about 1.9 s, 4.7 m out,
-# right of the picture; kinetic energy under 1% of its 6773 J peak from 2.3 s, 0.16% at
-# 3 s; total energy falling at every frame. Frames (the README sheet): the wall breaks
-# out around the ball by 0.4 s and down to its fixed base, slabs topple and chips scatter
-# along the ball's path; the last PLY's lowest vertex is 6.9 mm under the floor (19 over
-# 1 mm). Profile (shares of the profile's total): fragment contact 54%
-# (narrow phase 50%), viscous solve 17%, ground 12%, fracture test 6%, rendering 5%, the
-# ball 2.5%.
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2): 198,761 steps (289,127 with every contact row counted
+# everywhere), 8.1 min for the run alone and 9.4 min rendered; step 3.08e-5 s at the start
+# (the ball's rows not yet in reach) and 1.43e-5 s at the smallest, no mass added; 145
+# fragments, 26 over 1% of the wall (10.5, 9.7, 6.5, 6.5, 5.0%, ...), 1253 -> 2042
+# elements, 422 -> 1966 nodes (the paper's wall #1 ended at 6892 / 8275), 20.6 m^2 of
+# crack surface; the ball stops at about 2.0 s, 4.6 m out, right of the picture; kinetic
+# energy under 1% of its 7419 J peak from 2.63 s, 0.32% at 3 s; total energy falling at
+# every frame. Frames (the README sheet): the wall breaks out around the ball by 0.4 s and
+# down to its fixed base, slabs topple and chips scatter along the ball's path; the last
+# PLY's lowest vertex is 5.4 mm under the floor (29 over 1 mm). Profile (shares of the
+# simulation's stage time): fragment contact 46% (narrow phase 43%), viscous solve 29%,
+# ground 12%, fracture test 7%.
 # Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy

@@ -1,4 +1,4 @@
-// The contact dampers' caps take the step being taken (sim::ExternalForce::beginStep):
+// The ground's dampers' caps take the step being taken (sim::ExternalForce::beginStep):
 // one step of the damper removes at most half the velocity it damps, over that step. A
 // step shorter than an earlier one (one that lands on a frame time, or the in-reach step
 // falling as a contact comes near) gets its own, looser cap; with the largest step so far
