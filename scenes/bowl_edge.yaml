@@ -21,18 +21,22 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md; the
 #   default, auto, chooses it too).
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/bowl_edge.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4: 7.6 min of wall time, 412 s of CPU): 999,135 steps
-# (1,045,172 under the bound before), step 1.50e-6 s throughout (the Fig. 13 row's wave
-# speed, 323 m/s against the bowls' 102, makes it 3.2x smaller than theirs), no mass
-# added; 8 fragments, 4 over 1% of the bowl (55.8, 29.6, 7.4, 6.5%), 1916 -> 2281
-# elements; kinetic energy under 1% of its 8.0 J peak from 0.3 s and under 0.0001% at
-# 1.5 s (every piece still); total energy 8.91 -> 0.79 J, falling at every frame. Frames
-# (the README sheet): the struck side breaks off in plates and a chip; the rest of the
-# bowl stands on its rim, mouth sideways, with the plates in front of it, still from about
-# 0.6 s. Profile: viscous solve 38%, fragment contact 27% (two of the pieces rest against
-# each other; 1% in the run before), fracture test 19%, ground 10%, forces 3%, rendering 2%.
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 965,570 steps (999,135 before), 6.8 min for the run
+# alone and 7.2 min rendered; step 1.52e-6 s at the start and 1.55e-6 s at the end (the
+# Fig. 13 row's wave speed, 323 m/s against the bowls' 102, makes it 3.2x smaller than
+# theirs), no mass added; 12 fragments, 6 over 1% of the bowl (59.6, 28.7, 6.9, 1.3, 1.2,
+# 1.2%), 1916 -> 2223 elements; kinetic energy under 1% of its 8.0 J peak from 1.13 s,
+# 0.22% at 1.5 s; total energy 8.91 -> 0.32 J, falling at every frame. Frames (the README
+# sheet): the struck side breaks off in plates and chips; the rest of the bowl stands on
+# its rim, mouth sideways, until 1.33 s, then topples and at 1.5 s still rocks on its back
+# (its centre at 0.22 m/s between the last two frames). Not at rest by an animator's eye:
+# a copy run to 2.0 s (the same command, load 2 to 4) still had it rocking at 0.15 m/s
+# (0.21% of the peak kinetic energy), so the scene keeps 1.5 s. Profile (shares of the
+# simulation's stage time): viscous solve 47%, fracture test 21%, ground 12%, fragment
+# contact 10%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "bowl_edge".
 name: bowl_edge
 duration: 1.5

@@ -24,20 +24,23 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's phi and psi hold the step at 1.27e-7 s.
-# Measured (2026-12-24, after the node-by-node step bound, `nice -n 5 fracture --threads 1
-# run scenes/collide.yaml --profile --checkpoint-every 6`, rendered, beside one to three
-# other processes, load 2 to 4: 6.3 min of wall time, 320 s of CPU): 422,035 steps
-# (445,516 under the bound before), step 4.74e-6 s throughout, no mass added; 3832 ->
-# 4039 elements, 5 fragments, 4 over 1% of the two bowls (30.7, 25.0, 25.0, 19.3%, as in
-# the run before): each bowl ends in two halves; kinetic energy under 1% of its 11.5 J
-# peak from 1.6 s, 0.37% at 2.0 s; total energy 13.18 -> 0.83 J, falling at every frame.
-# Frames (the README sheet; fragments from the PLY frames): the grey bowl breaks in two in
-# the collision (by 67 ms) and its larger half rolls 1.2 m on its rim and falls over by
-# 1.6 s; the orange bowl lands whole and splits in two at 0.9 s as it rocks on the floor;
-# its halves rest against each other and still rock a little at 2.0 s (their centres at
-# 0.18 and 0.26 m/s, PLY frames 59 and 60); nothing sinks into the floor or another
-# piece. Profile: viscous solve 44%, fragment contact 21%, fracture test 19%, ground 9%,
-# rendering 3%.
+# Measured (2026-12-25, with the in-reach step, the default since that day, and the
+# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
+# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
+# a time on the 2 cores, load 2 to 3): 414,413 steps (422,035 before), 6.8 min for the run
+# alone and 7.7 min rendered; step 4.79e-6 s throughout, no mass added; 3832 -> 4039
+# elements, 5 fragments, 4 over 1% of the two bowls (30.7, 25.0, 25.0, 19.3%, as in the
+# runs before): each bowl ends in two halves; kinetic energy under 1% of its 11.5 J peak
+# from 1.6 s, 0.35% at 2.0 s; total energy 13.18 -> 0.83 J, falling at every frame. Frames
+# (the README sheet): the grey bowl breaks in two in the collision and its larger half
+# rolls on its rim and falls over; the orange bowl lands whole and splits in two as it
+# rocks on the floor; its halves rest against each other and still rock at 2.0 s (their
+# centres at 0.18 and 0.26 m/s between the last two frames). A copy run to 3.0 s (the same
+# command, load 2 to 4) rocked as much at 3.0 s: its kinetic energy peaked at 0.33% to
+# 0.35% of its peak every 0.33 s from 1.5 s to 3.0 s, without decaying, so the scene
+# keeps 2.0 s; the pair's rocking is barely damped (no rolling resistance here). Profile
+# (shares of the simulation's stage time): viscous solve 44%, fragment contact 21%,
+# fracture test 18%, ground 9%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "collide".
 name: collide
 duration: 2.0
