@@ -40,9 +40,9 @@ constexpr int kFragments = 29;
 // was rewritten: the slab torn off as before, looked at).
 // Re-recorded 2026-12-25 for the in-reach step as the default (integrator.contact_bound)
 // and the dampers' caps at the step being taken (sim::ExternalForce::beginStep): 1,148
-// steps to the last frame against 1,299, 29 fragments (28 with the caps alone, contact
-// rows everywhere); the golden frame was rewritten (the slab torn off as before, a crumb
-// more at the clamp).
+// steps to the last frame and 29 fragments (with the new caps and contact rows
+// everywhere: 1,299 steps and 28 fragments); the golden frame was rewritten (the slab
+// torn off as before, a crumb more at the clamp).
 constexpr const char* kStateHash = "c1aa22f6df8fcf83";
 
 std::string field(const std::string& line, const std::string& key) {
