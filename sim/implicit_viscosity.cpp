@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace fracture::sim {
 
@@ -88,24 +89,43 @@ double applySystem(const TetMesh& mesh, double h, const ElementBlocks& blocks, c
   })[0];
 }
 
-// The warm start: the velocity change of a step is a smooth function of time, sampled
-// every step (a rigid part's is exactly h g; the rest changes over many steps at the
-// stable step), so the polynomial through the last steps' answers, each divided by its
-// own step and taken at the next, starts conjugate gradients far closer than 0. With
-// the last k answers dv_j (j = 1 the latest) it is
+// The warm start: the velocity change of a step is mostly a smooth function of time,
+// sampled every step (a rigid part's is exactly h g; the rest changes over many steps at
+// the stable step), so the polynomial through the last steps' answers, each divided by
+// its own step and taken at the next, starts conjugate gradients far closer than 0.
+// With the last k answers dv_j (j = 1 the latest) it is
 //   dv_0 ~ h sum_j (-1)^(j+1) C(k, j) dv_j / h_j,
-// exact for a dv / h that is a polynomial of degree k - 1 in the step count. Nodes
-// added since (splits append them) start from fewer answers, new ones at 0. The answer
-// is the same to the tolerance either way; only the iterations differ.
+// exact for a dv / h that is a polynomial of degree k - 1 in the step count.
+//
+// Not every node's answer is smooth. A node that a contact's damper or friction holds at
+// its cap can chatter at the step's own frequency, its dv changing sign every step; the
+// cubic through (+a, -a, +a) gives -7a where +a comes, and one such node of a 0.25 g
+// chip made the whole guess worse than 0 on almost every step of glass_slab.yaml's
+// second half (then CG starts from 0: 42 iterations where 6 did before). So each node
+// takes, of three predictions, the one that would have foreseen its latest answer best
+// from the answers before it:
+//  - smooth: the polynomial through the older answers (one degree lower), taken at the
+//    latest step; ahead, the polynomial through all of them, as above;
+//  - alternating: the answer two steps back (dv_1 ~ dv_3 h_1 / h_3); ahead, dv_2 h / h_2;
+//  - zero.
+// A smooth node keeps the polynomial (where it predicted the latest answer better than
+// both others). Nodes added since (splits append them) start from fewer answers (with
+// one, the polynomial; with two, smooth or zero), new ones at 0. The answer is the same
+// to the tolerance whatever the start; only the iterations differ (measured in
+// docs/integrators.md, "The warm start").
 bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std::vector<Vec3>& dv) {
   const std::size_t k = ws.history.size();
   if (k == 0 || ws.history[0].dv.size() > mesh.nodeCount()) return false;
-  std::array<std::array<double, kWarmStartDepth>, kWarmStartDepth + 1> coefficient{};  // [answers used][j]
+  // [answers used][j]: ahead, the polynomial through `used` answers taken at h; back,
+  // through answers 2..used + 1 taken at the latest answer's step.
+  std::array<std::array<double, kWarmStartDepth>, kWarmStartDepth + 1> ahead{}, back{};
   for (std::size_t used = 1; used <= k; ++used) {
     double binomial = 1;  // C(used, j)
     for (std::size_t j = 1; j <= used; ++j) {
       binomial = binomial * double(used - j + 1) / double(j);
-      coefficient[used][j - 1] = (j % 2 ? 1.0 : -1.0) * binomial * h / ws.history[j - 1].h;
+      const double sign = j % 2 ? 1.0 : -1.0;
+      ahead[used][j - 1] = sign * binomial * h / ws.history[j - 1].h;
+      if (used < k) back[used][j - 1] = sign * binomial * ws.history[0].h / ws.history[j].h;
     }
   }
   const std::size_t kept = ws.history[0].dv.size();
@@ -115,7 +135,20 @@ bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std
       if (!active(mesh, n)) continue;
       std::size_t used = 0;  // answers that know node n: the history only grows in nodes
       while (used < k && n < ws.history[used].dv.size()) ++used;
-      for (std::size_t j = 0; j < used; ++j) dv[n] += coefficient[used][j] * ws.history[j].dv[n];
+      if (used >= 2) {
+        const Vec3& latest = ws.history[0].dv[n];
+        Vec3 foreseen = Vec3::Zero();
+        for (std::size_t j = 0; j + 1 < used; ++j) foreseen += back[used - 1][j] * ws.history[j + 1].dv[n];
+        const double smooth = (latest - foreseen).squaredNorm(), zero = latest.squaredNorm();
+        const double alternating =
+            used >= 3 ? (latest - ws.history[0].h / ws.history[2].h * ws.history[2].dv[n]).squaredNorm()
+                      : std::numeric_limits<double>::infinity();
+        if (!(smooth < zero && smooth <= alternating)) {
+          if (alternating < zero) dv[n] = h / ws.history[1].h * ws.history[1].dv[n];
+          continue;  // else zero
+        }
+      }
+      for (std::size_t j = 0; j < used; ++j) dv[n] += ahead[used][j] * ws.history[j].dv[n];
     }
   });
   return true;

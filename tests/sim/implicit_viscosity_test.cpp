@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -227,6 +228,61 @@ TEST(ImexDamping, WarmStartPredictsAnAnswerQuadraticInTheStepCount) {
     b2 += hf3[n].squaredNorm() / mesh.mass[n];
   }
   EXPECT_LE(std::sqrt(e2 / b2), 2 * sim::kViscousSolveTolerance);
+}
+
+// One node chattering at the step's frequency does not spoil the start of the rest. A
+// chip that a contact's damper or friction holds at its cap can change the sign of its
+// velocity change every step; the polynomial through (+a, -a, +a) gives -7a where +a
+// comes, and on glass_slab.yaml one such 0.25 g chip made the whole start worse than 0
+// on almost every step of the second half. Here the deformed block's right-hand side
+// drifts by 0.1% a step (a quadratic in the step count), and at one corner node a part
+// ten times the rest there flips sign every step; six solves follow three exact ones.
+// Each node takes the prediction that foresaw its latest answer best
+// (implicit_viscosity.cpp): measured 36 iterations in all against 66 cold. The nodes
+// around the chip, which see both its chatter and the drift, keep some. Extrapolating
+// every node alike made every start worse than 0 and took exactly the cold 66 (also at
+// h = 3e-6 and 1e-3: 24 and 183, against 12 and 104 now). Asserted: under 3/4 of the
+// cold iterations (between the 0.55 measured and the 1 of dropping every start), and
+// each answer within the tolerance of the cold one.
+TEST(ImexDamping, WarmStartFollowsANodeThatChattersEveryStep) {
+  const sim::Material m = clay();
+  sim::TetMesh mesh = deformedBlock(m);
+  mesh.fixed[0] = 1;
+  const std::size_t nn = mesh.nodeCount(), chip = nn - 1;
+  const double h = 1e-4;  // a cold solve takes 11 iterations
+  const auto a = randomField(nn, 21, 1e-3), b = randomField(nn, 22, 1e-6), c = randomField(nn, 23, 1e-7);
+  const Vec3 chatter = 10 * a[chip];
+  auto rhs = [&](int k) {
+    std::vector<Vec3> hf(nn);
+    for (std::size_t n = 0; n < nn; ++n) hf[n] = a[n] + k * b[n] + k * k * c[n];
+    hf[chip] += (k % 2 ? -1.0 : 1.0) * chatter;
+    return hf;
+  };
+  sim::ForceScratch scratch;
+  sim::ViscousSolveScratch ws;
+  std::vector<Vec3> dv;
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(sim::solveViscousStep(mesh, m, h, rhs(k), scratch, ws, dv, 1e-13).converged);
+  long warmIterations = 0, coldIterations = 0;
+  for (int k = 3; k < 9; ++k) {
+    const auto hf = rhs(k);
+    const sim::ViscousSolve warm = sim::solveViscousStep(mesh, m, h, hf, scratch, ws, dv);
+    sim::ForceScratch coldScratch;
+    sim::ViscousSolveScratch cold;
+    std::vector<Vec3> dvCold;
+    const sim::ViscousSolve fresh = sim::solveViscousStep(mesh, m, h, hf, coldScratch, cold, dvCold);
+    ASSERT_TRUE(warm.converged && fresh.converged);
+    warmIterations += warm.iterations;
+    coldIterations += fresh.iterations;
+    // Both within the tolerance of the true answer: |e|_M <= 2 tol |b|_{M^-1}.
+    double e2 = 0, b2 = 0;
+    for (std::size_t n = 1; n < nn; ++n) {
+      e2 += mesh.mass[n] * (dv[n] - dvCold[n]).squaredNorm();
+      b2 += hf[n].squaredNorm() / mesh.mass[n];
+    }
+    EXPECT_LE(std::sqrt(e2), 2 * sim::kViscousSolveTolerance * std::sqrt(b2)) << k;
+  }
+  std::printf("chattering node: %ld iterations warm, %ld cold\n", warmIterations, coldIterations);
+  EXPECT_LT(4 * warmIterations, 3 * coldIterations);
 }
 
 // A start worse than 0 (here the last answer of a system whose right-hand side flipped
