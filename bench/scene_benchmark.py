@@ -211,7 +211,11 @@ def benchmark(args, fracture):
 
         def both_runs(scene):
             name = scene_name(scene)
-            sim = run_scene(fracture, scene, os.path.join(tmp, name + "_sim"), False, args.frames, args.threads)
+            # With --no-render, --keep keeps the simulation-only runs (their PLY frames and
+            # run.jsonl), since there is no rendered run to keep.
+            kept_sim = args.keep and args.no_render
+            sim_dir = os.path.join(args.keep, name) if kept_sim else os.path.join(tmp, name + "_sim")
+            sim = run_scene(fracture, scene, sim_dir, False, args.frames, args.threads)
             rendered = os.path.join(args.keep, name) if args.keep else os.path.join(tmp, name + "_render")
             full = None if args.no_render else run_scene(fracture, scene, rendered, True, args.frames, args.threads)
             if args.keep and full and full["exit"] == 0:
@@ -355,7 +359,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=1, help="scenes run at once (default 1)")
     ap.add_argument("--no-render", action="store_true", help="skip the runs with rendering")
     ap.add_argument("--keep", metavar="DIR", help="write the rendered runs to DIR/<scene> (not a scratch folder) "
-                    "and make each one's contact sheet there (contact_sheet.png)")
+                    "and make each one's contact sheet there (contact_sheet.png); with --no-render, "
+                    "the simulation-only runs")
     ap.add_argument("--scaling", metavar="SCENE", help="scaling mode: one scene at three mesh sizes")
     ap.add_argument("--factors", type=float, nargs="+", default=[1.4, 1.0, 0.7],
                     help="mesh_size multipliers for --scaling (default 1.4 1 0.7)")

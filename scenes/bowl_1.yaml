@@ -26,6 +26,12 @@
 # 5.0 J peak from 1.07 s, 0.19% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every
 # frame. Profile (shares of the simulation's stage time): viscous solve 57%, fracture
 # test 20%, ground 6%, the step bound 4%.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 245,128 steps and 1 fragment (whole), kinetic energy
+# 0.193% of its peak at the end (0.193% above), 1.96 conjugate-gradient iterations a
+# step against 3.21, 81 s of wall time against 96 s.
 # Earlier runs and settings: docs/scenes.md, "bowl_1".
 name: bowl_1
 duration: 1.2

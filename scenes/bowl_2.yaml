@@ -27,6 +27,12 @@
 # frame. Unlike the paper's bowl #2 it does not come apart (0.15 s runs with wider
 # snapping broke it in two: docs/scenes.md). Profile (shares of the simulation's stage
 # time): viscous solve 57%, fracture test 20%, ground 7%, the step bound 4%.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 245,270 steps and 1 fragment (whole), kinetic energy
+# 0.096% of its peak at the end (0.096% above), 1.97 conjugate-gradient iterations a
+# step against 3.11, 92 s of wall time against 99 s.
 # Earlier runs and settings: docs/scenes.md, "bowl_2".
 name: bowl_2
 duration: 1.2

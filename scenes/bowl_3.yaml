@@ -29,6 +29,12 @@
 # step bound 5%. This toughness sits at the bowl's threshold: on 2026-12-24 steps 0.5%
 # apart broke it in two or left it whole (docs/scenes.md, "bowl_3"), so its count is not
 # a converged result of the method.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 245,164 steps and 1 fragment (whole), kinetic energy
+# 0.229% of its peak at the end (0.229% above), 1.64 conjugate-gradient iterations a
+# step against 2.27, 75 s of wall time against 137 s.
 # Earlier runs and settings: docs/scenes.md, "bowl_3".
 name: bowl_3
 duration: 1.2

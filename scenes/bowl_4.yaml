@@ -28,6 +28,13 @@
 # at every frame. Profile (shares of the simulation's stage time): fragment contact 36%
 # (narrow phase 35%; 11% in the run before: pieces that lean on one another are tested
 # every step), viscous solve 34%, fracture test 13%, ground 9%.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 494,898 steps and 22 fragments (the largest six of
+# the same volumes to 0.1% of the body), kinetic energy 0.199% of its peak at the end
+# (0.199% above), 1.82 conjugate-gradient iterations a step against 2.29, 448 s of wall
+# time against 490 s.
 # Earlier runs and settings: docs/scenes.md, "bowl_4".
 name: bowl_4
 duration: 1.2

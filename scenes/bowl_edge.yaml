@@ -37,6 +37,13 @@
 # (0.21% of the peak kinetic energy), so the scene keeps 1.5 s. Profile (shares of the
 # simulation's stage time): viscous solve 47%, fracture test 21%, ground 12%, fragment
 # contact 10%, the step bound 4%.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 965,570 steps and 12 fragments (the largest six of
+# the same volumes to 0.1% of the body), kinetic energy 0.172% of its peak at the end
+# (0.218% above), 1.27 conjugate-gradient iterations a step against 1.46, 459 s of wall
+# time against 406 s.
 # Earlier runs and settings: docs/scenes.md, "bowl_edge".
 name: bowl_edge
 duration: 1.5

@@ -41,6 +41,13 @@
 # keeps 2.0 s; the pair's rocking is barely damped (no rolling resistance here). Profile
 # (shares of the simulation's stage time): viscous solve 44%, fragment contact 21%,
 # fracture test 18%, ground 9%, the step bound 4%.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
+# 2 --threads 1`, load 2): the same 414,413 steps and 5 fragments (all of
+# the same volumes to 0.1% of the body), kinetic energy 0.348% of its peak at the end
+# (0.348% above), 3.82 conjugate-gradient iterations a step against 4.60, 415 s of wall
+# time against 408 s.
 # Earlier runs and settings: docs/scenes.md, "collide".
 name: collide
 duration: 2.0

@@ -34,24 +34,22 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1`, `--no-render`, beside one other run, load 2: 88 min of wall time, 5232 s of
-# CPU; its frames then drawn from the run's PLYs by `fracture render`, since the
-# benchmark's rendered run would have taken as long again): 510,866 steps (598,750 with
-# every contact row counted everywhere), first step 6.51e-6 s, smallest 2.35e-6 s (0.36
-# of the first), 0.15% of the slab's mass added (mass scaling's); the slab breaks through
-# within the first frame: 1620 -> 6307 elements, 574 -> 4013 nodes; 130 fragments at
-# 33 ms, 132 from 67 ms on, 11 over 1% of the slab (17.5, 16.7, 15.6, 13.0, 8.6%, ...);
-# the weight rebounds to 0.30 m (its centre), lands beyond the slab's far edge and rolls to rest
-# 0.95 m out from 1.1 s; kinetic energy under 1% of its 15.0 J peak from 0.6 s, 0.077% at
-# 1.2 s; total energy 355.4 -> 13.1 J, falling at every frame. Frames (the README sheet):
-# the slab breaks through under the weight; its plates fall between the supports and
-# stand wedged there or lean on them, crushed bits and chips around; the lowest surface
-# vertex is 0.9 mm under the floor at the last frame. Profile (shares of the stage time):
-# viscous solve 64% (about 35 conjugate-gradient iterations a step in the second half,
-# against 6 to 8 in the run before: README Known limits), fragment contact 16% (narrow
-# phase 14%), fracture test 5%, ground 5%, the supports 3%.
+# Measured (2026-12-25, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency, docs/integrators.md "Imex"; `fracture --threads 1
+# run scenes/glass_slab.yaml --no-render --profile`, beside one other run, load 2: 44.8
+# min, against 88 min the same morning before that change; its frames then drawn from the
+# run's PLYs by `fracture render`): 515,407 steps, first step 6.51e-6 s, smallest
+# 2.32e-6 s, 0.14% of the slab's mass added (mass scaling's); the slab breaks through
+# within the first frame: 1620 -> 6285 elements, 574 -> 3988 nodes; 128 fragments at
+# 33 ms, 130 from 67 ms on, 11 over 1% of the slab (17.5, 16.7, 15.6, 13.0, 8.6, 7.7%);
+# the weight rebounds to 0.25 m (its centre), lands beyond the slab's far edge at 0.43 s
+# and rolls to rest 0.85 m out from 1.07 s; kinetic energy under 1% of its 15.1 J peak
+# from 0.67 s, 0.16% at 1.2 s; total energy 355.4 -> 13.1 J, falling at every frame.
+# Frames (the README sheet): the slab breaks through under the weight; its plates fall
+# between the supports and stand wedged there or lean on them, crushed bits and chips
+# around, at rest. Profile (shares of the stage time): viscous solve 41% (64% before the
+# change), fragment contact 25% (narrow phase 22%), ground 10%, fracture test 9%, the
+# supports 7%.
 # Earlier runs and settings: docs/scenes.md, "glass_slab".
 name: glass_slab
 duration: 1.2

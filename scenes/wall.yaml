@@ -1,8 +1,8 @@
 # Paper Fig. 9a: an adobe wall fixed to the ground, struck by a wrecking ball (a 511 kg
 # steel sphere, a dynamic rigid body thrown at 6 m/s): it cracks around the ball and
 # comes down. The mesh starts near the paper's size (paper: 338 nodes, 1109 elements;
-# here mesh_size 0.15 gives 422 nodes, 1253 elements). The run lasts 3 s at 30 frames
-# per second (real time), until the debris lies still.
+# here mesh_size 0.15 gives 422 nodes, 1253 elements). The run lasts 4 s at 30 frames
+# per second (real time), until the debris lies still (3 s until 2026-12-25: below).
 #
 # Table 1's wall #1 row, unchanged: lambda 6.03e8, mu 1.21e8, phi 3015, psi 6030,
 # rho 2309, tau 6030 (with 0.15 m elements a strength of about 6030 / 0.15^2 = 270 kPa,
@@ -49,9 +49,22 @@
 # wall_heavy ends in more fragments (145 against 89) and more crack surface (20.6 against
 # 17.5 m^2); both checks pass. Under the largest-step cap the count moved by a fifth with
 # the cap alone (docs/integrators.md, "Contact rows in reach").
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run): run for 3 s (`python3 bench/scene_benchmark.py ... --no-render
+# --keep DIR --jobs 2 --threads 1`, load 2) the same 243,403 steps and 89 fragments (16
+# over 1%), but the kinetic energy at 3 s was 1.23% of its peak, over the 1% the at-rest
+# check allows, the debris still settling (1.2% to 1.5% from 2.7 s on). So the run lasts
+# 4 s since then. At 4 s (the same command, beside wall_heavy, load 2; 11.5 min, the
+# frames drawn afterwards from its PLYs by `fracture render`, the README sheet): 328,183
+# steps, 89 fragments, 16 over 1% (28.3, 14.0, 8.0, 7.5, 4.6, 3.2%), 1253 -> 1974
+# elements, 17.5 m^2 of crack surface, the ball at rest at y = 0.86 m; kinetic energy
+# under 1% of its 3957 J peak from 3.13 s, 0.21% at 4 s; total energy 21,100 -> 5,485 J,
+# falling at every frame. Profile: fragment contact 59% (narrow phase 56%), viscous
+# solve 16%, ground 11%, fracture test 6%, the ball 3%.
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
-duration: 3.0
+duration: 4.0
 frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md

@@ -1,7 +1,8 @@
 # Paper Fig. 9b: the wall of wall.yaml struck by a wrecking ball 50 times heavier
 # (density 390000 instead of 7800: 25.5 t at 6 m/s): the wall shatters down to its fixed
 # base. Same mesh (mesh_size 0.15: 422 nodes, 1253 elements; paper 338 / 1109). The run
-# lasts 3 s at 30 frames per second (real time), until the debris lies still.
+# lasts 4 s at 30 frames per second (real time), until the debris lies still (3 s
+# until 2026-12-25: below).
 #
 # Table 1's wall #2 row, unchanged: lambda 0, mu 1.81e8, phi 0, psi 18090, rho 2309,
 # tau 6030.
@@ -34,9 +35,20 @@
 # simulation's stage time): fragment contact 46% (narrow phase 43%), viscous solve 29%,
 # ground 12%, fracture test 7%.
 # Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
+# Again the same day, after the viscous solve's warm start came to follow nodes that
+# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
+# of every imex run): run for 3 s (`python3 bench/scene_benchmark.py ... --no-render
+# --keep DIR --jobs 2 --threads 1`, load 2) the same 198,761 steps and 145 fragments (26
+# over 1%), the kinetic energy 0.78% of its peak at 3 s. The run lasts 4 s since then,
+# as wall.yaml's. At 4 s (the same command, beside wall, load 2; 8.6 min, the frames
+# drawn afterwards from its PLYs by `fracture render`, the README sheet): 265,661 steps,
+# 145 fragments, 26 over 1% (10.5, 9.7, 6.5, 6.5, 5.0, 4.3%), 1253 -> 2042 elements,
+# 20.6 m^2 of crack surface, the ball 4.6 m out; kinetic energy under 1% of its 7419 J
+# peak from 2.87 s, 0.15% at 4 s; total energy falling at every frame. Profile: fragment
+# contact 48% (narrow phase 45%), viscous solve 23%, ground 15%, fracture test 6%.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy
-duration: 3.0
+duration: 4.0
 frame_rate: 30
 integrator:
   method: imex              # Table 1's viscosity at the elastic step: docs/integrators.md

@@ -99,11 +99,11 @@ double applySystem(const TetMesh& mesh, double h, const ElementBlocks& blocks, c
 //
 // Not every node's answer is smooth. A node that a contact's damper or friction holds at
 // its cap can chatter at the step's own frequency, its dv changing sign every step; the
-// cubic through (+a, -a, +a) gives -7a where +a comes, and one such node of a 0.25 g
-// chip made the whole guess worse than 0 on almost every step of glass_slab.yaml's
-// second half (then CG starts from 0: 42 iterations where 6 did before). So each node
-// takes, of three predictions, the one that would have foreseen its latest answer best
-// from the answers before it:
+// quadratic through answers +a, -a, +a (the latest last) gives 7a where -a comes, and
+// one such node of a 0.25 g chip made the whole guess worse than 0 on almost every step
+// of glass_slab.yaml's second half (then CG starts from 0: 42 iterations where 6 did
+// before). So each node takes, of three predictions, the one that would have foreseen
+// its latest answer best from the answers before it:
 //  - smooth: the polynomial through the older answers (one degree lower), taken at the
 //    latest step; ahead, the polynomial through all of them, as above;
 //  - alternating: the answer two steps back (dv_1 ~ dv_3 h_1 / h_3); ahead, dv_2 h / h_2;
@@ -112,7 +112,7 @@ double applySystem(const TetMesh& mesh, double h, const ElementBlocks& blocks, c
 // both others). Nodes added since (splits append them) start from fewer answers (with
 // one, the polynomial; with two, smooth or zero), new ones at 0. The answer is the same
 // to the tolerance whatever the start; only the iterations differ (measured in
-// docs/integrators.md, "The warm start").
+// docs/integrators.md, "Imex", the warm start).
 bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std::vector<Vec3>& dv) {
   const std::size_t k = ws.history.size();
   if (k == 0 || ws.history[0].dv.size() > mesh.nodeCount()) return false;

@@ -232,11 +232,12 @@ TEST(ImexDamping, WarmStartPredictsAnAnswerQuadraticInTheStepCount) {
 
 // One node chattering at the step's frequency does not spoil the start of the rest. A
 // chip that a contact's damper or friction holds at its cap can change the sign of its
-// velocity change every step; the polynomial through (+a, -a, +a) gives -7a where +a
-// comes, and on glass_slab.yaml one such 0.25 g chip made the whole start worse than 0
-// on almost every step of the second half. Here the deformed block's right-hand side
-// drifts by 0.1% a step (a quadratic in the step count), and at one corner node a part
-// ten times the rest there flips sign every step; six solves follow three exact ones.
+// velocity change every step; the quadratic through answers +a, -a, +a (the latest last)
+// gives 7a where -a comes, and on glass_slab.yaml one such 0.25 g chip made the whole
+// start worse than 0 on almost every step of the second half. Here the deformed block's
+// right-hand side drifts by 0.1% a step (a quadratic in the step count), and at one
+// corner node a part ten times the rest there flips sign every step; six solves follow
+// three exact ones.
 // Each node takes the prediction that foresaw its latest answer best
 // (implicit_viscosity.cpp): measured 36 iterations in all against 66 cold. The nodes
 // around the chip, which see both its chatter and the drift, keep some. Extrapolating
