@@ -128,6 +128,9 @@ bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std
       if (used < k) back[used][j - 1] = sign * binomial * ws.history[0].h / ws.history[j].h;
     }
   }
+  // The alternating prediction's step ratios: back (dv_3 taken at the latest step) and ahead.
+  const double alternateBack = k >= 3 ? ws.history[0].h / ws.history[2].h : 0.0;
+  const double alternateAhead = k >= 2 ? h / ws.history[1].h : 0.0;
   const std::size_t kept = ws.history[0].dv.size();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
@@ -140,11 +143,10 @@ bool warmStart(const TetMesh& mesh, double h, const ViscousSolveScratch& ws, std
         Vec3 foreseen = Vec3::Zero();
         for (std::size_t j = 0; j + 1 < used; ++j) foreseen += back[used - 1][j] * ws.history[j + 1].dv[n];
         const double smooth = (latest - foreseen).squaredNorm(), zero = latest.squaredNorm();
-        const double alternating =
-            used >= 3 ? (latest - ws.history[0].h / ws.history[2].h * ws.history[2].dv[n]).squaredNorm()
-                      : std::numeric_limits<double>::infinity();
+        const double alternating = used >= 3 ? (latest - alternateBack * ws.history[2].dv[n]).squaredNorm()
+                                             : std::numeric_limits<double>::infinity();
         if (!(smooth < zero && smooth <= alternating)) {
-          if (alternating < zero) dv[n] = h / ws.history[1].h * ws.history[1].dv[n];
+          if (alternating < zero) dv[n] = alternateAhead * ws.history[1].dv[n];
           continue;  // else zero
         }
       }

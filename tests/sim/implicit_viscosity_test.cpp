@@ -237,8 +237,7 @@ TEST(ImexDamping, WarmStartPredictsAnAnswerQuadraticInTheStepCount) {
 // start worse than 0 on almost every step of the second half. Here the deformed block's
 // right-hand side drifts by 0.1% a step (a quadratic in the step count), and at one
 // corner node a part ten times the rest there flips sign every step; six solves follow
-// three exact ones.
-// Each node takes the prediction that foresaw its latest answer best
+// three exact ones. Each node takes the prediction that foresaw its latest answer best
 // (implicit_viscosity.cpp): measured 36 iterations in all against 66 cold. The nodes
 // around the chip, which see both its chatter and the drift, keep some. Extrapolating
 // every node alike made every start worse than 0 and took exactly the cold 66 (also at
