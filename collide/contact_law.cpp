@@ -214,7 +214,10 @@ void addFriction(const ContactLawSettings& s, const ContactPatch& patch, const V
     vrel += (i < 4 ? patch.weight[i] : -patch.weight[i]) * patch.velocity[i];
     inverse_mass += patch.weight[i] * patch.weight[i] * patch.inverseMass[i];
   }
-  const Vec3 ft = frictionForce(s.friction, fn, vrel - vrel.dot(n) * n, inverse_mass, step);
+  const Vec3 vt = vrel - vrel.dot(n) * n;
+  out.frictionGain = frictionGain(s.friction, fn, vt.norm(), inverse_mass, step);
+  const Vec3 ft = -out.frictionGain * vt;
+  out.friction = ft;
   for (int i = 0; i < patch.count; ++i) out.force[i] += (i < 4 ? patch.weight[i] : -patch.weight[i]) * ft;
 }
 

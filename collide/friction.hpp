@@ -29,4 +29,10 @@ Eigen::Vector3d frictionForce(const FrictionSettings& settings, double normal_fo
                               const Eigen::Vector3d& tangential_velocity, double inverse_mass,
                               double step);
 
+/// frictionForce's gamma (N s/m), so that f_t = -gamma v_t: 0 when friction is off or
+/// f_n is not positive. Patches that share a node are capped together after it
+/// (collide/shared_stick_cap.hpp).
+double frictionGain(const FrictionSettings& settings, double normal_force, double slip_speed,
+                    double inverse_mass, double step);
+
 }  // namespace fracture::collide

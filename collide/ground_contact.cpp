@@ -52,6 +52,8 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
     double normalForce;  // N, the law's f_n
     Vec3 point;          // the overlap's centroid
     double section;      // the overlap's section by the plane, m^2
+    StickPatch stick;    // the friction as the shared cap sees it
+    Vec3 friction;       // the law's f_t at the centroid, N
   };
   constexpr std::size_t kChunk = 1024;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
@@ -93,9 +95,25 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
           patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
         }
         const ContactResponse r = contactResponse(law, patch, step_);
-        found[c].push_back({e, r.force, r.normalForce, o.centroid, o.cross_section});
+        StickPatch stick;
+        stick.count = 4;
+        for (int i = 0; i < 4; ++i) {
+          stick.node[i] = static_cast<std::size_t>(t[i]);
+          stick.weight[i] = w[i];
+          stick.inverseMass[i] = patch.inverseMass[i];
+        }
+        stick.gain = r.frictionGain;
+        found[c].push_back({e, r.force, r.normalForce, o.centroid, o.cross_section, stick, r.friction});
       }
     });
+    // The friction's cap over the elements that share a node (shared_stick_cap.hpp).
+    if (friction.coefficient > 0 && step_ > 0) {
+      stickCap_.begin(m.nodeCount(), step_);
+      for (const auto& chunk : found)
+        for (const Push& p : chunk) stickCap_.add(p.stick);
+      for (auto& chunk : found)
+        for (Push& p : chunk) SharedStickCap::apply(stickCap_.scale(p.stick), p.stick, p.friction, p.f);
+    }
     // One gather per fragment, and one pass for the fragments' rigid motions, serve both
     // the restitution damper and the rolling resistance: the damper's node forces do not
     // move the mesh, so the couple's motions are the damper's, bit for bit.

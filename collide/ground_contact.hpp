@@ -16,6 +16,7 @@
 #include "collide/contact_law.hpp"
 #include "collide/restitution.hpp"
 #include "collide/rolling_resistance.hpp"
+#include "collide/shared_stick_cap.hpp"
 #include "sim/external_force.hpp"
 
 namespace fracture::collide {
@@ -78,6 +79,7 @@ private:
   // Automatic stiffness per body, fixed from the mesh it first sees so that contact
   // does not change character as fracture refines the mesh.
   mutable std::map<const sim::Body*, double> stiffness_;
+  SharedStickCap stickCap_;  // the friction's cap over elements sharing a node, per step
   double step_ = 0;  // s, the step being taken (beginStep); 0 before the first
   Restitution restitution_;    // the damper's law (its own gather, for rigid_contact, unused here)
   RollingResistance rolling_;  // the rolling resistance's law

@@ -162,6 +162,7 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
     const ContactLawSettings law{settings_.law, stiffnessFor(bodies[b]), settings_.damping * impedance(bodies[b]),
                                  friction};
     if (restitution_.active()) restitution_.begin(bodies[b]);
+    touches_.clear();
     for (int32_t e : boundary_[b].elements) {
       const sim::Tet& t = m.elements[e];
       Vec3 elo = m.world[t[0]], ehi = m.world[t[0]];
@@ -247,15 +248,35 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
         patch.velocity[i] = m.velocity[t[i]] - pose_.velocityAt(x[i]);
         patch.inverseMass[i] = m.fixed[t[i]] ? 0.0 : 1.0 / m.mass[t[i]];
       }
-      const ContactResponse response = contactResponse(law, patch, step_);
+      Touch touch{e, x, contactResponse(law, patch, step_), {}};
+      touch.stick.count = 4;
       for (int i = 0; i < 4; ++i) {
-        force[b][t[i]] += response.force[i];
-        react(response.force[i], x[i]);  // sum_i w_i x_i = c: the same net moment as at c
+        touch.stick.node[i] = static_cast<std::size_t>(t[i]);
+        touch.stick.weight[i] = w[i];
+        touch.stick.inverseMass[i] = patch.inverseMass[i];
       }
-      energy_ += response.energy;
+      touch.stick.gain = touch.response.frictionGain;
+      energy_ += touch.response.energy;
       if (restitution_.active()) {
         const PatchSpring spring = patchSpring(patch, settings_.law);
-        restitution_.add(t[0], response.normalForce * spring.normal, c, spring.perStiffness, pose_.velocityAt(c));
+        restitution_.add(t[0], touch.response.normalForce * spring.normal, c, spring.perStiffness,
+                         pose_.velocityAt(c));
+      }
+      touches_.push_back(touch);
+    }
+    // The friction's cap over the elements that share a node (shared_stick_cap.hpp), then
+    // the forces and their reactions.
+    if (friction.coefficient > 0 && step_ > 0) {
+      stickCap_.begin(m.nodeCount(), step_);
+      for (const Touch& touch : touches_) stickCap_.add(touch.stick);
+      for (Touch& touch : touches_)
+        SharedStickCap::apply(stickCap_.scale(touch.stick), touch.stick, touch.response.friction, touch.response.force);
+    }
+    for (const Touch& touch : touches_) {
+      const sim::Tet& t = m.elements[touch.element];
+      for (int i = 0; i < 4; ++i) {
+        force[b][t[i]] += touch.response.force[i];
+        react(touch.response.force[i], touch.corners[i]);  // sum_i w_i x_i = c: the same net moment as at c
       }
     }
     if (restitution_.active()) applyRestitution(bodies[b], b, force);

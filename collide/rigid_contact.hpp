@@ -63,6 +63,7 @@
 #include "collide/contact_law.hpp"
 #include "collide/restitution.hpp"
 #include "collide/rigid_motion.hpp"
+#include "collide/shared_stick_cap.hpp"
 #include "collide/tet_geometry.hpp"
 #include "collide/triangle_mesh_distance.hpp"
 #include "sim/external_force.hpp"
@@ -178,6 +179,15 @@ private:
   std::vector<std::vector<uint8_t>> knownBoundary_, entering_;
   std::vector<std::vector<double>> offset_;
   mutable std::vector<std::pair<const sim::Body*, double>> stiffness_;
+  // volumeContacts' patches of one body, kept for the friction's shared cap.
+  struct Touch {
+    int32_t element;
+    Tet corners;  // world
+    ContactResponse response;
+    StickPatch stick;
+  };
+  std::vector<Touch> touches_;
+  SharedStickCap stickCap_;
   Vec3 force_ = Vec3::Zero(), torque_ = Vec3::Zero();
   double power_ = 0;     // sum f_on_bodies . v_obstacle(point) at the last addForces, W
   double injected_ = 0;  // J

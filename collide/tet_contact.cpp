@@ -31,6 +31,8 @@ struct Contact {
   Vec3 push;      // the law's normal force on side a, N (for the restitution damper)
   Vec3 point;     // the overlap's centroid, m
   double spring;  // dF/d(depth), N/m
+  StickPatch stick;  // the friction as the shared cap sees it
+  Vec3 friction;     // the law's f_t on side a, N
 };
 
 constexpr std::size_t kChunk = 512;  // pairs per parallel task; results kept per chunk
@@ -580,6 +582,9 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   const std::size_t testChunks = (tested.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<Contact>> found(testChunks);
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
+  // The shared cap numbers the nodes of all bodies one after the other.
+  std::vector<std::size_t> firstNode(bodies.size() + 1, 0);
+  for (std::size_t b = 0; b < bodies.size(); ++b) firstNode[b + 1] = firstNode[b] + bodies[b].mesh.nodeCount();
   tbb::parallel_for(std::size_t(0), testChunks, [&](std::size_t c) {
     const std::size_t end = std::min(tested.size(), (c + 1) * kChunk);
     for (std::size_t t = c * kChunk; t < end; ++t) {
@@ -610,7 +615,20 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
       const double z = za + zb > 0 ? settings_.damping * za * zb / (za + zb) : 0.0;
       const double k = std::min(stiffnessOf(ba), stiffnessOf(bb));
       const ContactResponse r = contactResponse({settings_.law, k, z, friction}, patch, step_);
-      Contact contact{i, r.force, r.energy, Vec3::Zero(), Vec3::Zero(), 0.0};
+      Contact contact{i, r.force, r.energy, Vec3::Zero(), Vec3::Zero(), 0.0, StickPatch{}, r.friction};
+      if (r.frictionGain > 0) {
+        StickPatch& stick = contact.stick;
+        stick.count = 8;
+        for (int j = 0; j < 4; ++j) {
+          stick.node[j] = firstNode[p.a.body] + static_cast<std::size_t>(ba.mesh.elements[p.a.element][j]);
+          stick.node[4 + j] = firstNode[p.b.body] + static_cast<std::size_t>(bb.mesh.elements[p.b.element][j]);
+        }
+        for (int j = 0; j < 8; ++j) {
+          stick.weight[j] = j < 4 ? patch.weight[j] : -patch.weight[j];
+          stick.inverseMass[j] = patch.inverseMass[j];
+        }
+        stick.gain = r.frictionGain;
+      }
       if (restitution_.active()) {  // what the pair damper needs (restitution.hpp)
         const PatchSpring spring = patchSpring(patch, settings_.law);
         contact.push = r.normalForce * spring.normal;
@@ -622,6 +640,14 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
     }
   });
 
+  // The friction's cap over the pairs that share a node (shared_stick_cap.hpp), in pair order.
+  if (friction.coefficient > 0 && step_ > 0) {
+    stickCap_.begin(firstNode.back(), step_);
+    for (const auto& chunk : found)
+      for (const Contact& ct : chunk) stickCap_.add(ct.stick);
+    for (auto& chunk : found)
+      for (Contact& ct : chunk) SharedStickCap::apply(stickCap_.scale(ct.stick), ct.stick, ct.friction, ct.force);
+  }
   // The gather, in pair order.
   bodyForce_.assign(bodies.size(), Vec3::Zero());
   energy_ = 0;

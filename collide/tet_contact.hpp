@@ -60,6 +60,7 @@
 #include "collide/broad_phase.hpp"
 #include "collide/contact_law.hpp"
 #include "collide/restitution.hpp"
+#include "collide/shared_stick_cap.hpp"
 #include "collide/gap_certificate.hpp"
 #include "collide/tet_intersection.hpp"
 #include "sim/external_force.hpp"
@@ -214,6 +215,7 @@ private:
   std::vector<std::vector<sim::Tet>> elementsSeen_;     // [body] element list then
   std::vector<std::size_t> fragmentCount_;              // [body] then, for Breakable self contact
   mutable std::map<const sim::Body*, double> stiffness_;  // automatic, fixed at first sight
+  SharedStickCap stickCap_;  // the friction's cap over pairs sharing a node, per step
   std::vector<std::vector<sim::Vec3>> reference_;  // [body][node] positions at the last rebuild
   BroadPhaseInput input_;
   FclBroadPhase broad_;
