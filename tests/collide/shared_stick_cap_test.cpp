@@ -12,6 +12,7 @@
 #include "collide/contact_scenes.hpp"
 #include "collide/ground_contact.hpp"
 #include "collide/shared_stick_cap.hpp"
+#include "collide/tet_contact.hpp"
 
 namespace fracture::collide {
 namespace {
@@ -155,6 +156,55 @@ TEST(SharedStickCap, ABlockSlippingOnTheFloorKeepsAtLeastHalfItsSlipAtEveryNode)
   EXPECT_GE(least, 0.5 - 1e-9);
   // The friction still holds: where the cap binds a node loses near half (not a
   // needlessly weak friction).
+  EXPECT_LT(least, 0.75);
+}
+
+
+TEST(SharedStickCap, TwoBlocksSlippingOverEachOtherKeepAtLeastHalfTheirSlipAtEveryNode) {
+  // The same for fragment pairs: a 10 cm block (3 x 3 x 2 cubes) pressed 1 mm into one
+  // below it (2 x 2 x 2, meshed apart), the top moving at +v0/2 and the bottom at -v0/2
+  // along x (a slip of v0 = 0.1 mm/s), friction 0.5, both at the potential law's
+  // automatic stiffness. Each pair's patch has the two elements' eight nodes, each node in
+  // many pairs. With every node moving at v0/2 against the pairs' weights' signs, a row
+  // sum of at most 0.5 bounds each node's change: every node keeps at least half of
+  // its own speed along x after one step (0.162 with the shared pass taken out).
+  const sim::Material mat = test::testMaterial();
+  const double side = 0.1, d = 1e-3, v0 = 1e-4, h = 1e-6;
+  auto xForces = [&](double friction, std::vector<sim::Body>& bodies) {
+    bodies.clear();
+    bodies.push_back(testing::blockBody("low", 2, 2, 2, Vec3(side, side, side), mat, Vec3::Zero(),
+                                        Vec3(-v0 / 2, 0, 0)));
+    bodies.push_back(testing::blockBody("high", 3, 3, 2, Vec3(side, side, side), mat, Vec3(0, 0, side - d),
+                                        Vec3(v0 / 2, 0, 0)));
+    TetContactSettings settings;
+    settings.friction = friction;
+    settings.restitution = 1;  // no damper between the pieces' rigid motions
+    TetContact contact(settings);
+    sim::NodeForces f(2);
+    for (int b = 0; b < 2; ++b) f[b].assign(bodies[b].mesh.nodeCount(), Vec3::Zero());
+    contact.beginStep(h);
+    contact.addForces(bodies, 0, f);
+    return f;
+  };
+  std::vector<sim::Body> bodies;
+  const sim::NodeForces with = xForces(0.5, bodies), without = xForces(0, bodies);
+  double least = 1, most = 0;  // of each node's own v_x kept after the step
+  int touched = 0;
+  for (int b = 0; b < 2; ++b)
+    for (std::size_t n = 0; n < bodies[b].mesh.nodeCount(); ++n) {
+      const double friction = with[b][n].x() - without[b][n].x();
+      if (friction == 0) continue;
+      const double vx = b == 1 ? v0 / 2 : -v0 / 2;
+      const double kept = 1 + h * friction / bodies[b].mesh.mass[n] / vx;
+      least = std::min(least, kept);
+      most = std::max(most, kept);
+      ++touched;
+    }
+  std::printf("%d nodes with friction: each keeps %.3f to %.3f of its speed\n", touched, least, most);
+  ASSERT_GT(touched, 16);
+  // 1e-9: the rounding of the difference of the force sums, as above.
+  EXPECT_GE(least, 0.5 - 1e-9);
+  // The cap binds (a node near the half), or the setup would not test it.
   EXPECT_LT(least, 0.75);
 }
 
