@@ -13,25 +13,21 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
-# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 245,128 steps (252,936 before), 96 s for the run alone
-# and 98 s rendered; the step 4.79e-6 s at the start (the floor's rows out of reach in the
-# air) and 4.91e-6 s at the end, no mass added. It stays whole (1 fragment, 1916
-# elements), bounces, tips onto its side and lies still: kinetic energy under 1% of its
-# 5.0 J peak from 1.07 s, 0.19% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every
-# frame. Profile (shares of the simulation's stage time): viscous solve 57%, fracture
-# test 20%, ground 6%, the step bound 4%.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 245,128 steps and 1 fragment (whole), kinetic energy
-# 0.193% of its peak at the end (0.193% above), 1.96 conjugate-gradient iterations a
-# step against 3.21, 81 s of wall time against 96 s.
+# The four bowls end in 1, 2, 4 and 17 fragments (2026-12-25, since friction's shared
+# cap; 1, 1, 1 and 22 before it): rising strictly as in the paper. Pieces over 1% of the
+# bowl: 1, 2, 2, 11, not strictly (bowl #3's other two are crumbs). Bowl #2 and #3 sit
+# near their breaking threshold (bowl #3 broke in two or stayed whole under steps 0.5%
+# apart on 2026-12-24: docs/scenes.md, "bowl_3"), so their counts are not converged.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 245,150 steps (245,128 before), 58 s (81 s
+# before); it stays whole (1 fragment, 1916 elements), bounces, tips and rocks: kinetic
+# energy under 1% of its 5.0 J peak from 1.07 s, 0.23% at 1.2 s (0.19% before), after a
+# last rock peaking at 2.6% at 0.97 s; total energy 5.49 -> 0.55 J, falling at every
+# frame; 0.85 conjugate-gradient iterations a step (1.96). Profile (shares of the stage
+# time): viscous solve 51%, fracture test 29%, ground 9%, the step bound 5%.
 # Earlier runs and settings: docs/scenes.md, "bowl_1".
 name: bowl_1
 duration: 1.2

@@ -13,26 +13,24 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
-# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 245,270 steps (257,217 before), 99 s for the run alone and
-# 102 s rendered; the step 4.79e-6 s at the start and 4.91e-6 s at the end, no mass
-# added. A crack runs into the wall at the first impact but the bowl holds together (1
-# fragment, 1916 -> 2027 elements), then rocks and lies still: kinetic energy under 1% of
-# its 5.0 J peak from 1.1 s, 0.10% at 1.2 s; total energy 5.49 -> 0.57 J, falling at every
-# frame. Unlike the paper's bowl #2 it does not come apart (0.15 s runs with wider
-# snapping broke it in two: docs/scenes.md). Profile (shares of the simulation's stage
-# time): viscous solve 57%, fracture test 20%, ground 7%, the step bound 4%.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 245,270 steps and 1 fragment (whole), kinetic energy
-# 0.096% of its peak at the end (0.096% above), 1.97 conjugate-gradient iterations a
-# step against 3.11, 92 s of wall time against 99 s.
+# The four bowls end in 1, 2, 4 and 17 fragments (2026-12-25, since friction's shared
+# cap; 1, 1, 1 and 22 before it): rising strictly as in the paper. Pieces over 1% of the
+# bowl: 1, 2, 2, 11, not strictly (bowl #3's other two are crumbs). Bowl #2 and #3 sit
+# near their breaking threshold (bowl #3 broke in two or stayed whole under steps 0.5%
+# apart on 2026-12-24: docs/scenes.md, "bowl_3"), so their counts are not converged.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 504,122 steps (245,270 before: the step halves
+# to 2.37e-6 s once the crack runs through, within the first frame, and 2.4e-6 of the
+# mass is added), 149 s; it breaks in two at the first impact (2 fragments, 67.9 and
+# 32.1% of the bowl; 1916 -> 2028 elements; it stayed whole before); the halves bounce
+# apart and come to rest, one leaning on the other; kinetic energy 0.86% of its 5.0 J
+# peak at 1.2 s (0.10% before), under 1% only at the last frame after a rock peaking at
+# 3.1% at 0.93 s; total energy 5.49 -> 0.49 J, falling at every frame; 1.48
+# conjugate-gradient iterations a step (1.97). Profile (shares of the stage time):
+# viscous solve 53%, fracture test 25%, ground 10%, the step bound 5%.
 # Earlier runs and settings: docs/scenes.md, "bowl_2".
 name: bowl_2
 duration: 1.2

@@ -13,28 +13,24 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
-# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 245,164 steps (254,938 before), 137 s for the run alone
-# (beside the glass's render, load 3) and 169 s rendered; the step 4.79e-6 s at the
-# start and 4.91e-6 s at the end, no mass added. A crack runs through most of the wall at
-# the first impact, but a strip holds the two sides together: 1 fragment (1916 -> 2046
-# elements); it rocks and lies still: kinetic energy under 1% of its 5.0 J peak from 1.1
-# s, 0.23% at 1.2 s; total energy 5.49 -> 0.51 J, falling at every frame. Profile (shares
-# of the simulation's stage time): viscous solve 53%, fracture test 21%, ground 8%, the
-# step bound 5%. This toughness sits at the bowl's threshold: on 2026-12-24 steps 0.5%
-# apart broke it in two or left it whole (docs/scenes.md, "bowl_3"), so its count is not
-# a converged result of the method.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 245,164 steps and 1 fragment (whole), kinetic energy
-# 0.229% of its peak at the end (0.229% above), 1.64 conjugate-gradient iterations a
-# step against 2.27, 75 s of wall time against 137 s.
+# The four bowls end in 1, 2, 4 and 17 fragments (2026-12-25, since friction's shared
+# cap; 1, 1, 1 and 22 before it): rising strictly as in the paper. Pieces over 1% of the
+# bowl: 1, 2, 2, 11, not strictly (bowl #3's other two are crumbs). Bowl #2 and #3 sit
+# near their breaking threshold (bowl #3 broke in two or stayed whole under steps 0.5%
+# apart on 2026-12-24: docs/scenes.md, "bowl_3"), so their counts are not converged.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 244,690 steps (245,164 before), 83 s; it breaks
+# in two at the first impact (52.8 and 47.2% of the bowl, and 2 crumbs: 4 fragments;
+# 1916 -> 2048 elements; it stayed whole before, a strip holding its two sides); the
+# halves bounce and lie still: kinetic energy under 1% of its 5.0 J peak from 1.07 s,
+# 0.20% at 1.2 s (0.23% before); total energy 5.49 -> 0.52 J, falling at every frame;
+# 1.35 conjugate-gradient iterations a step (1.64). Profile (shares of the stage time):
+# viscous solve 51%, fracture test 24%, ground 9%, fragment contact 5%, the step bound
+# 5%. This toughness sits at the bowl's threshold (docs/scenes.md, "bowl_3"), so its
+# count is not a converged result.
 # Earlier runs and settings: docs/scenes.md, "bowl_3".
 name: bowl_3
 duration: 1.2

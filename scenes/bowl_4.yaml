@@ -13,28 +13,23 @@
 # - the floor and the pieces have the default restitution 0.3 (`restitution`,
 #   `contact.restitution`; collide/restitution.hpp, README "Restitution"): a damper on a
 #   piece's rigid rebound, without which bowl_3's halves bounced until 1.9 s.
-# The four bowls end in 1, 1, 1 and 22 fragments (2026-12-25): not strictly rising as in the paper
-# (bowl #1, #2 and #3 stay whole here; bowl #3 broke in two under the step bound before
-# the node-by-node one, and did under some steps 0.5% apart: docs/scenes.md, "bowl_3").
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 494,898 steps (536,540 before), 8.2 min for the run alone
-# and 9.6 min rendered; the step falls to 0.50 of its first 4.79e-6 s after remeshing, no
-# mass added. It shatters: 22 fragments, 14 over 1% of the bowl (15.6, 14.8, 10.8, 10.6,
-# 8.6%, ...), 1916 -> 2518 elements; the pieces scatter and settle: kinetic energy under
-# 1% of its 5.0 J peak from 0.57 s, 0.20% at 1.2 s (two 87 cm^3 pieces still rock, their
-# centres at 0.13 m/s between the last two frames); total energy 5.49 -> 0.18 J, falling
-# at every frame. Profile (shares of the simulation's stage time): fragment contact 36%
-# (narrow phase 35%; 11% in the run before: pieces that lean on one another are tested
-# every step), viscous solve 34%, fracture test 13%, ground 9%.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 494,898 steps and 22 fragments (the largest six of
-# the same volumes to 0.1% of the body), kinetic energy 0.199% of its peak at the end
-# (0.199% above), 1.82 conjugate-gradient iterations a step against 2.29, 448 s of wall
-# time against 490 s.
+# The four bowls end in 1, 2, 4 and 17 fragments (2026-12-25, since friction's shared
+# cap; 1, 1, 1 and 22 before it): rising strictly as in the paper. Pieces over 1% of the
+# bowl: 1, 2, 2, 11, not strictly (bowl #3's other two are crumbs). Bowl #2 and #3 sit
+# near their breaking threshold (bowl #3 broke in two or stayed whole under steps 0.5%
+# apart on 2026-12-24: docs/scenes.md, "bowl_3"), so their counts are not converged.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 244,692 steps (494,898 before, when a sliver
+# held the step at about 2.4e-6 s), 140 s; it shatters at the first impact: 17
+# fragments, 11 over 1% of the bowl (18.6, 16.4, 12.0, 11.0, 10.5%, ...; 22 and 14
+# before), 1916 -> 2608 elements; kinetic energy under 1% of its 5.0 J peak from 0.67 s,
+# 0.13% at 1.2 s (0.20% before); total energy 5.49 -> 0.15 J, falling at every frame;
+# 2.08 conjugate-gradient iterations a step (1.82). Frames: the shards scatter and lie
+# still. Profile (shares of the stage time): viscous solve 52%, fracture test 20%,
+# ground 13%, fragment contact 6%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "bowl_4".
 name: bowl_4
 duration: 1.2

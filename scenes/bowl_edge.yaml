@@ -21,29 +21,20 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md; the
 #   default, auto, chooses it too).
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 965,570 steps (999,135 before), 6.8 min for the run
-# alone and 7.2 min rendered; step 1.52e-6 s at the start and 1.55e-6 s at the end (the
-# Fig. 13 row's wave speed, 323 m/s against the bowls' 102, makes it 3.2x smaller than
-# theirs), no mass added; 12 fragments, 6 over 1% of the bowl (59.6, 28.7, 6.9, 1.3, 1.2,
-# 1.2%), 1916 -> 2223 elements; kinetic energy under 1% of its 8.0 J peak from 1.13 s,
-# 0.22% at 1.5 s; total energy 8.91 -> 0.32 J, falling at every frame. Frames (the README
-# sheet): the struck side breaks off in plates and chips; the rest of the bowl stands on
-# its rim, mouth sideways, until 1.33 s, then topples and at 1.5 s still rocks on its back
-# (its centre at 0.22 m/s between the last two frames). Not at rest by an animator's eye:
-# a copy run to 2.0 s (the same command, load 2 to 4) still had it rocking at 0.15 m/s
-# (0.21% of the peak kinetic energy), so the scene keeps 1.5 s. Profile (shares of the
-# simulation's stage time): viscous solve 47%, fracture test 21%, ground 12%, fragment
-# contact 10%, the step bound 4%.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 965,570 steps and 12 fragments (the largest six of
-# the same volumes to 0.1% of the body), kinetic energy 0.172% of its peak at the end
-# (0.218% above), 1.27 conjugate-gradient iterations a step against 1.46, 459 s of wall
-# time against 406 s.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 965,536 steps (965,570 before), 6.0 min (7.6
+# before); 7 fragments, 5 over 1% of the bowl (60.6, 26.6, 8.5, 2.1, 1.3%; 12 and 6
+# before), 1916 -> 2156 elements; kinetic energy 0.35% of its 8.0 J peak at 1.5 s (0.17%
+# before), but under 1% only at the last frame: the largest piece rocks on its back, the
+# kinetic energy peaking at 3.0% at 1.03 s and 1.5% at 1.37 s (0.9% and 1.6% before);
+# total energy 8.91 -> 0.33 J, falling at every frame; 0.84 conjugate-gradient
+# iterations a step (1.27). Frames: the struck side breaks off in plates and chips; the
+# rest of the bowl stands on its rim, then topples and still rocks at 1.5 s. Profile
+# (shares of the stage time): viscous solve 47%, fracture test 25%, ground 14%, the step
+# bound 5%, fragment contact 4%.
 # Earlier runs and settings: docs/scenes.md, "bowl_edge".
 name: bowl_edge
 duration: 1.5

@@ -24,30 +24,18 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's phi and psi hold the step at 1.27e-7 s.
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2 to 3): 414,413 steps (422,035 before), 6.8 min for the run
-# alone and 7.7 min rendered; step 4.79e-6 s throughout, no mass added; 3832 -> 4039
-# elements, 5 fragments, 4 over 1% of the two bowls (30.7, 25.0, 25.0, 19.3%, as in the
-# runs before): each bowl ends in two halves; kinetic energy under 1% of its 11.5 J peak
-# from 1.6 s, 0.35% at 2.0 s; total energy 13.18 -> 0.83 J, falling at every frame. Frames
-# (the README sheet): the grey bowl breaks in two in the collision and its larger half
-# rolls on its rim and falls over; the orange bowl lands whole and splits in two as it
-# rocks on the floor; its halves rest against each other and still rock at 2.0 s (their
-# centres at 0.18 and 0.26 m/s between the last two frames). A copy run to 3.0 s (the same
-# command, load 2 to 4) rocked as much at 3.0 s: its kinetic energy peaked at 0.33% to
-# 0.35% of its peak every 0.33 s from 1.5 s to 3.0 s, without decaying, so the scene
-# keeps 2.0 s; the pair's rocking is barely damped (no rolling resistance here). Profile
-# (shares of the simulation's stage time): viscous solve 44%, fragment contact 21%,
-# fracture test 18%, ground 9%, the step bound 4%.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run; `python3 bench/scene_benchmark.py ... --no-render --keep DIR --jobs
-# 2 --threads 1`, load 2): the same 414,413 steps and 5 fragments (all of
-# the same volumes to 0.1% of the body), kinetic energy 0.348% of its peak at the end
-# (0.348% above), 3.82 conjugate-gradient iterations a step against 4.60, 415 s of wall
-# time against 408 s.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 414,406 steps (414,413 before), 6.7 min; 5
+# fragments, 4 over 1% of the two bowls (30.7, 25.0, 25.0, 19.3%, as before): each bowl
+# ends in two halves; kinetic energy under 1% of its 11.5 J peak from 1.53 s, 0.14% at
+# 2.0 s (0.35% before), the halves still rocking against each other (0.01% to 0.36% over
+# the last 0.5 s); total energy 13.18 -> 0.82 J, falling at every frame; 3.53
+# conjugate-gradient iterations a step (3.82). Profile (shares of the stage time):
+# viscous solve 41%, fragment contact 22% (narrow phase 19%), fracture test 18%, ground
+# 10%, the step bound 4%.
 # Earlier runs and settings: docs/scenes.md, "collide".
 name: collide
 duration: 2.0

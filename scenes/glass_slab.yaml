@@ -34,22 +34,23 @@
 # - the default restitution 0.3 on the floor and between pieces (collide/restitution.hpp);
 # - the viscous stress integrated implicitly (`method: imex`, docs/integrators.md): with
 #   symplectic Euler Table 1's psi 6760 holds the step at 3.5e-7 s, against 5.12e-6 s.
-# Measured (2026-12-25, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency, docs/integrators.md "Imex"; `fracture --threads 1
-# run scenes/glass_slab.yaml --no-render --profile`, beside one other run, load 2: 44.8
-# min, against 88 min the same morning before that change; its frames then drawn from the
-# run's PLYs by `fracture render`): 515,407 steps, first step 6.51e-6 s, smallest
-# 2.32e-6 s, 0.14% of the slab's mass added (mass scaling's); the slab breaks through
-# within the first frame: 1620 -> 6285 elements, 574 -> 3988 nodes; 128 fragments at
-# 33 ms, 130 from 67 ms on, 11 over 1% of the slab (17.5, 16.7, 15.6, 13.0, 8.6, 7.7%);
-# the weight rebounds to 0.25 m (its centre), lands beyond the slab's far edge at 0.43 s
-# and rolls to rest 0.85 m out from 1.07 s; kinetic energy under 1% of its 15.1 J peak
-# from 0.67 s, 0.16% at 1.2 s; total energy 355.4 -> 13.1 J, falling at every frame.
-# Frames (the README sheet): the slab breaks through under the weight; its plates fall
-# between the supports and stand wedged there or lean on them, crushed bits and chips
-# around, at rest. Profile (shares of the stage time): viscous solve 41% (64% before the
-# change), fragment contact 25% (narrow phase 22%), ground 10%, fracture test 9%, the
-# supports 7%.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `fracture
+# --threads 1 run scenes/glass_slab.yaml --no-render --profile`, beside the other
+# scenes' runs, load 2: 47.5 min, against 44.8 min before it; the frames drawn
+# afterwards from its PLYs by `fracture render`, the README sheet): 511,009 steps, first
+# step 6.51e-6 s, 2.35e-6 s at the end, 0.14% of the slab's mass added (mass scaling's);
+# the slab breaks through within the first frame: 1620 -> 6460 elements, 574 -> 4141
+# nodes; 133 fragments, 13 over 1% of the slab (16.7, 16.7, 15.6, 8.6, 7.7%, ...); the
+# 30 within 0.1 m of the impact average 11.5 cm^3, the 104 farther out 42.8 cm^3
+# (bench/scene_checks.py); the weight's centre rebounds to 0.355 m (0.248 m before),
+# lands behind the slab and rolls to rest 0.52 m out from 1.03 s; kinetic energy under
+# 1% of its 16.2 J peak from 0.8 s, 0.14% at 1.2 s; total energy 355.4 -> 10.6 J,
+# falling at every frame; 8.00 conjugate-gradient iterations a step against 9.24. Frames
+# (the README sheet): the slab breaks through under the weight; its plates fall between
+# the supports and stand wedged there or lean on them, crushed bits and chips around, at
+# rest. Profile (shares of the stage time): viscous solve 39%, fragment contact 26%
+# (narrow phase 24%), ground 10%, fracture test 9%, the supports 7%.
 # Earlier runs and settings: docs/scenes.md, "glass_slab".
 name: glass_slab
 duration: 1.2

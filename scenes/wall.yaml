@@ -27,41 +27,23 @@
 # 2026-12-24; before, by the node test, whose force is not its energy's gradient: a
 # copy with a 2% shorter step rose 1,850 J (9.8% of the energy scale) between two
 # frames, which by overlap volume falls at every frame (README Known limits).
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, which runs each scene with `--no-render` and then rendered, two
-# scenes at a time on the 2 cores, load 2): 243,403 steps, 9.0 min for the run alone and
-# 9.6 min rendered; step 2.0e-5 s at the start (the ball's and the floor's rows not yet in
-# reach) and 1.04e-5 s at the smallest, no mass added; 89 fragments, 16 over 1% of the
-# wall (28.3, 14.0, 8.0, 7.5, 4.6%, ...), 1253 -> 1974 elements, 422 -> 1661 nodes (the
-# paper's wall ended at 6892 / 8275: this scene's wider snapping grows the mesh less),
-# 17.5 m^2 of crack surface; the ball stops among the debris at 0.8 s, its centre at
-# y = 0.86 m (the wall's face at 0.125 m); kinetic energy under 1% of its 3957 J peak only
-# at 3 s (0.93%: pieces still settle at the right end until then); total energy 21,100 ->
-# 5,508 J, falling at every frame. Frames (the README sheet): the wall bursts around the
-# ball by 0.4 s; a slab at its right end stands until 1.7 s and falls by 2.1 s; a stub
-# stands at its left end on the fixed base; pieces lie on the floor (the last PLY's lowest
-# vertex 2.3 mm under it, 7 over 1 mm) and against the ball (the deepest 6.8 mm inside its
-# sphere: the penalty's sink under the debris it rests against). Profile (shares of the
-# simulation's stage time): fragment contact 60% (narrow phase 56%), viscous solve 16%,
-# ground 9%, fracture test 6%, the ball 4%.
-# Against wall_heavy.yaml, the same wall under a 50x heavier ball (bench/scene_checks.py):
-# wall_heavy ends in more fragments (145 against 89) and more crack surface (20.6 against
-# 17.5 m^2); both checks pass. Under the largest-step cap the count moved by a fifth with
-# the cap alone (docs/integrators.md, "Contact rows in reach").
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run): run for 3 s (`python3 bench/scene_benchmark.py ... --no-render
-# --keep DIR --jobs 2 --threads 1`, load 2) the same 243,403 steps and 89 fragments (16
-# over 1%), but the kinetic energy at 3 s was 1.23% of its peak, over the 1% the at-rest
-# check allows, the debris still settling (1.2% to 1.5% from 2.7 s on). So the run lasts
-# 4 s since then. At 4 s (the same command, beside wall_heavy, load 2; 11.5 min, the
-# frames drawn afterwards from its PLYs by `fracture render`, the README sheet): 328,183
-# steps, 89 fragments, 16 over 1% (28.3, 14.0, 8.0, 7.5, 4.6, 3.2%), 1253 -> 1974
-# elements, 17.5 m^2 of crack surface, the ball at rest at y = 0.86 m; kinetic energy
-# under 1% of its 3957 J peak from 3.13 s, 0.21% at 4 s; total energy 21,100 -> 5,485 J,
-# falling at every frame. Profile: fragment contact 59% (narrow phase 56%), viscous
-# solve 16%, ground 11%, fracture test 6%, the ball 3%.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 329,791 steps (328,183 before), 11.9 min; 86
+# fragments, 15 over 1% of the wall (28.3, 12.4, 8.0, 7.5, 5.7%, ...; 89 and 16 before),
+# 1253 -> 1938 elements, 422 -> 1608 nodes (the paper's wall ended at 6892 / 8275: this
+# scene's wider snapping grows the mesh less), 17.2 m^2 of crack surface; the ball at
+# rest among the debris from 0.87 s, its centre at y = 0.87 m; kinetic energy under 1%
+# of its 3957 J peak from 3.0 s, 0.099% at 4 s (0.21% before); total energy 21,100 ->
+# 5,498 J, falling at every frame; 2.16 conjugate-gradient iterations a step (2.27).
+# Frames: the wall bursts around the ball, slabs fall to its right, a stub stands at
+# its left end on the fixed base; the debris lies still from 3 s. Profile
+# (shares of the stage time): fragment contact 57% (narrow phase 55%), viscous solve
+# 16%, ground 13%, fracture test 6%, the ball 3%. Against wall_heavy.yaml
+# (bench/scene_checks.py): wall_heavy ends in more fragments (144 against 86) and more
+# crack surface (20.4 against 17.2 m^2).
 # Earlier runs and settings: docs/scenes.md, "wall".
 name: wall
 duration: 4.0

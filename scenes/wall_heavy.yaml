@@ -19,33 +19,19 @@
 #   symplectic Euler Table 1's psi 18090 holds the step at 4.2e-6 s, against 2.77e-5 s.
 # The ball meets the wall by overlap volume (`method: overlap_volume`), as in wall.yaml
 # (its header), since 2026-12-24.
-# Measured (2026-12-25, with the in-reach step, the default since that day, and the
-# dampers' caps at the step being taken; `python3 bench/scene_benchmark.py ... --jobs 2
-# --threads 1 --keep out`, each scene with `--no-render` and then rendered, two scenes at
-# a time on the 2 cores, load 2): 198,761 steps (289,127 with every contact row counted
-# everywhere), 8.1 min for the run alone and 9.4 min rendered; step 3.08e-5 s at the start
-# (the ball's rows not yet in reach) and 1.43e-5 s at the smallest, no mass added; 145
-# fragments, 26 over 1% of the wall (10.5, 9.7, 6.5, 6.5, 5.0%, ...), 1253 -> 2042
-# elements, 422 -> 1966 nodes (the paper's wall #1 ended at 6892 / 8275), 20.6 m^2 of
-# crack surface; the ball stops at about 2.0 s, 4.6 m out, right of the picture; kinetic
-# energy under 1% of its 7419 J peak from 2.63 s, 0.32% at 3 s; total energy falling at
-# every frame. Frames (the README sheet): the wall breaks out around the ball by 0.4 s and
-# down to its fixed base, slabs topple and chips scatter along the ball's path; the last
-# PLY's lowest vertex is 5.4 mm under the floor (29 over 1 mm). Profile (shares of the
-# simulation's stage time): fragment contact 46% (narrow phase 43%), viscous solve 29%,
-# ground 12%, fracture test 7%.
-# Against wall.yaml (bench/scene_checks.py): see wall.yaml's header.
-# Again the same day, after the viscous solve's warm start came to follow nodes that
-# chatter at the step's own frequency (docs/integrators.md "Imex"; it changes the bits
-# of every imex run): run for 3 s (`python3 bench/scene_benchmark.py ... --no-render
-# --keep DIR --jobs 2 --threads 1`, load 2) the same 198,761 steps and 145 fragments (26
-# over 1%), the kinetic energy 0.78% of its peak at 3 s. The run lasts 4 s since then,
-# as wall.yaml's. At 4 s (the same command, beside wall, load 2; 8.6 min, the frames
-# drawn afterwards from its PLYs by `fracture render`, the README sheet): 265,661 steps,
-# 145 fragments, 26 over 1% (10.5, 9.7, 6.5, 6.5, 5.0, 4.3%), 1253 -> 2042 elements,
-# 20.6 m^2 of crack surface, the ball 4.6 m out; kinetic energy under 1% of its 7419 J
-# peak from 2.87 s, 0.15% at 4 s; total energy falling at every frame. Profile: fragment
-# contact 48% (narrow phase 45%), viscous solve 23%, ground 15%, fracture test 6%.
+# Measured (2026-12-25, after friction's stick cap came to be shared over the patches at
+# a node, docs/contact.md "Friction"; it changes every run with friction; `python3
+# bench/scene_benchmark.py ... --no-render --keep DIR --jobs 1 --threads 1`, one scene
+# at a time beside the glass's run, load 2; the frames drawn afterwards from its PLYs by
+# `fracture render`, the README sheet): 250,545 steps (265,661 before), 8.9 min; 144
+# fragments, 25 over 1% of the wall (10.7, 9.7, 6.5, 6.5, 5.0%, ...; 145 and 26 before),
+# 1253 -> 2043 elements, 422 -> 1951 nodes, 20.4 m^2 of crack surface; the ball stops at
+# 2.0 s, 4.6 m out, right of the picture; kinetic energy under 1% of its 7419 J peak
+# from 2.5 s, 0.062% at 4 s (0.15% before); total energy falling at every frame; 4.39
+# conjugate-gradient iterations a step (4.11). Frames: the wall breaks down to its fixed
+# base, slabs topple and chips scatter along the ball's path, at rest. Profile (shares
+# of the stage time): fragment contact 46% (narrow phase 43%), viscous solve 23%, ground
+# 16%, fracture test 6%, the ball 3%. Against wall.yaml: see wall.yaml's header.
 # Earlier runs and settings: docs/scenes.md, "wall_heavy".
 name: wall_heavy
 duration: 4.0
