@@ -107,13 +107,11 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
       }
     });
     // The friction's cap over the elements that share a node (shared_stick_cap.hpp).
-    if (friction.coefficient > 0 && step_ > 0) {
-      stickCap_.begin(m.nodeCount(), step_);
-      for (const auto& chunk : found)
-        for (const Push& p : chunk) stickCap_.add(p.stick);
-      for (auto& chunk : found)
-        for (Push& p : chunk) SharedStickCap::apply(stickCap_.scale(p.stick), p.stick, p.friction, p.f);
-    }
+    if (friction.coefficient > 0 && step_ > 0)
+      stickCap_.cap(m.nodeCount(), step_, [&](auto&& visit) {
+        for (auto& chunk : found)
+          for (Push& p : chunk) visit(p.stick, p.friction, p.f);
+      });
     // One gather per fragment, and one pass for the fragments' rigid motions, serve both
     // the restitution damper and the rolling resistance: the damper's node forces do not
     // move the mesh, so the couple's motions are the damper's, bit for bit.

@@ -266,12 +266,10 @@ void RigidContact::volumeContacts(std::span<const Body> bodies, sim::NodeForces&
     }
     // The friction's cap over the elements that share a node (shared_stick_cap.hpp), then
     // the forces and their reactions.
-    if (friction.coefficient > 0 && step_ > 0) {
-      stickCap_.begin(m.nodeCount(), step_);
-      for (const Touch& touch : touches_) stickCap_.add(touch.stick);
-      for (Touch& touch : touches_)
-        SharedStickCap::apply(stickCap_.scale(touch.stick), touch.stick, touch.response.friction, touch.response.force);
-    }
+    if (friction.coefficient > 0 && step_ > 0)
+      stickCap_.cap(m.nodeCount(), step_, [&](auto&& visit) {
+        for (Touch& touch : touches_) visit(touch.stick, touch.response.friction, touch.response.force);
+      });
     for (const Touch& touch : touches_) {
       const sim::Tet& t = m.elements[touch.element];
       for (int i = 0; i < 4; ++i) {

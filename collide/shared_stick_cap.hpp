@@ -50,6 +50,17 @@ public:
   /// Scales the friction part of a patch's node forces by s: force_i += (s - 1) weight_i f_t.
   static void apply(double s, const StickPatch& patch, const Eigen::Vector3d& friction,
                     std::array<Eigen::Vector3d, 8>& force);
+  /// One step's whole pass, as the contact kinds run it: begin, add every patch, then
+  /// scale every patch's friction in its forces. `each(visit)` calls visit(stick,
+  /// friction, force) for every patch of the step, in the same fixed order both times.
+  template <class Each>
+  void cap(std::size_t nodeCount, double step, Each each) {
+    begin(nodeCount, step);
+    each([&](const StickPatch& p, const Eigen::Vector3d&, std::array<Eigen::Vector3d, 8>&) { add(p); });
+    each([&](const StickPatch& p, const Eigen::Vector3d& friction, std::array<Eigen::Vector3d, 8>& force) {
+      apply(scale(p), p, friction, force);
+    });
+  }
 
 private:
   std::vector<double> load_;  // G_i

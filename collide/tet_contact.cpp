@@ -641,13 +641,11 @@ void TetContact::overlapForces(std::span<const Body> bodies, sim::NodeForces& fo
   });
 
   // The friction's cap over the pairs that share a node (shared_stick_cap.hpp), in pair order.
-  if (friction.coefficient > 0 && step_ > 0) {
-    stickCap_.begin(firstNode.back(), step_);
-    for (const auto& chunk : found)
-      for (const Contact& ct : chunk) stickCap_.add(ct.stick);
-    for (auto& chunk : found)
-      for (Contact& ct : chunk) SharedStickCap::apply(stickCap_.scale(ct.stick), ct.stick, ct.friction, ct.force);
-  }
+  if (friction.coefficient > 0 && step_ > 0)
+    stickCap_.cap(firstNode.back(), step_, [&](auto&& visit) {
+      for (auto& chunk : found)
+        for (Contact& ct : chunk) visit(ct.stick, ct.friction, ct.force);
+    });
   // The gather, in pair order.
   bodyForce_.assign(bodies.size(), Vec3::Zero());
   energy_ = 0;
