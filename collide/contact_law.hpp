@@ -154,7 +154,9 @@ struct ContactResponse {
   double normalForce = 0;                ///< f_n, N (the friction's bound is mu f_n)
   /// The friction f_t = -gamma v_t at the patch's point, on the first side (in `force`
   /// as +w_i f_t on the first side's nodes, -w_i f_t on the second's), N, and its gamma,
-  /// N s/m: what collide/shared_stick_cap.hpp scales where patches share a node.
+  /// N s/m: what collide/shared_stick_cap.hpp scales where patches share a node. Set by
+  /// contactResponse; nodePressure and rigidResponse leave them 0 (their friction is in
+  /// `force`, one node or body per response, and no shared cap acts on it).
   Eigen::Vector3d friction = Eigen::Vector3d::Zero();
   double frictionGain = 0;
   ContactResponse() { force.fill(Eigen::Vector3d::Zero()); }
