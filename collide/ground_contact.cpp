@@ -7,6 +7,7 @@
 
 #include "collide/contact_bounds.hpp"
 #include "collide/halfspace_overlap.hpp"
+#include "sim/task_grain.hpp"
 
 namespace fracture::collide {
 
@@ -55,18 +56,20 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
     StickPatch stick;    // the friction as the shared cap sees it
     Vec3 friction;       // the law's f_t at the centroid, N
   };
-  constexpr std::size_t kChunk = 1024;
+  // Elements a task takes (sim/task_grain.hpp); the pushes are gathered in element order
+  // whatever the chunks.
+  const std::size_t chunkSize = sim::taskGrain().elements;
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   const GroundSettings& s = settings_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const ContactLawSettings law{s.law, stiffnessFor(body), s.damping * impedance(body), friction};
     const sim::TetMesh& m = body.mesh;
-    const std::size_t chunks = (m.elementCount() + kChunk - 1) / kChunk;
+    const std::size_t chunks = (m.elementCount() + chunkSize - 1) / chunkSize;
     std::vector<std::vector<Push>> found(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      const std::size_t end = std::min(m.elementCount(), (c + 1) * kChunk);
-      for (std::size_t e = c * kChunk; e < end; ++e) {
+      const std::size_t end = std::min(m.elementCount(), (c + 1) * chunkSize);
+      for (std::size_t e = c * chunkSize; e < end; ++e) {
         const sim::Tet& t = m.elements[e];
         const double lowest = lowestCorner(m, t, s);
         if (lowest >= s.offset) continue;

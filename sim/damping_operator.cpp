@@ -5,6 +5,7 @@
 
 #include "sim/block_stress.hpp"
 #include "sim/wide_vector_clones.hpp"
+#include "sim/task_grain.hpp"
 
 namespace fracture::sim {
 
@@ -119,14 +120,14 @@ void DampingOperator::prepare(const TetMesh& mesh, const Materials& m, const Ele
   F.resize(eb.blocks * 9 * L);
   phi.resize(eb.blocks * L);
   twoPsi.resize(eb.blocks * L);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eb.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eb.blocks, blocksPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     prepareRange(eb, r.begin(), r.end(), mesh.world.data(), m, F.data(), phi.data(), twoPsi.data(), cornerBlock);
   });
 }
 
 void DampingOperator::apply(const ElementBlocks& eb, const Vec3* p, Vec3* cornerForce) const {
-  // The same grain as the force pass: 32 blocks of 8 elements per task.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eb.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+  // The same grain as the force pass (sim/task_grain.hpp).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eb.blocks, blocksPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     applyRange(eb, r.begin(), r.end(), F.data(), phi.data(), twoPsi.data(), p, cornerForce);
   });
 }

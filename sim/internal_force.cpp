@@ -11,6 +11,7 @@
 
 #include "sim/block_stress.hpp"
 #include "sim/blocked_force_kernel.hpp"
+#include "sim/task_grain.hpp"
 
 namespace fracture::sim {
 
@@ -30,7 +31,7 @@ inline Mat3 isotropic(const Mat3& e, double lam, double twoMu) {
 // Sums element corner contributions into nodes in incidence order (deterministic).
 void gatherCorners(const TetMesh& mesh, const std::vector<Vec3>& corner, std::vector<Vec3>& out) {
   const std::size_t nn = mesh.nodeCount();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       Vec3 sum = Vec3::Zero();
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sum += corner[mesh.incidence[k]];
@@ -240,8 +241,8 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, Forc
   } else {
     s.cornerForce.resize(ne * 4);
     s.jacobian.resize(ne);
-    // 32 blocks of 8 elements per task: large enough to amortize scheduling.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32),
+    // At least blocksPerTask() blocks a task (sim/task_grain.hpp).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, blocksPerTask()),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(),
                                              mesh.velocity.data(), m, s.cornerForce.data(), s.jacobian.data());
@@ -265,7 +266,7 @@ void addViscousForces(const TetMesh& mesh, const Materials& m, const std::vector
   }
   const std::vector<Material> rest(viscous.begin() + 1, viscous.end());
   const Materials view(viscous[0], rest);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, 32), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, blocksPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedElementForces(true, s.blocks, r.begin(), r.end(), mesh.world.data(), v.data(), view, s.cornerForce.data(),
                          s.jacobian.data());
   });
@@ -278,7 +279,7 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, taskGrain().elements), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Tet& t = mesh.elements[e];
       const ShapeGradients& g = mesh.beta[e];
@@ -300,7 +301,7 @@ void addInternalForceDifferential(const TetMesh& mesh, const Materials& mats, co
   s.ahead.valid = false;  // cornerForce is rewritten below
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, taskGrain().elements), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Tet& t = mesh.elements[e];
       const ShapeGradients& g = mesh.beta[e];

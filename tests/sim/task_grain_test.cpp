@@ -1,0 +1,99 @@
+// sim/task_grain.hpp: how much work a parallel pass gives one task. The grain decides only
+// which thread computes what, never what is computed: every pass writes per element or
+// per node and sums over fixed chunks of its own. So a whole run gives the same bits at
+// any grain, on any number of threads.
+//
+// The default grains (2,048 elements, 1,024 nodes a task) leave the small meshes of the
+// tests in one task, where a thread-count test would compare a pass with itself. This
+// binary therefore runs every test at the grains used before them (256 elements, 512
+// nodes), under which those meshes still split into many tasks; the tests below set
+// the grains they compare themselves.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstring>
+
+#include "sim/task_grain.hpp"
+#include "sim/world.hpp"
+#include "support/box_mesh.hpp"
+#include "support/flying_apart_bar.hpp"
+#include "support/one_body_world.hpp"
+#include "support/test_material.hpp"
+#include "support/uniform_stretch_separation.hpp"
+
+namespace fracture::sim {
+namespace {
+
+class SmallTasks : public ::testing::Environment {
+public:
+  void SetUp() override { taskGrain() = TaskGrain{256, 512}; }
+};
+const ::testing::Environment* const kSmallTasks = ::testing::AddGlobalTestEnvironment(new SmallTasks);
+
+// Sets the grains for one scope and puts the ones before back.
+struct GrainScope {
+  TaskGrain saved = taskGrain();
+  explicit GrainScope(TaskGrain g) { taskGrain() = g; }
+  ~GrainScope() { taskGrain() = saved; }
+};
+
+bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+// The fracture stage's passes (the screen, the decomposition, the per-node eigenvalues)
+// and the explicit force pass: a bar pulled apart through its first cracks.
+TEST(TaskGrain, TheGrainChangesNoBitOfACrackingRun) {
+  testing::GridSpec g;
+  g.nx = 12, g.ny = 3, g.nz = 3;
+  g.h = 0.04;  // 648 elements, 208 nodes
+  g.jitter = 0.2;
+  g.seed = 17;
+  g.rotation = testing::arbitraryRotation();
+  auto material = [](double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); };
+  const double tau = test::uniformStretchSeparation(g, material(1), 0.01);
+  auto run = [&](TaskGrain grain) {
+    GrainScope scope(grain);
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+    test::FlyingApartBar bar(g, material(tau), 15.0, FractureSettings{});
+    while (bar.world.time < 0.001) bar.world.step();
+    EXPECT_GT(bar.stage->total().nodesSplit, 5);  // so there is something to compare
+    return bar.world.bodies[0].mesh;
+  };
+  // 8 elements and 16 nodes a task: the bar in some 80 tasks a pass; the grains before;
+  // the default, under which the bar is one task.
+  const TetMesh tiny = run({8, 16}), before = run({256, 512}), standard = run(TaskGrain{});
+  for (const TetMesh* other : {&before, &standard}) {
+    ASSERT_EQ(tiny.elements, other->elements);
+    EXPECT_TRUE(sameBits(tiny.world, other->world));
+    EXPECT_TRUE(sameBits(tiny.velocity, other->velocity));
+    EXPECT_EQ(tiny.mass, other->mass);
+  }
+}
+
+// The imex step's passes (the damping operator's prepare and apply, the preconditioner,
+// the conjugate-gradient sums) on a viscous block under gravity, 2,160 elements.
+TEST(TaskGrain, TheGrainChangesNoBitOfAnImexRun) {
+  auto run = [](TaskGrain grain) {
+    GrainScope scope(grain);
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+    Material mat = test::testMaterial(1e6, 0.3, 1000);
+    mat.phi = 50;
+    mat.psi = 100;  // stiff enough damping that the solve takes iterations
+    TetMesh mesh = test::boxMesh(10, 6, 6, Vec3(0.2, 0.12, 0.12), mat);
+    for (std::size_t n = 0; n < mesh.nodeCount(); ++n)  // a shear and a spin to damp
+      mesh.velocity[n] = Vec3(-3 * mesh.world[n].z(), 2 * mesh.world[n].x(), 0.5);
+    World w = test::oneBodyWorld(std::move(mesh), mat, Vec3(0, 0, -9.81));
+    w.integrator = Integrator::Imex;
+    w.initialize();
+    for (int i = 0; i < 200; ++i) w.step();
+    EXPECT_GT(w.viscousIterations, 200);  // the solve ran, more than one iteration a step
+    return w.bodies[0].mesh;
+  };
+  const TetMesh tiny = run({8, 16}), standard = run(TaskGrain{});
+  EXPECT_TRUE(sameBits(tiny.world, standard.world));
+  EXPECT_TRUE(sameBits(tiny.velocity, standard.velocity));
+}
+
+}  // namespace
+}  // namespace fracture::sim
