@@ -10,6 +10,7 @@
 
 #include "collide/contact_scenes.hpp"
 #include "collide/ground_contact.hpp"
+#include "support/small_tasks.hpp"  // every test of test_collide at small task grains
 
 namespace fracture::collide {
 namespace {

@@ -3,11 +3,9 @@
 // per node and sums over fixed chunks of its own. So a whole run gives the same bits at
 // any grain, on any number of threads.
 //
-// The default grains (2,048 elements, 1,024 nodes a task) leave the small meshes of the
-// tests in one task, where a thread-count test would compare a pass with itself. This
-// binary therefore runs every test at the grains used before them (256 elements, 512
-// nodes), under which those meshes still split into many tasks; the tests below set
-// the grains they compare themselves.
+// This binary runs every test at small grains (support/small_tasks.hpp), so that the
+// thread-count tests' small meshes still split into many tasks; the tests below set the
+// grains they compare themselves.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -18,17 +16,12 @@
 #include "support/box_mesh.hpp"
 #include "support/flying_apart_bar.hpp"
 #include "support/one_body_world.hpp"
+#include "support/small_tasks.hpp"
 #include "support/test_material.hpp"
 #include "support/uniform_stretch_separation.hpp"
 
 namespace fracture::sim {
 namespace {
-
-class SmallTasks : public ::testing::Environment {
-public:
-  void SetUp() override { taskGrain() = TaskGrain{256, 512}; }
-};
-const ::testing::Environment* const kSmallTasks = ::testing::AddGlobalTestEnvironment(new SmallTasks);
 
 // Sets the grains for one scope and puts the ones before back.
 struct GrainScope {
@@ -39,6 +32,12 @@ struct GrainScope {
 
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+// The environment took: the thread-count tests of this binary split their meshes.
+TEST(TaskGrain, ThisBinaryRunsAtTheSmallGrains) {
+  EXPECT_EQ(taskGrain().elements, 256u);
+  EXPECT_EQ(taskGrain().nodes, 512u);
 }
 
 // The fracture stage's passes (the screen, the decomposition, the per-node eigenvalues)
