@@ -58,7 +58,7 @@ void GroundContact::addForces(std::span<const Body> bodies, double, sim::NodeFor
   };
   // Elements a task takes (sim/task_grain.hpp); the pushes are gathered in element order
   // whatever the chunks.
-  const std::size_t chunkSize = sim::taskGrain().elements;
+  const std::size_t chunkSize = sim::elementsPerTask();
   const FrictionSettings friction{settings_.friction, settings_.frictionVelocity};
   const GroundSettings& s = settings_;
   for (std::size_t b = 0; b < bodies.size(); ++b) {

@@ -106,7 +106,7 @@ bool fractureBody(Body& body, std::size_t bodyIndex, double time, const Fracture
   s.principal.resize(nn);
   std::vector<double>& peak = s.peak;
   peak.assign(nn, 0.0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       const double bound = s.computed[n] ? largestEigenvalueBound(s.zeta[n]) : 0.0;
       if (bound > tau[n]) {

@@ -48,7 +48,7 @@ void prepareSystem(const TetMesh& mesh, const Materials& mats, double h, const E
   ws.cornerForce.resize(ne * 4);
   ws.damping.prepare(mesh, mats, blocks, ws.cornerBlock.data());
   ws.blockInverse.resize(nn);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       if (!active(mesh, n)) {
         ws.blockInverse[n].setZero();

@@ -31,7 +31,7 @@ inline Mat3 isotropic(const Mat3& e, double lam, double twoMu) {
 // Sums element corner contributions into nodes in incidence order (deterministic).
 void gatherCorners(const TetMesh& mesh, const std::vector<Vec3>& corner, std::vector<Vec3>& out) {
   const std::size_t nn = mesh.nodeCount();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       Vec3 sum = Vec3::Zero();
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sum += corner[mesh.incidence[k]];
@@ -241,7 +241,7 @@ ForcePassSummary addInternalForces(const TetMesh& mesh, const Materials& m, Forc
   } else {
     s.cornerForce.resize(ne * 4);
     s.jacobian.resize(ne);
-    // At least blocksPerTask() blocks a task (sim/task_grain.hpp).
+    // blocksPerTask() blocks a task at most (sim/task_grain.hpp).
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.blocks.blocks, blocksPerTask()),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         blockedElementForces(viscous, s.blocks, r.begin(), r.end(), mesh.world.data(),
@@ -279,7 +279,7 @@ ForcePassSummary addInternalForcesReference(const TetMesh& mesh, const Materials
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
   s.jacobian.resize(ne);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, taskGrain().elements), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, elementsPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Tet& t = mesh.elements[e];
       const ShapeGradients& g = mesh.beta[e];
@@ -301,7 +301,7 @@ void addInternalForceDifferential(const TetMesh& mesh, const Materials& mats, co
   s.ahead.valid = false;  // cornerForce is rewritten below
   const std::size_t ne = mesh.elementCount();
   s.cornerForce.resize(ne * 4);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, taskGrain().elements), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, elementsPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Tet& t = mesh.elements[e];
       const ShapeGradients& g = mesh.beta[e];

@@ -48,7 +48,7 @@ void splitElements(const TetMesh& mesh, const Materials& m, SeparationScratch& s
       blockedForceSplit(mesh, mat, viscous, list, count, true, s.tensile.data(), s.compressive.data(), s.outer.data());
       return;
     }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + 255) / 256, std::max<std::size_t>(1, taskGrain().elements / 256)), [&](const tbb::blocked_range<std::size_t>& r) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + 255) / 256, std::max<std::size_t>(1, elementsPerTask() / 256)), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
         const std::size_t from = chunk * 256;
         blockedForceSplit(mesh, mat, viscous, list + from, std::min<std::size_t>(256, count - from), true,
@@ -139,7 +139,7 @@ void separationTensors(const TetMesh& mesh, const Materials& m, SeparationScratc
   for (std::size_t e = 0; e < ne; ++e) scratch.elements[e] = static_cast<int32_t>(e);
   splitElements(mesh, m, scratch, true);
   // Gather in incidence order (sorted by element): the same sums for any thread count.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       NodeSums sums;
       for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) sums.add(scratch, mesh.incidence[k]);
@@ -208,7 +208,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
   // Zeta is zeroed here at every node the screen clears (in parallel, so a quiet body
   // pays no serial pass); and whether any node is kept (an OR: the same for any threads).
   std::atomic<bool> anyKept{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     bool kept = false;
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       computed[n] = nodeSeparationBound(mesh, scratch.cornerBound.data(), n) > screen(n);
@@ -227,7 +227,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
   }
   const std::size_t decomposed = scratch.elements.size();
   splitElements(mesh, m, scratch, true);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, taskGrain().nodes), [&](const tbb::blocked_range<std::size_t>& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
       if (computed[n]) {
         // A second screen with the exact forces: lambda_max(zeta) <= 1/2 (sum |f+| + |F-|)

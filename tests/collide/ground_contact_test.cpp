@@ -5,6 +5,7 @@
 // it would be held to the earlier step's.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -85,6 +86,38 @@ TEST(DamperCap, TheContactLawsDamperIsCappedOverTheStepBeingTaken) {
   std::printf("law's damper at the default damping: one step of 1e-5 s takes %.3g of the block's speed\n", usualTaken);
   EXPECT_LT(usualTaken, 0.01);
   EXPECT_NEAR(usualTenth.force / usual.force, 1, 1e-9);
+}
+
+// The ground's chunks are the task grain's (sim/task_grain.hpp): its pushes are gathered
+// in element order whatever the chunks, so the forces are the same bits at any grain. A
+// tilted block of 1,152 elements, sliding and pressed in (friction, its shared cap and
+// the restitution damper all act), at 8, 256 and the default 2,048 elements a chunk.
+TEST(GroundContact, TheChunksChangeNoBitOfTheForces) {
+  EXPECT_NE(test::kSmallTasks, nullptr);
+  EXPECT_EQ(sim::taskGrain().elements, 256u);  // the binary's environment took
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.3, Vec3(1, 2, 0).normalized()).toRotationMatrix();
+  sim::Body b = blockBody("b", 8, 6, 4, Vec3(0.16, 0.12, 0.08), test::testMaterial(), Vec3(0, 0, -4e-3),
+                          Vec3(0.3, -0.2, -0.4), tilt);
+  auto forces = [&](std::size_t chunk) {
+    const sim::TaskGrain saved = sim::taskGrain();
+    sim::taskGrain().elements = chunk;
+    GroundSettings g;
+    g.friction = 0.5;
+    g.restitution = 0.3;
+    GroundContact ground(g);
+    std::vector<sim::Body> bodies{b};
+    sim::NodeForces f(1, std::vector<Vec3>(b.mesh.nodeCount(), Vec3::Zero()));
+    ground.beginStep(1e-5);
+    ground.addForces(std::span<const sim::Body>(bodies), 0, f);
+    sim::taskGrain() = saved;
+    return f[0];
+  };
+  const std::vector<Vec3> tiny = forces(8), small = forces(256), standard = forces(sim::TaskGrain{}.elements);
+  double largest = 0;
+  for (const Vec3& x : tiny) largest = std::max(largest, x.norm());
+  ASSERT_GT(largest, 0) << "the block touches the ground";
+  EXPECT_EQ(0, std::memcmp(tiny.data(), small.data(), tiny.size() * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(tiny.data(), standard.data(), tiny.size() * sizeof(Vec3)));
 }
 
 }  // namespace

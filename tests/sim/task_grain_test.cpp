@@ -36,6 +36,7 @@ bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 // The environment took: the thread-count tests of this binary split their meshes.
 TEST(TaskGrain, ThisBinaryRunsAtTheSmallGrains) {
+  EXPECT_NE(test::kSmallTasks, nullptr);
   EXPECT_EQ(taskGrain().elements, 256u);
   EXPECT_EQ(taskGrain().nodes, 512u);
 }
@@ -59,8 +60,8 @@ TEST(TaskGrain, TheGrainChangesNoBitOfACrackingRun) {
     EXPECT_GT(bar.stage->total().nodesSplit, 5);  // so there is something to compare
     return bar.world.bodies[0].mesh;
   };
-  // 8 elements and 16 nodes a task: the bar in some 80 tasks a pass; the grains before;
-  // the default, under which the bar is one task.
+  // 8 elements and 16 nodes a task: the bar in up to 81 tasks a pass; the test binary's
+  // grains; the default, under which the bar is one task.
   const TetMesh tiny = run({8, 16}), before = run({256, 512}), standard = run(TaskGrain{});
   for (const TetMesh* other : {&before, &standard}) {
     ASSERT_EQ(tiny.elements, other->elements);

@@ -1,10 +1,11 @@
 #pragma once
 // Runs every test of a binary at small task grains (sim/task_grain.hpp): 256 elements and
-// 512 nodes a task, the grains used before 2026-12-25. The default grains leave the small
-// meshes of the tests in one task, where a thread-count test would compare a pass with
-// itself; at these, those meshes still split into many tasks. The grain changes no bit
-// (tests/sim/task_grain_test.cpp). Include it in one test file of a binary; the inline
-// variable registers the environment once per binary however many include it.
+// 512 nodes, as fine as or finer than each pass's grain before 2026-12-25. The default
+// grains leave the small meshes of the tests in one task, where a thread-count test would
+// compare a pass with itself; at these, those meshes still split into tasks. The grain changes no bit
+// (tests/sim/task_grain_test.cpp). Included by test_sim and test_collide; the inline
+// variable registers the environment once per binary however many include it, and a test
+// in each binary names it (so it is used) and checks the grains took.
 #include <gtest/gtest.h>
 
 #include "sim/task_grain.hpp"
