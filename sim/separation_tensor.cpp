@@ -43,15 +43,17 @@ void splitElements(const TetMesh& mesh, const Materials& m, SeparationScratch& s
   s.tensile.resize(ne * 4);
   s.compressive.resize(ne * 4);
   s.outer.resize(ne * 4);
+  constexpr std::size_t kChunk = 256;  // elements a call of the split takes
   auto run = [&](const Material& mat, const int32_t* list, std::size_t count) {
-    if (!parallel || count <= 256) {
+    if (!parallel || count <= kChunk) {
       blockedForceSplit(mesh, mat, viscous, list, count, true, s.tensile.data(), s.compressive.data(), s.outer.data());
       return;
     }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + 255) / 256, std::max<std::size_t>(1, elementsPerTask() / 256)), [&](const tbb::blocked_range<std::size_t>& r) {
+    const std::size_t chunksPerTask = std::max<std::size_t>(1, elementsPerTask() / kChunk);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (count + kChunk - 1) / kChunk, chunksPerTask), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t chunk = r.begin(); chunk < r.end(); ++chunk) {
-        const std::size_t from = chunk * 256;
-        blockedForceSplit(mesh, mat, viscous, list + from, std::min<std::size_t>(256, count - from), true,
+        const std::size_t from = chunk * kChunk;
+        blockedForceSplit(mesh, mat, viscous, list + from, std::min<std::size_t>(kChunk, count - from), true,
                           s.tensile.data(), s.compressive.data(), s.outer.data());
       }
     });

@@ -99,8 +99,7 @@ TEST(GroundContact, TheChunksChangeNoBitOfTheForces) {
   sim::Body b = blockBody("b", 8, 6, 4, Vec3(0.16, 0.12, 0.08), test::testMaterial(), Vec3(0, 0, -4e-3),
                           Vec3(0.3, -0.2, -0.4), tilt);
   auto forces = [&](std::size_t chunk) {
-    const sim::TaskGrain saved = sim::taskGrain();
-    sim::taskGrain().elements = chunk;
+    test::GrainScope scope({chunk, sim::taskGrain().nodes});
     GroundSettings g;
     g.friction = 0.5;
     g.restitution = 0.3;
@@ -109,7 +108,6 @@ TEST(GroundContact, TheChunksChangeNoBitOfTheForces) {
     sim::NodeForces f(1, std::vector<Vec3>(b.mesh.nodeCount(), Vec3::Zero()));
     ground.beginStep(1e-5);
     ground.addForces(std::span<const sim::Body>(bodies), 0, f);
-    sim::taskGrain() = saved;
     return f[0];
   };
   const std::vector<Vec3> tiny = forces(8), small = forces(256), standard = forces(sim::TaskGrain{}.elements);

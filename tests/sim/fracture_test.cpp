@@ -22,24 +22,13 @@ namespace fracture::sim {
 namespace {
 
 using testing::GridSpec;
+using test::barMaterial;
 using test::FlyingApartBar;
+using test::irregularBar;
 using test::PulledBar;
 using test::uniformStretchSeparation;
 
 constexpr double kPi = 3.14159265358979323846;
-
-GridSpec irregularBar() {
-  GridSpec g;
-  g.nx = 12, g.ny = 3, g.nz = 3;
-  g.h = 0.04;  // a 0.48 m x 0.12 m x 0.12 m bar of 648 elements
-  g.jitter = 0.2;
-  g.seed = 17;
-  g.rotation = testing::arbitraryRotation();
-  g.offset = Vec3(0.2, -0.1, 0.5);
-  return g;
-}
-
-Material barMaterial(double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); }
 
 double angleToAxisDegrees(const Vec3& normal, const Vec3& axis) {
   return std::acos(std::min(1.0, std::abs(normal.normalized().dot(axis)))) * 180 / kPi;

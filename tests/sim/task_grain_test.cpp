@@ -23,12 +23,7 @@
 namespace fracture::sim {
 namespace {
 
-// Sets the grains for one scope and puts the ones before back.
-struct GrainScope {
-  TaskGrain saved = taskGrain();
-  explicit GrainScope(TaskGrain g) { taskGrain() = g; }
-  ~GrainScope() { taskGrain() = saved; }
-};
+using test::GrainScope;
 
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
@@ -44,18 +39,12 @@ TEST(TaskGrain, ThisBinaryRunsAtTheSmallGrains) {
 // The fracture stage's passes (the screen, the decomposition, the per-node eigenvalues)
 // and the explicit force pass: a bar pulled apart through its first cracks.
 TEST(TaskGrain, TheGrainChangesNoBitOfACrackingRun) {
-  testing::GridSpec g;
-  g.nx = 12, g.ny = 3, g.nz = 3;
-  g.h = 0.04;  // 648 elements, 208 nodes
-  g.jitter = 0.2;
-  g.seed = 17;
-  g.rotation = testing::arbitraryRotation();
-  auto material = [](double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); };
-  const double tau = test::uniformStretchSeparation(g, material(1), 0.01);
+  const testing::GridSpec g = test::irregularBar();  // 648 elements, 208 nodes
+  const double tau = test::uniformStretchSeparation(g, test::barMaterial(1), 0.01);
   auto run = [&](TaskGrain grain) {
     GrainScope scope(grain);
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-    test::FlyingApartBar bar(g, material(tau), 15.0, FractureSettings{});
+    test::FlyingApartBar bar(g, test::barMaterial(tau), 15.0, FractureSettings{});
     while (bar.world.time < 0.001) bar.world.step();
     EXPECT_GT(bar.stage->total().nodesSplit, 5);  // so there is something to compare
     return bar.world.bodies[0].mesh;

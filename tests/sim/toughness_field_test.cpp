@@ -276,7 +276,7 @@ testing::GridSpec straightBar() {
   return g;
 }
 
-Material barMaterial(double toughness) { return testing::testMaterial(1e7, 0.25, 1000, toughness, 2e-5); }
+using test::barMaterial;
 
 TEST(ToughnessField, BarUnderTensionBreaksInsideAWeakBox) {
   const testing::GridSpec g = straightBar();

@@ -12,6 +12,22 @@
 
 namespace fracture::test {
 
+// The irregular bar most fracture tests pull apart: 0.48 m x 0.12 m x 0.12 m, 648
+// elements, interior nodes jittered, in an arbitrary orientation and place.
+inline sim::testing::GridSpec irregularBar() {
+  sim::testing::GridSpec g;
+  g.nx = 12, g.ny = 3, g.nz = 3;
+  g.h = 0.04;
+  g.jitter = 0.2;
+  g.seed = 17;
+  g.rotation = sim::testing::arbitraryRotation();
+  g.offset = sim::Vec3(0.2, -0.1, 0.5);
+  return g;
+}
+
+// Its material: E 1e7 Pa, nu 0.25, rho 1000, damping time 2e-5 s, the given toughness.
+inline sim::Material barMaterial(double toughness) { return testMaterial(1e7, 0.25, 1000, toughness, 2e-5); }
+
 struct FlyingApartBar {
   sim::World world;
   sim::FractureStage* stage = nullptr;
