@@ -93,28 +93,42 @@ BENCHMARK(BM_DampingOperator)->Name("DampingApply/cached_F")->Args({7, 1})->Args
 
 // One whole solve at the bowls' step (3e-6 s), right side a random force. Args: mesh n,
 // threads, tolerance exponent k (tolerance 10^-k: 6, the solve's default, and 9, its
-// value before 2026-12-23).
+// value before 2026-12-23), start (0: from zero, the answers forgotten before every
+// solve; 1: warm, each solve's right side the same force plus a fresh random part of
+// 1e-3 of it, so the warm start's extrapolation is off by about that much, as a run's
+// is: docs/integrators.md "Imex"). Until 2026-12-25 every solve had the same right
+// side and kept its answers: the warm start then found the answer exactly and the
+// bench timed no iteration at all.
 static void BM_ViscousSolve(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(1));
   const sim::TetMesh mesh = box(int(state.range(0)));
   const sim::Material m = clay();
-  const auto hf = field(mesh.nodeCount(), 1e-3);
+  const bool warm = state.range(3) != 0;
+  const auto force = field(mesh.nodeCount(), 1e-3);
+  std::vector<std::vector<sim::Vec3>> rhs(16, force);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1e-6, 1e-6);
+  for (auto& hf : rhs)
+    for (auto& x : hf) x += sim::Vec3(u(rng), u(rng), u(rng));
   sim::ForceScratch scratch;
   scratch.blocks.build(mesh);
   sim::ViscousSolveScratch ws;
   std::vector<sim::Vec3> dv;
-  int iterations = 0;
+  long long iterations = 0, solves = 0;
   for (auto _ : state) {
-    const sim::ViscousSolve s =
-        sim::solveViscousStep(mesh, m, 3e-6, hf, scratch, ws, dv, std::pow(10.0, -double(state.range(2))));
-    iterations = s.iterations;
+    if (!warm) ws.history.clear();
+    const sim::ViscousSolve s = sim::solveViscousStep(mesh, m, 3e-6, rhs[std::size_t(solves) % rhs.size()], scratch,
+                                                      ws, dv, std::pow(10.0, -double(state.range(2))));
+    iterations += s.iterations;
+    ++solves;
     benchmark::DoNotOptimize(dv.data());
   }
   counters(state, mesh);
-  state.counters["cg_iterations"] = iterations;
+  state.counters["cg_iterations"] = solves > 0 ? double(iterations) / double(solves) : 0.0;
 }
-BENCHMARK(BM_ViscousSolve)->Name("ViscousSolve")->Args({7, 1, 6})->Args({7, 1, 9})->Args({15, 1, 6})
-    ->Args({15, 1, 9})->Args({15, 2, 6})
+BENCHMARK(BM_ViscousSolve)->Name("ViscousSolve")->ArgNames({"n", "threads", "tol_exp", "warm"})
+    ->Args({7, 1, 6, 0})->Args({7, 1, 6, 1})->Args({7, 1, 9, 0})->Args({15, 1, 6, 0})->Args({15, 1, 6, 1})
+    ->Args({15, 1, 9, 0})->Args({15, 2, 6, 0})->Args({15, 2, 6, 1})
     ->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
