@@ -31,8 +31,8 @@ constexpr double kInverseSqrt3 = 0.5773503;  // 1/sqrt(3) = 0.57735027, rounded 
 
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
-                                              const Material& m, CornerScreen* corner, Vec3* passForce,
-                                              double* passJacobian, int onlyMaterial = -1) {
+                                              const Material& m, CornerScreen* corner, Vec3* boundForce,
+                                              Vec3* passForce, double* passJacobian, int onlyMaterial = -1) {
   constexpr int L = kBlock;
   const double* g = &eb.grad[b * 12 * L];  // g[(c * 3 + axis) * L + lane]
   const double* vol = &eb.volume[b * L];
@@ -116,13 +116,16 @@ template <bool Viscous, ElasticModel Model>
   const std::size_t first = b * L;
   const int real = realLanes(eb, b);
   const uint8_t* laneMaterial = &eb.material[b * L];
+  // The bound's force goes where the pass's does when they are one array (and then the
+  // same numbers: kSeparatePass is false).
+  const bool ownForce = kSeparatePass || boundForce != passForce;
   for (int l = 0; l < real; ++l) {
     if (onlyMaterial >= 0 && laneMaterial[l] != onlyMaterial) continue;
     for (int c = 0; c < 4; ++c) {
       CornerScreen& o = corner[(first + l) * 4 + c];
       o.bound = out[c][l];
       o.tensile = plus[c][l];
-      o.force[0] = force[c][0][l], o.force[1] = force[c][1][l], o.force[2] = force[c][2][l];
+      if (ownForce) boundForce[(first + l) * 4 + c] = Vec3(force[c][0][l], force[c][1][l], force[c][2][l]);
     }
     if (passForce) {
       for (int c = 0; c < 4; ++c) passForce[(first + l) * 4 + c] = Vec3(pass[c][0][l], pass[c][1][l], pass[c][2][l]);
@@ -135,10 +138,10 @@ template <bool Viscous, ElasticModel Model>
 // target_clones does not take templates).
 #define FRACTURE_RANGE_BOUND(name, viscous, model)                                                           \
   FRACTURE_WIDE_CLONES void name(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x, \
-                                 const Vec3* v, const Material& m, CornerScreen* cornerBound, Vec3* passForce,     \
-                                 double* passJacobian) {                                                         \
+                                 const Vec3* v, const Material& m, CornerScreen* cornerBound, Vec3* boundForce,   \
+                                 Vec3* passForce, double* passJacobian) {                                        \
     for (std::size_t b = begin; b < end; ++b)                                                                    \
-      blockBound<viscous, model>(eb, b, x, v, m, cornerBound, passForce, passJacobian);                          \
+      blockBound<viscous, model>(eb, b, x, v, m, cornerBound, boundForce, passForce, passJacobian);              \
   }
 FRACTURE_RANGE_BOUND(viscousBound, true, ElasticModel::StVenantKirchhoff)
 FRACTURE_RANGE_BOUND(elasticBound, false, ElasticModel::StVenantKirchhoff)
@@ -151,54 +154,63 @@ FRACTURE_RANGE_BOUND(elasticNeoHookeanBound, false, ElasticModel::StableNeoHooke
 template <bool Viscous>
 [[gnu::always_inline]] inline void mixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end,
                                               const Vec3* x, const Vec3* v, const Materials& m, CornerScreen* cornerBound,
-                                              Vec3* passForce, double* passJacobian) {
+                                              Vec3* boundForce, Vec3* passForce, double* passJacobian) {
   for (std::size_t b = begin; b < end; ++b)
     forEachLaneMaterial(eb, b, [&](std::size_t material, int only) {
       const Material& mat = m[material];
       if (mat.model == ElasticModel::StableNeoHookean)
-        blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, passForce, passJacobian,
-                                                            only);
+        blockBound<Viscous, ElasticModel::StableNeoHookean>(eb, b, x, v, mat, cornerBound, boundForce, passForce,
+                                                            passJacobian, only);
       else
-        blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, passForce, passJacobian,
-                                                             only);
+        blockBound<Viscous, ElasticModel::StVenantKirchhoff>(eb, b, x, v, mat, cornerBound, boundForce, passForce,
+                                                             passJacobian, only);
     });
 }
 FRACTURE_WIDE_CLONES void viscousMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                                             const Vec3* v, const Materials& m, CornerScreen* cornerBound,
-                                            Vec3* passForce, double* passJacobian) {
-  mixedBound<true>(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
+                                            Vec3* boundForce, Vec3* passForce, double* passJacobian) {
+  mixedBound<true>(eb, begin, end, x, v, m, cornerBound, boundForce, passForce, passJacobian);
 }
 FRACTURE_WIDE_CLONES void elasticMixedBound(const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                                             const Vec3* v, const Materials& m, CornerScreen* cornerBound,
-                                            Vec3* passForce, double* passJacobian) {
-  mixedBound<false>(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
+                                            Vec3* boundForce, Vec3* passForce, double* passJacobian) {
+  mixedBound<false>(eb, begin, end, x, v, m, cornerBound, boundForce, passForce, passJacobian);
 }
 
 }  // namespace
 
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
-                            const Vec3* v, const Materials& mats, CornerScreen* cornerBound, Vec3* passForce,
-                            double* passJacobian) {
+                            const Vec3* v, const Materials& mats, CornerScreen* cornerBound, Vec3* boundForce,
+                            Vec3* passForce, double* passJacobian) {
   if (!mats.single()) {
-    (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound, passForce,
+    (viscous ? viscousMixedBound : elasticMixedBound)(eb, begin, end, x, v, mats, cornerBound, boundForce, passForce,
                                                       passJacobian);
     return;
   }
   const Material& m = mats[0];
   const bool nh = m.model == ElasticModel::StableNeoHookean;
   if (viscous)
-    (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
+    (nh ? viscousNeoHookeanBound : viscousBound)(eb, begin, end, x, v, m, cornerBound, boundForce, passForce,
+                                                 passJacobian);
   else
-    (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound, passForce, passJacobian);
+    (nh ? elasticNeoHookeanBound : elasticBound)(eb, begin, end, x, v, m, cornerBound, boundForce, passForce,
+                                                 passJacobian);
 }
 
-double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, std::size_t n) {
+bool boundForceIsPassForce(const Materials& m) {
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (m[i].model != ElasticModel::StVenantKirchhoff) return false;
+  return true;
+}
+
+double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, const Vec3* boundForce, std::size_t n) {
   double bound = 0, tensile = 0, f0 = 0, f1 = 0, f2 = 0;
   for (int32_t k = mesh.incidenceStart[n]; k < mesh.incidenceStart[n + 1]; ++k) {
     const CornerScreen& c = corner[mesh.incidence[k]];
+    const Vec3& f = boundForce[mesh.incidence[k]];
     bound += c.bound;
     tensile += c.tensile;
-    f0 += c.force[0], f1 += c.force[1], f2 += c.force[2];
+    f0 += f[0], f1 += f[1], f2 += f[2];
   }
   const double total = std::sqrt(f0 * f0 + f1 * f1 + f2 * f2);  // |F|
   return std::min({bound, tensile + 0.5 * total, 0.5 * tensile + kInverseSqrt3 * total});

@@ -51,25 +51,32 @@ namespace fracture::sim {
 // the Jacobi split's.
 inline constexpr double kSplitError = 1e-6;
 
-// One element corner's screen data.
+// One element corner's screen data (its force f_i is kept apart: boundForce below).
 struct CornerScreen {
   double bound;     // b_i >= 1/2 (|f+_i| + |f-_i|), N
   double tensile;   // >= |f+_i| (with the rounding slack), N
-  double force[3];  // f_i = -(vol/2) F sigma beta_i, N
 };
 
-// Writes corner[e * 4 + c] for the real elements of blocks [begin, end).
+// Writes corner[e * 4 + c] and boundForce[e * 4 + c] = f_i = -(vol/2) F sigma beta_i
+// (the decomposition's corner force, N) for the real elements of blocks [begin, end).
 // `viscous` false skips the viscous terms (phi = psi = 0). With passForce (#E*4) and
 // passJacobian (#E) not null, also writes there what blockedElementForces
 // (blocked_force_kernel.hpp) would write at this state, bit for bit (the same lane code,
 // block_stress.hpp laneForcePass): the next step's force pass, evaluated with the screen.
+// Under St. Venant-Kirchhoff the two forces are the same numbers (P = F S by the same
+// operations), so boundForce may be passForce: each corner is then written once (what
+// the node bound reads, 16 bytes a corner instead of 40, since 2026-12-25).
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                             const Vec3* v, const Materials& m, CornerScreen* corner,  // per element its material
-                            Vec3* passForce = nullptr, double* passJacobian = nullptr);
+                            Vec3* boundForce, Vec3* passForce = nullptr, double* passJacobian = nullptr);
 
-// The bound on node n's largest separation eigenvalue from its corners' screen data, in
-// incidence order: min(sum b_i, sum |f+_i| + 1/2 |F|, 1/2 sum |f+_i| + |F| / sqrt 3), N,
-// with F = sum f_i.
-double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, std::size_t n);
+// True when every material is St. Venant-Kirchhoff: blockedSeparationBound's boundForce
+// may then be its passForce.
+bool boundForceIsPassForce(const Materials& m);
+
+// The bound on node n's largest separation eigenvalue from its corners' screen data and
+// forces, in incidence order: min(sum b_i, sum |f+_i| + 1/2 |F|, 1/2 sum |f+_i| + |F| /
+// sqrt 3), N, with F = sum f_i.
+double nodeSeparationBound(const TetMesh& mesh, const CornerScreen* corner, const Vec3* boundForce, std::size_t n);
 
 }  // namespace fracture::sim

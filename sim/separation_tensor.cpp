@@ -200,9 +200,16 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
     passForce = forces->cornerForce.data();
     passJacobian = forces->jacobian.data();
   }
+  // The screen's corner forces: the force pass's own when they are the same numbers
+  // (St. Venant-Kirchhoff), else an array of their own.
+  Vec3* boundForce = passForce;
+  if (!passForce || !boundForceIsPassForce(m)) {
+    scratch.boundForce.resize(ne * 4);
+    boundForce = scratch.boundForce.data();
+  }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.blocks, blocksPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     blockedSeparationBound(viscous, blocks, r.begin(), r.end(), mesh.world.data(), mesh.velocity.data(), m,
-                           scratch.cornerBound.data(), passForce, passJacobian);
+                           scratch.cornerBound.data(), boundForce, passForce, passJacobian);
   });
   if (forces) forces->ahead.record(mesh, m, viscous);
   // A relative margin far above rounding keeps the screen conservative.
@@ -213,7 +220,7 @@ std::size_t screened(const TetMesh& mesh, const Materials& m, const double* perN
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn, nodesPerTask()), [&](const tbb::blocked_range<std::size_t>& r) {
     bool kept = false;
     for (std::size_t n = r.begin(); n < r.end(); ++n) {
-      computed[n] = nodeSeparationBound(mesh, scratch.cornerBound.data(), n) > screen(n);
+      computed[n] = nodeSeparationBound(mesh, scratch.cornerBound.data(), boundForce, n) > screen(n);
       kept = kept || computed[n];
       if (!computed[n]) zeta[n] = Mat3::Zero();
     }

@@ -54,6 +54,7 @@ struct SeparationScratch {
   std::vector<Vec3> tensile, compressive;          // #E*4: f+, f- of element e's corner c at e * 4 + c
   std::vector<CornerOuter> outer;                  // #E*4: m(f+) - m(f-), |f+|
   std::vector<CornerScreen> cornerBound;           // #E*4 (screened pass)
+  std::vector<Vec3> boundForce;                    // #E*4: f_i for the screen, unless the force pass's serve
   std::vector<int32_t> elements, byMaterial;       // the elements to split, and grouped by material
   ElementBlocks blocks;                            // for callers without a force pass's blocks
 };
