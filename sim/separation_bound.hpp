@@ -64,8 +64,8 @@ struct CornerScreen {
 // (blocked_force_kernel.hpp) would write at this state, bit for bit (the same lane code,
 // block_stress.hpp laneForcePass): the next step's force pass, evaluated with the screen.
 // Under St. Venant-Kirchhoff the two forces are the same numbers (P = F S by the same
-// operations), so boundForce may be passForce: each corner is then written once (what
-// the node bound reads, 16 bytes a corner instead of 40, since 2026-12-25).
+// operations), so boundForce may be passForce: each corner's force is then written once,
+// and the screen writes 16 bytes a corner of its own instead of 40 (since 2026-12-25).
 void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t begin, std::size_t end, const Vec3* x,
                             const Vec3* v, const Materials& m, CornerScreen* corner,  // per element its material
                             Vec3* boundForce, Vec3* passForce = nullptr, double* passJacobian = nullptr);
