@@ -29,6 +29,11 @@ constexpr double kInverseSqrt3 = 0.5773503;  // 1/sqrt(3) = 0.57735027, rounded 
   lo = std::max(p - r, gLo);
 }
 
+// Whether the force pass's corner forces are the decomposition's f_i under this law:
+// St. Venant-Kirchhoff's P = F S is formed by the same operations (blockBound then writes
+// one array for both; boundForceIsPassForce asks the same of every material).
+constexpr bool passForceIsBoundForce(ElasticModel model) { return model == ElasticModel::StVenantKirchhoff; }
+
 template <bool Viscous, ElasticModel Model>
 [[gnu::always_inline]] inline void blockBound(const ElementBlocks& eb, std::size_t b, const Vec3* x, const Vec3* v,
                                               const Material& m, CornerScreen* corner, Vec3* boundForce,
@@ -45,7 +50,7 @@ template <bool Viscous, ElasticModel Model>
   const double viscosity = 2 * (3 * std::abs(m.phi) + 2 * std::abs(m.psi));
   // force: the decomposition's f_i = -vol F S beta_i; pass: the force kernel's output
   // (the same array for St. Venant-Kirchhoff, where P = F S by the same operations).
-  constexpr bool kSeparatePass = Model != ElasticModel::StVenantKirchhoff;
+  constexpr bool kSeparatePass = !passForceIsBoundForce(Model);
   alignas(64) double out[4][L], plus[4][L], force[4][3][L], det[L], separate[4][3][L];
   double(&pass)[4][3][L] = kSeparatePass ? separate : force;
   for (int l = 0; l < L; ++l) {
@@ -199,7 +204,7 @@ void blockedSeparationBound(bool viscous, const ElementBlocks& eb, std::size_t b
 
 bool boundForceIsPassForce(const Materials& m) {
   for (std::size_t i = 0; i < m.size(); ++i)
-    if (m[i].model != ElasticModel::StVenantKirchhoff) return false;
+    if (!passForceIsBoundForce(m[i].model)) return false;
   return true;
 }
 

@@ -38,7 +38,8 @@ void deform(TetMesh& mesh, const Case& c, double h) {
 // Per-node bound: the screened pass's corner bounds summed as the screen sums them.
 std::vector<double> nodeBounds(const TetMesh& mesh, const SeparationScratch& s) {
   std::vector<double> b(mesh.nodeCount(), 0.0);
-  for (std::size_t n = 0; n < mesh.nodeCount(); ++n) b[n] = nodeSeparationBound(mesh, s.cornerBound.data(), s.boundForce.data(), n);
+  for (std::size_t n = 0; n < mesh.nodeCount(); ++n)
+    b[n] = nodeSeparationBound(mesh, s.cornerBound.data(), s.boundForce.data(), n);
   return b;
 }
 
@@ -252,7 +253,8 @@ TEST(SeparationBound, TotalForceBoundClearsBalancedCompressedNodes) {
       perCorner += screened.cornerBound[mesh.incidence[k]].bound;
     if (mesh.incidenceStart[n + 1] - mesh.incidenceStart[n] != 24) continue;  // interior nodes of this grid
     ++interior;
-    worstRatio = std::max(worstRatio, nodeSeparationBound(mesh, screened.cornerBound.data(), screened.boundForce.data(), n) / perCorner);
+    const double bound = nodeSeparationBound(mesh, screened.cornerBound.data(), screened.boundForce.data(), n);
+    worstRatio = std::max(worstRatio, bound / perCorner);
   }
   std::printf("balanced compressed interior nodes: %d, largest bound / per-corner bound %.2e\n", interior, worstRatio);
   ASSERT_GT(interior, 0);
